@@ -1,1 +1,31 @@
-//! Variable tables.
+//! The single source of truth for the FMUs' variables.
+//!
+//! A model declares its variables once, as a [`VariableTable`] of [`VarDef`]s. From that table
+//! this crate derives the value references (by position, so they cannot be assigned twice), the
+//! GUID (a hash of the table, so it changes whenever the table does) and `modelDescription.xml`
+//! (written with quick-xml + serde). The FMU binary takes its value references from the same
+//! table, so the XML and the binary cannot disagree.
+
+mod guid;
+mod table;
+mod xml;
+
+pub mod gearmesh;
+
+pub use guid::guid_of;
+pub use table::{
+    Capabilities, Causality, DefaultExperiment, Initial, ModelInfo, Start, Unit, VarDef, VarRef,
+    VarType, Variability, VariableTable,
+};
+pub use xml::write_model_description;
+
+/// Errors of this crate.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// The XML serializer failed.
+    #[error("writing modelDescription.xml: {0}")]
+    Xml(#[from] quick_xml::SeError),
+    /// A table breaks one of FMI 2.0's rules.
+    #[error("variable table of {model}: {reason}")]
+    Table { model: String, reason: String },
+}

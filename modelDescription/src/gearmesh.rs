@@ -1,0 +1,243 @@
+//! The variable table of GearMesh.fmu: nonlinear spur gear-mesh dynamics.
+//!
+//! Sign conventions: both gears rotate positively in the sense in which the pinion drives the
+//! gear (φ2 = φ1·rb1/rb2 for rigid teeth, though the gears physically counter-rotate). The
+//! relative displacement along the line of action is δ = rb1·φ1 − rb2·φ2; the dynamic
+//! transmission error is x = δ − e(ψ), positive when the drive flanks are pressed together.
+//! `tau1` drives the pinion (positive accelerates it), `tau2` loads the gear (positive
+//! decelerates it). The mesh force F is positive on the drive flank.
+
+use crate::{Capabilities, DefaultExperiment, ModelInfo, Unit, VarDef, VariableTable};
+
+/// Most Fourier harmonics supported in the stiffness and the TE series.
+pub const MAX_HARMONICS: u32 = 32;
+/// Most pinion teeth whose pitch deviations can be given.
+pub const MAX_PITCH_TEETH: u32 = 128;
+
+const UNITS: &[Unit] = &[
+    Unit { name: "rad", kg: 0, m: 0, s: 0, rad: 1 },
+    Unit { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1 },
+    Unit { name: "s", kg: 0, m: 0, s: 1, rad: 0 },
+    Unit { name: "m", kg: 0, m: 1, s: 0, rad: 0 },
+    Unit { name: "m/s", kg: 0, m: 1, s: -1, rad: 0 },
+    Unit { name: "N", kg: 1, m: 1, s: -2, rad: 0 },
+    Unit { name: "N.m", kg: 1, m: 2, s: -2, rad: 0 },
+    Unit { name: "N/m", kg: 1, m: 0, s: -2, rad: 0 },
+    Unit { name: "N.s/m", kg: 1, m: 0, s: -1, rad: 0 },
+    Unit { name: "kg.m2", kg: 1, m: 2, s: 0, rad: 0 },
+];
+
+crate::variables! {
+    // ---- inputs ----
+    /// N·m
+    TAU1 = VarDef::real("tau1", "Pinion shaft torque, driving: positive accelerates the pinion")
+        .input().unit("N.m").start(0.0);
+    /// N·m
+    TAU2 = VarDef::real("tau2", "Gear shaft torque, load: positive decelerates the gear")
+        .input().unit("N.m").start(0.0);
+
+    // ---- outputs ----
+    /// rad
+    PHI1 = VarDef::real("phi1", "Pinion rotation angle").output().unit("rad");
+    /// rad/s
+    W1 = VarDef::real("w1", "Pinion angular speed").output().unit("rad/s");
+    /// rad
+    PHI2 = VarDef::real("phi2", "Gear rotation angle (positive in the driven sense)").output().unit("rad");
+    /// rad/s
+    W2 = VarDef::real("w2", "Gear angular speed (positive in the driven sense)").output().unit("rad/s");
+    /// N
+    MESH_FORCE = VarDef::real("mesh_force", "Mesh force along the line of action, k(psi)*g(x) + c*dx/dt; positive on the drive flank")
+        .output().unit("N");
+    /// m
+    DTE = VarDef::real("dte", "Dynamic transmission error x = rb1*phi1 - rb2*phi2 - e(psi)").output().unit("m");
+    /// m/s
+    DTE_RATE = VarDef::real("dte_rate", "Rate of the dynamic transmission error dx/dt").output().unit("m/s");
+    /// N/m
+    MESH_STIFFNESS = VarDef::real("mesh_stiffness", "Mesh stiffness k(psi) at the current mesh phase").output().unit("N/m");
+    /// m
+    TE = VarDef::real("te", "Static transmission error e(psi) incl. runout and pitch deviations").output().unit("m");
+    /// rad
+    MESH_PHASE = VarDef::real("mesh_phase", "Mesh phase psi = z1*phi1").output().unit("rad");
+    /// N
+    MESH_FORCE_MAX = VarDef::real("mesh_force_max", "Maximum mesh force within the last communication step").output().unit("N");
+    /// N
+    MESH_FORCE_MIN = VarDef::real("mesh_force_min", "Minimum mesh force within the last communication step").output().unit("N");
+    /// N
+    MESH_FORCE_MEAN = VarDef::real("mesh_force_mean", "Time-averaged mesh force over the last communication step").output().unit("N");
+    /// m
+    DTE_MAX = VarDef::real("dte_max", "Maximum dynamic transmission error within the last communication step").output().unit("m");
+    /// m
+    DTE_MIN = VarDef::real("dte_min", "Minimum dynamic transmission error within the last communication step").output().unit("m");
+    /// s
+    TIME_SEPARATED = VarDef::real("time_separated", "Time spent with the teeth separated (|x| <= b) within the last communication step").output().unit("s");
+    /// s
+    TIME_BACK_CONTACT = VarDef::real("time_back_contact", "Time spent in back-flank contact (x < -b) within the last communication step").output().unit("s");
+    /// 1 drive flank, 0 separated, −1 back flank.
+    CONTACT_STATE = VarDef::integer("contact_state", "Contact state at the end of the step: 1 drive flank, 0 separated, -1 back flank")
+        .output();
+    /// count
+    CONTACT_LOSSES = VarDef::integer("contact_losses", "Number of drive-flank separations within the last communication step").output();
+    /// count
+    BACK_IMPACTS = VarDef::integer("back_impacts", "Number of back-flank impacts within the last communication step").output();
+    /// count
+    SUBSTEPS = VarDef::integer("substeps", "Number of internal integration steps taken in the last communication step").output();
+
+    // ---- parameters: gears ----
+    /// kg·m²
+    J1 = VarDef::real("J1", "Pinion polar moment of inertia incl. hub and shaft share").parameter()
+        .unit("kg.m2").min(0.0).start(2.5e-6);
+    /// kg·m²
+    J2 = VarDef::real("J2", "Gear polar moment of inertia incl. hub and shaft share").parameter()
+        .unit("kg.m2").min(0.0).start(5.35e-6);
+    /// m
+    RB1 = VarDef::real("rb1", "Pinion base-circle radius").parameter().unit("m").min(0.0).start(0.0135946);
+    /// m
+    RB2 = VarDef::real("rb2", "Gear base-circle radius").parameter().unit("m").min(0.0).start(0.0176730);
+    /// teeth
+    Z1 = VarDef::integer("z1", "Pinion number of teeth (mesh phase psi = z1*phi1)").parameter().min(1.0).start_int(20);
+    /// teeth
+    Z2 = VarDef::integer("z2", "Gear number of teeth").parameter().min(1.0).start_int(26);
+
+    // ---- parameters: mesh stiffness k(psi) = k_mean + sum k_cos[n] cos(n psi) + k_sin[n] sin(n psi) ----
+    /// N/m
+    K_MEAN = VarDef::real("k_mean", "Mean mesh stiffness over one mesh cycle").parameter().unit("N/m").min(0.0).start(5.0e7);
+    /// count
+    K_HARMONICS = VarDef::integer("k_harmonics", "Number of stiffness harmonics used (0..32)").parameter()
+        .min(0.0).max(MAX_HARMONICS as f64).start_int(0);
+    /// N/m
+    K_COS = VarDef::real("k_cos", "Stiffness Fourier coefficient of cos(n psi)").parameter().unit("N/m")
+        .start(0.0).array(MAX_HARMONICS);
+    /// N/m
+    K_SIN = VarDef::real("k_sin", "Stiffness Fourier coefficient of sin(n psi)").parameter().unit("N/m")
+        .start(0.0).array(MAX_HARMONICS);
+
+    // ---- parameters: static transmission error e(psi) ----
+    /// count
+    TE_HARMONICS = VarDef::integer("te_harmonics", "Number of TE harmonics used (0..32)").parameter()
+        .min(0.0).max(MAX_HARMONICS as f64).start_int(0);
+    /// m
+    TE_COS = VarDef::real("te_cos", "TE Fourier coefficient of cos(n psi)").parameter().unit("m")
+        .start(0.0).array(MAX_HARMONICS);
+    /// m
+    TE_SIN = VarDef::real("te_sin", "TE Fourier coefficient of sin(n psi)").parameter().unit("m")
+        .start(0.0).array(MAX_HARMONICS);
+    /// m
+    RUNOUT1_AMPLITUDE = VarDef::real("runout1_amplitude", "Pinion once-per-revolution TE amplitude (runout along the line of action)")
+        .parameter().unit("m").min(0.0).start(0.0);
+    /// rad
+    RUNOUT1_PHASE = VarDef::real("runout1_phase", "Pinion runout phase: e1 = A1*cos(phi1 + phase1)").parameter().unit("rad").start(0.0);
+    /// m
+    RUNOUT2_AMPLITUDE = VarDef::real("runout2_amplitude", "Gear once-per-revolution TE amplitude (runout along the line of action)")
+        .parameter().unit("m").min(0.0).start(0.0);
+    /// rad
+    RUNOUT2_PHASE = VarDef::real("runout2_phase", "Gear runout phase: e2 = A2*cos(phi1*z1/z2 + phase2)").parameter().unit("rad").start(0.0);
+    /// m
+    PITCH_DEV = VarDef::real("pitch_dev", "Position deviation of pinion tooth j along the line of action (cumulative pitch deviation); only the first z1 are used")
+        .parameter().unit("m").start(0.0).array(MAX_PITCH_TEETH);
+
+    // ---- parameters: backlash and damping ----
+    /// m
+    BACKLASH_HALF = VarDef::real("backlash_half", "Half the backlash along the line of action, b").parameter()
+        .unit("m").min(0.0).start(2.5e-5);
+    /// 1
+    DAMPING_RATIO = VarDef::real("damping_ratio", "Mesh damping ratio zeta: c = 2*zeta*sqrt(k_mean*m_e)").parameter()
+        .min(0.0).start(0.07);
+    /// N·s/m
+    MESH_DAMPING = VarDef::real("mesh_damping", "Mesh damping coefficient c, used when use_damping_ratio is false").parameter()
+        .unit("N.s/m").min(0.0).start(0.0);
+    /// flag
+    USE_DAMPING_RATIO = VarDef::boolean("use_damping_ratio", "Derive c from damping_ratio (true) or take mesh_damping (false)")
+        .parameter().start_bool(true);
+    /// flag
+    DAMPING_IN_BACKLASH = VarDef::boolean("damping_in_backlash", "Damping acts inside the backlash gap too (true, as in the seed's eq. 9) or only in contact")
+        .parameter().start_bool(true);
+
+    // ---- parameters: initial state ----
+    /// rad
+    PHI1_START = VarDef::real("phi1_start", "Initial pinion angle").parameter().unit("rad").start(0.0);
+    /// rad/s
+    W1_START = VarDef::real("w1_start", "Initial pinion speed").parameter().unit("rad/s").start(0.0);
+    /// rad
+    PHI2_START = VarDef::real("phi2_start", "Initial gear angle (ignored when start_in_equilibrium)").parameter().unit("rad").start(0.0);
+    /// rad/s
+    W2_START = VarDef::real("w2_start", "Initial gear speed (ignored when start_in_equilibrium)").parameter().unit("rad/s").start(0.0);
+    /// flag
+    START_IN_EQUILIBRIUM = VarDef::boolean("start_in_equilibrium", "Start with the mean static deflection under tau1 and the gear speed w1*rb1/rb2")
+        .parameter().start_bool(true);
+
+    // ---- parameters: internal integration ----
+    /// 1
+    STEP_FRACTION_MESH = VarDef::real("step_fraction_mesh", "Largest internal step as a fraction of the mesh period").parameter()
+        .min(1.0e-4).max(0.25).start(0.02);
+    /// 1
+    STEP_FRACTION_NATURAL = VarDef::real("step_fraction_natural", "Largest internal step as a fraction of the mesh's natural period").parameter()
+        .min(1.0e-4).max(0.25).start(0.02);
+    /// count
+    MAX_SUBSTEPS = VarDef::integer("max_substeps", "Most internal steps allowed in one communication step (guards against a hang)")
+        .parameter().min(1.0).start_int(20_000_000);
+}
+
+/// The complete declaration of GearMesh.fmu.
+pub const TABLE: VariableTable = VariableTable {
+    info: ModelInfo {
+        model_name: "GearMesh",
+        model_identifier: "GearMesh",
+        description: "Nonlinear spur gear-mesh dynamics: time-varying mesh stiffness, backlash and static transmission error with manufacturing errors",
+        author: "GearMesh developers",
+        version: env!("CARGO_PKG_VERSION"),
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 0.01,
+            step_size: 1.0e-4,
+        },
+        capabilities: Capabilities {
+            can_handle_variable_communication_step_size: true,
+            can_interpolate_inputs: true,
+            max_output_derivative_order: 0,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            provides_directional_derivative: false,
+        },
+        log_categories: &[
+            ("logStatusError", "Errors: invalid parameters, wrong calls, failed steps"),
+            ("logStatusWarning", "Warnings"),
+            ("logEvents", "Initialization and step summaries"),
+        ],
+        units: UNITS,
+    },
+    vars: VARIABLES,
+};
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn value_references_follow_declaration_order() {
+        assert_eq!(TAU1.vr, 0);
+        assert_eq!(TAU2.vr, 1);
+        assert_eq!(K_SIN.vr, K_COS.vr + MAX_HARMONICS);
+        assert_eq!(TABLE.vr_by_name("k_cos[3]"), Some(K_COS.element(2)));
+        assert_eq!(TABLE.lookup(PITCH_DEV.element(5)).map(|(d, i)| (d.name, i)), Some(("pitch_dev", 5)));
+    }
+
+    #[test]
+    fn xml_is_written_and_lists_every_output() {
+        let xml = crate::write_model_description(&TABLE).unwrap();
+        assert!(xml.contains("fmiVersion=\"2.0\""));
+        assert!(xml.contains("name=\"k_cos[32]\""));
+        let outputs = VARIABLES.iter().filter(|v| v.causality == crate::Causality::Output).count();
+        let section = xml.split("<Outputs>").nth(1).unwrap().split("</Outputs>").next().unwrap();
+        assert_eq!(section.matches("<Unknown").count(), outputs);
+    }
+
+    #[test]
+    fn guid_changes_with_the_table() {
+        let a = crate::guid_of(&TABLE);
+        let mut vars = VARIABLES.to_vec();
+        vars[0].description = "changed";
+        let changed = VariableTable { info: TABLE.info, vars: Box::leak(vars.into_boxed_slice()) };
+        assert_ne!(a, crate::guid_of(&changed));
+        assert_eq!(a.len(), 38);
+    }
+}
