@@ -1,0 +1,123 @@
+"""fmpy's low-level FMU2Slave: instances, FMU state, GUID check, inexact step sizes."""
+import math
+
+import numpy as np
+import pytest
+from fmpy import extract
+from fmpy.fmi2 import FMU2Slave
+from fmpy.model_description import read_model_description
+
+from gm import Model, REAL_OUTPUTS, copy_with_patched_xml
+
+
+@pytest.fixture
+def unzipped(fmu_path, workdir):
+    return extract(fmu_path, unzipdir=str(workdir / "unzipped"))
+
+
+def new_slave(model, unzipdir, name, tau=(0.0, 0.0), starts=None):
+    s = FMU2Slave(guid=model.guid, unzipDirectory=unzipdir,
+                  modelIdentifier=model.model_identifier, instanceName=name)
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    for k, v in (starts or {}).items():
+        s.setReal([model.vr(k)], [v])
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    s.setReal([model.vr("tau1"), model.vr("tau2")], list(tau))
+    return s
+
+
+def read(model, s):
+    vals = s.getReal([model.vr(n) for n in REAL_OUTPUTS])
+    cs = s.getInteger([model.vr("contact_state")])
+    return tuple(vals) + tuple(cs)
+
+
+def close(s):
+    s.terminate()
+    s.freeInstance()
+
+
+def test_two_instances_independent(model, unzipped):
+    stop, h = model.experiment()
+    n = 200
+    tau1, tau2 = model.balanced_torques()
+    cfg_a = dict(tau=(tau1, tau2))
+    cfg_b = dict(tau=(0.5 * tau1, 0.0), starts={"w1_start": 2.0})
+
+    def alone(name, cfg):
+        s = new_slave(model, unzipped, name, **cfg)
+        out = []
+        for i in range(n):
+            s.doStep(currentCommunicationPoint=i * h, communicationStepSize=h)
+            out.append(read(model, s))
+        close(s)
+        return out
+
+    ref_a, ref_b = alone("ref_a", cfg_a), alone("ref_b", cfg_b)
+    a = new_slave(model, unzipped, "a", **cfg_a)
+    b = new_slave(model, unzipped, "b", **cfg_b)
+    got_a, got_b = [], []
+    for i in range(n):  # interleaved in one process
+        a.doStep(currentCommunicationPoint=i * h, communicationStepSize=h)
+        b.doStep(currentCommunicationPoint=i * h, communicationStepSize=h)
+        got_a.append(read(model, a))
+        got_b.append(read(model, b))
+    close(a)
+    close(b)
+    assert ref_a != ref_b, "the two configurations should differ"
+    assert got_a == ref_a, "instance a changed by instance b"
+    assert got_b == ref_b, "instance b changed by instance a"
+
+
+def test_fmu_state_round_trip(model, unzipped):
+    _, h = model.experiment()
+    tau1, tau2 = model.balanced_torques()
+    s = new_slave(model, unzipped, "state", tau=(tau1, 0.8 * tau2))
+    t = 0.0
+    for _ in range(50):
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        t += h
+    state = s.getFMUstate()
+    t_saved, first = t, []
+    for _ in range(20):
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        t += h
+        first.append(read(model, s))
+    s.setFMUstate(state)
+    t, again = t_saved, []
+    for _ in range(20):
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        t += h
+        again.append(read(model, s))
+    s.freeFMUstate(state)
+    close(s)
+    assert first[0] != first[-1], "outputs did not evolve"
+    assert again == first, "setFMUstate did not restore the state"
+
+
+def test_wrong_guid_fails_to_instantiate(fmu_path, model, workdir):
+    bad = copy_with_patched_xml(fmu_path, workdir / "bad.fmu",
+                                lambda x: x.replace(model.guid, "{00000000-0000-0000-0000-000000000000}"))
+    md = read_model_description(str(bad))
+    assert md.guid != model.guid
+    unz = extract(str(bad), unzipdir=str(workdir / "bad"))
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unz,
+                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName="bad")
+    with pytest.raises(Exception, match="(?i)instantiate"):
+        s.instantiate()
+
+
+def test_inexact_and_variable_step_sizes(model, unzipped):
+    """Importers send e.g. 0.0099999999999999985 for 0.01; the step size may change."""
+    _, h = model.experiment()
+    tau1, tau2 = model.balanced_torques()
+    s = new_slave(model, unzipped, "steps", tau=(tau1, tau2))
+    t = 0.0
+    for i in range(300):
+        step = h * (1 - 1e-15) if i % 3 == 0 else (h * 0.37 if i % 3 == 1 else h * 1.9)
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=step)  # raises on error
+        t += step
+        assert all(math.isfinite(v) for v in read(model, s))
+    close(s)
