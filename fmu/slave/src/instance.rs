@@ -1,0 +1,472 @@
+//! One FMU instance: the FMI 2.0 co-simulation state machine over a [`Model`], in safe Rust.
+
+use std::ffi::CString;
+
+use model_description::{Causality, VarType, Variability};
+use serde::{Deserialize, Serialize};
+
+use crate::ffi::{Fmi2CallbackFunctions, Status};
+use crate::log::{emit, Category};
+use crate::store::type_of;
+use crate::{FmiError, Model, Store};
+
+/// The FMI 2.0 co-simulation states (standard, section 4.2.4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum State {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+}
+
+/// Marks live instances and FMU states, so that a stray pointer is refused, not followed far.
+pub(crate) const INSTANCE_MAGIC: u64 = 0x4745_4152_4d45_5348;
+pub(crate) const SNAPSHOT_MAGIC: u64 = 0x4745_4152_5354_4154;
+
+/// Everything an FMU state (fmi2GetFMUstate) restores.
+#[derive(Clone, Serialize, Deserialize)]
+#[serde(bound = "M: Model")]
+pub(crate) struct Snapshot<M: Model> {
+    #[serde(skip, default = "snapshot_magic")]
+    pub(crate) magic: u64,
+    guid: String,
+    model: M,
+    store: Store,
+    time: f64,
+    state: State,
+    dirty: bool,
+}
+
+fn snapshot_magic() -> u64 {
+    SNAPSHOT_MAGIC
+}
+
+/// A co-simulation instance of model `M`.
+pub struct Instance<M: Model> {
+    pub(crate) magic: u64,
+    name: CString,
+    callbacks: Fmi2CallbackFunctions,
+    log_enabled: [bool; 3],
+    state: State,
+    store: Store,
+    model: M,
+    /// Current communication time, s.
+    time: f64,
+    start_time: f64,
+    /// Parameters changed since the model last initialized.
+    dirty: bool,
+}
+
+/// Tolerance on matching the importer's communication point with the FMU's own time:
+/// importers accumulate steps such as 0.0099999999999999985 s differently.
+fn time_tolerance(t: f64) -> f64 {
+    1e-9 * t.abs().max(1.0)
+}
+
+impl<M: Model> Instance<M> {
+    /// A new instance (the arguments are already checked by the C shim).
+    pub fn new(name: &str, callbacks: Fmi2CallbackFunctions, logging_on: bool) -> Self {
+        Self {
+            magic: INSTANCE_MAGIC,
+            name: CString::new(name.replace('\0', " ")).unwrap_or_default(),
+            callbacks,
+            log_enabled: [logging_on; 3],
+            state: State::Instantiated,
+            store: Store::from_table(&M::TABLE),
+            model: M::new(),
+            time: 0.0,
+            start_time: 0.0,
+            dirty: true,
+        }
+    }
+
+    pub fn state(&self) -> State {
+        self.state
+    }
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    pub fn store(&self) -> &Store {
+        &self.store
+    }
+
+    /// Logs `message`. Errors are logged even with debug logging off, so that a failed call
+    /// always explains itself.
+    pub fn log(&self, status: Status, category: Category, message: &str) {
+        if status >= Status::Error || self.log_enabled[category.index()] {
+            emit(&self.callbacks, &self.name, status, category, message);
+        }
+    }
+
+    /// Logs an error and returns its status.
+    pub fn fail(&self, error: &FmiError) -> Status {
+        self.log(error.status(), Category::Error, &error.to_string());
+        error.status()
+    }
+
+    fn require(&self, function: &'static str, allowed: &[State]) -> Result<(), FmiError> {
+        if allowed.contains(&self.state) {
+            Ok(())
+        } else {
+            Err(FmiError::WrongState {
+                function,
+                state: self.state,
+            })
+        }
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), FmiError> {
+        if categories.is_empty() {
+            self.log_enabled = [on; 3];
+            return Ok(());
+        }
+        let mut chosen = Vec::new();
+        for name in categories {
+            chosen.push(Category::from_name(name).ok_or_else(|| {
+                FmiError::InvalidArgument {
+                    function: "fmi2SetDebugLogging",
+                    reason: format!(
+                        "unknown log category {name:?}; known: logStatusError, logStatusWarning, logEvents"
+                    ),
+                }
+            })?);
+        }
+        for c in chosen {
+            self.log_enabled[c.index()] = on;
+        }
+        Ok(())
+    }
+
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<(), FmiError> {
+        const F: &str = "fmi2SetupExperiment";
+        self.require(F, &[State::Instantiated])?;
+        if !start_time.is_finite() {
+            return Err(FmiError::InvalidArgument {
+                function: F,
+                reason: format!("startTime = {start_time} is not finite"),
+            });
+        }
+        if let Some(stop) = stop_time {
+            if !(stop.is_finite() && stop >= start_time) {
+                return Err(FmiError::InvalidArgument {
+                    function: F,
+                    reason: format!("stopTime = {stop} must be finite and not before startTime = {start_time}"),
+                });
+            }
+        }
+        self.start_time = start_time;
+        self.time = start_time;
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<(), FmiError> {
+        self.require("fmi2EnterInitializationMode", &[State::Instantiated])?;
+        self.state = State::InitializationMode;
+        Ok(())
+    }
+
+    fn initialize_model(&mut self, function: &'static str) -> Result<(), FmiError> {
+        if self.dirty {
+            self.model
+                .initialize(&mut self.store, self.start_time)
+                .map_err(|source| FmiError::Model { function, source })?;
+            self.dirty = false;
+        }
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Result<(), FmiError> {
+        const F: &str = "fmi2ExitInitializationMode";
+        self.require(F, &[State::InitializationMode])?;
+        self.dirty = true;
+        if let Err(e) = self.initialize_model(F) {
+            self.state = State::Error;
+            return Err(e);
+        }
+        self.state = State::StepComplete;
+        self.log(Status::Ok, Category::Events, &format!("initialized at t = {} s", self.time));
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> Result<(), FmiError> {
+        self.require("fmi2Terminate", &[State::StepComplete, State::StepFailed])?;
+        self.state = State::Terminated;
+        Ok(())
+    }
+
+    pub fn reset(&mut self) {
+        self.state = State::Instantiated;
+        self.store = Store::from_table(&M::TABLE);
+        self.model = M::new();
+        self.time = 0.0;
+        self.start_time = 0.0;
+        self.dirty = true;
+    }
+
+    const GET_STATES: [State; 5] = [
+        State::InitializationMode,
+        State::StepComplete,
+        State::StepFailed,
+        State::Terminated,
+        State::Error,
+    ];
+
+    /// Checks a get call and brings the outputs up to date (during initialization they
+    /// follow the parameters set so far).
+    fn prepare_get(&mut self, function: &'static str) -> Result<(), FmiError> {
+        self.require(function, &Self::GET_STATES)?;
+        if self.state == State::InitializationMode {
+            self.initialize_model(function)?;
+        }
+        Ok(())
+    }
+
+    fn check_type(function: &'static str, vr: u32, ty: VarType, expected: &'static str) -> Result<(), FmiError> {
+        if type_of(&M::TABLE, vr) == Some(ty) {
+            Ok(())
+        } else {
+            Err(FmiError::UnknownVr { function, vr, expected })
+        }
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmiError> {
+        const F: &str = "fmi2GetReal";
+        self.prepare_get(F)?;
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            Self::check_type(F, *vr, VarType::Real, "Real")?;
+            *o = self.store.raw_real(*vr);
+        }
+        Ok(())
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmiError> {
+        const F: &str = "fmi2GetInteger";
+        self.prepare_get(F)?;
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            Self::check_type(F, *vr, VarType::Integer, "Integer")?;
+            *o = self.store.raw_integer(*vr);
+        }
+        Ok(())
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), FmiError> {
+        const F: &str = "fmi2GetBoolean";
+        self.prepare_get(F)?;
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            Self::check_type(F, *vr, VarType::Boolean, "Boolean")?;
+            *o = self.store.raw_boolean(*vr);
+        }
+        Ok(())
+    }
+
+    /// Checks that `vr` (of type `ty`) may be set now with `value`: causality and
+    /// variability against the state, finiteness, and the declared min/max.
+    fn check_set(&self, function: &'static str, vr: u32, ty: VarType, expected: &'static str, value: f64) -> Result<(), FmiError> {
+        Self::check_type(function, vr, ty, expected)?;
+        let (def, element) = M::TABLE.lookup(vr).expect("type checked above");
+        let name = def.element_name(element);
+        let allowed = match self.state {
+            State::Instantiated | State::InitializationMode => def.settable_before_init(),
+            State::StepComplete => def.settable_while_stepping(),
+            _ => false,
+        };
+        if !allowed {
+            let causality = match def.causality {
+                Causality::Parameter if def.variability == Variability::Fixed => "fixed parameter",
+                Causality::Parameter => "parameter",
+                Causality::Output => "output",
+                Causality::Input => "input",
+                _ => "not settable",
+            };
+            return Err(FmiError::NotSettable {
+                function,
+                name,
+                causality: causality.into(),
+                state: self.state,
+            });
+        }
+        if !value.is_finite() {
+            return Err(FmiError::NonFinite { function, name, value });
+        }
+        let (min, max) = (def.min.unwrap_or(f64::NEG_INFINITY), def.max.unwrap_or(f64::INFINITY));
+        if value < min || value > max {
+            return Err(FmiError::OutOfRange { function, name, value, min, max });
+        }
+        Ok(())
+    }
+
+    const SET_STATES: [State; 3] = [State::Instantiated, State::InitializationMode, State::StepComplete];
+
+    fn mark_set(&mut self, vrs: &[u32]) {
+        let any_parameter = vrs.iter().any(|vr| {
+            M::TABLE
+                .lookup(*vr)
+                .is_some_and(|(def, _)| def.causality == Causality::Parameter)
+        });
+        if any_parameter && self.state != State::StepComplete {
+            self.dirty = true;
+        }
+    }
+
+    /// Sets Real variables; nothing is set unless every value is acceptable.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmiError> {
+        const F: &str = "fmi2SetReal";
+        self.require(F, &Self::SET_STATES)?;
+        for (vr, v) in vrs.iter().zip(values) {
+            self.check_set(F, *vr, VarType::Real, "Real", *v)?;
+        }
+        for (vr, v) in vrs.iter().zip(values) {
+            self.store.raw_set_real(*vr, *v);
+        }
+        self.mark_set(vrs);
+        Ok(())
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmiError> {
+        const F: &str = "fmi2SetInteger";
+        self.require(F, &Self::SET_STATES)?;
+        for (vr, v) in vrs.iter().zip(values) {
+            self.check_set(F, *vr, VarType::Integer, "Integer", f64::from(*v))?;
+        }
+        for (vr, v) in vrs.iter().zip(values) {
+            self.store.raw_set_integer(*vr, *v);
+        }
+        self.mark_set(vrs);
+        Ok(())
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmiError> {
+        const F: &str = "fmi2SetBoolean";
+        self.require(F, &Self::SET_STATES)?;
+        for vr in vrs {
+            self.check_set(F, *vr, VarType::Boolean, "Boolean", 0.0)?;
+        }
+        for (vr, v) in vrs.iter().zip(values) {
+            self.store.raw_set_boolean(*vr, *v);
+        }
+        self.mark_set(vrs);
+        Ok(())
+    }
+
+    /// Sets first time derivatives of Real inputs (canInterpolateInputs); the input then
+    /// follows a ramp from the current communication point.
+    pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<(), FmiError> {
+        const F: &str = "fmi2SetRealInputDerivatives";
+        self.require(F, &[State::InitializationMode, State::StepComplete])?;
+        for ((vr, order), v) in vrs.iter().zip(orders).zip(values) {
+            Self::check_type(F, *vr, VarType::Real, "Real")?;
+            let (def, element) = M::TABLE.lookup(*vr).expect("type checked above");
+            let name = def.element_name(element);
+            if def.causality != Causality::Input {
+                return Err(FmiError::InvalidArgument {
+                    function: F,
+                    reason: format!("{name} is not an input"),
+                });
+            }
+            if *order != 1 {
+                return Err(FmiError::InvalidArgument {
+                    function: F,
+                    reason: format!("derivative order {order} of {name}: only order 1 is supported"),
+                });
+            }
+            if !v.is_finite() {
+                return Err(FmiError::NonFinite { function: F, name, value: *v });
+            }
+        }
+        for (vr, v) in vrs.iter().zip(values) {
+            self.store.raw_set_derivative(*vr, *v, self.time);
+        }
+        Ok(())
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmiError> {
+        const F: &str = "fmi2DoStep";
+        self.require(F, &[State::StepComplete])?;
+        if !(h.is_finite() && h > 0.0) {
+            return Err(FmiError::InvalidArgument {
+                function: F,
+                reason: format!("communicationStepSize = {h} s must be a finite number > 0"),
+            });
+        }
+        if !t.is_finite() || (t - self.time).abs() > time_tolerance(self.time) {
+            return Err(FmiError::InvalidArgument {
+                function: F,
+                reason: format!(
+                    "currentCommunicationPoint = {t} s does not match the FMU's time {} s",
+                    self.time
+                ),
+            });
+        }
+        match self.model.do_step(&mut self.store, self.time, h) {
+            Ok(()) => {
+                self.time = t + h;
+                Ok(())
+            }
+            Err(source) => {
+                self.state = State::Error;
+                Err(FmiError::Model { function: F, source })
+            }
+        }
+    }
+
+    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.
+    pub fn last_successful_time(&self) -> Result<f64, FmiError> {
+        self.require(
+            "fmi2GetRealStatus",
+            &[State::StepComplete, State::StepFailed, State::Terminated, State::Error],
+        )?;
+        Ok(self.time)
+    }
+
+    /// `fmi2GetBooleanStatus(fmi2Terminated)`: the FMU never asks to end the simulation.
+    pub fn terminated(&self) -> Result<bool, FmiError> {
+        self.require(
+            "fmi2GetBooleanStatus",
+            &[State::StepComplete, State::StepFailed, State::Terminated, State::Error],
+        )?;
+        Ok(false)
+    }
+
+    pub(crate) fn snapshot(&self) -> Snapshot<M> {
+        Snapshot {
+            magic: SNAPSHOT_MAGIC,
+            guid: model_description::guid_of(&M::TABLE),
+            model: self.model.clone(),
+            store: self.store.clone(),
+            time: self.time,
+            state: self.state,
+            dirty: self.dirty,
+        }
+    }
+
+    pub(crate) fn restore(&mut self, snapshot: &Snapshot<M>) -> Result<(), FmiError> {
+        if snapshot.guid != model_description::guid_of(&M::TABLE) {
+            return Err(FmiError::InvalidArgument {
+                function: "fmi2SetFMUstate",
+                reason: "the FMU state was saved by a different FMU (GUID mismatch)".into(),
+            });
+        }
+        self.model = snapshot.model.clone();
+        self.store = snapshot.store.clone();
+        self.time = snapshot.time;
+        self.state = snapshot.state;
+        self.dirty = snapshot.dirty;
+        Ok(())
+    }
+
+    pub(crate) fn serialize(snapshot: &Snapshot<M>) -> Result<Vec<u8>, FmiError> {
+        Ok(serde_json::to_vec(snapshot)?)
+    }
+
+    pub(crate) fn deserialize(bytes: &[u8]) -> Result<Snapshot<M>, FmiError> {
+        Ok(serde_json::from_slice(bytes)?)
+    }
+
+    /// Marks the instance failed after an internal error (a caught panic).
+    pub(crate) fn poison(&mut self, message: &str) {
+        self.state = State::Error;
+        self.log(Status::Error, Category::Error, message);
+    }
+}
