@@ -121,3 +121,67 @@ def test_inexact_and_variable_step_sizes(model, unzipped):
         t += step
         assert all(math.isfinite(v) for v in read(model, s))
     close(s)
+
+
+def test_error_is_logged_with_instance_name_and_environment(model, unzipped):
+    """An invalid value reference is an error, logged through the importer's logger with the
+    instance name given at instantiation and componentEnvironment passed back unchanged."""
+    from ctypes import byref, c_void_p
+    from fmpy import calloc, free
+    from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                           fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+    from fmpy.logging import addLoggerProxy
+
+    got = []
+
+    def logger(env, instance, status, category, message):
+        got.append((env, instance.decode(), status, category.decode(), message.decode()))
+
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(logger)
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    cb.componentEnvironment = c_void_p(0x5EA1)
+    addLoggerProxy(byref(cb))  # formats the variadic message before it reaches Python
+
+    s = FMU2Slave(guid=model.guid, unzipDirectory=unzipped,
+                  modelIdentifier=model.model_identifier, instanceName="gear_log")
+    s.instantiate(callbacks=cb, loggingOn=True)
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    bad_vr = max(v.valueReference for v in model.md.modelVariables) + 1000
+    with pytest.raises(Exception):
+        s.getReal([bad_vr])
+    close(s)
+    errors = [g for g in got if g[2] >= 3]  # fmi2Error, fmi2Fatal
+    assert errors, f"no error was logged; messages: {got}"
+    env, inst, _, _, msg = errors[0]
+    assert inst == "gear_log", f"logged with instance name {inst!r}"
+    assert env == 0x5EA1, f"componentEnvironment came back as {env!r}"
+    assert msg.strip(), "empty log message"
+
+
+@pytest.mark.parametrize("form", ["uri", "uri_slash", "four_slashes", "missing_folder"])
+def test_resource_location_forms(model, unzipped, form):
+    """Importers pass the resources location in several spellings; all must instantiate."""
+    from ctypes import byref
+    from pathlib import Path
+    from fmpy.fmi2 import defaultCallbacks, fmi2CoSimulation
+
+    res = Path(unzipped, "resources").resolve()
+    loc = {"uri": res.as_uri(), "uri_slash": res.as_uri() + "/",
+           "four_slashes": "file:///" + str(res),
+           "missing_folder": (res.parent / "no_such_resources").as_uri()}[form]
+    s = FMU2Slave(guid=model.guid, unzipDirectory=unzipped,
+                  modelIdentifier=model.model_identifier, instanceName=f"res_{form}")
+    s.callbacks = defaultCallbacks
+    s.component = s.fmi2Instantiate(s.instanceName.encode(), fmi2CoSimulation, model.guid.encode(),
+                                    loc.encode(), byref(s.callbacks), False, False)
+    assert s.component, f"fmi2Instantiate returned NULL for fmuResourceLocation={loc}"
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    _, h = model.experiment()
+    s.doStep(currentCommunicationPoint=0.0, communicationStepSize=h)
+    close(s)
