@@ -1,0 +1,137 @@
+//! Simplified dynamic factor of DIN 3990-11 / ISO 6336-1:2006 clause 6 Method C:
+//! Kv = 1 + (K1/max(KA·Ft/b, 100) + K2)·(z1·v/100)·√(u²/(1 + u²)), v in m/s.
+//!
+//! Validity (enforced): (z1·v/100)·√(u²/(1+u²)) < 10 m/s, accuracy grade 5…11 (the K1 table),
+//! steel solid-blank gears as Method C assumes. Helical pairs with overlap ratio εβ < 1 are
+//! interpolated Kv = Kvα − εβ(Kvα − Kvβ) between the spur (α) and helical (β) constants —
+//! an assumption from the author's knowledge of ISO 6336-1:2006, not from the reference file.
+
+use crate::error::{check_positive, check_range, Error, Result};
+use serde::Serialize;
+
+/// K1 for grades 5…11, spur gears.
+pub const K1_SPUR: [f64; 7] = [7.5, 14.9, 26.8, 39.1, 52.8, 76.6, 102.6];
+/// K1 for grades 5…11, helical gears.
+pub const K1_HELICAL: [f64; 7] = [6.7, 13.3, 23.9, 34.8, 47.0, 68.2, 91.4];
+/// K2, spur gears.
+pub const K2_SPUR: f64 = 0.0193;
+/// K2, helical gears.
+pub const K2_HELICAL: f64 = 0.0087;
+/// Upper limit of the speed parameter (z1·v/100)·√(u²/(1+u²)), m/s.
+pub const SPEED_PARAMETER_LIMIT_M_PER_S: f64 = 10.0;
+
+/// Speed parameter (z1·v/100)·√(u²/(1+u²)), m/s.
+pub fn speed_parameter_m_per_s(z1: u32, v_m_per_s: f64, gear_ratio_u: f64) -> f64 {
+    let u2 = gear_ratio_u * gear_ratio_u;
+    z1 as f64 * v_m_per_s / 100.0 * (u2 / (1.0 + u2)).sqrt()
+}
+
+/// Method C result.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MethodC {
+    /// (z1·v/100)·√(u²/(1+u²)), m/s.
+    pub speed_parameter_m_per_s: f64,
+    /// max(KA·Ft/b, 100), N/mm.
+    pub line_load_used_n_per_mm: f64,
+    /// K1, K2 (spur constants).
+    pub k1_spur: f64,
+    /// K2 spur.
+    pub k2_spur: f64,
+    /// K1 helical.
+    pub k1_helical: f64,
+    /// K2 helical.
+    pub k2_helical: f64,
+    /// Overlap ratio εβ used for the spur/helical interpolation.
+    pub overlap_ratio: f64,
+    /// Kv.
+    pub kv: f64,
+    /// True if the speed parameter is below its limit (always true from [`kv`]).
+    pub within_validity: bool,
+}
+
+fn compute(grade: u8, z1: u32, v: f64, u: f64, line_load: f64, eps_beta: f64) -> Result<MethodC> {
+    if !(5..=11).contains(&grade) {
+        return Err(Error::OutOfRange {
+            name: "accuracy grade (ISO 6336-1 Method C K1 table)",
+            value: grade as f64,
+            range: "[5, 11]".into(),
+        });
+    }
+    check_positive("pitch-line velocity v (m/s)", v)?;
+    check_range("gear ratio u", u, 1.0, 1e4)?;
+    check_positive("line load KA·Ft/b (N/mm)", line_load)?;
+    check_range("overlap ratio εβ", eps_beta, 0.0, 1e3)?;
+    let i = (grade - 5) as usize;
+    let sp = speed_parameter_m_per_s(z1, v, u);
+    let w = line_load.max(100.0);
+    let kv_of = |k1: f64, k2: f64| 1.0 + (k1 / w + k2) * sp;
+    let kv_a = kv_of(K1_SPUR[i], K2_SPUR);
+    let kv_b = kv_of(K1_HELICAL[i], K2_HELICAL);
+    let kv = if eps_beta >= 1.0 {
+        kv_b
+    } else {
+        kv_a - eps_beta * (kv_a - kv_b)
+    };
+    Ok(MethodC {
+        speed_parameter_m_per_s: sp,
+        line_load_used_n_per_mm: w,
+        k1_spur: K1_SPUR[i],
+        k2_spur: K2_SPUR,
+        k1_helical: K1_HELICAL[i],
+        k2_helical: K2_HELICAL,
+        overlap_ratio: eps_beta,
+        kv,
+        within_validity: sp < SPEED_PARAMETER_LIMIT_M_PER_S,
+    })
+}
+
+/// Method C Kv for accuracy `grade` (ISO 1328-1, 5…11), pinion teeth z1, pitch-line velocity
+/// v (m/s), gear ratio u, line load KA·Ft/b (N/mm) and overlap ratio εβ (0 for spur).
+/// Errors with [`Error::NotValid`] when the speed parameter reaches 10 m/s.
+pub fn kv(
+    grade: u8,
+    z1: u32,
+    v_m_per_s: f64,
+    gear_ratio_u: f64,
+    line_load_n_per_mm: f64,
+    overlap_ratio: f64,
+) -> Result<MethodC> {
+    let r = compute(
+        grade,
+        z1,
+        v_m_per_s,
+        gear_ratio_u,
+        line_load_n_per_mm,
+        overlap_ratio,
+    )?;
+    if !r.within_validity {
+        return Err(Error::NotValid {
+            formula: "ISO 6336-1 Method C",
+            reason: format!(
+                "(z1·v/100)·√(u²/(1+u²)) = {:.3} m/s ≥ {SPEED_PARAMETER_LIMIT_M_PER_S} m/s",
+                r.speed_parameter_m_per_s
+            ),
+        });
+    }
+    Ok(r)
+}
+
+/// The same formula evaluated beyond its speed limit, for comparison with published numbers
+/// only: the result carries `within_validity = false` and must not be used for rating.
+pub fn kv_beyond_validity(
+    grade: u8,
+    z1: u32,
+    v_m_per_s: f64,
+    gear_ratio_u: f64,
+    line_load_n_per_mm: f64,
+    overlap_ratio: f64,
+) -> Result<MethodC> {
+    compute(
+        grade,
+        z1,
+        v_m_per_s,
+        gear_ratio_u,
+        line_load_n_per_mm,
+        overlap_ratio,
+    )
+}
