@@ -97,6 +97,36 @@ def test_fmu_state_round_trip(model, unzipped):
     assert again == first, "setFMUstate did not restore the state"
 
 
+def test_serialized_fmu_state_round_trip(model, unzipped):
+    if not model.md.coSimulation.canSerializeFMUstate:
+        pytest.skip("canSerializeFMUstate is false")
+    _, h = model.experiment()
+    tau1, tau2 = model.balanced_torques()
+    s = new_slave(model, unzipped, "ser", tau=(tau1, 0.9 * tau2))
+    for i in range(30):
+        s.doStep(currentCommunicationPoint=i * h, communicationStepSize=h)
+    state = s.getFMUstate()
+    blob = s.serializeFMUstate(state)
+    s.freeFMUstate(state)
+    ref = []
+    for i in range(30, 45):
+        s.doStep(currentCommunicationPoint=i * h, communicationStepSize=h)
+        ref.append(read(model, s))
+    close(s)
+    # restore the bytes into a fresh instance
+    s2 = new_slave(model, unzipped, "ser2")
+    state2 = s2.deSerializeFMUstate(blob)
+    s2.setFMUstate(state2)
+    s2.freeFMUstate(state2)
+    s2.setReal([model.vr("tau1"), model.vr("tau2")], [tau1, 0.9 * tau2])
+    got = []
+    for i in range(30, 45):
+        s2.doStep(currentCommunicationPoint=i * h, communicationStepSize=h)
+        got.append(read(model, s2))
+    close(s2)
+    assert got == ref, "deserialized state does not reproduce the steps"
+
+
 def test_wrong_guid_fails_to_instantiate(fmu_path, model, workdir):
     bad = copy_with_patched_xml(fmu_path, workdir / "bad.fmu",
                                 lambda x: x.replace(model.guid, "{00000000-0000-0000-0000-000000000000}"))

@@ -12,13 +12,13 @@ def constant_input(stop, tau1, tau2):
     return sig
 
 
-def simulate(model, tau1, tau2, stop=None, interval=None, start_values=None):
+def simulate(model, tau1, tau2, stop=None, interval=None, start_values=None, extra=()):
     s, i = model.experiment()
     stop = stop or s
     interval = interval or i
     res = simulate_fmu(model.path, fmi_type="CoSimulation", stop_time=stop,
                        output_interval=interval, input=constant_input(stop, tau1, tau2),
-                       start_values=start_values or {}, output=list(OUTPUTS))
+                       start_values=start_values or {}, output=list(OUTPUTS) + list(extra))
     return res
 
 
@@ -47,6 +47,11 @@ def test_balanced_torques_mean_force(model):
     print(f"tau1={tau1:.6g} N.m tau2={tau2:.6g} N.m expected {expected:.6g} N, mean {mean:.6g} N, "
           f"range [{half.min():.6g}, {half.max():.6g}] over {len(half)} samples")
     assert mean == pytest.approx(expected, rel=0.05)
+    if "mesh_force_mean" in model.vars:  # per-step time average: tighter
+        fm = simulate(model, tau1, tau2, start_values=None, extra=["mesh_force_mean"])["mesh_force_mean"]
+        m2 = float(np.mean(fm[len(fm) // 2:]))
+        print(f"mean of mesh_force_mean {m2:.6g} N")
+        assert m2 == pytest.approx(expected, rel=0.02)
     # drive flank in contact once settled
     cs = res["contact_state"][len(f) // 2:]
     assert np.mean(cs == 1) > 0.9, f"contact_state values {np.unique(cs, return_counts=True)}"
