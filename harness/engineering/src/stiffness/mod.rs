@@ -1,0 +1,625 @@
+//! Time-varying mesh stiffness of an involute spur gear pair from its geometry, by the
+//! potential-energy (Weber–Banaschek type) method, and its Fourier series for GearMesh.fmu.
+//!
+//! # Model
+//! * **One tooth pair** ([`single_pair_curve`]): pinion and gear tooth each a non-uniform
+//!   cantilever clamped at the root circle — bending, shear (factor 1.2) and axial compression
+//!   integrated from the root to the load point (Yang & Lin 1987, Tian 2004; below the base
+//!   circle the tooth is continued with its base-circle thickness) — on a fillet foundation
+//!   (Sainsot et al. 2004), in series with the Hertzian line contact k_h = π·E·b/(4(1−ν²))
+//!   (general materials: π·b·E*/2). The face width b is the effective (common) one,
+//!   min(b1, b2), for every term: stiffness is exactly proportional to it.
+//! * **Mesh cycle** ([`mesh_stiffness_curve`]): the pinion drives, so a pair enters contact at
+//!   A (gear tip on the pinion root) and leaves at E (pinion tip), travelling the path of
+//!   contact gα = εα·pb along the line of action. Pairs follow each other one base pitch pb
+//!   apart; at mesh phase ψ pair j is at s_j = (ψ/2π + j)·pb from A and in contact while
+//!   s_j ≤ gα. The mesh stiffness is the sum over the pairs in contact.
+//! * **Phase convention**: ψ = z1·φ1 = 0 when a pair enters contact at A, i.e. at the start of
+//!   a double-contact zone (for 1 < εα < 2: double contact for ψ/2π ∈ [0, εα − 1), single
+//!   contact for ψ/2π ∈ [εα − 1, 1)). One mesh cycle 2π of ψ is one base pitch along the line
+//!   of action.
+//! * **Tip relief** ([`TipRelief`]): the relief of a tip is a separation e(s) along the line
+//!   of action that the pair must close before it carries load — linear or parabolic, from 0 at
+//!   the relief start to `amount_um` at the tip, over `length_mm` of the path of contact (pinion
+//!   tip relief acts at the end of the path, gear tip relief at its start). At the nominal
+//!   normal force F the mesh deflection δ(ψ) solves F = Σ k_j·max(0, δ − e_j); the pair's
+//!   effective stiffness is the secant k_j·max(0, 1 − e_j/δ) and the mesh stiffness is F/δ.
+//!   The relief's effect is thus wholly in k(ψ) at that load: do not add it to the TE too.
+//!   Without relief the result does not depend on the load.
+//! * **Fourier series** ([`mesh_stiffness_fourier`]): least squares on uniform samples of ψ
+//!   (= the discrete Fourier projection), k(ψ) = k_mean + Σ k_cos[n]·cos nψ + k_sin[n]·sin nψ, N/m.
+//!
+//! # Compared with ISO 6336-1
+//! The mean mesh stiffness is expected within about ±25 % of ISO 6336's cγα·b (tests check
+//! it). They differ because ISO's c′ is an empirical fit to measured single-pair stiffness of
+//! solid steel gears, reduced by CM = 0.8 for the difference between theory and measurement,
+//! and cγα = c′·(0.75εα + 0.25) assumes a rectangular single/double-contact wave in which a
+//! double-contact zone is 1.75× as stiff; the energy method's single-pair stiffness instead falls
+//! towards both ends of the path (tip loads bend the tooth most), has no empirical correction,
+//! uses a beam rather than a plane-elastic tooth, and its Hertzian term is load independent.
+//!
+//! Units: inputs as the crate's convention (mm, µm, N, MPa = N/mm²), outputs SI (m, N/m).
+
+mod tooth;
+
+#[cfg(test)]
+mod tests;
+
+pub use tooth::{hertz_stiffness_n_per_m, ToothCompliance};
+
+use crate::geometry::GearPair;
+use crate::{Error, Result};
+use std::f64::consts::PI;
+use tooth::{Tooth, ToothInput};
+
+/// What the stiffness model needs of one gear beyond the pair geometry. Defaults: steel
+/// (E = 206 000 MPa, ν = 0.3), no bore given, no tip relief.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ToothSpec {
+    /// Young's modulus, MPa (N/mm²).
+    pub youngs_modulus_mpa: f64,
+    /// Poisson's ratio (1).
+    pub poisson_ratio: f64,
+    /// Bore (inner rim) diameter for the fillet-foundation term, mm; must give a root/bore
+    /// radius ratio within 1.4…7. `None`: ratio 3 (a solid blank on a shaft of a third of the
+    /// root diameter).
+    pub bore_diameter_mm: Option<f64>,
+    /// Relief of this gear's tips, if any.
+    pub tip_relief: Option<TipRelief>,
+}
+
+impl Default for ToothSpec {
+    fn default() -> Self {
+        ToothSpec {
+            youngs_modulus_mpa: 206_000.0,
+            poisson_ratio: 0.3,
+            bore_diameter_mm: None,
+            tip_relief: None,
+        }
+    }
+}
+
+/// Shape of a tip relief along the path of contact.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ReliefShape {
+    /// e = Ca·u, u the fraction of the relief length from the relief start towards the tip.
+    Linear,
+    /// e = Ca·u².
+    Parabolic,
+}
+
+/// Tip relief of one gear, measured along the line of action.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TipRelief {
+    /// Relief amount Ca at the tip, µm.
+    pub amount_um: f64,
+    /// Relief length along the line of action (roll length) from the tip, mm; at most gα.
+    pub length_mm: f64,
+    /// Linear or parabolic.
+    pub shape: ReliefShape,
+}
+
+/// A spur pair for the stiffness model: the drawing ([`GearPair`], which must be spur; its
+/// effective face width is used) plus the rack's root radius, materials, bores and reliefs.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StiffnessSpec {
+    /// Pair geometry; the pinion drives.
+    pub pair: GearPair,
+    /// Root (rack tip) radius coefficient ρf* = ρfP/mn of the basic rack, default 0.38.
+    #[serde(default = "default_root_radius")]
+    pub root_radius_coeff: f64,
+    /// Pinion material, bore, relief.
+    #[serde(default)]
+    pub pinion: ToothSpec,
+    /// Gear (wheel) material, bore, relief.
+    #[serde(default)]
+    pub gear: ToothSpec,
+    /// Nominal normal force along the line of action, N; needed only with tip relief.
+    #[serde(default)]
+    pub nominal_load_n: Option<f64>,
+}
+
+fn default_root_radius() -> f64 {
+    0.38
+}
+
+impl StiffnessSpec {
+    /// Steel pair without bore or relief, ρf* = 0.38.
+    pub fn steel(pair: GearPair) -> StiffnessSpec {
+        StiffnessSpec {
+            pair,
+            root_radius_coeff: default_root_radius(),
+            pinion: ToothSpec::default(),
+            gear: ToothSpec::default(),
+            nominal_load_n: None,
+        }
+    }
+}
+
+/// Stiffness of one tooth pair at one position on the path of contact.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct PairPoint {
+    /// Distance from the start of contact A along the line of action, m.
+    pub s_m: f64,
+    /// Contact radius on the pinion, m.
+    pub pinion_radius_m: f64,
+    /// Contact radius on the gear, m.
+    pub gear_radius_m: f64,
+    /// Pair stiffness, N/m.
+    pub k_n_per_m: f64,
+    /// Hertzian contact compliance, m/N.
+    pub hertz_m_per_n: f64,
+    /// Pinion tooth compliances.
+    pub pinion: ToothCompliance,
+    /// Gear tooth compliances.
+    pub gear: ToothCompliance,
+}
+
+/// The single-pair stiffness along the whole path of contact A…E.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SinglePairCurve {
+    /// Transverse contact ratio εα.
+    pub contact_ratio: f64,
+    /// Base pitch pb, m.
+    pub base_pitch_m: f64,
+    /// Length of the path of contact gα, m.
+    pub path_length_m: f64,
+    /// Equally spaced points from A (s = 0) to E (s = gα).
+    pub points: Vec<PairPoint>,
+}
+
+/// Mesh stiffness sampled over one mesh cycle.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct MeshStiffnessCurve {
+    /// Transverse contact ratio εα.
+    pub contact_ratio: f64,
+    /// Base pitch pb, m.
+    pub base_pitch_m: f64,
+    /// Mesh phase ψ_i = 2π·i/M, rad (ψ = 0: a pair enters contact at A).
+    pub psi_rad: Vec<f64>,
+    /// `pairs[j][i]`: effective stiffness of pair j (at s = (ψ/2π + j)·pb) at sample i, N/m;
+    /// 0 where it is out of contact (or its relief is open).
+    pub pairs_n_per_m: Vec<Vec<f64>>,
+    /// Mesh stiffness k(ψ_i), N/m.
+    pub total_n_per_m: Vec<f64>,
+    /// With tip relief: static mesh deflection δ(ψ_i) under the nominal load, m.
+    pub deflection_m: Option<Vec<f64>>,
+}
+
+/// Fourier series of the mesh stiffness, the form GearMesh.fmu takes.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct FourierStiffness {
+    /// k_mean, N/m.
+    pub k_mean_n_per_m: f64,
+    /// k_cos[n − 1] multiplies cos nψ, N/m.
+    pub k_cos_n_per_m: Vec<f64>,
+    /// k_sin[n − 1] multiplies sin nψ, N/m.
+    pub k_sin_n_per_m: Vec<f64>,
+    /// RMS difference between the series and the samples it was fitted to, N/m.
+    pub fit_rms_n_per_m: f64,
+    /// Largest sampled minus smallest sampled stiffness, N/m.
+    pub peak_to_peak_n_per_m: f64,
+    /// The samples the series was fitted to.
+    pub curve: MeshStiffnessCurve,
+}
+
+impl FourierStiffness {
+    /// The series at mesh phase ψ (rad), N/m.
+    pub fn eval(&self, psi_rad: f64) -> f64 {
+        fourier_eval(
+            self.k_mean_n_per_m,
+            &self.k_cos_n_per_m,
+            &self.k_sin_n_per_m,
+            psi_rad,
+        )
+    }
+}
+
+/// Samples per mesh cycle used by [`mesh_stiffness_fourier`].
+pub const FOURIER_SAMPLES: usize = 2048;
+
+/// Most harmonics GearMesh.fmu accepts.
+pub const MAX_HARMONICS: usize = 32;
+
+/// Single-pair stiffness at `points` (≥ 2) equally spaced positions from A to E.
+pub fn single_pair_curve(spec: &StiffnessSpec, points: usize) -> Result<SinglePairCurve> {
+    let mesh = Mesh::new(spec)?;
+    if points < 2 {
+        return Err(Error::OutOfRange {
+            name: "points along the path of contact",
+            value: points as f64,
+            range: "[2, ∞)".into(),
+        });
+    }
+    let step = mesh.path_length / (points - 1) as f64;
+    Ok(SinglePairCurve {
+        contact_ratio: mesh.contact_ratio(),
+        base_pitch_m: mesh.base_pitch,
+        path_length_m: mesh.path_length,
+        points: (0..points)
+            .map(|i| mesh.pair_point(i as f64 * step))
+            .collect(),
+    })
+}
+
+/// Mesh stiffness at `samples` (≥ 8) equally spaced mesh phases over one mesh cycle.
+pub fn mesh_stiffness_curve(spec: &StiffnessSpec, samples: usize) -> Result<MeshStiffnessCurve> {
+    let mesh = Mesh::new(spec)?;
+    if samples < 8 {
+        return Err(Error::OutOfRange {
+            name: "samples per mesh cycle",
+            value: samples as f64,
+            range: "[8, ∞)".into(),
+        });
+    }
+    Ok(mesh.curve(samples))
+}
+
+/// Mesh stiffness as a Fourier series of `harmonics` (1…32) harmonics of the mesh phase,
+/// fitted to [`FOURIER_SAMPLES`] samples of one mesh cycle.
+pub fn mesh_stiffness_fourier(spec: &StiffnessSpec, harmonics: usize) -> Result<FourierStiffness> {
+    if !(1..=MAX_HARMONICS).contains(&harmonics) {
+        return Err(Error::OutOfRange {
+            name: "stiffness harmonics",
+            value: harmonics as f64,
+            range: format!("[1, {MAX_HARMONICS}]"),
+        });
+    }
+    let curve = mesh_stiffness_curve(spec, FOURIER_SAMPLES)?;
+    let (mean, cos, sin) = fourier_fit(&curve.total_n_per_m, harmonics);
+    let sq: f64 = curve
+        .psi_rad
+        .iter()
+        .zip(&curve.total_n_per_m)
+        .map(|(&psi, &k)| (fourier_eval(mean, &cos, &sin, psi) - k).powi(2))
+        .sum();
+    let (lo, hi) = curve
+        .total_n_per_m
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &k| {
+            (lo.min(k), hi.max(k))
+        });
+    Ok(FourierStiffness {
+        k_mean_n_per_m: mean,
+        k_cos_n_per_m: cos,
+        k_sin_n_per_m: sin,
+        fit_rms_n_per_m: (sq / curve.psi_rad.len() as f64).sqrt(),
+        peak_to_peak_n_per_m: hi - lo,
+        curve,
+    })
+}
+
+/// Least-squares Fourier coefficients (mean, cos[n−1], sin[n−1]) of uniform samples over one
+/// period starting at phase 0; `harmonics` must be below half the sample count.
+pub(crate) fn fourier_fit(samples: &[f64], harmonics: usize) -> (f64, Vec<f64>, Vec<f64>) {
+    let m = samples.len() as f64;
+    let mean = samples.iter().sum::<f64>() / m;
+    let project = |n: usize, f: fn(f64) -> f64| -> f64 {
+        2.0 / m
+            * samples
+                .iter()
+                .enumerate()
+                .map(|(i, &k)| k * f(2.0 * PI * (n * i) as f64 / m))
+                .sum::<f64>()
+    };
+    let cos = (1..=harmonics).map(|n| project(n, f64::cos)).collect();
+    let sin = (1..=harmonics).map(|n| project(n, f64::sin)).collect();
+    (mean, cos, sin)
+}
+
+pub(crate) fn fourier_eval(mean: f64, cos: &[f64], sin: &[f64], psi: f64) -> f64 {
+    mean + cos
+        .iter()
+        .zip(sin)
+        .enumerate()
+        .map(|(i, (c, s))| {
+            let (sn, cn) = ((i + 1) as f64 * psi).sin_cos();
+            c * cn + s * sn
+        })
+        .sum::<f64>()
+}
+
+/// The pair's contact geometry along the line of action and its two teeth, SI.
+struct Mesh {
+    pinion: Tooth,
+    gear: Tooth,
+    /// Hertzian compliance, m/N.
+    hertz: f64,
+    /// Pinion roll length at A, m.
+    rho1_start: f64,
+    /// Tangent length T1T2 = aw·sin αw, m.
+    tangent_length: f64,
+    base_pitch: f64,
+    path_length: f64,
+    /// (relief separation at s, m) from both tips, `None` without relief.
+    relief: Option<[Option<(f64, f64, i32)>; 2]>,
+    load: f64,
+}
+
+fn positive(name: &'static str, v: f64) -> Result<f64> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(Error::OutOfRange {
+            name,
+            value: v,
+            range: "(0, ∞)".into(),
+        })
+    }
+}
+
+fn within(name: &'static str, v: f64, lo: f64, hi: f64) -> Result<f64> {
+    if v.is_finite() && (lo..=hi).contains(&v) {
+        Ok(v)
+    } else {
+        Err(Error::OutOfRange {
+            name,
+            value: v,
+            range: format!("[{lo}, {hi}]"),
+        })
+    }
+}
+
+impl Mesh {
+    fn new(spec: &StiffnessSpec) -> Result<Mesh> {
+        let p = &spec.pair;
+        p.validate()?;
+        if p.helix_angle_deg != 0.0 {
+            return Err(Error::OutOfRange {
+                name: "helix angle (deg) for the spur stiffness model",
+                value: p.helix_angle_deg,
+                range: "[0, 0]".into(),
+            });
+        }
+        let geo = p.geometry()?;
+        let module = p.module_mm * 1e-3;
+        let alpha = p.pressure_angle_deg.to_radians();
+        let rho_f = within(
+            "root radius coefficient ρf*",
+            spec.root_radius_coeff,
+            0.0,
+            0.6,
+        )?;
+        let width = geo.effective_face_width_mm * 1e-3;
+        let gears = [
+            ("pinion", p.z1, p.profile_shift[0], &spec.pinion),
+            ("gear", p.z2, p.profile_shift[1], &spec.gear),
+        ];
+        let mut teeth = Vec::with_capacity(2);
+        for (name, z, shift, g) in gears {
+            let names: [&'static str; 3] = if name == "pinion" {
+                [
+                    "pinion Young's modulus (MPa)",
+                    "pinion Poisson's ratio",
+                    "pinion bore diameter (mm)",
+                ]
+            } else {
+                [
+                    "gear Young's modulus (MPa)",
+                    "gear Poisson's ratio",
+                    "gear bore diameter (mm)",
+                ]
+            };
+            let youngs = positive(names[0], g.youngs_modulus_mpa)? * 1e6;
+            let poisson = within(names[1], g.poisson_ratio, 0.0, 0.5)?;
+            let bore_radius = g
+                .bore_diameter_mm
+                .map(|d| positive(names[2], d).map(|d| 0.5e-3 * d))
+                .transpose()?;
+            let t = Tooth::new(
+                name,
+                &ToothInput {
+                    teeth: z,
+                    module,
+                    alpha,
+                    shift,
+                    addendum_coeff: p.addendum_coeff,
+                    dedendum_coeff: p.dedendum_coeff,
+                    root_radius_coeff: rho_f,
+                    face_width: width,
+                    youngs,
+                    poisson,
+                    bore_radius,
+                },
+            )?;
+            let (lo, hi) = tooth::SAINSOT_HF_RANGE;
+            if let Some(rint) = bore_radius {
+                if !(lo..=hi).contains(&t.h_f) {
+                    return Err(Error::OutOfRange {
+                        name: names[2],
+                        value: 2e3 * rint,
+                        range: format!("[{:.3}, {:.3}] (root/bore radius ratio 1.4…7 of the fillet-foundation formula)", 2e3 * t.rf / hi, 2e3 * t.rf / lo),
+                    });
+                }
+            }
+            teeth.push(t);
+        }
+        let gear = teeth.pop().expect("two teeth");
+        let pinion = teeth.pop().expect("two teeth");
+
+        let tangent_length = 1e-3
+            * geo.working_centre_distance_mm
+            * geo.working_pressure_angle_deg.to_radians().sin();
+        let rho1_start = tangent_length - gear.rho_tip();
+        let rho1_end = pinion.rho_tip();
+        if rho1_start < pinion.rho_form {
+            return Err(Error::Geometry(format!(
+                "the gear tip meets the pinion below its involute form circle (roll length {:.4} mm < {:.4} mm): interference",
+                rho1_start * 1e3,
+                pinion.rho_form * 1e3
+            )));
+        }
+        if tangent_length - rho1_end < gear.rho_form {
+            return Err(Error::Geometry(format!(
+                "the pinion tip meets the gear below its involute form circle (roll length {:.4} mm < {:.4} mm): interference",
+                (tangent_length - rho1_end) * 1e3,
+                gear.rho_form * 1e3
+            )));
+        }
+        let base_pitch = 1e-3 * geo.transverse_base_pitch_mm;
+        let path_length = rho1_end - rho1_start;
+        let hertz = 1.0
+            / hertz_stiffness_n_per_m(
+                width,
+                pinion.youngs,
+                pinion.poisson,
+                gear.youngs,
+                gear.poisson,
+            );
+
+        let mut relief = [None, None];
+        for (i, g) in [&spec.pinion, &spec.gear].into_iter().enumerate() {
+            if let Some(r) = g.tip_relief {
+                let (amount_name, length_name) = if i == 0 {
+                    (
+                        "pinion tip relief amount (µm)",
+                        "pinion tip relief length (mm)",
+                    )
+                } else {
+                    ("gear tip relief amount (µm)", "gear tip relief length (mm)")
+                };
+                let amount = within(amount_name, r.amount_um, 0.0, 1000.0)? * 1e-6;
+                let g_alpha_mm = path_length * 1e3;
+                if !(r.length_mm > 0.0 && r.length_mm <= g_alpha_mm) {
+                    return Err(Error::OutOfRange {
+                        name: length_name,
+                        value: r.length_mm,
+                        range: format!("(0, {g_alpha_mm:.4}] (the path of contact gα, mm)"),
+                    });
+                }
+                let power = match r.shape {
+                    ReliefShape::Linear => 1,
+                    ReliefShape::Parabolic => 2,
+                };
+                relief[i] = Some((amount, r.length_mm * 1e-3, power));
+            }
+        }
+        let relief = relief.iter().any(Option::is_some).then_some(relief);
+        let load = match (relief.is_some(), spec.nominal_load_n) {
+            (_, Some(f)) => positive("nominal normal load (N)", f)?,
+            (true, None) => {
+                return Err(Error::NotValid {
+                    formula: "mesh stiffness with tip relief",
+                    reason: "a nominal_load_n is needed to close the relief (none given)".into(),
+                })
+            }
+            (false, None) => 0.0,
+        };
+        debug_assert!((path_length / base_pitch - geo.contact_ratio_transverse).abs() < 1e-9);
+        Ok(Mesh {
+            pinion,
+            gear,
+            hertz,
+            rho1_start,
+            tangent_length,
+            base_pitch,
+            path_length,
+            relief,
+            load,
+        })
+    }
+
+    fn contact_ratio(&self) -> f64 {
+        self.path_length / self.base_pitch
+    }
+
+    fn pair_point(&self, s: f64) -> PairPoint {
+        let rho1 = self.rho1_start + s;
+        let rho2 = self.tangent_length - rho1;
+        let c1 = self.pinion.compliance(rho1);
+        let c2 = self.gear.compliance(rho2);
+        PairPoint {
+            s_m: s,
+            pinion_radius_m: self.pinion.rb.hypot(rho1),
+            gear_radius_m: self.gear.rb.hypot(rho2),
+            k_n_per_m: 1.0 / (self.hertz + c1.total_m_per_n() + c2.total_m_per_n()),
+            hertz_m_per_n: self.hertz,
+            pinion: c1,
+            gear: c2,
+        }
+    }
+
+    /// Relief separation at s, m: pinion tip near E, gear tip near A.
+    fn separation(&self, s: f64) -> f64 {
+        let Some([pin, gear]) = self.relief else {
+            return 0.0;
+        };
+        let mut e = 0.0;
+        if let Some((ca, len, p)) = pin {
+            let u = (s - (self.path_length - len)) / len;
+            if u > 0.0 {
+                e += ca * u.min(1.0).powi(p);
+            }
+        }
+        if let Some((ca, len, p)) = gear {
+            let u = (len - s) / len;
+            if u > 0.0 {
+                e += ca * u.min(1.0).powi(p);
+            }
+        }
+        e
+    }
+
+    fn curve(&self, samples: usize) -> MeshStiffnessCurve {
+        let slots = self.contact_ratio().ceil() as usize;
+        let mut pairs = vec![vec![0.0; samples]; slots];
+        let mut total = vec![0.0; samples];
+        let mut deflection = self.relief.map(|_| vec![0.0; samples]);
+        let psi: Vec<f64> = (0..samples)
+            .map(|i| 2.0 * PI * i as f64 / samples as f64)
+            .collect();
+        for (i, &ps) in psi.iter().enumerate() {
+            let in_contact: Vec<(usize, f64, f64)> = (0..slots)
+                .filter_map(|j| {
+                    let s = (ps / (2.0 * PI) + j as f64) * self.base_pitch;
+                    (s <= self.path_length)
+                        .then(|| (j, self.pair_point(s).k_n_per_m, self.separation(s)))
+                })
+                .collect();
+            match deflection.as_mut() {
+                None => {
+                    for &(j, k, _) in &in_contact {
+                        pairs[j][i] = k;
+                        total[i] += k;
+                    }
+                }
+                Some(d) => {
+                    let delta = close_relief(self.load, &in_contact);
+                    d[i] = delta;
+                    for &(j, k, e) in &in_contact {
+                        pairs[j][i] = k * (1.0 - e / delta).max(0.0);
+                    }
+                    total[i] = self.load / delta;
+                }
+            }
+        }
+        MeshStiffnessCurve {
+            contact_ratio: self.contact_ratio(),
+            base_pitch_m: self.base_pitch,
+            psi_rad: psi,
+            pairs_n_per_m: pairs,
+            total_n_per_m: total,
+            deflection_m: deflection,
+        }
+    }
+}
+
+/// Deflection δ with F = Σ k_j·max(0, δ − e_j) over pairs (slot, k_j, e_j).
+fn close_relief(load: f64, pairs: &[(usize, f64, f64)]) -> f64 {
+    let mut sorted: Vec<(f64, f64)> = pairs.iter().map(|&(_, k, e)| (e, k)).collect();
+    sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let (mut sum_k, mut sum_ke) = (0.0, 0.0);
+    for (n, &(e, k)) in sorted.iter().enumerate() {
+        sum_k += k;
+        sum_ke += k * e;
+        let delta = (load + sum_ke) / sum_k;
+        if n + 1 == sorted.len() || delta <= sorted[n + 1].0 {
+            return delta;
+        }
+    }
+    unreachable!("at least one pair is always in contact (εα ≥ 1)")
+}
