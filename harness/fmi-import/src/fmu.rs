@@ -1,0 +1,278 @@
+//! Opening an FMU archive: unpack, parse, load the binary, resolve the functions.
+
+use std::ffi::{c_char, CStr};
+use std::fs::File;
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicUsize;
+use std::sync::Arc;
+
+use crate::ffi::Functions;
+use crate::{Error, Instance, ModelDescription};
+
+/// The `binaries/` folder of this platform.
+pub const PLATFORM: &str = if cfg!(all(target_os = "linux", target_pointer_width = "64")) {
+    "linux64"
+} else if cfg!(all(target_os = "linux", target_pointer_width = "32")) {
+    "linux32"
+} else if cfg!(target_os = "macos") {
+    "darwin64"
+} else if cfg!(all(windows, target_pointer_width = "64")) {
+    "win64"
+} else {
+    "win32"
+};
+
+/// Shared library suffix of this platform.
+const LIB_SUFFIX: &str = std::env::consts::DLL_SUFFIX;
+
+/// An opened FMU. Cheap to clone and `Send + Sync`: several threads can each create their own
+/// [`Instance`] from one `Fmu` (e.g. a rayon parameter sweep).
+#[derive(Clone)]
+pub struct Fmu {
+    pub(crate) inner: Arc<Inner>,
+}
+
+/// Shared by the `Fmu` and all its instances, so the binary and the unpacked folder stay alive
+/// while any of them does.
+pub(crate) struct Inner {
+    pub(crate) fns: Functions,
+    pub(crate) md: ModelDescription,
+    pub(crate) resource_uri: String,
+    /// Instances alive, for canBeInstantiatedOnlyOncePerProcess.
+    pub(crate) live_instances: AtomicUsize,
+    archive: PathBuf,
+    library_path: PathBuf,
+    types_platform: String,
+    // Field order is drop order: unload the library before deleting its file.
+    _library: libloading::Library,
+    dir: tempfile::TempDir,
+}
+
+impl Fmu {
+    /// Unpacks the archive at `path` into a temporary directory (deleted when the `Fmu` and all
+    /// its instances are gone), parses modelDescription.xml, loads
+    /// `binaries/<PLATFORM>/<modelIdentifier>.so` and resolves every FMI 2.0 co-simulation
+    /// function.
+    pub fn open(path: impl AsRef<Path>) -> Result<Fmu, Error> {
+        let path = path.as_ref();
+        let file = File::open(path).map_err(|source| Error::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        let mut zip = zip::ZipArchive::new(file).map_err(|source| Error::NotZip {
+            path: path.to_path_buf(),
+            source,
+        })?;
+
+        let xml = {
+            let mut entry = match zip.by_name("modelDescription.xml") {
+                Ok(e) => e,
+                Err(zip::result::ZipError::FileNotFound) => {
+                    return Err(Error::NoModelDescription {
+                        path: path.to_path_buf(),
+                    })
+                }
+                Err(source) => {
+                    return Err(Error::NotZip {
+                        path: path.to_path_buf(),
+                        source,
+                    })
+                }
+            };
+            let mut bytes = Vec::with_capacity(entry.size() as usize);
+            entry.read_to_end(&mut bytes).map_err(|source| Error::Io {
+                path: path.join("modelDescription.xml"),
+                source,
+            })?;
+            bytes
+        };
+        let label = format!("{}: modelDescription.xml", path.display());
+        let xml = String::from_utf8(xml).map_err(|e| Error::Xml {
+            file: label.clone(),
+            line: 0,
+            column: 0,
+            message: format!("not UTF-8: {e}"),
+        })?;
+        let md = ModelDescription::parse_named(&xml, &label)?;
+
+        // Fail before unpacking when there is no binary: list what the archive has instead.
+        let binary_entry = format!(
+            "binaries/{PLATFORM}/{}{LIB_SUFFIX}",
+            md.co_simulation.model_identifier
+        );
+        if zip.index_for_name(&binary_entry).is_none() {
+            let mut available: Vec<String> = zip
+                .file_names()
+                .filter_map(|n| n.strip_prefix("binaries/"))
+                .filter(|n| !n.is_empty() && !n.ends_with('/'))
+                .map(str::to_string)
+                .collect();
+            available.sort();
+            return Err(Error::NoBinary {
+                path: path.to_path_buf(),
+                expected: binary_entry,
+                available,
+            });
+        }
+
+        let dir = tempfile::Builder::new().prefix("fmi2-import-").tempdir()?;
+        zip.extract(dir.path()).map_err(|e| Error::Io {
+            path: path.to_path_buf(),
+            source: std::io::Error::other(format!("unpacking into {}: {e}", dir.path().display())),
+        })?;
+        let library_path = dir.path().join(&binary_entry);
+        let resources = dir.path().join("resources");
+        let resource_uri = file_uri(&resources);
+
+        let library = load_library(&library_path)?;
+        let fns = Functions::resolve(&library, &library_path)?;
+
+        // SAFETY: both functions take no arguments and return a static NUL-terminated string
+        // (FMI 2.0, 2.1.4).
+        let (version, types_platform) = unsafe {
+            (
+                c_string((fns.get_version)()),
+                c_string((fns.get_types_platform)()),
+            )
+        };
+        if version != "2.0" {
+            return Err(Error::BinaryVersion {
+                library: library_path,
+                found: version,
+            });
+        }
+
+        Ok(Fmu {
+            inner: Arc::new(Inner {
+                fns,
+                md,
+                resource_uri,
+                live_instances: AtomicUsize::new(0),
+                archive: path.to_path_buf(),
+                library_path,
+                types_platform,
+                _library: library,
+                dir,
+            }),
+        })
+    }
+
+    pub fn model_description(&self) -> &ModelDescription {
+        &self.inner.md
+    }
+
+    /// The archive this FMU was opened from.
+    pub fn path(&self) -> &Path {
+        &self.inner.archive
+    }
+
+    /// The temporary directory the archive was unpacked into.
+    pub fn unpacked_dir(&self) -> &Path {
+        self.inner.dir.path()
+    }
+
+    /// The loaded shared library.
+    pub fn library_path(&self) -> &Path {
+        &self.inner.library_path
+    }
+
+    /// The `fmuResourceLocation` passed to `fmi2Instantiate`: `file:///.../resources/`.
+    pub fn resource_location(&self) -> &str {
+        &self.inner.resource_uri
+    }
+
+    /// What `fmi2GetTypesPlatform` returned ("default" for any standard FMU).
+    pub fn types_platform(&self) -> &str {
+        &self.inner.types_platform
+    }
+
+    /// `fmi2Instantiate` as co-simulation slave, with `visible = false`. The instance keeps the
+    /// FMU alive.
+    pub fn instantiate(&self, instance_name: &str, logging_on: bool) -> Result<Instance, Error> {
+        Instance::new(self, instance_name, &self.inner.md.guid, logging_on)
+    }
+
+    /// Like [`Fmu::instantiate`] with another GUID than the model description's: for checking
+    /// that an FMU rejects a mismatch.
+    pub fn instantiate_with_guid(
+        &self,
+        instance_name: &str,
+        guid: &str,
+        logging_on: bool,
+    ) -> Result<Instance, Error> {
+        Instance::new(self, instance_name, guid, logging_on)
+    }
+}
+
+impl std::fmt::Debug for Fmu {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Fmu")
+            .field("path", &self.inner.archive)
+            .field("model_name", &self.inner.md.model_name)
+            .field("library", &self.inner.library_path)
+            .finish_non_exhaustive()
+    }
+}
+
+fn load_library(path: &Path) -> Result<libloading::Library, Error> {
+    #[cfg(unix)]
+    {
+        use libloading::os::unix::{Library, RTLD_LOCAL, RTLD_NOW};
+        // SAFETY: loading runs the library's initialisers; an FMU binary is trusted code by
+        // the nature of co-simulation. RTLD_NOW reports unresolved dependencies here rather
+        // than as a crash mid-simulation; RTLD_LOCAL keeps two FMUs' fmi2* symbols apart.
+        unsafe { Library::open(Some(path), RTLD_NOW | RTLD_LOCAL) }
+            .map(libloading::Library::from)
+            .map_err(|source| Error::Load {
+                library: path.to_path_buf(),
+                source,
+            })
+    }
+    #[cfg(not(unix))]
+    {
+        // SAFETY: as above.
+        unsafe { libloading::Library::new(path) }.map_err(|source| Error::Load {
+            library: path.to_path_buf(),
+            source,
+        })
+    }
+}
+
+/// # Safety
+/// `p` is NULL or a NUL-terminated string.
+unsafe fn c_string(p: *const c_char) -> String {
+    if p.is_null() {
+        String::new()
+    } else {
+        // SAFETY: guaranteed by the caller.
+        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+    }
+}
+
+/// `file:///abs/path/` with everything but unreserved characters and `/` percent-encoded.
+fn file_uri(path: &Path) -> String {
+    let mut uri = String::from("file://");
+    for &b in path.to_string_lossy().as_bytes() {
+        if b.is_ascii_alphanumeric() || b"/-._~".contains(&b) {
+            uri.push(b as char);
+        } else {
+            uri.push_str(&format!("%{b:02X}"));
+        }
+    }
+    if !uri.ends_with('/') {
+        uri.push('/');
+    }
+    uri
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn file_uri_encodes() {
+        assert_eq!(
+            super::file_uri(std::path::Path::new("/tmp/a b/resources")),
+            "file:///tmp/a%20b/resources/"
+        );
+    }
+}

@@ -1,0 +1,917 @@
+//! modelDescription.xml of an FMI 2.0 FMU, parsed with quick-xml + serde.
+//!
+//! The serde structs (module `raw`) mirror the FMI 2.0 schema loosely: every attribute is
+//! optional where the schema allows it, unknown attributes and elements (Annotations,
+//! VendorAnnotations' tool-specific content, ...) are skipped. They are then turned into the
+//! public types below, which is where the FMI rules this importer relies on are checked.
+
+use std::collections::HashMap;
+use std::path::Path;
+
+use serde::Deserialize;
+
+use crate::Error;
+
+/// The parsed model description.
+#[derive(Debug, Clone)]
+pub struct ModelDescription {
+    pub fmi_version: String,
+    pub model_name: String,
+    pub guid: String,
+    pub description: Option<String>,
+    pub author: Option<String>,
+    pub version: Option<String>,
+    pub copyright: Option<String>,
+    pub license: Option<String>,
+    pub generation_tool: Option<String>,
+    pub generation_date_and_time: Option<String>,
+    /// "flat" (the default) or "structured".
+    pub variable_naming_convention: String,
+    pub number_of_event_indicators: Option<u32>,
+    pub co_simulation: CoSimulation,
+    /// The model-exchange `modelIdentifier`, if the FMU also supports model exchange.
+    pub model_exchange_identifier: Option<String>,
+    pub unit_definitions: Vec<UnitDefinition>,
+    pub type_definitions: Vec<SimpleType>,
+    pub log_categories: Vec<LogCategory>,
+    pub default_experiment: Option<DefaultExperiment>,
+    /// Names of the tools that left `<VendorAnnotations>`.
+    pub vendor_annotation_tools: Vec<String>,
+    pub variables: Vec<ScalarVariable>,
+    pub model_structure: ModelStructure,
+    by_name: HashMap<String, usize>,
+}
+
+/// The `<CoSimulation>` element: identifier and capability flags.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CoSimulation {
+    pub model_identifier: String,
+    pub needs_execution_tool: bool,
+    pub can_handle_variable_communication_step_size: bool,
+    pub can_interpolate_inputs: bool,
+    pub max_output_derivative_order: u32,
+    pub can_run_asynchronuously: bool,
+    pub can_be_instantiated_only_once_per_process: bool,
+    pub can_not_use_memory_management_functions: bool,
+    pub can_get_and_set_fmu_state: bool,
+    pub can_serialize_fmu_state: bool,
+    pub provides_directional_derivative: bool,
+    pub source_files: Vec<String>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct DefaultExperiment {
+    pub start_time: Option<f64>,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+    pub step_size: Option<f64>,
+}
+
+/// `<Unit>` of `<UnitDefinitions>`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnitDefinition {
+    pub name: String,
+    pub base_unit: Option<BaseUnit>,
+    pub display_units: Vec<DisplayUnit>,
+}
+
+/// Exponents of the SI base units plus `factor` and `offset`: value_SI = factor*value + offset.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+pub struct BaseUnit {
+    #[serde(rename = "@kg", default)]
+    pub kg: i32,
+    #[serde(rename = "@m", default)]
+    pub m: i32,
+    #[serde(rename = "@s", default)]
+    pub s: i32,
+    #[serde(rename = "@A", default)]
+    pub a: i32,
+    #[serde(rename = "@K", default)]
+    pub k: i32,
+    #[serde(rename = "@mol", default)]
+    pub mol: i32,
+    #[serde(rename = "@cd", default)]
+    pub cd: i32,
+    #[serde(rename = "@rad", default)]
+    pub rad: i32,
+    #[serde(rename = "@factor", default = "one")]
+    pub factor: f64,
+    #[serde(rename = "@offset", default)]
+    pub offset: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct DisplayUnit {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@factor", default = "one")]
+    pub factor: f64,
+    #[serde(rename = "@offset", default)]
+    pub offset: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+/// `<SimpleType>` of `<TypeDefinitions>`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimpleType {
+    pub name: String,
+    pub description: Option<String>,
+    pub kind: SimpleTypeKind,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum SimpleTypeKind {
+    Real {
+        quantity: Option<String>,
+        unit: Option<String>,
+        display_unit: Option<String>,
+        relative_quantity: bool,
+        min: Option<f64>,
+        max: Option<f64>,
+        nominal: Option<f64>,
+        unbounded: bool,
+    },
+    Integer {
+        quantity: Option<String>,
+        min: Option<i32>,
+        max: Option<i32>,
+    },
+    Boolean,
+    String,
+    Enumeration {
+        quantity: Option<String>,
+        items: Vec<EnumerationItem>,
+    },
+}
+
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct EnumerationItem {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@value")]
+    pub value: i32,
+    #[serde(rename = "@description")]
+    pub description: Option<String>,
+}
+
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct LogCategory {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@description")]
+    pub description: Option<String>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize, Default)]
+#[serde(rename_all = "camelCase")]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    #[default]
+    Local,
+    Independent,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize, Default)]
+#[serde(rename_all = "camelCase")]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    #[default]
+    Continuous,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// A `<ScalarVariable>`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScalarVariable {
+    pub name: String,
+    pub value_reference: u32,
+    pub description: Option<String>,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    pub can_handle_multiple_set_per_time_instant: Option<bool>,
+    pub kind: VariableKind,
+}
+
+/// The type element of a variable with its attributes.
+#[derive(Debug, Clone, PartialEq)]
+pub enum VariableKind {
+    Real(RealAttributes),
+    Integer(IntegerAttributes),
+    Boolean(BooleanAttributes),
+    String(StringAttributes),
+    Enumeration(IntegerAttributes),
+}
+
+#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
+pub struct RealAttributes {
+    #[serde(rename = "@declaredType")]
+    pub declared_type: Option<String>,
+    #[serde(rename = "@quantity")]
+    pub quantity: Option<String>,
+    #[serde(rename = "@unit")]
+    pub unit: Option<String>,
+    #[serde(rename = "@displayUnit")]
+    pub display_unit: Option<String>,
+    #[serde(rename = "@relativeQuantity", default)]
+    pub relative_quantity: bool,
+    #[serde(rename = "@min")]
+    pub min: Option<f64>,
+    #[serde(rename = "@max")]
+    pub max: Option<f64>,
+    #[serde(rename = "@nominal")]
+    pub nominal: Option<f64>,
+    #[serde(rename = "@unbounded", default)]
+    pub unbounded: bool,
+    #[serde(rename = "@start")]
+    pub start: Option<f64>,
+    /// 1-based index of the variable this one is the derivative of.
+    #[serde(rename = "@derivative")]
+    pub derivative: Option<u32>,
+    #[serde(rename = "@reinit", default)]
+    pub reinit: bool,
+}
+
+/// Attributes of `<Integer>` and of `<Enumeration>` (whose `declaredType` is required).
+#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
+pub struct IntegerAttributes {
+    #[serde(rename = "@declaredType")]
+    pub declared_type: Option<String>,
+    #[serde(rename = "@quantity")]
+    pub quantity: Option<String>,
+    #[serde(rename = "@min")]
+    pub min: Option<i32>,
+    #[serde(rename = "@max")]
+    pub max: Option<i32>,
+    #[serde(rename = "@start")]
+    pub start: Option<i32>,
+}
+
+#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
+pub struct BooleanAttributes {
+    #[serde(rename = "@declaredType")]
+    pub declared_type: Option<String>,
+    #[serde(rename = "@start")]
+    pub start: Option<bool>,
+}
+
+#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
+pub struct StringAttributes {
+    #[serde(rename = "@declaredType")]
+    pub declared_type: Option<String>,
+    #[serde(rename = "@start")]
+    pub start: Option<String>,
+}
+
+impl ScalarVariable {
+    /// The variable's own `unit` attribute (Real only); see [`ModelDescription::unit_of`].
+    pub fn unit(&self) -> Option<&str> {
+        match &self.kind {
+            VariableKind::Real(r) => r.unit.as_deref(),
+            _ => None,
+        }
+    }
+
+    pub fn declared_type(&self) -> Option<&str> {
+        match &self.kind {
+            VariableKind::Real(a) => a.declared_type.as_deref(),
+            VariableKind::Integer(a) | VariableKind::Enumeration(a) => a.declared_type.as_deref(),
+            VariableKind::Boolean(a) => a.declared_type.as_deref(),
+            VariableKind::String(a) => a.declared_type.as_deref(),
+        }
+    }
+
+    /// The Real start value, if this is a Real with one.
+    pub fn real_start(&self) -> Option<f64> {
+        match &self.kind {
+            VariableKind::Real(r) => r.start,
+            _ => None,
+        }
+    }
+
+    /// "Real", "Integer", "Boolean", "String" or "Enumeration".
+    pub fn type_name(&self) -> &'static str {
+        match self.kind {
+            VariableKind::Real(_) => "Real",
+            VariableKind::Integer(_) => "Integer",
+            VariableKind::Boolean(_) => "Boolean",
+            VariableKind::String(_) => "String",
+            VariableKind::Enumeration(_) => "Enumeration",
+        }
+    }
+}
+
+/// `<ModelStructure>`; indices are 1-based positions in `variables`, as in the XML.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ModelStructure {
+    pub outputs: Vec<Unknown>,
+    pub derivatives: Vec<Unknown>,
+    pub initial_unknowns: Vec<Unknown>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Unknown {
+    pub index: u32,
+    /// `None`: depends on all knowns; `Some(vec![])`: on none.
+    pub dependencies: Option<Vec<u32>>,
+    pub dependencies_kind: Option<Vec<String>>,
+}
+
+impl ModelDescription {
+    /// Parses a modelDescription.xml document.
+    pub fn parse(xml: &str) -> Result<ModelDescription, Error> {
+        Self::parse_named(xml, "modelDescription.xml")
+    }
+
+    /// Reads and parses a modelDescription.xml file.
+    pub fn from_file(path: impl AsRef<Path>) -> Result<ModelDescription, Error> {
+        let path = path.as_ref();
+        let xml = std::fs::read_to_string(path).map_err(|source| Error::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Self::parse_named(&xml, &path.display().to_string())
+    }
+
+    /// Parses `xml`, naming it `file` in errors.
+    pub(crate) fn parse_named(xml: &str, file: &str) -> Result<ModelDescription, Error> {
+        let xml = xml.strip_prefix('\u{feff}').unwrap_or(xml);
+        // The version first: an FMI 1.0/3.0 document would otherwise fail with a confusing
+        // schema error.
+        let header: raw::Header = deserialize(xml, file)?;
+        if header.fmi_version.trim() != "2.0" {
+            return Err(Error::UnsupportedVersion {
+                file: file.to_string(),
+                found: header.fmi_version,
+            });
+        }
+        let raw: raw::ModelDescription = deserialize(xml, file)?;
+        convert(raw, file)
+    }
+
+    /// The variable called `name`.
+    pub fn variable(&self, name: &str) -> Result<&ScalarVariable, Error> {
+        match self.by_name.get(name) {
+            Some(&i) => Ok(&self.variables[i]),
+            None => Err(Error::UnknownVariable {
+                model: self.model_name.clone(),
+                name: name.to_string(),
+                suggestion: self.closest_name(name),
+            }),
+        }
+    }
+
+    /// The value reference of the variable called `name`.
+    pub fn vr(&self, name: &str) -> Result<u32, Error> {
+        self.variable(name).map(|v| v.value_reference)
+    }
+
+    /// The value references of several variables, in order.
+    pub fn vrs(&self, names: &[&str]) -> Result<Vec<u32>, Error> {
+        names.iter().map(|n| self.vr(n)).collect()
+    }
+
+    /// The variables listed in `<ModelStructure><Outputs>`, in order.
+    pub fn outputs(&self) -> impl Iterator<Item = &ScalarVariable> {
+        self.model_structure
+            .outputs
+            .iter()
+            .map(|u| &self.variables[u.index as usize - 1])
+    }
+
+    /// The simple type a `declaredType` names.
+    pub fn type_definition(&self, name: &str) -> Option<&SimpleType> {
+        self.type_definitions.iter().find(|t| t.name == name)
+    }
+
+    /// The unit of a Real variable: its own, else its declared type's.
+    pub fn unit_of<'a>(&'a self, var: &'a ScalarVariable) -> Option<&'a str> {
+        var.unit().or_else(|| {
+            let t = self.type_definition(var.declared_type()?)?;
+            match &t.kind {
+                SimpleTypeKind::Real { unit, .. } => unit.as_deref(),
+                _ => None,
+            }
+        })
+    }
+
+    fn closest_name(&self, name: &str) -> Option<String> {
+        let lower = name.to_lowercase();
+        self.variables
+            .iter()
+            .map(|v| (edit_distance(&lower, &v.name.to_lowercase()), &v.name))
+            .filter(|(d, _)| *d <= 2.max(name.len() / 3))
+            .min_by_key(|(d, _)| *d)
+            .map(|(_, n)| n.clone())
+    }
+}
+
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut cur = vec![i + 1; b.len() + 1];
+        for (j, cb) in b.iter().enumerate() {
+            let sub = prev[j] + usize::from(ca != *cb);
+            cur[j + 1] = sub.min(prev[j + 1] + 1).min(cur[j] + 1);
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
+fn deserialize<'de, T: Deserialize<'de>>(xml: &'de str, file: &str) -> Result<T, Error> {
+    let mut de = quick_xml::de::Deserializer::from_str(xml);
+    T::deserialize(&mut de).map_err(|e| {
+        let reader = de.get_ref().get_ref();
+        let offset = match e {
+            quick_xml::DeError::InvalidXml(_) => reader.error_position(),
+            _ => reader.buffer_position(),
+        };
+        let (line, column) = line_column(xml, offset as usize);
+        Error::Xml {
+            file: file.to_string(),
+            line,
+            column,
+            message: e.to_string(),
+        }
+    })
+}
+
+/// 1-based line and column of a byte offset.
+fn line_column(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text.as_bytes()[..offset.min(text.len())];
+    let line = before.iter().filter(|&&b| b == b'\n').count() + 1;
+    let line_start = before.iter().rposition(|&b| b == b'\n').map_or(0, |p| p + 1);
+    let column = String::from_utf8_lossy(&before[line_start..]).chars().count() + 1;
+    (line, column)
+}
+
+fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, Error> {
+    let invalid = |reason: String| Error::InvalidModelDescription {
+        file: file.to_string(),
+        reason,
+    };
+    let cs = raw.co_simulation.ok_or_else(|| Error::NotCoSimulation {
+        file: file.to_string(),
+    })?;
+    if cs.model_identifier.trim().is_empty() {
+        return Err(invalid("CoSimulation has an empty modelIdentifier".into()));
+    }
+    if raw.guid.trim().is_empty() {
+        return Err(invalid("the guid attribute is empty".into()));
+    }
+    let co_simulation = CoSimulation {
+        model_identifier: cs.model_identifier,
+        needs_execution_tool: cs.needs_execution_tool,
+        can_handle_variable_communication_step_size: cs.can_handle_variable_communication_step_size,
+        can_interpolate_inputs: cs.can_interpolate_inputs,
+        max_output_derivative_order: cs.max_output_derivative_order,
+        can_run_asynchronuously: cs.can_run_asynchronuously,
+        can_be_instantiated_only_once_per_process: cs.can_be_instantiated_only_once_per_process,
+        can_not_use_memory_management_functions: cs.can_not_use_memory_management_functions,
+        can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state,
+        can_serialize_fmu_state: cs.can_serialize_fmu_state,
+        provides_directional_derivative: cs.provides_directional_derivative,
+        source_files: cs
+            .source_files
+            .map(|s| s.files.into_iter().map(|f| f.name).collect())
+            .unwrap_or_default(),
+    };
+
+    let mut variables = Vec::with_capacity(raw.model_variables.variables.len());
+    let mut by_name = HashMap::with_capacity(raw.model_variables.variables.len());
+    for v in raw.model_variables.variables {
+        let kinds = [
+            v.real.map(VariableKind::Real),
+            v.integer.map(VariableKind::Integer),
+            v.boolean.map(VariableKind::Boolean),
+            v.string.map(VariableKind::String),
+            v.enumeration.map(VariableKind::Enumeration),
+        ];
+        let mut kinds = kinds.into_iter().flatten();
+        let kind = match (kinds.next(), kinds.next()) {
+            (Some(k), None) => k,
+            (None, _) => {
+                return Err(invalid(format!(
+                    "variable \"{}\" has no type element (Real, Integer, Boolean, String, Enumeration)",
+                    v.name
+                )))
+            }
+            (Some(_), Some(_)) => {
+                return Err(invalid(format!(
+                    "variable \"{}\" has more than one type element",
+                    v.name
+                )))
+            }
+        };
+        if by_name.insert(v.name.clone(), variables.len()).is_some() {
+            return Err(invalid(format!("variable name \"{}\" is declared twice", v.name)));
+        }
+        variables.push(ScalarVariable {
+            name: v.name,
+            value_reference: v.value_reference,
+            description: v.description,
+            causality: v.causality.unwrap_or_default(),
+            variability: v.variability.unwrap_or_default(),
+            initial: v.initial,
+            can_handle_multiple_set_per_time_instant: v.can_handle_multiple_set_per_time_instant,
+            kind,
+        });
+    }
+
+    let n = variables.len();
+    let unknowns = |list: Option<raw::Unknowns>, what: &str| -> Result<Vec<Unknown>, Error> {
+        let mut out = Vec::new();
+        for u in list.map(|l| l.unknowns).unwrap_or_default() {
+            if u.index == 0 || u.index as usize > n {
+                return Err(invalid(format!(
+                    "ModelStructure/{what}: index {} is not in 1..={n}",
+                    u.index
+                )));
+            }
+            let dependencies = match u.dependencies {
+                None => None,
+                Some(s) => Some(
+                    s.split_whitespace()
+                        .map(|d| {
+                            d.parse::<u32>().map_err(|_| {
+                                invalid(format!(
+                                    "ModelStructure/{what}: dependency \"{d}\" is not an index"
+                                ))
+                            })
+                        })
+                        .collect::<Result<Vec<_>, _>>()?,
+                ),
+            };
+            out.push(Unknown {
+                index: u.index,
+                dependencies,
+                dependencies_kind: u
+                    .dependencies_kind
+                    .map(|s| s.split_whitespace().map(str::to_string).collect()),
+            });
+        }
+        Ok(out)
+    };
+    let ms = raw.model_structure.unwrap_or_default();
+    let model_structure = ModelStructure {
+        outputs: unknowns(ms.outputs, "Outputs")?,
+        derivatives: unknowns(ms.derivatives, "Derivatives")?,
+        initial_unknowns: unknowns(ms.initial_unknowns, "InitialUnknowns")?,
+    };
+
+    let type_definitions = raw
+        .type_definitions
+        .map(|t| t.types)
+        .unwrap_or_default()
+        .into_iter()
+        .map(|t| {
+            let kind = if let Some(r) = t.real {
+                SimpleTypeKind::Real {
+                    quantity: r.quantity,
+                    unit: r.unit,
+                    display_unit: r.display_unit,
+                    relative_quantity: r.relative_quantity,
+                    min: r.min,
+                    max: r.max,
+                    nominal: r.nominal,
+                    unbounded: r.unbounded,
+                }
+            } else if let Some(i) = t.integer {
+                SimpleTypeKind::Integer {
+                    quantity: i.quantity,
+                    min: i.min,
+                    max: i.max,
+                }
+            } else if t.boolean.is_some() {
+                SimpleTypeKind::Boolean
+            } else if t.string.is_some() {
+                SimpleTypeKind::String
+            } else if let Some(e) = t.enumeration {
+                SimpleTypeKind::Enumeration {
+                    quantity: e.quantity,
+                    items: e.items,
+                }
+            } else {
+                return Err(invalid(format!("SimpleType \"{}\" has no type element", t.name)));
+            };
+            Ok(SimpleType {
+                name: t.name,
+                description: t.description,
+                kind,
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+
+    Ok(ModelDescription {
+        fmi_version: raw.fmi_version,
+        model_name: raw.model_name,
+        guid: raw.guid,
+        description: raw.description,
+        author: raw.author,
+        version: raw.version,
+        copyright: raw.copyright,
+        license: raw.license,
+        generation_tool: raw.generation_tool,
+        generation_date_and_time: raw.generation_date_and_time,
+        variable_naming_convention: raw
+            .variable_naming_convention
+            .unwrap_or_else(|| "flat".into()),
+        number_of_event_indicators: raw.number_of_event_indicators,
+        co_simulation,
+        model_exchange_identifier: raw.model_exchange.map(|m| m.model_identifier),
+        unit_definitions: raw
+            .unit_definitions
+            .map(|u| u.units)
+            .unwrap_or_default()
+            .into_iter()
+            .map(|u| UnitDefinition {
+                name: u.name,
+                base_unit: u.base_unit,
+                display_units: u.display_units,
+            })
+            .collect(),
+        type_definitions,
+        log_categories: raw.log_categories.map(|l| l.categories).unwrap_or_default(),
+        default_experiment: raw.default_experiment.map(|d| DefaultExperiment {
+            start_time: d.start_time,
+            stop_time: d.stop_time,
+            tolerance: d.tolerance,
+            step_size: d.step_size,
+        }),
+        vendor_annotation_tools: raw
+            .vendor_annotations
+            .map(|v| v.tools.into_iter().map(|t| t.name).collect())
+            .unwrap_or_default(),
+        variables,
+        model_structure,
+        by_name,
+    })
+}
+
+/// Serde mirror of the XML. Fields not listed are ignored by the deserializer.
+mod raw {
+    use serde::Deserialize;
+
+    use super::{
+        BaseUnit, BooleanAttributes, Causality, DisplayUnit, EnumerationItem, Initial,
+        IntegerAttributes, LogCategory, RealAttributes, StringAttributes, Variability,
+    };
+
+    #[derive(Deserialize)]
+    pub struct Header {
+        #[serde(rename = "@fmiVersion", default)]
+        pub fmi_version: String,
+    }
+
+    #[derive(Deserialize)]
+    pub struct ModelDescription {
+        #[serde(rename = "@fmiVersion")]
+        pub fmi_version: String,
+        #[serde(rename = "@modelName")]
+        pub model_name: String,
+        #[serde(rename = "@guid")]
+        pub guid: String,
+        #[serde(rename = "@description")]
+        pub description: Option<String>,
+        #[serde(rename = "@author")]
+        pub author: Option<String>,
+        #[serde(rename = "@version")]
+        pub version: Option<String>,
+        #[serde(rename = "@copyright")]
+        pub copyright: Option<String>,
+        #[serde(rename = "@license")]
+        pub license: Option<String>,
+        #[serde(rename = "@generationTool")]
+        pub generation_tool: Option<String>,
+        #[serde(rename = "@generationDateAndTime")]
+        pub generation_date_and_time: Option<String>,
+        #[serde(rename = "@variableNamingConvention")]
+        pub variable_naming_convention: Option<String>,
+        #[serde(rename = "@numberOfEventIndicators")]
+        pub number_of_event_indicators: Option<u32>,
+        #[serde(rename = "ModelExchange")]
+        pub model_exchange: Option<ModelExchange>,
+        #[serde(rename = "CoSimulation")]
+        pub co_simulation: Option<CoSimulation>,
+        #[serde(rename = "UnitDefinitions")]
+        pub unit_definitions: Option<UnitDefinitions>,
+        #[serde(rename = "TypeDefinitions")]
+        pub type_definitions: Option<TypeDefinitions>,
+        #[serde(rename = "LogCategories")]
+        pub log_categories: Option<LogCategories>,
+        #[serde(rename = "DefaultExperiment")]
+        pub default_experiment: Option<DefaultExperiment>,
+        #[serde(rename = "VendorAnnotations")]
+        pub vendor_annotations: Option<VendorAnnotations>,
+        #[serde(rename = "ModelVariables", default)]
+        pub model_variables: ModelVariables,
+        #[serde(rename = "ModelStructure")]
+        pub model_structure: Option<ModelStructure>,
+    }
+
+    #[derive(Deserialize)]
+    pub struct ModelExchange {
+        #[serde(rename = "@modelIdentifier")]
+        pub model_identifier: String,
+    }
+
+    #[derive(Deserialize)]
+    pub struct CoSimulation {
+        #[serde(rename = "@modelIdentifier")]
+        pub model_identifier: String,
+        #[serde(rename = "@needsExecutionTool", default)]
+        pub needs_execution_tool: bool,
+        #[serde(rename = "@canHandleVariableCommunicationStepSize", default)]
+        pub can_handle_variable_communication_step_size: bool,
+        #[serde(rename = "@canInterpolateInputs", default)]
+        pub can_interpolate_inputs: bool,
+        #[serde(rename = "@maxOutputDerivativeOrder", default)]
+        pub max_output_derivative_order: u32,
+        #[serde(rename = "@canRunAsynchronuously", default)]
+        pub can_run_asynchronuously: bool,
+        #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess", default)]
+        pub can_be_instantiated_only_once_per_process: bool,
+        #[serde(rename = "@canNotUseMemoryManagementFunctions", default)]
+        pub can_not_use_memory_management_functions: bool,
+        #[serde(rename = "@canGetAndSetFMUstate", default)]
+        pub can_get_and_set_fmu_state: bool,
+        #[serde(rename = "@canSerializeFMUstate", default)]
+        pub can_serialize_fmu_state: bool,
+        #[serde(rename = "@providesDirectionalDerivative", default)]
+        pub provides_directional_derivative: bool,
+        #[serde(rename = "SourceFiles")]
+        pub source_files: Option<SourceFiles>,
+    }
+
+    #[derive(Deserialize)]
+    pub struct SourceFiles {
+        #[serde(rename = "File", default)]
+        pub files: Vec<File>,
+    }
+
+    #[derive(Deserialize)]
+    pub struct File {
+        #[serde(rename = "@name")]
+        pub name: String,
+    }
+
+    #[derive(Deserialize)]
+    pub struct UnitDefinitions {
+        #[serde(rename = "Unit", default)]
+        pub units: Vec<Unit>,
+    }
+
+    #[derive(Deserialize)]
+    pub struct Unit {
+        #[serde(rename = "@name")]
+        pub name: String,
+        #[serde(rename = "BaseUnit")]
+        pub base_unit: Option<BaseUnit>,
+        #[serde(rename = "DisplayUnit", default)]
+        pub display_units: Vec<DisplayUnit>,
+    }
+
+    #[derive(Deserialize)]
+    pub struct TypeDefinitions {
+        #[serde(rename = "SimpleType", default)]
+        pub types: Vec<SimpleType>,
+    }
+
+    #[derive(Deserialize)]
+    pub struct SimpleType {
+        #[serde(rename = "@name")]
+        pub name: String,
+        #[serde(rename = "@description")]
+        pub description: Option<String>,
+        #[serde(rename = "Real")]
+        pub real: Option<RealAttributes>,
+        #[serde(rename = "Integer")]
+        pub integer: Option<IntegerAttributes>,
+        #[serde(rename = "Boolean")]
+        pub boolean: Option<Empty>,
+        #[serde(rename = "String")]
+        pub string: Option<Empty>,
+        #[serde(rename = "Enumeration")]
+        pub enumeration: Option<EnumerationType>,
+    }
+
+    #[derive(Deserialize)]
+    pub struct Empty {}
+
+    #[derive(Deserialize)]
+    pub struct EnumerationType {
+        #[serde(rename = "@quantity")]
+        pub quantity: Option<String>,
+        #[serde(rename = "Item", default)]
+        pub items: Vec<EnumerationItem>,
+    }
+
+    #[derive(Deserialize)]
+    pub struct LogCategories {
+        #[serde(rename = "Category", default)]
+        pub categories: Vec<LogCategory>,
+    }
+
+    #[derive(Deserialize)]
+    pub struct DefaultExperiment {
+        #[serde(rename = "@startTime")]
+        pub start_time: Option<f64>,
+        #[serde(rename = "@stopTime")]
+        pub stop_time: Option<f64>,
+        #[serde(rename = "@tolerance")]
+        pub tolerance: Option<f64>,
+        #[serde(rename = "@stepSize")]
+        pub step_size: Option<f64>,
+    }
+
+    #[derive(Deserialize)]
+    pub struct VendorAnnotations {
+        #[serde(rename = "Tool", default)]
+        pub tools: Vec<Tool>,
+    }
+
+    /// Only the tool's name; its content is tool-specific and skipped.
+    #[derive(Deserialize)]
+    pub struct Tool {
+        #[serde(rename = "@name")]
+        pub name: String,
+    }
+
+    #[derive(Deserialize, Default)]
+    pub struct ModelVariables {
+        #[serde(rename = "ScalarVariable", default)]
+        pub variables: Vec<ScalarVariable>,
+    }
+
+    #[derive(Deserialize)]
+    pub struct ScalarVariable {
+        #[serde(rename = "@name")]
+        pub name: String,
+        #[serde(rename = "@valueReference")]
+        pub value_reference: u32,
+        #[serde(rename = "@description")]
+        pub description: Option<String>,
+        #[serde(rename = "@causality")]
+        pub causality: Option<Causality>,
+        #[serde(rename = "@variability")]
+        pub variability: Option<Variability>,
+        #[serde(rename = "@initial")]
+        pub initial: Option<Initial>,
+        #[serde(rename = "@canHandleMultipleSetPerTimeInstant")]
+        pub can_handle_multiple_set_per_time_instant: Option<bool>,
+        #[serde(rename = "Real")]
+        pub real: Option<RealAttributes>,
+        #[serde(rename = "Integer")]
+        pub integer: Option<IntegerAttributes>,
+        #[serde(rename = "Boolean")]
+        pub boolean: Option<BooleanAttributes>,
+        #[serde(rename = "String")]
+        pub string: Option<StringAttributes>,
+        #[serde(rename = "Enumeration")]
+        pub enumeration: Option<IntegerAttributes>,
+    }
+
+    #[derive(Deserialize, Default)]
+    pub struct ModelStructure {
+        #[serde(rename = "Outputs")]
+        pub outputs: Option<Unknowns>,
+        #[serde(rename = "Derivatives")]
+        pub derivatives: Option<Unknowns>,
+        #[serde(rename = "InitialUnknowns")]
+        pub initial_unknowns: Option<Unknowns>,
+    }
+
+    #[derive(Deserialize)]
+    pub struct Unknowns {
+        #[serde(rename = "Unknown", default)]
+        pub unknowns: Vec<Unknown>,
+    }
+
+    #[derive(Deserialize)]
+    pub struct Unknown {
+        #[serde(rename = "@index")]
+        pub index: u32,
+        #[serde(rename = "@dependencies")]
+        pub dependencies: Option<String>,
+        #[serde(rename = "@dependenciesKind")]
+        pub dependencies_kind: Option<String>,
+    }
+}
