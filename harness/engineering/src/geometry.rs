@@ -357,3 +357,143 @@ impl Geometry {
         PI * self.pinion.reference_diameter_mm * pinion_speed_rpm / 60_000.0
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: f64, b: f64, tol: f64) {
+        assert!((a - b).abs() <= tol, "{a} vs {b} (tol {tol})");
+    }
+
+    /// Spur 20/40, m 3, 20°, b 30, x = 0; hand arithmetic in the comments.
+    #[test]
+    fn spur_worked_example() {
+        let g = GearPair::new(20, 40, 3.0, 20.0, FaceWidth::Same(30.0))
+            .unwrap()
+            .geometry()
+            .unwrap();
+        // d = z·m: 60, 120. db = d·cos 20° (0.9396926208): 56.381557, 112.763114.
+        close(g.pinion.reference_diameter_mm, 60.0, 1e-12);
+        close(g.wheel.reference_diameter_mm, 120.0, 1e-12);
+        close(g.pinion.base_diameter_mm, 56.381557, 1e-6);
+        close(g.wheel.base_diameter_mm, 112.763114, 1e-6);
+        // da = d + 2·3·1 = 66, 126; df = d − 2·3·1.25 = 52.5, 112.5; dm1 = (66 + 52.5)/2.
+        close(g.pinion.tip_diameter_mm, 66.0, 1e-12);
+        close(g.wheel.root_diameter_mm, 112.5, 1e-12);
+        close(g.pinion.mean_diameter_mm, 59.25, 1e-12);
+        // x1 + x2 = 0 → αw = α = 20°, aw = a = (20 + 40)·3/2 = 90.
+        close(g.working_pressure_angle_deg, 20.0, 1e-9);
+        close(g.working_centre_distance_mm, 90.0, 1e-9);
+        // √(66² − 56.381557²) = √1177.12 = 34.309182; √(126² − 112.763114²) = 56.218147;
+        // 2aw sin αw = 180·0.3420201 = 61.563624; pbt = π·3·0.9396926 = 8.856394;
+        // εα = (34.309182 + 56.218147 − 61.563624)/(2·8.856394) = 28.963705/17.712789 = 1.635186.
+        close(g.transverse_base_pitch_mm, 8.856394, 1e-6);
+        close(g.contact_ratio_transverse, 1.635186, 1e-6);
+        close(g.contact_ratio_overlap, 0.0, 1e-15);
+        close(g.contact_ratio_total, 1.635186, 1e-6);
+        close(g.pinion.virtual_teeth, 20.0, 1e-12);
+    }
+
+    /// Helical 19/58, mn 4, αn 20°, β 15°, b 40, x = +0.2/−0.1.
+    #[test]
+    fn helical_worked_example() {
+        let g = GearPair::new(19, 58, 4.0, 20.0, FaceWidth::Same(40.0))
+            .unwrap()
+            .with_helix_angle_deg(15.0)
+            .unwrap()
+            .with_profile_shift(0.2, -0.1)
+            .unwrap()
+            .geometry()
+            .unwrap();
+        // tan αt = tan 20°/cos 15° = 0.3639702/0.9659258 = 0.3768096 → αt = 20.646896°.
+        close(g.transverse_pressure_angle_deg, 20.646896, 1e-6);
+        // inv αt = 0.3768096 − 0.3603538 = 0.0164558; + 2·0.3639702·0.1/77 = 0.00094538
+        // → inv αwt = 0.0174012 → αwt = 21.020926° (Newton by hand/calculator).
+        close(g.working_pressure_angle_deg, 21.020926, 1e-5);
+        // a = 77·4/(2·0.9659258) = 159.432532; aw = a cos αt/cos αwt
+        //   = 159.432532·0.9357640/0.9334427 = 159.829087.
+        close(g.reference_centre_distance_mm, 159.432532, 1e-6);
+        close(g.working_centre_distance_mm, 159.829087, 1e-5);
+        // d1 = 19·4/0.9659258 = 78.680990; da1 = 78.680990 + 8·(1 + 0.2) = 88.280990;
+        // df2 = 240.184074 − 8·(1.25 + 0.1) = 229.384074; db1 = 78.680990·0.9357640 = 73.627407.
+        close(g.pinion.reference_diameter_mm, 78.680990, 1e-6);
+        close(g.pinion.tip_diameter_mm, 88.280990, 1e-6);
+        close(g.wheel.root_diameter_mm, 229.384074, 1e-6);
+        close(g.pinion.base_diameter_mm, 73.627407, 1e-6);
+        // tan βb = tan 15°·cos αt = 0.2679492·0.9357640 = 0.2507372 → βb = 14.076095°;
+        // zn1 = 19/(cos²βb·cos β) = 19/(0.9400292·0.9659258) = 20.906918.
+        close(g.base_helix_angle_deg, 14.076095, 1e-6);
+        close(g.pinion.virtual_teeth, 20.906918, 1e-5);
+        // εα = (48.708706 + 103.358668 − 2·159.829087·sin 21.020926°)/(2·12.174070)
+        //    = (152.067374 − 114.665230)/24.348139 = 1.536181.
+        close(g.transverse_base_pitch_mm, 12.174070, 1e-6);
+        close(g.contact_ratio_transverse, 1.536181, 1e-5);
+        // εβ = 40·sin 15°/(π·4) = 40·0.2588190/12.566371 = 0.823847.
+        close(g.contact_ratio_overlap, 0.823847, 1e-6);
+        close(g.contact_ratio_total, 2.360027, 1e-5);
+    }
+
+    #[test]
+    fn per_gear_face_width_uses_the_smaller() {
+        let p = GearPair::new(13, 16, 1.5, 25.0, FaceWidth::PerGear([4.0, 3.0])).unwrap();
+        assert_eq!(p.geometry().unwrap().effective_face_width_mm, 3.0);
+    }
+
+    #[test]
+    fn involute_round_trip() {
+        let a = 0.4;
+        close(inverse_involute(involute(a)).unwrap(), a, 1e-13);
+        assert!(inverse_involute(-0.1).is_err());
+    }
+
+    #[test]
+    fn errors_name_value_and_range() {
+        let e = GearPair::new(3, 40, 3.0, 20.0, FaceWidth::Same(30.0)).unwrap_err();
+        assert!(matches!(e, Error::OutOfRange { name, value, .. } if name.starts_with("z1") && value == 3.0));
+        assert!(e.to_string().contains("[6, 1000]"), "{e}");
+        let e = GearPair::new(20, 40, 3.0, 40.0, FaceWidth::Same(30.0)).unwrap_err();
+        assert!(e.to_string().contains("pressure_angle_deg = 40"), "{e}");
+        let p = GearPair::new(20, 40, 3.0, 20.0, FaceWidth::Same(30.0)).unwrap();
+        assert!(p.clone().with_helix_angle_deg(50.0).is_err());
+        assert!(p.clone().with_profile_shift(2.5, 0.0).is_err());
+        assert!(p.clone().with_rack(1.0, 0.9).is_err());
+        assert!(GearPair::new(20, 40, 3.0, 20.0, FaceWidth::PerGear([30.0, 0.0])).is_err());
+        // Large positive shift on a small pinion makes the tip pointed.
+        let e = GearPair::new(20, 40, 3.0, 20.0, FaceWidth::Same(30.0))
+            .unwrap()
+            .with_profile_shift(1.5, 0.0)
+            .unwrap_err();
+        assert!(matches!(e, Error::Geometry(ref s) if s.contains("pointed")), "{e}");
+    }
+
+    #[test]
+    fn interference_and_low_contact_ratio_are_errors() {
+        // 7 teeth at 14.5° against a rack-like wheel: the wheel tip cuts below the pinion base.
+        let e = GearPair::new(7, 200, 2.0, 14.5, FaceWidth::Same(20.0)).unwrap_err();
+        assert!(matches!(e, Error::Geometry(ref s) if s.contains("interference")), "{e}");
+        // Stub teeth (ha* = 0.5) on a 35° rack give εα < 1.
+        let e = GearPair::new(20, 20, 2.0, 35.0, FaceWidth::Same(20.0))
+            .unwrap()
+            .with_rack(0.5, 0.75)
+            .unwrap_err();
+        assert!(matches!(e, Error::Geometry(ref s) if s.contains("εα")), "{e}");
+    }
+
+    #[test]
+    fn deserialisation_validates() {
+        let spec = GearPairSpec {
+            z1: 20,
+            z2: 10,
+            module_mm: 3.0,
+            pressure_angle_deg: 20.0,
+            face_width_mm: FaceWidth::Same(30.0),
+            helix_angle_deg: 0.0,
+            profile_shift: [0.0; 2],
+            addendum_coeff: default_addendum(),
+            dedendum_coeff: default_dedendum(),
+        };
+        let e = GearPair::try_from(spec).unwrap_err();
+        assert!(e.to_string().contains("z2"), "{e}");
+    }
+}

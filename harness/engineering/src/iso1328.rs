@@ -194,3 +194,85 @@ impl ToleranceSet {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: f64, b: f64) {
+        assert!((a - b).abs() < 1e-9, "{a} vs {b}");
+    }
+
+    #[test]
+    fn geometric_means_of_range_bounds() {
+        // m = 3 lies in 2 < m ≤ 3.5 → √7; d = 60 in 50 < d ≤ 125 → √6250; the boundary value
+        // belongs to the lower range (d = 20 → 5…20 → √100 = 10).
+        close(range_geometric_mean("m", 3.0, &MODULE_BOUNDS_MM).unwrap(), 7f64.sqrt());
+        close(range_geometric_mean("d", 60.0, &DIAMETER_BOUNDS_MM).unwrap(), 6250f64.sqrt());
+        close(range_geometric_mean("d", 20.0, &DIAMETER_BOUNDS_MM).unwrap(), 10.0);
+        close(range_geometric_mean("d", 5.0, &DIAMETER_BOUNDS_MM).unwrap(), 10.0);
+        assert!(range_geometric_mean("d", 4.9, &DIAMETER_BOUNDS_MM).is_err());
+        assert!(range_geometric_mean("m", 71.0, &MODULE_BOUNDS_MM).is_err());
+    }
+
+    #[test]
+    fn rounding_rule() {
+        close(round_tolerance_um(11.117), 11.0);
+        close(round_tolerance_um(8.288), 8.5);
+        close(round_tolerance_um(7.068), 7.0);
+        close(round_tolerance_um(4.679), 4.7);
+        close(round_tolerance_um(4.97), 5.0);
+    }
+
+    /// Spur pinion of the geometry example: grade 6, m 3, d 60, b 30.
+    /// Means: m = √7 = 2.645751, d = √6250 = 79.056942 (√d = 8.891397), b = √800 = 28.284271;
+    /// grade factor 2^0.5 = 1.414214.
+    #[test]
+    fn spur_pinion_grade_6() {
+        // fpt5 = 0.3(2.645751 + 0.4·8.891397) + 4 = 5.860693 → ×1.414214 = 8.288272 → 8.5.
+        close(single_pitch_fpt_um(6, 3.0, 60.0).unwrap(), 8.5);
+        // Fp5 = 0.3·2.645751 + 1.25·8.891397 + 7 = 18.907972 → 26.739910 → 27.
+        close(total_cumulative_pitch_fp_um(6, 3.0, 60.0).unwrap(), 27.0);
+        // Fα5 = 3.2·1.626577 + 0.22·8.891397 + 0.7 = 7.861152 → 11.117348 → 11.
+        close(total_profile_f_alpha_um(6, 3.0, 60.0).unwrap(), 11.0);
+        // ffα5 = 2.5·1.626577 + 0.17·8.891397 + 0.5 = 6.077979 → 8.595560 → 8.5.
+        close(profile_form_ff_alpha_um(6, 3.0, 60.0).unwrap(), 8.5);
+        // fHα5 = 2·1.626577 + 0.14·8.891397 + 0.5 = 4.997949 → 7.068167 → 7.0.
+        close(profile_slope_fh_alpha_um(6, 3.0, 60.0).unwrap(), 7.0);
+        // Fβ5 = 0.1·8.891397 + 0.63·5.318296 + 4.2 = 8.439666 → 11.935490 → 12.
+        close(total_helix_f_beta_um(6, 60.0, 30.0).unwrap(), 12.0);
+        // Fr5 = 0.8·18.907972 = 15.126377 → 21.391928 → 21.
+        close(runout_fr_um(6, 3.0, 60.0).unwrap(), 21.0);
+        // fpb = 8.5·cos 20° = 7.987387.
+        assert!((base_pitch_fpb_um(8.5, 20.0) - 7.987387).abs() < 1e-6);
+    }
+
+    /// Helical pinion of the geometry example: grade 7, mn 4 (3.5 < m ≤ 6 → √21 = 4.582576),
+    /// d 78.68 (→ √6250), b 40 (20 < b ≤ 40 → √800); grade factor 2.
+    #[test]
+    fn helical_pinion_grade_7() {
+        // fpt5 = 0.3(4.582576 + 3.556559) + 4 = 6.441741 → 12.883481 → 13.
+        close(single_pitch_fpt_um(7, 4.0, 78.68).unwrap(), 13.0);
+        // ffα5 = 2.5·2.140695 + 1.511537 + 0.5 = 7.363275 → 14.726551 → 15.
+        close(profile_form_ff_alpha_um(7, 4.0, 78.68).unwrap(), 15.0);
+        // Fp5 = 1.374773 + 11.114246 + 7 = 19.489019 → 38.978 → 39; Fα → 19; fHα → 12.
+        close(total_cumulative_pitch_fp_um(7, 4.0, 78.68).unwrap(), 39.0);
+        close(total_profile_f_alpha_um(7, 4.0, 78.68).unwrap(), 19.0);
+        close(profile_slope_fh_alpha_um(7, 4.0, 78.68).unwrap(), 12.0);
+        close(total_helix_f_beta_um(7, 78.68, 40.0).unwrap(), 17.0);
+        let t = ToleranceSet::new(7, 4.0, 78.68, 40.0, 20.646896).unwrap();
+        assert!(t.notes.len() == 1 && t.total_helix_f_beta_um == Some(17.0));
+    }
+
+    #[test]
+    fn validity() {
+        assert!(single_pitch_fpt_um(13, 3.0, 60.0).is_err());
+        assert!(single_pitch_fpt_um(5, 0.3, 60.0).is_err());
+        // The aviation wheels are 3 mm wide: below the table's 4 mm, so Fβ is dropped, noted.
+        let t = ToleranceSet::new(5, 1.5, 24.0, 3.0, 25.0).unwrap();
+        assert_eq!(t.total_helix_f_beta_um, None);
+        assert!(t.notes.iter().any(|n| n.contains("Fβ")));
+        // Grade 5, m 1.5 (→ 1.0), d 19.5 (→ 10): fpt = 0.3(1 + 1.264911) + 4 = 4.679 → 4.7.
+        close(single_pitch_fpt_um(5, 1.5, 19.5).unwrap(), 4.7);
+    }
+}

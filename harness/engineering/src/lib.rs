@@ -12,5 +12,9 @@ pub mod iso1328;
 pub mod iso6336;
 pub mod rating;
 pub mod stiffness;
+pub mod te;
 
 pub use error::{Error, Result};
+
+#[cfg(test)]
+mod seed_comparison;
