@@ -70,3 +70,39 @@ pub fn kv(av: f64, vt_m_per_s: f64) -> Result<Agma> {
         kv: ((a + (200.0 * vt_m_per_s).sqrt()) / a).powf(b),
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: f64, b: f64, tol: f64) {
+        assert!((a - b).abs() <= tol, "{a} vs {b} (tol {tol})");
+    }
+
+    #[test]
+    fn worked_examples() {
+        // Av 8: B = 0.25·3^0.667 = 0.25·2.080846 = 0.520211; A = 50 + 56·0.479789 = 76.868160;
+        // vt,max = (76.868160 + 6)²/200 = 34.335660 m/s;
+        // vt = 20: Kv = ((76.868160 + √4000)/76.868160)^0.520211 = (140.113713/76.868160)^0.520211
+        //        = 1.822775^0.520211 = 1.366586
+        let r = kv(8.0, 20.0).unwrap();
+        close(r.b, 0.520211, 1e-6);
+        close(r.a, 76.868160, 1e-5);
+        close(r.max_pitch_line_velocity_m_per_s, 34.335660, 1e-5);
+        close(r.kv, 1.366586, 1e-6);
+        // Av 6: B = 0.25, A = 92, vt,max = 100²/200 = 50; at 50 m/s Kv = (192/92)^0.25 = 1.201928
+        let r = kv(6.0, 50.0).unwrap();
+        close(r.kv, 1.201928, 1e-6);
+        // Av 11 at 5 m/s: B = 0.25·6^0.667 = 0.825975, A = 59.745401, Kv = 1.420315
+        close(kv(11.0, 5.0).unwrap().kv, 1.420315, 1e-6);
+    }
+
+    #[test]
+    fn validity_is_enforced() {
+        let e = kv(8.0, 34.4).unwrap_err();
+        assert!(e.to_string().contains("vt,max = 34.336"), "{e}");
+        assert!(kv(5.0, 10.0).is_err());
+        assert!(kv(13.0, 10.0).is_err());
+        assert!(kv(8.0, -1.0).is_err());
+    }
+}

@@ -450,7 +450,9 @@ mod tests {
     #[test]
     fn errors_name_value_and_range() {
         let e = GearPair::new(3, 40, 3.0, 20.0, FaceWidth::Same(30.0)).unwrap_err();
-        assert!(matches!(e, Error::OutOfRange { name, value, .. } if name.starts_with("z1") && value == 3.0));
+        assert!(
+            matches!(e, Error::OutOfRange { name, value, .. } if name.starts_with("z1") && value == 3.0)
+        );
         assert!(e.to_string().contains("[6, 1000]"), "{e}");
         let e = GearPair::new(20, 40, 3.0, 40.0, FaceWidth::Same(30.0)).unwrap_err();
         assert!(e.to_string().contains("pressure_angle_deg = 40"), "{e}");
@@ -464,20 +466,29 @@ mod tests {
             .unwrap()
             .with_profile_shift(1.5, 0.0)
             .unwrap_err();
-        assert!(matches!(e, Error::Geometry(ref s) if s.contains("pointed")), "{e}");
+        assert!(
+            matches!(e, Error::Geometry(ref s) if s.contains("pointed")),
+            "{e}"
+        );
     }
 
     #[test]
     fn interference_and_low_contact_ratio_are_errors() {
         // 7 teeth at 14.5° against a rack-like wheel: the wheel tip cuts below the pinion base.
         let e = GearPair::new(7, 200, 2.0, 14.5, FaceWidth::Same(20.0)).unwrap_err();
-        assert!(matches!(e, Error::Geometry(ref s) if s.contains("interference")), "{e}");
+        assert!(
+            matches!(e, Error::Geometry(ref s) if s.contains("interference")),
+            "{e}"
+        );
         // Stub teeth (ha* = 0.5) on a 35° rack give εα < 1.
         let e = GearPair::new(20, 20, 2.0, 35.0, FaceWidth::Same(20.0))
             .unwrap()
             .with_rack(0.5, 0.75)
             .unwrap_err();
-        assert!(matches!(e, Error::Geometry(ref s) if s.contains("εα")), "{e}");
+        assert!(
+            matches!(e, Error::Geometry(ref s) if s.contains("εα")),
+            "{e}"
+        );
     }
 
     #[test]

@@ -207,10 +207,22 @@ mod tests {
     fn geometric_means_of_range_bounds() {
         // m = 3 lies in 2 < m ≤ 3.5 → √7; d = 60 in 50 < d ≤ 125 → √6250; the boundary value
         // belongs to the lower range (d = 20 → 5…20 → √100 = 10).
-        close(range_geometric_mean("m", 3.0, &MODULE_BOUNDS_MM).unwrap(), 7f64.sqrt());
-        close(range_geometric_mean("d", 60.0, &DIAMETER_BOUNDS_MM).unwrap(), 6250f64.sqrt());
-        close(range_geometric_mean("d", 20.0, &DIAMETER_BOUNDS_MM).unwrap(), 10.0);
-        close(range_geometric_mean("d", 5.0, &DIAMETER_BOUNDS_MM).unwrap(), 10.0);
+        close(
+            range_geometric_mean("m", 3.0, &MODULE_BOUNDS_MM).unwrap(),
+            7f64.sqrt(),
+        );
+        close(
+            range_geometric_mean("d", 60.0, &DIAMETER_BOUNDS_MM).unwrap(),
+            6250f64.sqrt(),
+        );
+        close(
+            range_geometric_mean("d", 20.0, &DIAMETER_BOUNDS_MM).unwrap(),
+            10.0,
+        );
+        close(
+            range_geometric_mean("d", 5.0, &DIAMETER_BOUNDS_MM).unwrap(),
+            10.0,
+        );
         assert!(range_geometric_mean("d", 4.9, &DIAMETER_BOUNDS_MM).is_err());
         assert!(range_geometric_mean("m", 71.0, &MODULE_BOUNDS_MM).is_err());
     }

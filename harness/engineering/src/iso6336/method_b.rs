@@ -357,3 +357,189 @@ pub fn kv(input: &MethodBInput) -> Result<MethodB> {
         in_main_resonance: range == SpeedRange::MainResonance,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: f64, b: f64, tol: f64) {
+        assert!((a - b).abs() <= tol, "{a} vs {b} (tol {tol})");
+    }
+
+    const CASE: Material = Material::CaseHardenedOrNitrided {
+        sigma_hlim_n_per_mm2: 1500.0,
+    };
+    const THROUGH: Material = Material::ThroughHardened {
+        sigma_hlim_n_per_mm2: 700.0,
+    };
+
+    /// Spur 20/40 m 3 b 30 (geometry/stiffness tests): c′ 12.692575, cγα 18.739184, εγ 1.635186,
+    /// grade 6: fpb = 8.5·cos 20° = 7.987387, ffα = 8.5; KA·Ft/b = 200 N/mm; case-hardened.
+    fn spur(n1: f64) -> MethodBInput {
+        MethodBInput {
+            z1: 20,
+            pinion_speed_rpm: n1,
+            pitch_line_velocity_m_per_s: PI * 60.0 * n1 / 60_000.0,
+            reduced_mass_kg_per_mm: 9.5365419e-3,
+            single_stiffness_n_per_mm_um: 12.692575,
+            mesh_stiffness_n_per_mm_um: 18.739184,
+            line_load_n_per_mm: 200.0,
+            total_contact_ratio: 1.635186,
+            fpb_um: 7.987387,
+            ffa_um: 8.5,
+            material: CASE,
+            tip_relief_um: None,
+        }
+    }
+
+    #[test]
+    fn spur_intermediates() {
+        // m_red = (π/8)(59.25/56.381557)²·59.25² / (1/7.83e-6 + 1/(7.83e-6·2²))
+        //       = 0.392699·1.104346·3510.5625 / (127713.9 + 31928.5) = 1522.43/159642.4 = 9.53654e-3
+        let m = reduced_mass(59.25, 56.381557, 2.0, [7.83e-6; 2], [0.0; 2]).unwrap();
+        close(m, 9.53654e-3, 1e-8);
+        // nE1 = 30000/(π·20)·√(18.739184/9.5365419e-3) = 477.4648·44.32800 = 21165.15 min⁻¹
+        close(
+            resonance_speed_rpm(20, 18.739184, 9.5365419e-3).unwrap(),
+            21165.15,
+            0.05,
+        );
+        // Cay = (1500/97 − 18.45)²/18 + 1.5 = (15.463918 − 18.45)²/18 + 1.5 = 8.916686/18 + 1.5 = 1.995372
+        close(
+            running_in_tip_relief_cay_um(1500.0).unwrap(),
+            1.995372,
+            1e-6,
+        );
+        let r = kv(&spur(12_000.0)).unwrap();
+        // yp = 0.075·7.987387 = 0.599054; yf = 0.075·8.5 = 0.6375
+        close(r.running_in_yp_um, 0.599054, 1e-6);
+        close(r.running_in_yf_um, 0.6375, 1e-12);
+        // Bp = 12.692575·(7.987387 − 0.599054)/200 = 0.468885; Bf = 12.692575·7.8625/200 = 0.498977;
+        // Bk = |1 − 12.692575·1.995372/200| = 0.873368
+        close(r.bp, 0.468885, 1e-6);
+        close(r.bf, 0.498977, 1e-6);
+        close(r.bk, 0.873368, 1e-6);
+        // εγ ≤ 1.5…2.5: Cv7 = 0.125·sin(π(1.635186 − 2)) + 0.875 = 0.125·(−0.911163) + 0.875 = 0.761105
+        close(r.cv.cv7, 0.761105, 1e-6);
+        close(r.main_resonance_lower_limit, 0.85, 0.0);
+    }
+
+    #[test]
+    fn spur_each_range() {
+        // Kv(1.15) = 0.32·0.468885 + 0.34·0.498977 + 0.90·0.873368 + 1 = 2.105726
+        // Kv(1.5)  = 0.47·0.468885 + 0.47·0.498977 + 0.761105 = 1.216000
+        // 12000: N = 12000/21165.15 = 0.566970 → 1 + 0.566970·(0.150043 + 0.169652 + 0.200875)
+        //        = 1 + 0.566970·0.520570 = 1.295148
+        let r = kv(&spur(12_000.0)).unwrap();
+        assert_eq!(r.range, SpeedRange::Subcritical);
+        close(r.resonance_ratio, 0.566970, 1e-6);
+        close(r.kv, 1.295148, 1e-5);
+        // 20000: N = 0.944950 → main resonance, Kv = 2.105726
+        let r = kv(&spur(20_000.0)).unwrap();
+        assert_eq!(r.range, SpeedRange::MainResonance);
+        assert!(r.in_main_resonance);
+        close(r.kv, 2.105726, 1e-5);
+        // 27000: N = 1.275682 → 1.216000 + (2.105726 − 1.216000)(1.5 − 1.275682)/0.35 = 1.786233
+        let r = kv(&spur(27_000.0)).unwrap();
+        assert_eq!(r.range, SpeedRange::Intermediate);
+        close(r.kv, 1.786233, 1e-5);
+        // 35000: N = 1.653662 → supercritical, Kv = 1.216000
+        let r = kv(&spur(35_000.0)).unwrap();
+        assert_eq!(r.range, SpeedRange::Supercritical);
+        close(r.kv, 1.216000, 1e-5);
+    }
+
+    /// Helical 19/58 mn 4 β 15° (εγ = 2.360027 > 2): c′ 13.188710, cγα 18.492360, grade 7:
+    /// fpb = 13·cos 20.646896° = 12.165026, ffα = 15; through-hardened σHlim 700; Ca = 20 µm;
+    /// 300 N/mm; m_red = 2.0237115e-2 kg/mm (dm1 79.280990, db1 73.627407, u = 58/19).
+    #[test]
+    fn helical_worked_example() {
+        let m = reduced_mass(79.280990, 73.627407, 58.0 / 19.0, [7.83e-6; 2], [0.0; 2]);
+        close(m.unwrap(), 2.0237115e-2, 1e-8);
+        let input = |n1: f64| MethodBInput {
+            z1: 19,
+            pinion_speed_rpm: n1,
+            pitch_line_velocity_m_per_s: PI * 78.680990 * n1 / 60_000.0,
+            reduced_mass_kg_per_mm: 2.0237115e-2,
+            single_stiffness_n_per_mm_um: 13.188710,
+            mesh_stiffness_n_per_mm_um: 18.492360,
+            line_load_n_per_mm: 300.0,
+            total_contact_ratio: 2.360027,
+            fpb_um: 12.165026,
+            ffa_um: 15.0,
+            material: THROUGH,
+            tip_relief_um: Some(20.0),
+        };
+        let r = kv(&input(3000.0)).unwrap();
+        // εγ > 2: Cv2 = 0.57/2.060027 = 0.276695; Cv3 = 0.096/0.800027 = 0.119996;
+        // Cv4 = (0.57 − 0.118001)/0.920027 = 0.491288; Cv6 = 0.12/0.620027 = 0.193540;
+        // Cv7 = 0.125·sin(0.360027π) + 0.875 = 0.125·0.904864 + 0.875 = 0.988108
+        close(r.cv.cv2, 0.276695, 1e-6);
+        close(r.cv.cv3, 0.119996, 1e-6);
+        close(r.cv.cv4, 0.491288, 1e-6);
+        close(r.cv.cv6, 0.193540, 1e-6);
+        close(r.cv.cv7, 0.988108, 1e-6);
+        // v = 12.36 m/s > 10 → cap 6400/700 = 9.142857, not reached:
+        // yp = 160/700·12.165026 = 2.780577; yf = 160/700·15 = 3.428571
+        close(r.running_in_yp_um, 2.780577, 1e-6);
+        close(r.running_in_yf_um, 3.428571, 1e-6);
+        // Bp = 13.18871·9.384449/300 = 0.412563; Bf = 13.18871·11.571429/300 = 0.508707;
+        // Bk = |1 − 13.18871·20/300| = 0.120753
+        close(r.bp, 0.412563, 1e-6);
+        close(r.bf, 0.508707, 1e-6);
+        close(r.bk, 0.120753, 1e-6);
+        // nE1 = 30000/(19π)·√(18.49236/0.020237115) = 502.5945·30.22868 = 15192.86;
+        // N = 3000/15192.86 = 0.197461 → 1 + 0.197461(0.132020 + 0.140756 + 0.014490) = 1.056724
+        close(r.resonance_speed_rpm, 15192.86, 0.05);
+        assert_eq!(r.range, SpeedRange::Subcritical);
+        close(r.kv, 1.056724, 1e-5);
+        // 25000: N = 1.645509, Kv = 0.47·0.412563 + 0.193540·0.508707 + 0.988108 = 1.280468
+        let r = kv(&input(25_000.0)).unwrap();
+        assert_eq!(r.range, SpeedRange::Supercritical);
+        close(r.kv, 1.280468, 1e-5);
+    }
+
+    #[test]
+    fn running_in_limits_and_low_load_ns() {
+        // Through-hardened, σHlim 700, f = 50 µm: 160/700·50 = 11.43 µm uncapped at 4 m/s,
+        // 12800/700 = 18.29 (not binding) at 8 m/s, 6400/700 = 9.142857 above 10 m/s.
+        close(
+            running_in_allowance_um(THROUGH, 50.0, 4.0).unwrap(),
+            11.428571,
+            1e-6,
+        );
+        close(
+            running_in_allowance_um(THROUGH, 50.0, 8.0).unwrap(),
+            11.428571,
+            1e-6,
+        );
+        close(
+            running_in_allowance_um(THROUGH, 50.0, 20.0).unwrap(),
+            9.142857,
+            1e-6,
+        );
+        close(
+            running_in_allowance_um(THROUGH, 100.0, 8.0).unwrap(),
+            18.285714,
+            1e-6,
+        );
+        // Case-hardened: 0.075·50 = 3.75 → capped at 3 µm.
+        close(running_in_allowance_um(CASE, 50.0, 20.0).unwrap(), 3.0, 0.0);
+        // NS at 25 N/mm: 0.5 + 0.35·√0.25 = 0.675
+        close(main_resonance_lower_limit_ns(25.0).unwrap(), 0.675, 1e-12);
+    }
+
+    #[test]
+    fn validity() {
+        let mut i = spur(12_000.0);
+        i.total_contact_ratio = 1.0;
+        assert!(kv(&i).is_err());
+        let mut i = spur(12_000.0);
+        i.line_load_n_per_mm = 0.0;
+        assert!(kv(&i).is_err());
+        let mut i = spur(12_000.0);
+        i.pinion_speed_rpm = -1.0;
+        assert!(kv(&i).is_err());
+        assert!(reduced_mass(59.25, 56.38, 2.0, [7.83e-6; 2], [1.0, 0.0]).is_err());
+    }
+}

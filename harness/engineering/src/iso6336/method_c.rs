@@ -135,3 +135,55 @@ pub fn kv_beyond_validity(
         overlap_ratio,
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    fn close(a: f64, b: f64, tol: f64) {
+        assert!((a - b).abs() <= tol, "{a} vs {b} (tol {tol})");
+    }
+
+    #[test]
+    fn spur_worked_example() {
+        // Spur 20/40, d1 60, 3000 min⁻¹: v = π·60·3000/60000 = 9.424778 m/s;
+        // speed parameter = 20·9.424778/100·√(4/5) = 1.884956·0.894427 = 1.685956 m/s.
+        let v = PI * 60.0 * 3000.0 / 60_000.0;
+        close(speed_parameter_m_per_s(20, v, 2.0), 1.685956, 1e-6);
+        // Grade 6, 200 N/mm: Kv = 1 + (14.9/200 + 0.0193)·1.685956 = 1 + 0.0938·1.685956 = 1.158143
+        close(kv(6, 20, v, 2.0, 200.0, 0.0).unwrap().kv, 1.158143, 1e-6);
+        // 50 N/mm is raised to 100: 1 + (0.149 + 0.0193)·1.685956 = 1.283746
+        let r = kv(6, 20, v, 2.0, 50.0, 0.0).unwrap();
+        close(r.line_load_used_n_per_mm, 100.0, 0.0);
+        close(r.kv, 1.283746, 1e-6);
+    }
+
+    #[test]
+    fn helical_worked_example() {
+        // Helical 19/58, d1 78.680990, 1000 min⁻¹, grade 7, 300 N/mm, εβ = 0.823847:
+        // v = 4.119727; parameter = 19·4.119727/100·√(9.318560/10.318560) = 0.782748·0.950308 = 0.743853
+        let v = PI * 78.680990 * 1000.0 / 60_000.0;
+        let u = 58.0 / 19.0;
+        close(speed_parameter_m_per_s(19, v, u), 0.743853, 1e-6);
+        // Kvα = 1 + (26.8/300 + 0.0193)·0.743853 = 1.080807;
+        // Kvβ = 1 + (23.9/300 + 0.0087)·0.743853 = 1.065732;
+        // εβ < 1: Kv = 1.080807 − 0.823847·(1.080807 − 1.065732) = 1.068387
+        close(kv(7, 19, v, u, 300.0, 0.823847).unwrap().kv, 1.068387, 1e-6);
+        // εβ ≥ 1 uses the helical constants alone.
+        close(kv(7, 19, v, u, 300.0, 1.2).unwrap().kv, 1.065732, 1e-6);
+    }
+
+    #[test]
+    fn validity_is_enforced() {
+        // 20/40 at 20000 min⁻¹: v = 62.83 m/s → parameter 11.24 m/s ≥ 10.
+        let v = PI * 60.0 * 20_000.0 / 60_000.0;
+        let e = kv(6, 20, v, 2.0, 200.0, 0.0).unwrap_err();
+        assert!(matches!(e, Error::NotValid { .. }), "{e}");
+        assert!(e.to_string().contains("11.24"), "{e}");
+        let r = kv_beyond_validity(6, 20, v, 2.0, 200.0, 0.0).unwrap();
+        assert!(!r.within_validity);
+        assert!(kv(4, 20, 5.0, 2.0, 200.0, 0.0).is_err());
+        assert!(kv(12, 20, 5.0, 2.0, 200.0, 0.0).is_err());
+    }
+}

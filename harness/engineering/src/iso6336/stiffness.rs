@@ -152,3 +152,72 @@ pub fn mesh_stiffness_gamma_alpha(c_prime_n_per_mm_um: f64, eps_alpha: f64) -> R
 pub fn mesh_stiffness_gamma_beta(c_gamma_alpha_n_per_mm_um: f64) -> f64 {
     0.85 * c_gamma_alpha_n_per_mm_um
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::FaceWidth;
+
+    fn close(a: f64, b: f64, tol: f64) {
+        assert!((a - b).abs() <= tol, "{a} vs {b} (tol {tol})");
+    }
+
+    #[test]
+    fn spur_worked_example() {
+        let p = GearPair::new(20, 40, 3.0, 20.0, FaceWidth::Same(30.0)).unwrap();
+        let g = p.geometry().unwrap();
+        let s = single_stiffness(&p, &g, 200.0).unwrap();
+        // q′ = 0.04723 + 0.15551/20 + 0.25791/40 = 0.04723 + 0.0077755 + 0.00644775 = 0.06145325
+        close(s.q_prime_mm_um_per_n, 0.06145325, 1e-12);
+        // c′th = 1/0.06145325 = 16.272532
+        close(s.c_th_n_per_mm_um, 16.272532, 1e-6);
+        // CB = [1 + 0.5(1.2 − 1.25)]·[1 − 0.02(20 − 20)] = 0.975
+        close(s.c_b, 0.975, 1e-12);
+        // c′ = 16.272532·0.8·1·0.975·1 = 12.692575 (200 N/mm: no low-load factor)
+        close(s.low_load_factor, 1.0, 0.0);
+        close(s.c_prime_n_per_mm_um, 12.692575, 1e-6);
+        // cγα = 12.692575·(0.75·1.635186 + 0.25) = 12.692575·1.476390 = 18.739184
+        let cg = mesh_stiffness_gamma_alpha(s.c_prime_n_per_mm_um, g.contact_ratio_transverse);
+        close(cg.unwrap(), 18.739184, 1e-5);
+        // cγβ = 0.85·18.739184 = 15.928307
+        close(mesh_stiffness_gamma_beta(18.739184), 15.928306, 1e-6);
+        // At 50 N/mm: c′ × (50/100)^0.25 = 12.692575·0.840896 = 10.673138
+        let s50 = single_stiffness(&p, &g, 50.0).unwrap();
+        close(s50.c_prime_n_per_mm_um, 10.673138, 1e-5);
+    }
+
+    #[test]
+    fn helical_worked_example() {
+        let p = GearPair::new(19, 58, 4.0, 20.0, FaceWidth::Same(40.0))
+            .unwrap()
+            .with_helix_angle_deg(15.0)
+            .unwrap()
+            .with_profile_shift(0.2, -0.1)
+            .unwrap();
+        let g = p.geometry().unwrap();
+        let s = single_stiffness(&p, &g, 300.0).unwrap();
+        // zn = 20.906918, 63.821119 (geometry test). Terms of q′:
+        // 0.04723 + 0.0074382 + 0.0040411 − 0.00127 − 0.0011148 + 0.000193 + 0.0003790
+        //   + 0.0002116 + 0.0000182 = 0.0571263
+        close(s.q_prime_mm_um_per_n, 0.0571263, 1e-7);
+        // c′ = (1/0.0571263)·0.8·0.975·cos 15° = 17.505073·0.78·0.9659258 = 13.188710
+        close(s.c_prime_n_per_mm_um, 13.188710, 2e-5);
+        // cγα = 13.188710·(0.75·1.536181 + 0.25) = 13.188710·1.402136 = 18.492360
+        let cg = mesh_stiffness_gamma_alpha(s.c_prime_n_per_mm_um, g.contact_ratio_transverse);
+        close(cg.unwrap(), 18.492360, 3e-5);
+    }
+
+    #[test]
+    fn factors_and_validity() {
+        // 25° rack, hfP = 1.25 mn: CB = 0.975·[1 − 0.02(20 − 25)] = 0.975·1.1 = 1.0725
+        close(basic_rack_factor_cb(1.25, 25.0).unwrap(), 1.0725, 1e-12);
+        // bs/b = 0.5, sR = 3mn: CR = 1 + ln 0.5/(5·e^0.6) = 1 − 0.693147/9.110594 = 0.923918
+        close(gear_blank_factor_cr(0.5, 6.0, 2.0).unwrap(), 0.923918, 1e-6);
+        // bs/b clamped at 0.2: 1 + ln 0.2/(5e^0.6) = 1 − 1.609438/9.110594 = 0.823344
+        close(gear_blank_factor_cr(0.1, 6.0, 2.0).unwrap(), 0.823344, 1e-6);
+        assert!(gear_blank_factor_cr(0.5, 1.0, 2.0).is_err());
+        assert!(minimum_flexibility_q_prime(20.0, 40.0, 1.5, 0.8).is_err());
+        assert!(mesh_stiffness_gamma_alpha(12.0, 1.15).is_err());
+        assert!(low_load_factor(0.0).is_err());
+    }
+}
