@@ -1,1 +1,31 @@
-//! gearkv library.
+//! gearkv: steps GearMesh.fmu (or any FMU with its variable names) against a drivetrain and
+//! extracts the dynamic factor Kv.
+
+pub mod package;
+
+use std::path::{Path, PathBuf};
+
+/// Errors of the harness.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    #[error("{path}: {source}")]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("building the FMU: {0}")]
+    Build(String),
+    #[error(transparent)]
+    ModelDescription(#[from] model_description::Error),
+    #[error("writing the FMU archive: {0}")]
+    Zip(#[from] zip::result::ZipError),
+    #[error(transparent)]
+    Fmi(#[from] fmi2_import::Error),
+}
+
+impl Error {
+    pub fn io(path: &Path, source: std::io::Error) -> Self {
+        Self::Io { path: path.to_path_buf(), source }
+    }
+}

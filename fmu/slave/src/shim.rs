@@ -497,7 +497,8 @@ pub type Int = c_int;
 #[macro_export]
 macro_rules! __export_fmi2_impl {
     ($m:ty) => {
-        mod __fmi2_exports {
+        #[doc(hidden)]
+        pub mod __fmi2_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
             use super::*;
             use $crate::ffi::*;

@@ -1,0 +1,293 @@
+//! Sub-stepping inside one communication step: classical RK4 on a step no larger than a
+//! fraction of the mesh period and of the mesh's natural period, with the backlash contact
+//! transitions located (Illinois regula falsi on the step fraction) so that each RK4 step
+//! sees a smooth right-hand side and the scheme keeps its fourth order across the kinks.
+
+use crate::model::{Contact, Mesh};
+use std::f64::consts::PI;
+
+/// Torques (N·m) at time t (s), for the step being taken.
+pub trait Inputs {
+    fn torques(&self, t: f64) -> (f64, f64);
+}
+
+impl<F: Fn(f64) -> (f64, f64)> Inputs for F {
+    fn torques(&self, t: f64) -> (f64, f64) {
+        self(t)
+    }
+}
+
+/// What happened within one communication step.
+#[derive(Debug, Clone, Copy)]
+pub struct StepStats {
+    /// N
+    pub force_max: f64,
+    /// N
+    pub force_min: f64,
+    /// ∫F dt over the step, N·s.
+    pub force_integral: f64,
+    /// m
+    pub dte_max: f64,
+    /// m
+    pub dte_min: f64,
+    /// s
+    pub time_separated: f64,
+    /// s
+    pub time_back: f64,
+    pub contact_losses: u32,
+    pub back_impacts: u32,
+    pub substeps: u64,
+    /// The last three force samples (t, F, region) for locating peaks between them.
+    window: [(f64, f64, Contact); 3],
+    filled: usize,
+}
+
+impl StepStats {
+    /// Statistics seeded with the state at the start of the step.
+    pub fn start(t: f64, force: f64, dte: f64, region: Contact) -> Self {
+        Self {
+            force_max: force,
+            force_min: force,
+            force_integral: 0.0,
+            dte_max: dte,
+            dte_min: dte,
+            time_separated: 0.0,
+            time_back: 0.0,
+            contact_losses: 0,
+            back_impacts: 0,
+            substeps: 0,
+            window: [(t, force, region); 3],
+            filled: 1,
+        }
+    }
+
+    fn sample(&mut self, t: f64, force: f64, dte: f64, region: Contact) {
+        let (t_prev, f_prev, _) = self.window[2];
+        self.force_integral += 0.5 * (force + f_prev) * (t - t_prev);
+        self.force_max = self.force_max.max(force);
+        self.force_min = self.force_min.min(force);
+        self.dte_max = self.dte_max.max(dte);
+        self.dte_min = self.dte_min.min(dte);
+        self.window = [self.window[1], self.window[2], (t, force, region)];
+        self.filled = (self.filled + 1).min(3);
+        if self.filled == 3 {
+            self.refine_peak();
+        }
+    }
+
+    /// A peak between samples: the vertex of the parabola through the last three samples
+    /// when the middle one is a local extremum and all three share a smooth region.
+    fn refine_peak(&mut self) {
+        let [(t0, f0, r0), (t1, f1, r1), (t2, f2, r2)] = self.window;
+        if r0 != r1 || r1 != r2 || t1 <= t0 || t2 <= t1 {
+            return;
+        }
+        let is_max = f1 >= f0 && f1 >= f2;
+        let is_min = f1 <= f0 && f1 <= f2;
+        if !(is_max || is_min) {
+            return;
+        }
+        // Divided differences of the interpolating parabola.
+        let d01 = (f1 - f0) / (t1 - t0);
+        let d12 = (f2 - f1) / (t2 - t1);
+        let a = (d12 - d01) / (t2 - t0);
+        if a == 0.0 {
+            return;
+        }
+        let b = d01 - a * (t0 + t1);
+        let tv = -b / (2.0 * a);
+        if !(t0..=t2).contains(&tv) {
+            return;
+        }
+        let fv = f0 + d01 * (tv - t0) + a * (tv - t0) * (tv - t1);
+        if is_max {
+            self.force_max = self.force_max.max(fv);
+        } else {
+            self.force_min = self.force_min.min(fv);
+        }
+    }
+
+    /// Time-averaged force over a step of `h` s, N.
+    pub fn force_mean(&self, h: f64) -> f64 {
+        self.force_integral / h
+    }
+}
+
+fn add(y: &[f64; 4], k: &[f64; 4], s: f64) -> [f64; 4] {
+    [y[0] + s * k[0], y[1] + s * k[1], y[2] + s * k[2], y[3] + s * k[3]]
+}
+
+/// One classical RK4 step of `h` s from (t, y) with the law of `region`.
+pub fn rk4(mesh: &Mesh, inputs: &impl Inputs, t: f64, y: &[f64; 4], h: f64, region: Contact) -> [f64; 4] {
+    let f = |t: f64, y: &[f64; 4]| {
+        let (tau1, tau2) = inputs.torques(t);
+        mesh.rhs(y, region, tau1, tau2)
+    };
+    let k1 = f(t, y);
+    let k2 = f(t + 0.5 * h, &add(y, &k1, 0.5 * h));
+    let k3 = f(t + 0.5 * h, &add(y, &k2, 0.5 * h));
+    let k4 = f(t + h, &add(y, &k3, h));
+    let mut out = *y;
+    for i in 0..4 {
+        out[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+    out
+}
+
+/// The largest internal step at pinion speed `w1` (rad/s), s.
+pub fn max_substep(mesh: &Mesh, w1: f64) -> f64 {
+    let p = mesh.p;
+    let natural = p.step_fraction_natural * 2.0 * PI / p.natural_rate_max();
+    // Heavy damping is a faster rate than the natural frequency: keep RK4 well inside its
+    // stability region for it too.
+    let damping_rate = p.damping / p.equivalent_mass;
+    let damped = if damping_rate > 0.0 { 0.5 / damping_rate } else { f64::INFINITY };
+    let mesh_rate = f64::from(p.excitation.z1) * w1.abs();
+    let mesh_period = if mesh_rate > 0.0 { p.step_fraction_mesh * 2.0 * PI / mesh_rate } else { f64::INFINITY };
+    natural.min(damped).min(mesh_period)
+}
+
+/// Most transitions located within one internal step before it is accepted as it is.
+const MAX_EVENTS_PER_SUBSTEP: usize = 16;
+
+/// Integrates from `t` over `h` s, updating `y`, `region` and `stats`. Errors on a state that
+/// becomes non-finite or a step that would need more than `max_substeps` internal steps.
+pub fn advance(
+    mesh: &Mesh,
+    inputs: &impl Inputs,
+    t: f64,
+    h: f64,
+    y: &mut [f64; 4],
+    region: &mut Contact,
+    stats: &mut StepStats,
+) -> Result<(), String> {
+    let p = mesh.p;
+    let estimate = (h / max_substep(mesh, y[1])).ceil();
+    if estimate > p.max_substeps as f64 {
+        return Err(format!(
+            "communication step {h} s needs about {estimate:.0} internal steps, more than max_substeps = {}: use a shorter communication step or raise max_substeps",
+            p.max_substeps
+        ));
+    }
+    let t_end = t + h;
+    let mut now = t;
+    while now < t_end {
+        let remaining = t_end - now;
+        let n = (remaining / max_substep(mesh, y[1])).ceil().max(1.0);
+        let dt = if n <= 1.0 { remaining } else { remaining / n };
+        substep(mesh, inputs, now, dt, y, region, stats);
+        now = if n <= 1.0 { t_end } else { now + dt };
+        stats.substeps += 1;
+        if stats.substeps > p.max_substeps {
+            return Err(format!("more than max_substeps = {} internal steps in one communication step", p.max_substeps));
+        }
+        if !y.iter().all(|v| v.is_finite()) {
+            return Err(format!(
+                "the state became non-finite at t = {now} s (phi1 = {}, w1 = {}, q = {}, dq/dt = {}): a parameter or input is extreme or the internal step too coarse",
+                y[0], y[1], y[2], y[3]
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// One internal step of `dt` s, split at every contact transition inside it.
+fn substep(mesh: &Mesh, inputs: &impl Inputs, t: f64, dt: f64, y: &mut [f64; 4], region: &mut Contact, stats: &mut StepStats) {
+    let locate = mesh.p.backlash_half > 0.0;
+    let mut now = t;
+    let mut left = dt;
+    for _ in 0..MAX_EVENTS_PER_SUBSTEP {
+        let trial = rk4(mesh, inputs, now, y, left, *region);
+        let x_trial = mesh.state(&trial, *region).x;
+        let target = mesh.classify(x_trial);
+        if target == *region || !locate {
+            // Without backlash the laws of the regions coincide (no kink to locate).
+            account(stats, *region, left);
+            *y = trial;
+            now += left;
+            *region = target;
+            record(mesh, stats, now, y, *region);
+            return;
+        }
+        let (level, entered) = mesh.boundary(*region, target);
+        let g0 = mesh.state(y, *region).x - level;
+        let g1 = x_trial - level;
+        let theta = illinois(g0, g1, |th| mesh.state(&rk4(mesh, inputs, now, y, th * left, *region), *region).x - level);
+        let step = theta * left;
+        *y = rk4(mesh, inputs, now, y, step, *region);
+        account(stats, *region, step);
+        now += step;
+        left -= step;
+        record(mesh, stats, now, y, *region);
+        match (*region, entered) {
+            (Contact::Drive, Contact::Separated) => stats.contact_losses += 1,
+            (Contact::Separated, Contact::Back) => stats.back_impacts += 1,
+            _ => {}
+        }
+        *region = entered;
+        record(mesh, stats, now, y, *region);
+        if left <= 1e-15 * dt {
+            return;
+        }
+    }
+    // Chattering: accept the rest of the step as it comes.
+    let trial = rk4(mesh, inputs, now, y, left, *region);
+    account(stats, *region, left);
+    *y = trial;
+    *region = mesh.classify(mesh.state(y, *region).x);
+    record(mesh, stats, now + left, y, *region);
+}
+
+fn account(stats: &mut StepStats, region: Contact, dt: f64) {
+    match region {
+        Contact::Separated => stats.time_separated += dt,
+        Contact::Back => stats.time_back += dt,
+        Contact::Drive => {}
+    }
+}
+
+fn record(mesh: &Mesh, stats: &mut StepStats, t: f64, y: &[f64; 4], region: Contact) {
+    let m = mesh.state(y, region);
+    stats.sample(t, m.force, m.x, region);
+}
+
+/// The root in (0, 1] of a function with `g(0) = g0`, `g(1) = g1` of opposite signs, by the
+/// Illinois variant of regula falsi; returns the end of the bracket on the old side's far
+/// edge, so that the state at the returned fraction has crossed (or sits on) the boundary.
+fn illinois(g0: f64, g1: f64, g: impl Fn(f64) -> f64) -> f64 {
+    let (mut a, mut ga, mut b, mut gb) = (0.0, g0, 1.0, g1);
+    if ga == 0.0 {
+        return 0.0;
+    }
+    if ga.signum() == gb.signum() {
+        // The region changed without a sign change (a graze inside the step): take it at the end.
+        return 1.0;
+    }
+    let mut side = 0i8;
+    for _ in 0..60 {
+        let c = (a * gb - b * ga) / (gb - ga);
+        let gc = g(c);
+        if gc == 0.0 || (b - a) < 1e-12 {
+            return c;
+        }
+        if gc.signum() == gb.signum() {
+            b = c;
+            gb = gc;
+            if side == 1 {
+                ga *= 0.5;
+            }
+            side = 1;
+        } else {
+            a = c;
+            ga = gc;
+            if side == -1 {
+                gb *= 0.5;
+            }
+            side = -1;
+        }
+        if gc.abs() < 1e-15 {
+            return b;
+        }
+    }
+    b
+}

@@ -1,0 +1,99 @@
+//! The mesh force with backlash, and the equations of motion.
+
+use serde::{Deserialize, Serialize};
+
+use super::excitation::TeValue;
+use super::Params;
+
+/// Which flanks touch.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Contact {
+    /// x > b: drive flanks in contact.
+    Drive,
+    /// |x| ≤ b: teeth separated inside the backlash.
+    Separated,
+    /// x < −b: back flanks in contact.
+    Back,
+}
+
+impl Contact {
+    /// The FMU's `contact_state` code.
+    pub fn code(self) -> i32 {
+        match self {
+            Contact::Drive => 1,
+            Contact::Separated => 0,
+            Contact::Back => -1,
+        }
+    }
+}
+
+/// Everything about the mesh at one state.
+#[derive(Debug, Clone, Copy)]
+pub struct MeshState {
+    /// Mesh stiffness k(ψ), N/m.
+    pub k: f64,
+    pub te: TeValue,
+    /// Dynamic TE x, m.
+    pub x: f64,
+    /// dx/dt, m/s.
+    pub x_rate: f64,
+    /// Mesh force F, N.
+    pub force: f64,
+}
+
+/// The mesh as a piecewise-smooth system: in each [`Contact`] region its right-hand side is
+/// smooth (and extended smoothly beyond the region), so that the integrator can step a whole
+/// region with full order and locate the crossings.
+pub struct Mesh<'a> {
+    pub p: &'a Params,
+}
+
+impl Mesh<'_> {
+    /// The region the state lies in.
+    pub fn classify(&self, x: f64) -> Contact {
+        let b = self.p.backlash_half;
+        if x > b {
+            Contact::Drive
+        } else if x < -b {
+            Contact::Back
+        } else {
+            Contact::Separated
+        }
+    }
+
+    /// The mesh at state `y` evaluated with the law of region `region`.
+    pub fn state(&self, y: &[f64; 4], region: Contact) -> MeshState {
+        let (k, te) = self.p.excitation.at(y[0]);
+        let x = y[2] - te.e;
+        let x_rate = y[3] - te.de * y[1];
+        let b = self.p.backlash_half;
+        let (elastic, damped) = match region {
+            Contact::Drive => (k * (x - b), true),
+            Contact::Back => (k * (x + b), true),
+            Contact::Separated => (0.0, self.p.damping_in_backlash),
+        };
+        let force = elastic + if damped { self.p.damping * x_rate } else { 0.0 };
+        MeshState { k, te, x, x_rate, force }
+    }
+
+    /// dy/dt under torques `tau1` (driving) and `tau2` (load), N·m.
+    pub fn rhs(&self, y: &[f64; 4], region: Contact, tau1: f64, tau2: f64) -> [f64; 4] {
+        let p = self.p;
+        let f = self.state(y, region).force;
+        let a1 = (tau1 - p.rb1 * f) / p.j1;
+        let a2 = (p.rb2 * f - tau2) / p.j2;
+        [y[1], a1, y[3], p.rb1 * a1 - p.rb2 * a2]
+    }
+
+    /// The function whose zero is the boundary crossed when leaving `from` towards `to`, and
+    /// the region entered there.
+    pub fn boundary(&self, from: Contact, to: Contact) -> (f64, Contact) {
+        let b = self.p.backlash_half;
+        match (from, to) {
+            (Contact::Drive, _) => (b, Contact::Separated),
+            (Contact::Back, _) => (-b, Contact::Separated),
+            (Contact::Separated, Contact::Drive) => (b, Contact::Drive),
+            (Contact::Separated, _) => (-b, Contact::Back),
+        }
+    }
+}
