@@ -1,0 +1,176 @@
+//! Opening archives: the error for each way an FMU file can be broken, and clean-up.
+
+mod common;
+
+use common::{compile_so, dummy_fmu, zip_fmu, DUMMY_MD};
+use fmi2_import::{Error, Fmu};
+
+#[test]
+fn missing_file() {
+    let err = Fmu::open("/nonexistent/Missing.fmu").unwrap_err();
+    assert!(matches!(err, Error::Io { .. }), "{err:?}");
+    assert!(err.to_string().contains("/nonexistent/Missing.fmu"), "{err}");
+}
+
+#[test]
+fn not_a_zip() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("Text.fmu");
+    std::fs::write(&path, "this is not a zip archive").unwrap();
+    let err = Fmu::open(&path).unwrap_err();
+    assert!(matches!(err, Error::NotZip { .. }), "{err:?}");
+    let msg = err.to_string();
+    assert!(msg.contains("Text.fmu") && msg.contains("not a zip"), "{msg}");
+}
+
+#[test]
+fn zip_without_model_description() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = zip_fmu(dir.path(), "Empty.fmu", &[("documentation/index.html", b"<html/>")]);
+    let err = Fmu::open(&path).unwrap_err();
+    assert!(matches!(err, Error::NoModelDescription { .. }), "{err:?}");
+    let msg = err.to_string();
+    assert!(msg.contains("Empty.fmu") && msg.contains("modelDescription.xml"), "{msg}");
+}
+
+#[test]
+fn xml_error_names_archive_and_position() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = zip_fmu(
+        dir.path(),
+        "Bad.fmu",
+        &[("modelDescription.xml", b"<fmiModelDescription fmiVersion=\"2.0\">\n<a></b>")],
+    );
+    let err = Fmu::open(&path).unwrap_err();
+    let msg = err.to_string();
+    assert!(matches!(err, Error::Xml { line: 2, .. }), "{err:?}");
+    assert!(msg.contains("Bad.fmu: modelDescription.xml"), "{msg}");
+}
+
+#[test]
+fn fmi3_archive_is_rejected() {
+    let dir = tempfile::tempdir().unwrap();
+    let md = br#"<fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="t"><CoSimulation modelIdentifier="M"/></fmiModelDescription>"#;
+    let path = zip_fmu(dir.path(), "Three.fmu", &[("modelDescription.xml", md)]);
+    let err = Fmu::open(&path).unwrap_err();
+    assert!(matches!(&err, Error::UnsupportedVersion { found, .. } if found == "3.0"), "{err:?}");
+    assert!(err.to_string().contains("Three.fmu"), "{err}");
+}
+
+#[test]
+fn no_binary_for_this_platform_lists_binaries() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = zip_fmu(
+        dir.path(),
+        "Windows.fmu",
+        &[
+            ("modelDescription.xml", DUMMY_MD.as_bytes()),
+            ("binaries/win64/Dummy.dll", b"MZ"),
+            ("binaries/linux64/libDummy.so", b"\x7fELF"),
+        ],
+    );
+    let err = Fmu::open(&path).unwrap_err();
+    match &err {
+        Error::NoBinary { expected, available, .. } => {
+            assert_eq!(expected, "binaries/linux64/Dummy.so");
+            assert_eq!(available, &["linux64/libDummy.so", "win64/Dummy.dll"]);
+        }
+        other => panic!("expected NoBinary, got {other:?}"),
+    }
+    let msg = err.to_string();
+    assert!(msg.contains("Windows.fmu") && msg.contains("win64/Dummy.dll"), "{msg}");
+
+    let path = zip_fmu(dir.path(), "NoBinaries.fmu", &[("modelDescription.xml", DUMMY_MD.as_bytes())]);
+    let msg = Fmu::open(&path).unwrap_err().to_string();
+    assert!(msg.contains("binaries/ holds nothing"), "{msg}");
+}
+
+#[test]
+fn binary_that_is_not_a_library() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = zip_fmu(
+        dir.path(),
+        "Garbage.fmu",
+        &[
+            ("modelDescription.xml", DUMMY_MD.as_bytes()),
+            ("binaries/linux64/Dummy.so", b"not an ELF file"),
+        ],
+    );
+    let err = Fmu::open(&path).unwrap_err();
+    assert!(matches!(err, Error::Load { .. }), "{err:?}");
+    assert!(err.to_string().contains("Dummy.so"), "{err}");
+}
+
+#[test]
+fn missing_symbol_is_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let so = dir.path().join("Partial.so");
+    compile_so(
+        "const char *fmi2GetTypesPlatform(void) { return \"default\"; }\n\
+         const char *fmi2GetVersion(void) { return \"2.0\"; }\n",
+        &so,
+    );
+    let path = zip_fmu(
+        dir.path(),
+        "Partial.fmu",
+        &[
+            ("modelDescription.xml", DUMMY_MD.as_bytes()),
+            ("binaries/linux64/Dummy.so", &std::fs::read(&so).unwrap()),
+        ],
+    );
+    let err = Fmu::open(&path).unwrap_err();
+    assert!(
+        matches!(err, Error::MissingSymbol { symbol: "fmi2SetDebugLogging", .. }),
+        "{err:?}"
+    );
+    let msg = err.to_string();
+    assert!(msg.contains("fmi2SetDebugLogging") && msg.contains("Dummy.so"), "{msg}");
+}
+
+#[test]
+fn system_library_lacks_fmi_symbols() {
+    // Any real shared library without FMI functions: libc's, found through the test binary's maps.
+    let maps = std::fs::read_to_string("/proc/self/maps").unwrap();
+    let libc = maps
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(5))
+        .find(|p| p.contains("/libc.so") || p.contains("/libc-"))
+        .expect("libc in /proc/self/maps");
+    let dir = tempfile::tempdir().unwrap();
+    let path = zip_fmu(
+        dir.path(),
+        "Libc.fmu",
+        &[
+            ("modelDescription.xml", DUMMY_MD.as_bytes()),
+            ("binaries/linux64/Dummy.so", &std::fs::read(libc).unwrap()),
+        ],
+    );
+    let err = Fmu::open(&path).unwrap_err();
+    assert!(
+        matches!(err, Error::MissingSymbol { symbol: "fmi2GetTypesPlatform", .. }),
+        "{err:?}"
+    );
+}
+
+#[test]
+fn open_unpacks_and_cleans_up() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dummy_fmu(dir.path());
+    let fmu = Fmu::open(&path).unwrap();
+    let unpacked = fmu.unpacked_dir().to_path_buf();
+    assert!(unpacked.join("resources/data.txt").is_file());
+    assert!(fmu.library_path().ends_with("binaries/linux64/Dummy.so"));
+    assert!(fmu.resource_location().starts_with("file:///"));
+    assert!(fmu.resource_location().ends_with("/resources/"));
+    assert_eq!(fmu.types_platform(), "default");
+    assert_eq!(fmu.model_description().model_name, "Dummy");
+
+    // The directory lives as long as any instance does, not just the Fmu.
+    let inst = fmu.instantiate("keeps-alive", false).unwrap();
+    let clone = fmu.clone();
+    drop(fmu);
+    drop(clone);
+    assert!(unpacked.is_dir(), "an instance is still alive");
+    drop(inst);
+    assert!(!unpacked.exists(), "{} should be deleted", unpacked.display());
+}
