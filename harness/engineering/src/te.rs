@@ -9,18 +9,22 @@
 //! * **Profile form deviation ffα** of each gear: the same form error on every tooth, so it
 //!   repeats every mesh. Each gear contributes a first mesh harmonic of amplitude ffα/2 (peak to
 //!   peak ffα); the two gears' phases are unknown, so they combine root-sum-square:
-//!   te_cos[1] += ½·√(ffα1² + ffα2²).
+//!   te_cos\[1\] += ½·√(ffα1² + ffα2²).
 //! * **Base pitch deviation fpb** (the larger of the two gears, fpb = fpt·cos αt): with unequal
 //!   base pitches the TE drifts linearly while one pair carries the load and jumps by fpb when
 //!   the next pair takes over. Model: a sawtooth of peak-to-peak fpb per mesh cycle,
 //!   e(ψ) = fpb·(ψ/2π − ½) on [0, 2π), jumping at ψ = 0 (the start of double contact in
-//!   [`crate::stiffness`]'s phase convention), i.e. te_sin[n] += −fpb/(π·n), truncated at N.
+//!   [`crate::stiffness`]'s phase convention), i.e. te_sin\[n\] += −fpb/(π·n), truncated at N.
 //! * **Runout Fr** of each gear: an eccentricity Fr/2; the component of a rotating offset along
 //!   the line of action has the full eccentricity as amplitude, so runout_i_amplitude = Fr_i/2
 //!   once per revolution of gear i, with a phase the caller chooses (default 0).
 //! * **Explicit errors** instead of, or on top of, the grade: mesh-order harmonics of a measured
 //!   profile error ([`TeExcitation::add_profile_harmonic`]) and measured pinion pitch
 //!   deviations ([`TeExcitation::set_pitch_deviations`]).
+//!
+//! The sawtooth's harmonics fall only as 1/n, so its second derivative (which the FMU's
+//! m_e·ë forcing sees) grows with every harmonic kept: a grade-derived TE is better used with
+//! few harmonics (say 4…8) unless the impact at the change-over is what is being studied.
 //!
 //! The static TE here is unloaded geometry; tip relief belongs to [`crate::stiffness`] (its
 //! effect is in k(ψ) at the nominal load) and is not added here.
@@ -227,7 +231,7 @@ impl TeExcitation {
         Ok(())
     }
 
-    /// Mesh-periodic part Σ te_cos[n]·cos nψ + te_sin[n]·sin nψ at mesh phase ψ, m.
+    /// Mesh-periodic part Σ te_cos\[n\]·cos nψ + te_sin\[n\]·sin nψ at mesh phase ψ, m.
     pub fn mesh_te_m(&self, psi_rad: f64) -> f64 {
         crate::stiffness::fourier_eval(0.0, &self.te_cos_m, &self.te_sin_m, psi_rad)
     }

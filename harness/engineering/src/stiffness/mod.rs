@@ -27,7 +27,7 @@
 //!   The relief's effect is thus wholly in k(ψ) at that load: do not add it to the TE too.
 //!   Without relief the result does not depend on the load.
 //! * **Fourier series** ([`mesh_stiffness_fourier`]): least squares on uniform samples of ψ
-//!   (= the discrete Fourier projection), k(ψ) = k_mean + Σ k_cos[n]·cos nψ + k_sin[n]·sin nψ, N/m.
+//!   (= the discrete Fourier projection), k(ψ) = k_mean + Σ k_cos\[n\]·cos nψ + k_sin\[n\]·sin nψ, N/m.
 //!
 //! # Compared with ISO 6336-1
 //! The mean mesh stiffness is expected within about ±25 % of ISO 6336's cγα·b (tests check
@@ -37,6 +37,22 @@
 //! double-contact zone is 1.75× as stiff; the energy method's single-pair stiffness instead falls
 //! towards both ends of the path (tip loads bend the tooth most), has no empirical correction,
 //! uses a beam rather than a plane-elastic tooth, and its Hertzian term is load independent.
+//! Results (steel, ρf* = 0.38, no relief): aviation pair No. 3 (20/26, m 1.5 mm, 25°, b 3 mm)
+//! k_mean = 5.31·10⁷ N/m vs cγα·b = 5.25·10⁷ N/m (ratio 1.01), peak to peak 3.1·10⁷ N/m;
+//! 30/70, m 3 mm, 20°, b 50 mm: 9.85·10⁸ vs 10.8·10⁸ N/m (ratio 0.92), peak to peak 5.1·10⁸ N/m.
+//! The 32-harmonic fit leaves an RMS residual of ~3 % of the mean without relief (Gibbs ripple
+//! at the single/double-contact jumps) and ~0.1 % with a relief deeper than the deflection.
+//!
+//! # Validity
+//! Spur, external, rack-generated teeth without undercut (rejected, with the smallest tooth
+//! number that avoids it) and without interference below the form circle; εα ≥ 1. Sainsot's
+//! polynomials were fitted for θf 0.01…0.12 rad and rf/r_bore 1.4…7: a bore outside the latter
+//! is rejected, while θf above 0.12 (pinions below about 25 teeth) is extrapolated.
+//!
+//! # For plotting (`gearkv stiffness`)
+//! [`single_pair_curve`] gives one pair along the path of contact with every compliance term;
+//! [`mesh_stiffness_curve`] (or [`FourierStiffness::curve`]) gives each pair's share and the
+//! total over one mesh cycle; [`FourierStiffness::eval`] the fitted series.
 //!
 //! Units: inputs as the crate's convention (mm, µm, N, MPa = N/mm²), outputs SI (m, N/m).
 
