@@ -77,7 +77,10 @@ pub enum Error {
         suggestion: Option<String>,
     },
     /// `fmi2Instantiate` returned NULL (a GUID mismatch, a missing resource, ...).
-    #[error("fmi2Instantiate of {model} as \"{instance}\" (GUID {guid}) returned NULL{}", fmt_records(log))]
+    #[error(
+        "fmi2Instantiate of {model} as \"{instance}\" (GUID {guid}) returned NULL{}",
+        fmt_records(log)
+    )]
     Instantiate {
         model: String,
         instance: String,
@@ -88,7 +91,10 @@ pub enum Error {
     #[error("{model} declares canBeInstantiatedOnlyOncePerProcess and an instance is alive")]
     OnlyOneInstance { model: String },
     /// An FMI function returned something other than fmi2OK.
-    #[error("{instance}: {function} returned {status} at t={time}{}", fmt_records(log))]
+    #[error(
+        "{instance}: {function} returned {status} at t={time}{}",
+        fmt_records(log)
+    )]
     Call {
         instance: String,
         function: &'static str,

@@ -26,14 +26,8 @@ pub const FMI2_TERMINATED: c_int = 3;
 
 /// `fmi2CallbackLogger`. Stable Rust can name a C-variadic function type but not define one,
 /// hence the definition in csrc/logger.c.
-pub type Logger = unsafe extern "C" fn(
-    ComponentEnvironment,
-    Fmi2String,
-    Fmi2Status,
-    Fmi2String,
-    Fmi2String,
-    ...
-);
+pub type Logger =
+    unsafe extern "C" fn(ComponentEnvironment, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, ...);
 
 #[repr(C)]
 pub struct CallbackFunctions {
@@ -72,7 +66,8 @@ type Instantiate = unsafe extern "C" fn(
 type SetupExperiment =
     unsafe extern "C" fn(Component, Fmi2Boolean, f64, f64, Fmi2Boolean, f64) -> Fmi2Status;
 type ComponentOnly = unsafe extern "C" fn(Component) -> Fmi2Status;
-type GetValues<T> = unsafe extern "C" fn(Component, *const ValueReference, usize, *mut T) -> Fmi2Status;
+type GetValues<T> =
+    unsafe extern "C" fn(Component, *const ValueReference, usize, *mut T) -> Fmi2Status;
 type SetValues<T> =
     unsafe extern "C" fn(Component, *const ValueReference, usize, *const T) -> Fmi2Status;
 type Derivatives<T> = unsafe extern "C" fn(

@@ -73,7 +73,12 @@ impl Drop for FmuState {
 /// any status other than fmi2OK into [`Error::Call`], which names the function, the
 /// communication time and what the FMU logged during the call.
 ///
-/// Dropping calls `fmi2Terminate` if the instance is initialized and then `fmi2FreeInstance`.
+/// Dropping calls `fmi2Terminate` if the instance is initialized and then `fmi2FreeInstance`
+/// (neither after fmi2Fatal, and no fmi2Terminate after fmi2Error, as FMI 2.0's state machine
+/// demands).
+///
+/// `Send` but not `Sync`: FMI 2.0 allows an instance to be driven from any thread as long as
+/// its calls never overlap, which `&mut self` on every call guarantees.
 pub struct Instance {
     component: Component,
     /// Copied from the Fmu so a call costs one load less; valid while `fmu` lives.
@@ -277,7 +282,11 @@ impl Instance {
     }
 
     /// `fmi2SetDebugLogging`; empty `categories` means all.
-    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Result<(), Error> {
+    pub fn set_debug_logging(
+        &mut self,
+        logging_on: bool,
+        categories: &[&str],
+    ) -> Result<(), Error> {
         const F: &str = "fmi2SetDebugLogging";
         self.usable(F)?;
         let owned = categories
@@ -371,7 +380,9 @@ impl Instance {
         self.usable(F)?;
         self.same_len(F, vrs.len(), values.len())?;
         // SAFETY: live component; both slices have `vrs.len()` elements.
-        let s = unsafe { (self.fns.set_real)(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        let s = unsafe {
+            (self.fns.set_real)(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        };
         self.check(F, s)
     }
 
@@ -464,7 +475,9 @@ impl Instance {
             .map_err(|_| self.usage(F, "string contains NUL".into()))?;
         let ptrs: Vec<_> = owned.iter().map(|c| c.as_ptr()).collect();
         // SAFETY: live component; `ptrs` holds `vrs.len()` strings valid for the call.
-        let s = unsafe { (self.fns.set_string)(self.component, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()) };
+        let s = unsafe {
+            (self.fns.set_string)(self.component, vrs.as_ptr(), vrs.len(), ptrs.as_ptr())
+        };
         self.check(F, s)
     }
 
@@ -574,9 +587,8 @@ impl Instance {
         self.usable(F)?;
         self.time = t;
         // SAFETY: live component, plain values.
-        let s = unsafe {
-            (self.fns.do_step)(self.component, t, h, i32::from(no_set_fmu_state_prior))
-        };
+        let s =
+            unsafe { (self.fns.do_step)(self.component, t, h, i32::from(no_set_fmu_state_prior)) };
         self.check(F, s)?;
         self.time = t + h;
         Ok(())
@@ -751,7 +763,12 @@ impl Instance {
         // SAFETY: live component; `bytes` is readable for its length; NULL `p` asks for a
         // new state.
         let s = unsafe {
-            (self.fns.de_serialize_fmu_state)(self.component, bytes.as_ptr().cast(), bytes.len(), &mut p)
+            (self.fns.de_serialize_fmu_state)(
+                self.component,
+                bytes.as_ptr().cast(),
+                bytes.len(),
+                &mut p,
+            )
         };
         let state = FmuState {
             ptr: p as usize,
@@ -776,10 +793,7 @@ impl Drop for Instance {
             // and callbacks it may still use are fields, dropped only after this body.
             unsafe { (self.fns.free_instance)(self.component) };
         }
-        self.fmu
-            .inner
-            .live_instances
-            .fetch_sub(1, Ordering::AcqRel);
+        self.fmu.inner.live_instances.fetch_sub(1, Ordering::AcqRel);
     }
 }
 

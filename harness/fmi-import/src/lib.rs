@@ -46,9 +46,6 @@ pub use model_description::{
     Unknown, Variability, VariableKind,
 };
 
-#[doc(hidden)]
-pub use log::fmi2_import_log_sink;
-
 /// Alias for results of this crate.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 

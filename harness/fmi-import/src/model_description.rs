@@ -458,8 +458,14 @@ fn deserialize<'de, T: Deserialize<'de>>(xml: &'de str, file: &str) -> Result<T,
 fn line_column(text: &str, offset: usize) -> (usize, usize) {
     let before = &text.as_bytes()[..offset.min(text.len())];
     let line = before.iter().filter(|&&b| b == b'\n').count() + 1;
-    let line_start = before.iter().rposition(|&b| b == b'\n').map_or(0, |p| p + 1);
-    let column = String::from_utf8_lossy(&before[line_start..]).chars().count() + 1;
+    let line_start = before
+        .iter()
+        .rposition(|&b| b == b'\n')
+        .map_or(0, |p| p + 1);
+    let column = String::from_utf8_lossy(&before[line_start..])
+        .chars()
+        .count()
+        + 1;
     (line, column)
 }
 
@@ -510,9 +516,9 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
             (Some(k), None) => k,
             (None, _) => {
                 return Err(invalid(format!(
-                    "variable \"{}\" has no type element (Real, Integer, Boolean, String, Enumeration)",
-                    v.name
-                )))
+                "variable \"{}\" has no type element (Real, Integer, Boolean, String, Enumeration)",
+                v.name
+            )))
             }
             (Some(_), Some(_)) => {
                 return Err(invalid(format!(
@@ -522,7 +528,10 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
             }
         };
         if by_name.insert(v.name.clone(), variables.len()).is_some() {
-            return Err(invalid(format!("variable name \"{}\" is declared twice", v.name)));
+            return Err(invalid(format!(
+                "variable name \"{}\" is declared twice",
+                v.name
+            )));
         }
         variables.push(ScalarVariable {
             name: v.name,
@@ -610,7 +619,10 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
                     items: e.items,
                 }
             } else {
-                return Err(invalid(format!("SimpleType \"{}\" has no type element", t.name)));
+                return Err(invalid(format!(
+                    "SimpleType \"{}\" has no type element",
+                    t.name
+                )));
             };
             Ok(SimpleType {
                 name: t.name,

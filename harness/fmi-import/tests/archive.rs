@@ -9,7 +9,10 @@ use fmi2_import::{Error, Fmu};
 fn missing_file() {
     let err = Fmu::open("/nonexistent/Missing.fmu").unwrap_err();
     assert!(matches!(err, Error::Io { .. }), "{err:?}");
-    assert!(err.to_string().contains("/nonexistent/Missing.fmu"), "{err}");
+    assert!(
+        err.to_string().contains("/nonexistent/Missing.fmu"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -20,17 +23,27 @@ fn not_a_zip() {
     let err = Fmu::open(&path).unwrap_err();
     assert!(matches!(err, Error::NotZip { .. }), "{err:?}");
     let msg = err.to_string();
-    assert!(msg.contains("Text.fmu") && msg.contains("not a zip"), "{msg}");
+    assert!(
+        msg.contains("Text.fmu") && msg.contains("not a zip"),
+        "{msg}"
+    );
 }
 
 #[test]
 fn zip_without_model_description() {
     let dir = tempfile::tempdir().unwrap();
-    let path = zip_fmu(dir.path(), "Empty.fmu", &[("documentation/index.html", b"<html/>")]);
+    let path = zip_fmu(
+        dir.path(),
+        "Empty.fmu",
+        &[("documentation/index.html", b"<html/>")],
+    );
     let err = Fmu::open(&path).unwrap_err();
     assert!(matches!(err, Error::NoModelDescription { .. }), "{err:?}");
     let msg = err.to_string();
-    assert!(msg.contains("Empty.fmu") && msg.contains("modelDescription.xml"), "{msg}");
+    assert!(
+        msg.contains("Empty.fmu") && msg.contains("modelDescription.xml"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -39,7 +52,10 @@ fn xml_error_names_archive_and_position() {
     let path = zip_fmu(
         dir.path(),
         "Bad.fmu",
-        &[("modelDescription.xml", b"<fmiModelDescription fmiVersion=\"2.0\">\n<a></b>")],
+        &[(
+            "modelDescription.xml",
+            b"<fmiModelDescription fmiVersion=\"2.0\">\n<a></b>",
+        )],
     );
     let err = Fmu::open(&path).unwrap_err();
     let msg = err.to_string();
@@ -53,7 +69,10 @@ fn fmi3_archive_is_rejected() {
     let md = br#"<fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="t"><CoSimulation modelIdentifier="M"/></fmiModelDescription>"#;
     let path = zip_fmu(dir.path(), "Three.fmu", &[("modelDescription.xml", md)]);
     let err = Fmu::open(&path).unwrap_err();
-    assert!(matches!(&err, Error::UnsupportedVersion { found, .. } if found == "3.0"), "{err:?}");
+    assert!(
+        matches!(&err, Error::UnsupportedVersion { found, .. } if found == "3.0"),
+        "{err:?}"
+    );
     assert!(err.to_string().contains("Three.fmu"), "{err}");
 }
 
@@ -71,16 +90,27 @@ fn no_binary_for_this_platform_lists_binaries() {
     );
     let err = Fmu::open(&path).unwrap_err();
     match &err {
-        Error::NoBinary { expected, available, .. } => {
+        Error::NoBinary {
+            expected,
+            available,
+            ..
+        } => {
             assert_eq!(expected, "binaries/linux64/Dummy.so");
             assert_eq!(available, &["linux64/libDummy.so", "win64/Dummy.dll"]);
         }
         other => panic!("expected NoBinary, got {other:?}"),
     }
     let msg = err.to_string();
-    assert!(msg.contains("Windows.fmu") && msg.contains("win64/Dummy.dll"), "{msg}");
+    assert!(
+        msg.contains("Windows.fmu") && msg.contains("win64/Dummy.dll"),
+        "{msg}"
+    );
 
-    let path = zip_fmu(dir.path(), "NoBinaries.fmu", &[("modelDescription.xml", DUMMY_MD.as_bytes())]);
+    let path = zip_fmu(
+        dir.path(),
+        "NoBinaries.fmu",
+        &[("modelDescription.xml", DUMMY_MD.as_bytes())],
+    );
     let msg = Fmu::open(&path).unwrap_err().to_string();
     assert!(msg.contains("binaries/ holds nothing"), "{msg}");
 }
@@ -120,11 +150,20 @@ fn missing_symbol_is_named() {
     );
     let err = Fmu::open(&path).unwrap_err();
     assert!(
-        matches!(err, Error::MissingSymbol { symbol: "fmi2SetDebugLogging", .. }),
+        matches!(
+            err,
+            Error::MissingSymbol {
+                symbol: "fmi2SetDebugLogging",
+                ..
+            }
+        ),
         "{err:?}"
     );
     let msg = err.to_string();
-    assert!(msg.contains("fmi2SetDebugLogging") && msg.contains("Dummy.so"), "{msg}");
+    assert!(
+        msg.contains("fmi2SetDebugLogging") && msg.contains("Dummy.so"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -147,7 +186,13 @@ fn system_library_lacks_fmi_symbols() {
     );
     let err = Fmu::open(&path).unwrap_err();
     assert!(
-        matches!(err, Error::MissingSymbol { symbol: "fmi2GetTypesPlatform", .. }),
+        matches!(
+            err,
+            Error::MissingSymbol {
+                symbol: "fmi2GetTypesPlatform",
+                ..
+            }
+        ),
         "{err:?}"
     );
 }
@@ -172,5 +217,9 @@ fn open_unpacks_and_cleans_up() {
     drop(clone);
     assert!(unpacked.is_dir(), "an instance is still alive");
     drop(inst);
-    assert!(!unpacked.exists(), "{} should be deleted", unpacked.display());
+    assert!(
+        !unpacked.exists(),
+        "{} should be deleted",
+        unpacked.display()
+    );
 }

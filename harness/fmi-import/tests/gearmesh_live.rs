@@ -1,15 +1,20 @@
 //! Live tests against the project's GearMesh.fmu, when one has been built.
 //!
-//! The FMU is `$GEARMESH_FMU` or `target/fmu/GearMesh.fmu` in the workspace. Without one each
-//! test prints `SKIPPED: ...` and returns. The workspace `tests/` crate can reuse these with
+//! The FMU is `$GEARMESH_FMU` or `target/fmu/GearMesh.fmu` in the workspace. Without one (or
+//! with `GEARMESH_FMU=""`) each test prints `SKIPPED: ...` to stderr, past the test harness's
+//! output capture, and returns. The workspace `tests/` crate can reuse these with
 //! `#[path = "../../harness/fmi-import/tests/gearmesh_live.rs"] mod gearmesh_live;`.
 
+use std::io::Write;
 use std::path::PathBuf;
 
 use fmi2_import::{Error, Fmu, Instance};
 
 fn gearmesh_fmu() -> Option<PathBuf> {
     if let Some(p) = std::env::var_os("GEARMESH_FMU") {
+        if p.is_empty() {
+            return None;
+        }
         let p = PathBuf::from(p);
         assert!(p.is_file(), "GEARMESH_FMU={} does not exist", p.display());
         return Some(p);
@@ -23,14 +28,20 @@ macro_rules! fmu_or_skip {
         match gearmesh_fmu() {
             Some(p) => Fmu::open(&p).unwrap_or_else(|e| panic!("opening {}: {e}", p.display())),
             None => {
-                println!(
-                    "SKIPPED: {}: no GearMesh.fmu (set GEARMESH_FMU or build target/fmu/GearMesh.fmu)",
-                    $test
-                );
+                skip(concat!(
+                    $test,
+                    ": no GearMesh.fmu (set GEARMESH_FMU or build target/fmu/GearMesh.fmu)"
+                ));
                 return;
             }
         }
     };
+}
+
+/// Written to stderr directly: libtest captures `println!`/`eprintln!` of passing tests, and a
+/// skip must not look like a silent pass.
+fn skip(why: &str) {
+    let _ = writeln!(std::io::stderr(), "SKIPPED: {why}");
 }
 
 const INPUTS: [&str; 2] = ["tau1", "tau2"];
@@ -94,10 +105,17 @@ fn gearmesh_simulates() {
     let (y, t) = run(&mut inst, &fmu, 0.0, 20);
     assert!(y.iter().all(|v| v.is_finite()), "outputs {y:?}");
     let (f, fmax, fmin) = (y[4], y[6], y[7]);
-    assert!(fmin <= f + 1e-9 * f.abs().max(1.0) && f <= fmax + 1e-9 * f.abs().max(1.0), "min {fmin} <= force {f} <= max {fmax}");
+    assert!(
+        fmin <= f + 1e-9 * f.abs().max(1.0) && f <= fmax + 1e-9 * f.abs().max(1.0),
+        "min {fmin} <= force {f} <= max {fmax}"
+    );
     let mut state = [0];
-    inst.get_integer(&[md.vr("contact_state").unwrap()], &mut state).unwrap();
-    println!("GearMesh after t={t}: outputs {y:?}, contact_state {}", state[0]);
+    inst.get_integer(&[md.vr("contact_state").unwrap()], &mut state)
+        .unwrap();
+    println!(
+        "GearMesh after t={t}: outputs {y:?}, contact_state {}",
+        state[0]
+    );
     assert!((inst.time() - t).abs() < 1e-12);
     inst.terminate().unwrap();
 }
@@ -105,8 +123,12 @@ fn gearmesh_simulates() {
 #[test]
 fn gearmesh_state_round_trip() {
     let fmu = fmu_or_skip!("gearmesh_state_round_trip");
-    if !fmu.model_description().co_simulation.can_get_and_set_fmu_state {
-        println!("SKIPPED: gearmesh_state_round_trip: GearMesh declares canGetAndSetFMUstate=false");
+    if !fmu
+        .model_description()
+        .co_simulation
+        .can_get_and_set_fmu_state
+    {
+        skip("gearmesh_state_round_trip: GearMesh declares canGetAndSetFMUstate=false");
         return;
     }
     let mut inst = initialized(&fmu, "state");
@@ -115,7 +137,10 @@ fn gearmesh_state_round_trip() {
     let (first, t_end) = run(&mut inst, &fmu, t, 10);
     inst.set_fmu_state(&saved).unwrap();
     let (again, _) = run(&mut inst, &fmu, t, 10);
-    assert_eq!(first, again, "replay from the saved state at t={t} up to t={t_end}");
+    assert_eq!(
+        first, again,
+        "replay from the saved state at t={t} up to t={t_end}"
+    );
     inst.free_fmu_state(saved).unwrap();
     inst.terminate().unwrap();
 }

@@ -45,7 +45,13 @@ fn simulate() {
     assert_eq!(log.len(), 1, "{log:?}");
     assert_eq!(log[0].instance_name, "sim");
     assert_eq!(log[0].category, "logAll");
-    assert!(log[0].message.starts_with("instantiated sim (42) resources=file:///"), "{}", log[0].message);
+    assert!(
+        log[0]
+            .message
+            .starts_with("instantiated sim (42) resources=file:///"),
+        "{}",
+        log[0].message
+    );
 
     let h = 0.01;
     for k in 0..10 {
@@ -66,10 +72,21 @@ fn simulate() {
     inst.set_string(&[LABEL], &["gear pair"]).unwrap();
     assert_eq!(inst.get_string(&[LABEL]).unwrap(), ["gear pair"]);
     let mut d = [1.0];
-    inst.get_real_output_derivatives(&[Y], &[1], &mut d).unwrap();
+    inst.get_real_output_derivatives(&[Y], &[1], &mut d)
+        .unwrap();
     assert_eq!(d[0], 0.0);
-    assert!((inst.get_real_status(StatusKind::LastSuccessfulTime).unwrap() - 0.1).abs() < 1e-12);
-    assert_eq!(inst.get_status(StatusKind::DoStepStatus).unwrap(), Status::Ok);
+    assert!(
+        (inst
+            .get_real_status(StatusKind::LastSuccessfulTime)
+            .unwrap()
+            - 0.1)
+            .abs()
+            < 1e-12
+    );
+    assert_eq!(
+        inst.get_status(StatusKind::DoStepStatus).unwrap(),
+        Status::Ok
+    );
 
     assert!(!inst.get_boolean_status(StatusKind::Terminated).unwrap());
     inst.terminate().unwrap();
@@ -90,7 +107,13 @@ fn error_status_names_function_time_and_log() {
     inst.set_boolean(&[FAIL], &[true]).unwrap();
     let err = inst.do_step(0.5, 0.5, true).unwrap_err();
     match &err {
-        Error::Call { function, status, time, log, instance } => {
+        Error::Call {
+            function,
+            status,
+            time,
+            log,
+            instance,
+        } => {
             assert_eq!(*function, "fmi2DoStep");
             assert_eq!(*status, Status::Error);
             assert_eq!(*time, 0.5);
@@ -98,14 +121,22 @@ fn error_status_names_function_time_and_log() {
             // Only this call's messages, not the earlier "instantiated" one; a message longer
             // than the C shim's stack buffer arrives whole.
             assert_eq!(log.len(), 1, "{log:?}");
-            assert!(log[0].message.starts_with("failure requested at t=0.5: xxx"));
+            assert!(log[0]
+                .message
+                .starts_with("failure requested at t=0.5: xxx"));
             assert!(log[0].message.ends_with("xxxEND"));
-            assert_eq!(log[0].message.len(), "failure requested at t=0.5: ".len() + 699 + 3);
+            assert_eq!(
+                log[0].message.len(),
+                "failure requested at t=0.5: ".len() + 699 + 3
+            );
         }
         other => panic!("{other:?}"),
     }
     let msg = err.to_string();
-    assert!(msg.contains("fmi2DoStep returned fmi2Error at t=0.5"), "{msg}");
+    assert!(
+        msg.contains("fmi2DoStep returned fmi2Error at t=0.5"),
+        "{msg}"
+    );
     assert!(msg.contains("failure requested"), "{msg}");
     assert_eq!(err.status(), Some(Status::Error));
     // Dropping after fmi2Error frees without fmi2Terminate (not allowed in the error state).
@@ -130,8 +161,15 @@ fn discard_then_status_queries() {
     inst.do_step(0.0, 0.25, true).unwrap();
     let err = inst.do_step(0.25, 0.0, true).unwrap_err();
     assert_eq!(err.status(), Some(Status::Discard), "{err}");
-    assert!(err.to_string().contains("step size 0 is not positive"), "{err}");
-    assert_eq!(inst.get_real_status(StatusKind::LastSuccessfulTime).unwrap(), 0.25);
+    assert!(
+        err.to_string().contains("step size 0 is not positive"),
+        "{err}"
+    );
+    assert_eq!(
+        inst.get_real_status(StatusKind::LastSuccessfulTime)
+            .unwrap(),
+        0.25
+    );
     assert!(!inst.get_boolean_status(StatusKind::Terminated).unwrap());
     // Discard is not fatal: the simulation goes on.
     inst.do_step(0.25, 0.25, true).unwrap();
@@ -141,10 +179,19 @@ fn discard_then_status_queries() {
 fn warnings_are_errors_unless_disabled() {
     let fx = fixture();
     let mut inst = initialized(&fx.fmu, "warn");
-    let err = inst.set_real_input_derivatives(&[U], &[1], &[3.0]).unwrap_err();
+    let err = inst
+        .set_real_input_derivatives(&[U], &[1], &[3.0])
+        .unwrap_err();
     assert_eq!(err.status(), Some(Status::Warning));
-    assert!(err.to_string().contains("fmi2SetRealInputDerivatives"), "{err}");
-    assert!(err.to_string().contains("ignoring derivative 1 of vr 0 = 3"), "{err}");
+    assert!(
+        err.to_string().contains("fmi2SetRealInputDerivatives"),
+        "{err}"
+    );
+    assert!(
+        err.to_string()
+            .contains("ignoring derivative 1 of vr 0 = 3"),
+        "{err}"
+    );
     inst.set_warnings_as_errors(false);
     inst.set_real_input_derivatives(&[U], &[1], &[3.0]).unwrap();
     assert_eq!(inst.log().last().unwrap().status, Status::Warning);
@@ -155,7 +202,16 @@ fn slice_length_mismatch_is_refused() {
     let fx = fixture();
     let mut inst = initialized(&fx.fmu, "len");
     let err = inst.set_real(&[U, K], &[1.0]).unwrap_err();
-    assert!(matches!(err, Error::Usage { function: "fmi2SetReal", .. }), "{err:?}");
+    assert!(
+        matches!(
+            err,
+            Error::Usage {
+                function: "fmi2SetReal",
+                ..
+            }
+        ),
+        "{err:?}"
+    );
 }
 
 #[test]
@@ -168,7 +224,10 @@ fn guid_mismatch_quotes_the_fmu_log() {
     match &err {
         Error::Instantiate { log, guid, .. } => {
             assert_eq!(guid, "{00000000-0000-0000-0000-000000000000}");
-            assert!(log.iter().any(|r| r.message.contains("GUID mismatch")), "{log:?}");
+            assert!(
+                log.iter().any(|r| r.message.contains("GUID mismatch")),
+                "{log:?}"
+            );
         }
         other => panic!("{other:?}"),
     }

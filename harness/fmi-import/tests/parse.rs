@@ -154,7 +154,10 @@ fn rich_model_description() {
     let nm = &md.unit_definitions[0];
     assert_eq!(nm.name, "N.m");
     let b = nm.base_unit.unwrap();
-    assert_eq!((b.kg, b.m, b.s, b.rad, b.factor, b.offset), (1, 2, -2, 0, 1.0, 0.0));
+    assert_eq!(
+        (b.kg, b.m, b.s, b.rad, b.factor, b.offset),
+        (1, 2, -2, 0, 1.0, 0.0)
+    );
     assert_eq!(nm.display_units[0].name, "kN.m");
     assert_eq!(nm.display_units[0].factor, 1000.0);
     assert_eq!(md.unit_definitions[2].base_unit.unwrap().offset, 273.15);
@@ -162,7 +165,13 @@ fn rich_model_description() {
 
     assert_eq!(md.type_definitions.len(), 5);
     match &md.type_definitions[0].kind {
-        SimpleTypeKind::Real { unit, display_unit, min, nominal, .. } => {
+        SimpleTypeKind::Real {
+            unit,
+            display_unit,
+            min,
+            nominal,
+            ..
+        } => {
             assert_eq!(unit.as_deref(), Some("N.m"));
             assert_eq!(display_unit.as_deref(), Some("kN.m"));
             assert_eq!(*min, Some(-1e6));
@@ -170,8 +179,14 @@ fn rich_model_description() {
         }
         other => panic!("Torque parsed as {other:?}"),
     }
-    assert!(matches!(md.type_definitions[2].kind, SimpleTypeKind::Boolean));
-    assert!(matches!(md.type_definitions[3].kind, SimpleTypeKind::String));
+    assert!(matches!(
+        md.type_definitions[2].kind,
+        SimpleTypeKind::Boolean
+    ));
+    assert!(matches!(
+        md.type_definitions[3].kind,
+        SimpleTypeKind::String
+    ));
     match &md.type_definitions[4].kind {
         SimpleTypeKind::Enumeration { items, .. } => {
             assert_eq!(items.len(), 3);
@@ -183,7 +198,10 @@ fn rich_model_description() {
     assert_eq!(md.log_categories.len(), 2);
     assert_eq!(md.log_categories[0].description.as_deref(), Some("errors"));
     let de = md.default_experiment.unwrap();
-    assert_eq!((de.start_time, de.stop_time, de.tolerance, de.step_size), (Some(0.0), Some(0.5), Some(1e-6), Some(1e-4)));
+    assert_eq!(
+        (de.start_time, de.stop_time, de.tolerance, de.step_size),
+        (Some(0.0), Some(0.5), Some(1e-6), Some(1e-4))
+    );
     assert_eq!(md.vendor_annotation_tools, ["ToolA", "ToolB"]);
 
     assert_eq!(md.variables.len(), 9);
@@ -212,17 +230,30 @@ fn rich_model_description() {
     }
     let cstate = md.variable("contact_state").unwrap();
     assert_eq!(cstate.variability, Variability::Discrete);
-    assert!(matches!(&cstate.kind, VariableKind::Integer(i) if i.min == Some(0) && i.max == Some(2)));
-    assert!(matches!(&md.variable("on").unwrap().kind, VariableKind::Boolean(b) if b.start == Some(true)));
-    assert!(matches!(&md.variable("label").unwrap().kind, VariableKind::String(s) if s.start.as_deref() == Some("mesh <1>")));
+    assert!(
+        matches!(&cstate.kind, VariableKind::Integer(i) if i.min == Some(0) && i.max == Some(2))
+    );
+    assert!(
+        matches!(&md.variable("on").unwrap().kind, VariableKind::Boolean(b) if b.start == Some(true))
+    );
+    assert!(
+        matches!(&md.variable("label").unwrap().kind, VariableKind::String(s) if s.start.as_deref() == Some("mesh <1>"))
+    );
     let st = md.variable("state").unwrap();
     assert_eq!(st.type_name(), "Enumeration");
     assert_eq!(st.declared_type(), Some("ContactState"));
     let x = md.variable("x").unwrap();
     assert_eq!(x.causality, Causality::Local, "default causality");
-    assert_eq!(x.variability, Variability::Continuous, "default variability");
+    assert_eq!(
+        x.variability,
+        Variability::Continuous,
+        "default variability"
+    );
     assert_eq!(x.real_start(), Some(-1.5e-3));
-    assert_eq!(md.variable("der(x)").unwrap().causality, Causality::CalculatedParameter);
+    assert_eq!(
+        md.variable("der(x)").unwrap().causality,
+        Causality::CalculatedParameter
+    );
 
     assert_eq!(md.vr("contact_state").unwrap(), 3);
     assert_eq!(md.vrs(&["tau1", "mesh_force"]).unwrap(), [1, 2]);
@@ -230,7 +261,10 @@ fn rich_model_description() {
     assert_eq!(outs, ["mesh_force", "contact_state"]);
     let ms = &md.model_structure;
     assert_eq!(ms.outputs[0].dependencies.as_deref(), Some(&[2, 1][..]));
-    assert_eq!(ms.outputs[0].dependencies_kind.as_ref().unwrap(), &["dependent", "fixed"]);
+    assert_eq!(
+        ms.outputs[0].dependencies_kind.as_ref().unwrap(),
+        &["dependent", "fixed"]
+    );
     assert_eq!(ms.outputs[1].dependencies.as_deref(), Some(&[][..]));
     assert_eq!(ms.derivatives[0].dependencies, None);
     assert_eq!(ms.initial_unknowns.len(), 3);
@@ -258,7 +292,10 @@ fn unknown_variable_names_the_variable_and_suggests() {
     let err = md.vr("mesh_forse").unwrap_err();
     assert!(matches!(&err, Error::UnknownVariable { name, .. } if name == "mesh_forse"));
     let msg = err.to_string();
-    assert!(msg.contains("GearMesh") && msg.contains("\"mesh_forse\""), "{msg}");
+    assert!(
+        msg.contains("GearMesh") && msg.contains("\"mesh_forse\""),
+        "{msg}"
+    );
     assert!(msg.contains("did you mean \"mesh_force\""), "{msg}");
     let msg = md.variable("completely_different").unwrap_err().to_string();
     assert!(!msg.contains("did you mean"), "{msg}");
@@ -272,7 +309,10 @@ fn fmi3_is_rejected() {
   <ModelVariables><Float64 name="x" valueReference="1"/></ModelVariables>
 </fmiModelDescription>"#;
     let err = ModelDescription::parse(xml).unwrap_err();
-    assert!(matches!(&err, Error::UnsupportedVersion { found, .. } if found == "3.0"), "{err:?}");
+    assert!(
+        matches!(&err, Error::UnsupportedVersion { found, .. } if found == "3.0"),
+        "{err:?}"
+    );
     assert!(err.to_string().contains("modelDescription.xml"), "{err}");
 }
 
@@ -283,7 +323,10 @@ fn fmi1_is_rejected() {
   <Implementation><CoSimulation_StandAlone><Capabilities/></CoSimulation_StandAlone></Implementation>
 </fmiModelDescription>"#;
     let err = ModelDescription::parse(xml).unwrap_err();
-    assert!(matches!(&err, Error::UnsupportedVersion { found, .. } if found == "1.0"), "{err:?}");
+    assert!(
+        matches!(&err, Error::UnsupportedVersion { found, .. } if found == "1.0"),
+        "{err:?}"
+    );
 }
 
 #[test]
@@ -332,22 +375,40 @@ fn semantic_errors() {
     };
     let cases = [
         (
-            wrap(r#"<ScalarVariable name="a" valueReference="0"><Real/></ScalarVariable><ScalarVariable name="a" valueReference="1"><Real/></ScalarVariable>"#, ""),
+            wrap(
+                r#"<ScalarVariable name="a" valueReference="0"><Real/></ScalarVariable><ScalarVariable name="a" valueReference="1"><Real/></ScalarVariable>"#,
+                "",
+            ),
             "declared twice",
         ),
-        (wrap(r#"<ScalarVariable name="a" valueReference="0"/>"#, ""), "no type element"),
         (
-            wrap(r#"<ScalarVariable name="a" valueReference="0"><Real/></ScalarVariable>"#, r#"<Outputs><Unknown index="2"/></Outputs>"#),
+            wrap(r#"<ScalarVariable name="a" valueReference="0"/>"#, ""),
+            "no type element",
+        ),
+        (
+            wrap(
+                r#"<ScalarVariable name="a" valueReference="0"><Real/></ScalarVariable>"#,
+                r#"<Outputs><Unknown index="2"/></Outputs>"#,
+            ),
             "index 2",
         ),
         (
-            wrap(r#"<ScalarVariable name="a" valueReference="0"><Real/></ScalarVariable>"#, r#"<Outputs><Unknown index="1" dependencies="x"/></Outputs>"#),
+            wrap(
+                r#"<ScalarVariable name="a" valueReference="0"><Real/></ScalarVariable>"#,
+                r#"<Outputs><Unknown index="1" dependencies="x"/></Outputs>"#,
+            ),
             "dependency",
         ),
     ];
     for (xml, expected) in cases {
         let err = ModelDescription::parse(&xml).unwrap_err();
-        assert!(matches!(err, Error::InvalidModelDescription { .. }), "{err:?}");
-        assert!(err.to_string().contains(expected), "{err} should mention {expected}");
+        assert!(
+            matches!(err, Error::InvalidModelDescription { .. }),
+            "{err:?}"
+        );
+        assert!(
+            err.to_string().contains(expected),
+            "{err} should mention {expected}"
+        );
     }
 }
