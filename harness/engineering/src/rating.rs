@@ -329,3 +329,79 @@ pub fn rate(pair: &GearPair, op: &OperatingPoint) -> Result<RatingReport> {
         summary,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::FaceWidth;
+
+    const CASE: Material = Material::CaseHardenedOrNitrided {
+        sigma_hlim_n_per_mm2: 1500.0,
+    };
+
+    fn close(a: f64, b: f64, tol: f64) {
+        assert!((a - b).abs() <= tol, "{a} vs {b} (tol {tol})");
+    }
+
+    /// The spur pair of the module tests at 12000 min⁻¹ and 200 N/mm (Ft = 6000 N on b = 30,
+    /// i.e. T1 = 6000·60/2000 = 180 N·m), grade 6: the report must agree with the hand values
+    /// of the Method B / C tests.
+    #[test]
+    fn spur_report_matches_the_hand_values() {
+        let pair = GearPair::new(20, 40, 3.0, 20.0, FaceWidth::Same(30.0)).unwrap();
+        let op = OperatingPoint::new(12_000.0, Load::PinionTorqueNm(180.0), CASE, 6);
+        let r = rate(&pair, &op).unwrap();
+        close(r.tangential_force_n, 6000.0, 1e-9);
+        close(r.line_load_n_per_mm, 200.0, 1e-9);
+        // v = π·60·12000/60000 = 37.699112 m/s
+        close(r.pitch_line_velocity_m_per_s, 37.699112, 1e-6);
+        let s = r.stiffness.valid().unwrap();
+        close(s.single_n_per_mm_um, 12.692575, 1e-6);
+        close(s.mesh_gamma_alpha_n_per_mm_um, 18.739184, 1e-5);
+        let b = r.method_b.valid().unwrap();
+        close(b.kv, 1.295148, 1e-5);
+        assert_eq!(r.summary.method_b_range, Some(SpeedRange::Subcritical));
+        // Method C: parameter = 20·37.699112/100·0.894427 = 6.743822 < 10;
+        // Kv = 1 + (14.9/200 + 0.0193)·6.743822 = 1.632570
+        close(r.summary.kv_method_c.unwrap(), 1.632570, 1e-6);
+        // AGMA Av 6: vt,max = 50 m/s; Kv = ((92 + √7539.822)/92)^0.25 = (178.832151/92)^0.25 = 1.180768
+        close(r.summary.kv_agma.unwrap(), 1.180768, 1e-6);
+    }
+
+    #[test]
+    fn invalid_methods_are_reported_not_failed() {
+        // Aviation pair No.3 at 54,600 min⁻¹ and grade 5 (Av 5): AGMA has no formula for Av 5,
+        // and Method C's parameter is 20·85.77/100·√(1.69/2.69) = 13.6 m/s, beyond 10 m/s.
+        let pair = GearPair::new(20, 26, 1.5, 25.0, FaceWidth::PerGear([4.0, 3.0])).unwrap();
+        let op = OperatingPoint::new(54_600.0, Load::TangentialForceN(60.0), CASE, 5);
+        let r = rate(&pair, &op).unwrap();
+        assert!(matches!(r.agma, Outcome::NotValid { ref reason } if reason.contains("Av")));
+        assert!(
+            matches!(r.method_c, Outcome::NotValid { ref reason } if reason.contains("10 m/s"))
+        );
+        assert!(r.summary.kv_method_b.is_some());
+        // 60 N / 3 mm = 20 N/mm < 100: the low-load factor (0.2)^0.25 = 0.668740 is applied.
+        let s = r.stiffness.valid().unwrap().iso6336.unwrap();
+        close(s.low_load_factor, 0.668740, 1e-6);
+        // Fβ is missing for the 3 mm wheel and noted.
+        let t = r.tolerances.valid().unwrap();
+        assert!(t[1].total_helix_f_beta_um.is_none());
+    }
+
+    #[test]
+    fn given_stiffness_and_bad_operating_points() {
+        let pair = GearPair::new(13, 16, 1.5, 25.0, FaceWidth::PerGear([4.0, 3.0])).unwrap();
+        let mut op = OperatingPoint::new(14_788.0, Load::TangentialForceN(67.0), CASE, 5);
+        op.given_stiffness = Some(GivenStiffness::MeshNPerMmUm(8.24));
+        let r = rate(&pair, &op).unwrap();
+        let s = r.stiffness.valid().unwrap();
+        assert!(s.given && s.iso6336.is_none());
+        // c′ = 8.24/(0.75·1.350731 + 0.25) = 8.24/1.263048 = 6.523901
+        close(s.single_n_per_mm_um, 6.523901, 1e-5);
+        op.application_factor_ka = 0.5;
+        assert!(rate(&pair, &op).is_err());
+        op.application_factor_ka = 1.0;
+        op.pinion_speed_rpm = 0.0;
+        assert!(rate(&pair, &op).is_err());
+    }
+}

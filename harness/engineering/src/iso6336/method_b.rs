@@ -213,7 +213,8 @@ pub fn kv_main_resonance(cv: &CvCoefficients, bp: f64, bf: f64, bk: f64) -> f64 
     cv.cv1 * bp + cv.cv2 * bf + cv.cv4 * bk + 1.0
 }
 
-/// Kv in the supercritical range: Cv5·Bp + Cv6·Bf + Cv7 (independent of speed).
+/// Kv in the supercritical range: Cv5·Bp + Cv6·Bf + Cv7 (independent of speed). With small
+/// Bp, Bf (heavy load, accurate gears) this falls below 1 since Cv7 < 1; returned as computed.
 pub fn kv_supercritical(cv: &CvCoefficients, bp: f64, bf: f64) -> f64 {
     cv.cv5 * bp + cv.cv6 * bf + cv.cv7
 }
