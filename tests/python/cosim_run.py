@@ -1,7 +1,7 @@
 """Run GearMesh.fmu in libcosim (libcosimpy) and print the results as JSON.
 
 Run as a subprocess: libcosimpy segfaults when the FMU fails to load.
-usage: cosim_run.py FMU STOP_S STEP_S TAU1 TAU2
+usage: cosim_run.py FMU STOP_S STEP_S TAU1 TAU2 [--from-rest]
 """
 import json
 import sys
@@ -25,6 +25,8 @@ def main():
     refs = {v.name.decode(): (v.reference, v.type) for v in ex.slave_variables(idx)}
     ok = ex.real_initial_value(idx, refs["tau1"][0], tau1)
     ok &= ex.real_initial_value(idx, refs["tau2"][0], tau2)
+    if "--from-rest" in sys.argv[6:]:
+        ok &= ex.boolean_initial_value(idx, refs["start_in_equilibrium"][0], False)
     if not ok:
         sys.exit("setting initial values failed")
 

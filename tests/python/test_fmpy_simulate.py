@@ -36,10 +36,19 @@ def test_outputs_finite(model):
     assert np.all(fmin - tol <= f) and np.all(f <= fmax + tol), "mesh_force outside [min, max]"
 
 
-def test_balanced_torques_mean_force(model):
-    """With tau2 = tau1*rb2/rb1 the mesh carries tau1/rb1 on average."""
+@pytest.mark.parametrize("from_rest", [False, True], ids=["default_start", "from_rest"])
+def test_balanced_torques_mean_force(model, from_rest):
+    """With tau2 = tau1*rb2/rb1 the mesh carries tau1/rb1 on average. From rest (no
+    equilibrium start) the teeth first close the backlash and the transient must die away."""
+    starts = {}
+    if from_rest:
+        if "start_in_equilibrium" not in model.vars:
+            pytest.skip("no start_in_equilibrium parameter: the default start is from rest")
+        starts = {"start_in_equilibrium": False}
     tau1, tau2 = model.balanced_torques()
-    res = simulate(model, tau1, tau2)
+    res = simulate(model, tau1, tau2, start_values=starts)
+    if from_rest:
+        assert res["mesh_force"][0] == 0.0, "from rest inside the backlash the force starts at 0"
     f = res["mesh_force"]
     half = f[len(f) // 2:]
     expected = tau1 / model.start("rb1")
@@ -48,7 +57,7 @@ def test_balanced_torques_mean_force(model):
           f"range [{half.min():.6g}, {half.max():.6g}] over {len(half)} samples")
     assert mean == pytest.approx(expected, rel=0.05)
     if "mesh_force_mean" in model.vars:  # per-step time average: tighter
-        fm = simulate(model, tau1, tau2, start_values=None, extra=["mesh_force_mean"])["mesh_force_mean"]
+        fm = simulate(model, tau1, tau2, start_values=starts, extra=["mesh_force_mean"])["mesh_force_mean"]
         m2 = float(np.mean(fm[len(fm) // 2:]))
         print(f"mean of mesh_force_mean {m2:.6g} N")
         assert m2 == pytest.approx(expected, rel=0.02)
