@@ -1,6 +1,11 @@
 //! gearkv: steps GearMesh.fmu (or any FMU with its variable names) against a drivetrain and
 //! extracts the dynamic factor Kv.
 
+pub mod case;
+pub mod cli;
+pub mod kv;
+pub mod master;
+pub mod modal;
 pub mod package;
 
 use std::path::{Path, PathBuf};
@@ -22,6 +27,12 @@ pub enum Error {
     Zip(#[from] zip::result::ZipError),
     #[error(transparent)]
     Fmi(#[from] fmi2_import::Error),
+    #[error(transparent)]
+    Case(#[from] case::CaseError),
+    #[error("co-simulation: {0}")]
+    Coupling(String),
+    #[error("{0}")]
+    Usage(String),
 }
 
 impl Error {

@@ -57,7 +57,13 @@ impl Shaft {
 pub enum Drive {
     /// A motor whose speed is prescribed (rad/s) through the input shaft, as the ADAMS seeds'
     /// motion on the pinion.
-    SpeedSource { speed: StepRamp },
+    SpeedSource {
+        speed: StepRamp,
+        /// Added to the ramp's integral, rad: keeps the motor angle continuous when the ramp
+        /// is replaced mid-run (see [`Drivetrain::retarget`]).
+        #[serde(default)]
+        angle_offset_rad: f64,
+    },
     /// A motor of inertia `inertia_kg_m2` under PI speed control towards `speed` (rad/s),
     /// torque limited to ±`torque_limit_nm`.
     PiMotor {
@@ -159,7 +165,7 @@ impl Drivetrain {
                 check("drive.gear_torque_nm", *gear_torque_nm, true, "must be finite")?;
                 return Ok(());
             }
-            Drive::SpeedSource { speed } => speed.validate("drive.speed")?,
+            Drive::SpeedSource { speed, .. } => speed.validate("drive.speed")?,
             Drive::PiMotor { speed, inertia_kg_m2, kp_nm_s_per_rad, ki_nm_per_rad, torque_limit_nm } => {
                 speed.validate("drive.speed")?;
                 check("drive.inertia_kg_m2", *inertia_kg_m2, *inertia_kg_m2 > 0.0, "must be > 0")?;
@@ -185,7 +191,7 @@ impl Drivetrain {
     /// The motor's angle and speed at `t` (prescribed, or the PI motor's states).
     fn motor(&self, t: f64, s: &State) -> (f64, f64) {
         match &self.drive {
-            Drive::SpeedSource { speed } => (speed.integral(t), speed.value(t)),
+            Drive::SpeedSource { speed, angle_offset_rad } => (speed.integral(t) + angle_offset_rad, speed.value(t)),
             _ => (s.motor_angle, s.motor_speed),
         }
     }
@@ -209,7 +215,7 @@ impl Drivetrain {
         let d = self.derivatives(t, s, g);
         let (_, motor_speed) = self.motor(t, s);
         let motor_acc = match &self.drive {
-            Drive::SpeedSource { speed } => speed.derivative(t),
+            Drive::SpeedSource { speed, .. } => speed.derivative(t),
             _ => d.motor_speed,
         };
         let i = self.input_shaft.expect("validated");
@@ -254,9 +260,8 @@ impl Drivetrain {
             let sum = add(&add(&k1, &k2, 2.0), &add(&k3, &k4, 0.5), 2.0);
             *s = add(s, &sum, dt / 6.0);
         }
-        if let Drive::SpeedSource { speed } = &self.drive {
-            s.motor_angle = speed.integral(t + h);
-            s.motor_speed = speed.value(t + h);
+        if let Drive::SpeedSource { .. } = &self.drive {
+            (s.motor_angle, s.motor_speed) = self.motor(t + h, s);
         }
     }
 
@@ -276,6 +281,23 @@ impl Drivetrain {
             }
         }
         (s, g)
+    }
+
+    /// Replaces the motor's speed target by a STEP ramp from its current value at `t` to `w`
+    /// (rad/s) over `ramp_s`, keeping the motor angle continuous. No effect on a
+    /// constant-torque drive.
+    pub fn retarget(&mut self, t: f64, w: f64, ramp_s: f64) {
+        match &mut self.drive {
+            Drive::SpeedSource { speed, angle_offset_rad } => {
+                let angle = speed.integral(t) + *angle_offset_rad;
+                *speed = StepRamp { start_s: t, from: speed.value(t), end_s: t + ramp_s, to: w };
+                *angle_offset_rad = angle - speed.integral(t);
+            }
+            Drive::PiMotor { speed, .. } => {
+                *speed = StepRamp { start_s: t, from: speed.value(t), end_s: t + ramp_s, to: w };
+            }
+            Drive::ConstantTorque { .. } => {}
+        }
     }
 
     /// Highest natural angular frequency of a shaft with the inertias on its two sides, rad/s;

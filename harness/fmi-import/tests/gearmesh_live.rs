@@ -154,3 +154,46 @@ fn gearmesh_rejects_wrong_guid() {
     assert!(matches!(err, Error::Instantiate { .. }), "{err:?}");
     println!("GUID mismatch reported as: {err}");
 }
+
+#[test]
+fn gearmesh_instances_per_thread() {
+    let fmu = fmu_or_skip!("gearmesh_instances_per_thread");
+    let reference = run(&mut initialized(&fmu, "reference"), &fmu, 0.0, 20).0;
+    // One Fmu shared by reference, one instance per thread, as a rayon sweep does: instances
+    // must not share state, so every thread reproduces the single-threaded result exactly.
+    let results: Vec<[f64; 8]> = std::thread::scope(|s| {
+        let workers: Vec<_> = (0..3)
+            .map(|i| {
+                let fmu = &fmu;
+                s.spawn(move || run(&mut initialized(fmu, &format!("worker{i}")), fmu, 0.0, 20).0)
+            })
+            .collect();
+        workers.into_iter().map(|w| w.join().unwrap()).collect()
+    });
+    for r in results {
+        assert_eq!(r, reference);
+    }
+}
+
+/// Step + input/output exchange cost with the real model: run with
+/// `cargo test -p fmi2-import --release --test gearmesh_live -- --ignored --nocapture`.
+#[test]
+#[ignore = "timing, run by hand in release mode"]
+fn gearmesh_throughput() {
+    let fmu = fmu_or_skip!("gearmesh_throughput");
+    let md = fmu.model_description();
+    let inputs = md.vrs(&INPUTS).unwrap();
+    let outputs = md.vrs(&OUTPUTS).unwrap();
+    let mut inst = initialized(&fmu, "throughput");
+    let h = step_size(&fmu);
+    let mut y = [0.0; 8];
+    let n = 200_000;
+    let t0 = std::time::Instant::now();
+    for k in 0..n {
+        inst.set_real(&inputs, &[50.0, -50.0]).unwrap();
+        inst.do_step(k as f64 * h, h, true).unwrap();
+        inst.get_real(&outputs, &mut y).unwrap();
+    }
+    let per = t0.elapsed().as_nanos() as f64 / n as f64;
+    println!("GearMesh: {per:.0} ns per set_real(2) + do_step + get_real(8), h = {h}");
+}

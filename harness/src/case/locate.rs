@@ -1,0 +1,44 @@
+//! Finds the line of a dotted key in TOML text, for error messages. Handles the forms case
+//! files use: `[table]` / `[a.b]` headers, `key = value` and one level of inline tables.
+
+/// 1-based line of `dotted` (e.g. `mesh.damping_ratio`), if it appears.
+pub fn line_of(text: &str, dotted: &str) -> Option<usize> {
+    let mut table = String::new();
+    let mut best = None;
+    for (i, raw) in text.lines().enumerate() {
+        let line = raw.split('#').next().unwrap_or("").trim();
+        if let Some(header) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
+            table = header.trim_matches(['[', ']']).trim().to_string();
+            if table == dotted {
+                best = Some(i + 1);
+            }
+            continue;
+        }
+        let Some((key, value)) = line.split_once('=') else { continue };
+        let full = if table.is_empty() { key.trim().to_string() } else { format!("{table}.{}", key.trim()) };
+        if full == dotted {
+            return Some(i + 1);
+        }
+        // `key = { a = 1, b = 2 }`: the inner keys live on this line.
+        if value.trim_start().starts_with('{') && dotted.starts_with(&format!("{full}.")) {
+            best = Some(i + 1);
+        }
+        // The parent table's line is the best we know for a key that is missing.
+        if best.is_none() && dotted.starts_with(&format!("{table}.")) && !table.is_empty() {
+            best = text.lines().position(|l| l.trim() == format!("[{table}]")).map(|p| p + 1);
+        }
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn finds_keys_in_tables_and_inline_tables() {
+        let t = "a = 1\n[mesh]\n# comment\nzeta = 2\n[drive]\nshaft = { k = 1 }\n";
+        assert_eq!(super::line_of(t, "a"), Some(1));
+        assert_eq!(super::line_of(t, "mesh.zeta"), Some(4));
+        assert_eq!(super::line_of(t, "drive.shaft.k"), Some(6));
+        assert_eq!(super::line_of(t, "mesh.missing"), Some(2));
+    }
+}

@@ -1,0 +1,300 @@
+//! From a case to GearMesh.fmu's parameters, the nominal operating point and the drivetrain:
+//! the one place where the case file becomes FMU start values.
+
+use std::f64::consts::PI;
+
+use gear_drivetrain::{Drive, Drivetrain, Load, LoadTorque, StepRamp};
+use gear_engineering::geometry::Geometry;
+use gear_engineering::iso1328;
+use gear_engineering::stiffness::{mesh_stiffness_fourier, StiffnessSpec, ToothSpec};
+use gear_engineering::te::{GradeDeviations, TeExcitation};
+use serde::Serialize;
+
+use super::{Case, CaseError, DriveKind, InertiaSpec, LoadKind, LoadedCase, Start, StiffnessModel, TeSource};
+
+/// Start values for the FMU's parameters, by FMI variable name.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct FmuParams {
+    pub reals: Vec<(String, f64)>,
+    pub integers: Vec<(String, i32)>,
+    pub booleans: Vec<(String, bool)>,
+}
+
+impl FmuParams {
+    fn real(&mut self, name: &str, v: f64) {
+        self.reals.push((name.to_string(), v));
+    }
+    fn array(&mut self, name: &str, values: &[f64]) {
+        for (i, v) in values.iter().enumerate() {
+            self.reals.push((format!("{name}[{}]", i + 1), *v));
+        }
+    }
+    pub fn get_real(&self, name: &str) -> Option<f64> {
+        self.reals.iter().find(|(n, _)| n == name).map(|(_, v)| *v)
+    }
+}
+
+/// The nominal operating point and the mesh's characteristic numbers.
+#[derive(Debug, Clone, Serialize)]
+pub struct Nominal {
+    /// m
+    pub rb1_m: f64,
+    /// m
+    pub rb2_m: f64,
+    pub z1: u32,
+    pub z2: u32,
+    /// Pinion speed, rad/s.
+    pub w1_rad_s: f64,
+    pub speed_rpm: f64,
+    /// Nominal pinion torque T1, N·m.
+    pub pinion_torque_nm: f64,
+    /// Nominal gear torque T2 = T1·z2/z1, N·m.
+    pub gear_torque_nm: f64,
+    /// Static mesh force T1/rb1 along the line of action, N.
+    pub static_force_n: f64,
+    /// kg·m²
+    pub j1_kg_m2: f64,
+    /// kg·m²
+    pub j2_kg_m2: f64,
+    /// Equivalent mass m_e = J1·J2/(J1·rb2² + J2·rb1²), kg.
+    pub equivalent_mass_kg: f64,
+    /// Mean mesh stiffness, N/m.
+    pub k_mean_n_per_m: f64,
+    /// Mesh frequency fm = z1·n1/60, Hz.
+    pub mesh_frequency_hz: f64,
+    /// Mesh natural frequency fe = √(k_mean/m_e)/2π, Hz (seed thesis eq. 5).
+    pub natural_frequency_hz: f64,
+    /// N = fm/fe.
+    pub speed_ratio_n: f64,
+}
+
+impl Nominal {
+    /// The same operating point at another pinion speed (r/min).
+    pub fn at_speed(&self, rpm: f64) -> Nominal {
+        let mut n = self.clone();
+        n.speed_rpm = rpm;
+        n.w1_rad_s = rpm * 2.0 * PI / 60.0;
+        n.mesh_frequency_hz = f64::from(self.z1) * rpm / 60.0;
+        n.speed_ratio_n = n.mesh_frequency_hz / n.natural_frequency_hz;
+        n
+    }
+}
+
+/// A case ready to run.
+#[derive(Debug, Clone, Serialize)]
+pub struct Resolved {
+    pub name: String,
+    pub params: FmuParams,
+    pub nominal: Nominal,
+    #[serde(skip)]
+    pub geometry: Geometry,
+    pub drivetrain: Drivetrain,
+    pub start: Start,
+}
+
+impl LoadedCase {
+    /// Resolves the case at its operating speed.
+    pub fn resolve(&self) -> Result<Resolved, CaseError> {
+        self.resolve_at(self.case.operating.pinion_speed_rpm)
+    }
+
+    /// Resolves the case at pinion speed `rpm` (the excitation does not depend on speed; the
+    /// drivetrain's target does).
+    pub fn resolve_at(&self, rpm: f64) -> Result<Resolved, CaseError> {
+        let c: &Case = &self.case;
+        let engineering = |key: &str, e: gear_engineering::Error| self.error(key, e.to_string());
+        let geometry = c.pair.geometry().map_err(|e| engineering("pair", e))?;
+        let rb1 = geometry.pinion.base_diameter_mm * 0.5e-3;
+        let rb2 = geometry.wheel.base_diameter_mm * 0.5e-3;
+        let (z1, z2) = (c.pair.z1, c.pair.z2);
+        let ratio = f64::from(z2) / f64::from(z1);
+        let t1 = match (c.operating.pinion_torque_nm, c.operating.gear_torque_nm) {
+            (Some(t1), _) => t1,
+            (None, Some(t2)) => t2 / ratio,
+            (None, None) => unreachable!("validated"),
+        };
+        let t2 = t1 * ratio;
+        let static_force = t1 / rb1;
+
+        let mut p = FmuParams::default();
+        p.real("rb1", rb1);
+        p.real("rb2", rb2);
+        p.integers.push(("z1".into(), z1 as i32));
+        p.integers.push(("z2".into(), z2 as i32));
+
+        // Stiffness.
+        let k_mean = match &c.stiffness {
+            StiffnessModel::PotentialEnergy { harmonics, root_radius_coeff, tip_relief } => {
+                let tooth = ToothSpec {
+                    youngs_modulus_mpa: c.material.youngs_modulus_mpa,
+                    poisson_ratio: c.material.poisson_ratio,
+                    bore_diameter_mm: None,
+                    tip_relief: *tip_relief,
+                };
+                let mut spec = StiffnessSpec::steel(c.pair.clone());
+                if let Some(r) = root_radius_coeff {
+                    spec.root_radius_coeff = *r;
+                }
+                spec.pinion = tooth.clone();
+                spec.gear = tooth;
+                spec.nominal_load_n = Some(static_force.abs());
+                let fit = mesh_stiffness_fourier(&spec, *harmonics).map_err(|e| engineering("stiffness", e))?;
+                p.real("k_mean", fit.k_mean_n_per_m);
+                p.integers.push(("k_harmonics".into(), *harmonics as i32));
+                p.array("k_cos", &fit.k_cos_n_per_m);
+                p.array("k_sin", &fit.k_sin_n_per_m);
+                fit.k_mean_n_per_m
+            }
+            StiffnessModel::Fourier { k_mean_n_per_m, k_cos_n_per_m, k_sin_n_per_m } => {
+                let n = k_cos_n_per_m.len().max(k_sin_n_per_m.len());
+                let pad = |v: &Vec<f64>| {
+                    let mut v = v.clone();
+                    v.resize(n, 0.0);
+                    v
+                };
+                p.real("k_mean", *k_mean_n_per_m);
+                p.integers.push(("k_harmonics".into(), n as i32));
+                p.array("k_cos", &pad(k_cos_n_per_m));
+                p.array("k_sin", &pad(k_sin_n_per_m));
+                *k_mean_n_per_m
+            }
+        };
+
+        // Static transmission error.
+        let te = &c.te;
+        let mut excitation = match te.model {
+            TeSource::Grade => {
+                let deviations = match te.deviations_um {
+                    Some(d) => d,
+                    None => grade_deviations(c, &geometry).map_err(|e| engineering("material.iso1328_grade", e))?,
+                };
+                let deviations = if te.include_runout {
+                    deviations
+                } else {
+                    GradeDeviations { runout_pinion_um: 0.0, runout_gear_um: 0.0, ..deviations }
+                };
+                TeExcitation::from_grade(&deviations, te.harmonics).map_err(|e| engineering("te", e))?
+            }
+            TeSource::Fourier | TeSource::None => TeExcitation::zero(0).expect("zero harmonics"),
+        };
+        if te.model == TeSource::Fourier {
+            let n = te.te_cos_m.len().max(te.te_sin_m.len());
+            excitation.te_cos_m = te.te_cos_m.clone();
+            excitation.te_sin_m = te.te_sin_m.clone();
+            excitation.te_cos_m.resize(n, 0.0);
+            excitation.te_sin_m.resize(n, 0.0);
+        }
+        p.integers.push(("te_harmonics".into(), excitation.te_cos_m.len() as i32));
+        p.array("te_cos", &excitation.te_cos_m);
+        p.array("te_sin", &excitation.te_sin_m);
+        p.real("runout1_amplitude", excitation.runout1_amplitude_m + te.runout1_amplitude_m);
+        p.real("runout1_phase", te.runout1_phase_rad);
+        p.real("runout2_amplitude", excitation.runout2_amplitude_m + te.runout2_amplitude_m);
+        p.real("runout2_phase", te.runout2_phase_rad);
+        p.array("pitch_dev", &te.pitch_dev_m);
+
+        // Inertias.
+        let (j1, j2) = match c.inertia {
+            InertiaSpec::Given { j1_kg_m2, j2_kg_m2 } => (j1_kg_m2, j2_kg_m2),
+            InertiaSpec::Blank { extra_j1_kg_m2, extra_j2_kg_m2 } => {
+                let [b1, b2] = c.pair.face_width_mm.widths_mm();
+                let disc = |d_mm: f64, b_mm: f64| {
+                    let r = d_mm * 0.5e-3;
+                    0.5 * c.material.density_kg_per_m3 * PI * r.powi(4) * b_mm * 1e-3
+                };
+                (
+                    disc(geometry.pinion.mean_diameter_mm, b1) + extra_j1_kg_m2,
+                    disc(geometry.wheel.mean_diameter_mm, b2) + extra_j2_kg_m2,
+                )
+            }
+        };
+        p.real("J1", j1);
+        p.real("J2", j2);
+        p.real("backlash_half", c.mesh.backlash_half_m);
+        p.real("damping_ratio", c.mesh.damping_ratio);
+        p.booleans.push(("use_damping_ratio".into(), true));
+        p.booleans.push(("damping_in_backlash".into(), c.mesh.damping_in_backlash));
+        p.real("step_fraction_mesh", c.simulation.step_fraction_mesh);
+        p.real("step_fraction_natural", c.simulation.step_fraction_natural);
+
+        let me = j1 * j2 / (j1 * rb2 * rb2 + j2 * rb1 * rb1);
+        let fe = (k_mean / me).sqrt() / (2.0 * PI);
+        let w1 = rpm * 2.0 * PI / 60.0;
+        let fm = f64::from(z1) * rpm / 60.0;
+        let nominal = Nominal {
+            rb1_m: rb1,
+            rb2_m: rb2,
+            z1,
+            z2,
+            w1_rad_s: w1,
+            speed_rpm: rpm,
+            pinion_torque_nm: t1,
+            gear_torque_nm: t2,
+            static_force_n: static_force,
+            j1_kg_m2: j1,
+            j2_kg_m2: j2,
+            equivalent_mass_kg: me,
+            k_mean_n_per_m: k_mean,
+            mesh_frequency_hz: fm,
+            natural_frequency_hz: fe,
+            speed_ratio_n: fm / fe,
+        };
+        let drivetrain = self.drivetrain(&nominal)?;
+        Ok(Resolved { name: c.case.name.clone(), params: p, nominal, geometry, drivetrain, start: c.drivetrain.start })
+    }
+
+    fn drivetrain(&self, n: &Nominal) -> Result<Drivetrain, CaseError> {
+        let d = &self.case.drivetrain;
+        let ramp = d.start == Start::Ramp;
+        let speed = if ramp {
+            StepRamp { start_s: d.speed_ramp_s[0], from: 0.0, end_s: d.speed_ramp_s[1], to: n.w1_rad_s }
+        } else {
+            StepRamp::constant(n.w1_rad_s)
+        };
+        let w2 = n.w1_rad_s * f64::from(n.z1) / f64::from(n.z2);
+        let load_torque = match d.load {
+            LoadKind::Constant if ramp => LoadTorque::Step {
+                torque: StepRamp { start_s: d.load_ramp_s[0], from: 0.0, end_s: d.load_ramp_s[1], to: n.gear_torque_nm },
+            },
+            LoadKind::Constant => LoadTorque::Constant { torque_nm: n.gear_torque_nm },
+            LoadKind::SpeedProportional => LoadTorque::SpeedProportional { coefficient_nm_s_per_rad: n.gear_torque_nm / w2 },
+        };
+        let drive = match d.drive {
+            DriveKind::SpeedSource => Drive::SpeedSource { speed, angle_offset_rad: 0.0 },
+            DriveKind::PiMotor => Drive::PiMotor {
+                speed,
+                inertia_kg_m2: d.motor_inertia_kg_m2.unwrap_or_default(),
+                kp_nm_s_per_rad: d.kp_nm_s_per_rad.unwrap_or_default(),
+                ki_nm_per_rad: d.ki_nm_per_rad.unwrap_or_default(),
+                torque_limit_nm: d.torque_limit_nm.unwrap_or_default(),
+            },
+            DriveKind::ConstantTorque => Drive::ConstantTorque { pinion_torque_nm: n.pinion_torque_nm, gear_torque_nm: n.pinion_torque_nm * n.rb2_m / n.rb1_m },
+        };
+        let constant = d.drive == DriveKind::ConstantTorque;
+        let dt = Drivetrain {
+            drive,
+            input_shaft: if constant { None } else { d.input_shaft },
+            output_shaft: if constant { None } else { d.output_shaft },
+            load: (!constant).then(|| Load { inertia_kg_m2: d.load_inertia_kg_m2.unwrap_or_default(), torque: load_torque }),
+        };
+        dt.validate().map_err(|e| self.error(&format!("drivetrain.{}", e.name), e.to_string()))?;
+        Ok(dt)
+    }
+}
+
+/// ISO 1328-1:1995 deviations of both gears at the case's grade, µm.
+fn grade_deviations(c: &Case, g: &Geometry) -> Result<GradeDeviations, gear_engineering::Error> {
+    let q = c.material.iso1328_grade;
+    let m = c.pair.module_mm;
+    let (d1, d2) = (g.pinion.reference_diameter_mm, g.wheel.reference_diameter_mm);
+    let fpb = |d: f64| -> Result<f64, gear_engineering::Error> {
+        Ok(iso1328::base_pitch_fpb_um(iso1328::single_pitch_fpt_um(q, m, d)?, g.transverse_pressure_angle_deg))
+    };
+    Ok(GradeDeviations {
+        base_pitch_um: fpb(d1)?.max(fpb(d2)?),
+        profile_form_pinion_um: iso1328::profile_form_ff_alpha_um(q, m, d1)?,
+        profile_form_gear_um: iso1328::profile_form_ff_alpha_um(q, m, d2)?,
+        runout_pinion_um: iso1328::runout_fr_um(q, m, d1)?,
+        runout_gear_um: iso1328::runout_fr_um(q, m, d2)?,
+    })
+}

@@ -1,0 +1,358 @@
+//! The case-file schema. Every quantity carries its unit in its key.
+
+use gear_engineering::geometry::GearPair;
+use gear_engineering::iso6336::Material;
+use gear_engineering::stiffness::TipRelief;
+use gear_engineering::te::GradeDeviations;
+use gear_drivetrain::Shaft;
+use serde::{Deserialize, Serialize};
+
+/// A complete case: the gear pair, its excitation, the drivetrain and the run.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Case {
+    pub case: Meta,
+    /// The drawing data (gear-engineering's `GearPair`).
+    pub pair: GearPair,
+    pub material: MaterialSpec,
+    pub stiffness: StiffnessModel,
+    pub te: TeModel,
+    pub mesh: MeshSpec,
+    pub inertia: InertiaSpec,
+    pub drivetrain: DrivetrainSpec,
+    pub operating: Operating,
+    pub simulation: Simulation,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Meta {
+    pub name: String,
+    #[serde(default)]
+    pub description: String,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MaterialSpec {
+    /// MPa
+    pub youngs_modulus_mpa: f64,
+    pub poisson_ratio: f64,
+    /// kg/m³
+    pub density_kg_per_m3: f64,
+    /// Heat treatment and σHlim, for ISO 6336's running-in allowances.
+    pub heat_treatment: Material,
+    /// ISO 1328-1 accuracy grade of both gears.
+    pub iso1328_grade: u8,
+    /// AGMA transmission accuracy number Av (default: the ISO grade).
+    #[serde(default)]
+    pub agma_accuracy_av: Option<f64>,
+}
+
+/// The mesh stiffness k(ψ).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(tag = "model", rename_all = "snake_case", deny_unknown_fields)]
+pub enum StiffnessModel {
+    /// Derived from the geometry by the potential-energy method, Fourier-fitted.
+    PotentialEnergy {
+        harmonics: usize,
+        /// Basic-rack root radius coefficient ρf* (default 0.38).
+        #[serde(default)]
+        root_radius_coeff: Option<f64>,
+        /// Tip relief of both gears.
+        #[serde(default)]
+        tip_relief: Option<TipRelief>,
+    },
+    /// Given Fourier coefficients in mesh phase ψ = z1·φ1.
+    Fourier {
+        k_mean_n_per_m: f64,
+        #[serde(default)]
+        k_cos_n_per_m: Vec<f64>,
+        #[serde(default)]
+        k_sin_n_per_m: Vec<f64>,
+    },
+}
+
+/// The static transmission error.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TeModel {
+    /// `grade`: from ISO 1328 tolerances of the quality grade (rule in gear-engineering's `te`);
+    /// `fourier`: the coefficients below; `none`.
+    pub model: TeSource,
+    /// Harmonics of the grade-derived base-pitch sawtooth (1..=32).
+    #[serde(default)]
+    pub harmonics: usize,
+    /// Include the once-per-revolution runout Fr/2 of each gear in a grade-derived TE.
+    #[serde(default)]
+    pub include_runout: bool,
+    /// Deviations to use instead of the grade's tolerances, µm.
+    #[serde(default)]
+    pub deviations_um: Option<GradeDeviations>,
+    #[serde(default)]
+    pub te_cos_m: Vec<f64>,
+    #[serde(default)]
+    pub te_sin_m: Vec<f64>,
+    /// Extra pinion runout (m) and its phase (rad).
+    #[serde(default)]
+    pub runout1_amplitude_m: f64,
+    #[serde(default)]
+    pub runout1_phase_rad: f64,
+    #[serde(default)]
+    pub runout2_amplitude_m: f64,
+    #[serde(default)]
+    pub runout2_phase_rad: f64,
+    /// Position deviation of each pinion tooth along the line of action, m.
+    #[serde(default)]
+    pub pitch_dev_m: Vec<f64>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TeSource {
+    Grade,
+    Fourier,
+    None,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MeshSpec {
+    /// Half the backlash along the line of action, m.
+    pub backlash_half_m: f64,
+    /// Mesh damping ratio ζ (c = 2ζ√(k_mean·m_e)).
+    pub damping_ratio: f64,
+    /// Damping also inside the backlash gap (the seed thesis's eq. 9).
+    #[serde(default = "yes")]
+    pub damping_in_backlash: bool,
+}
+
+fn yes() -> bool {
+    true
+}
+
+/// Polar moments of inertia of pinion and gear.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(tag = "model", rename_all = "snake_case", deny_unknown_fields)]
+pub enum InertiaSpec {
+    Given { j1_kg_m2: f64, j2_kg_m2: f64 },
+    /// Solid discs of the mean tooth diameter (da + df)/2 and the face width, from the
+    /// material density, plus hub and shaft shares.
+    Blank {
+        #[serde(default)]
+        extra_j1_kg_m2: f64,
+        #[serde(default)]
+        extra_j2_kg_m2: f64,
+    },
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DriveKind {
+    /// Prescribed motor speed through the input shaft.
+    SpeedSource,
+    /// PI speed-controlled motor with its inertia.
+    PiMotor,
+    /// Balanced constant torques on the free pair (isolated mesh).
+    ConstantTorque,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Start {
+    /// In steady rotation at the operating speed, shafts pre-twisted by the nominal torque.
+    AtSpeed,
+    /// From rest: motor speed and load torque follow STEP ramps.
+    Ramp,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LoadKind {
+    /// The nominal gear torque T2 = T1·z2/z1 (STEP-ramped from 0 when starting from rest).
+    Constant,
+    /// T = c·ω with c chosen to give T2 at the operating speed.
+    SpeedProportional,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DrivetrainSpec {
+    pub drive: DriveKind,
+    #[serde(default = "at_speed")]
+    pub start: Start,
+    /// STEP ramp of the motor speed, s (start = "ramp").
+    #[serde(default)]
+    pub speed_ramp_s: [f64; 2],
+    /// STEP ramp of the load torque, s (start = "ramp").
+    #[serde(default)]
+    pub load_ramp_s: [f64; 2],
+    #[serde(default)]
+    pub motor_inertia_kg_m2: Option<f64>,
+    /// N·m·s/rad
+    #[serde(default)]
+    pub kp_nm_s_per_rad: Option<f64>,
+    /// N·m/rad
+    #[serde(default)]
+    pub ki_nm_per_rad: Option<f64>,
+    #[serde(default)]
+    pub torque_limit_nm: Option<f64>,
+    #[serde(default)]
+    pub input_shaft: Option<Shaft>,
+    #[serde(default)]
+    pub output_shaft: Option<Shaft>,
+    #[serde(default)]
+    pub load_inertia_kg_m2: Option<f64>,
+    #[serde(default = "constant_load")]
+    pub load: LoadKind,
+}
+
+fn at_speed() -> Start {
+    Start::AtSpeed
+}
+fn constant_load() -> LoadKind {
+    LoadKind::Constant
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Operating {
+    /// Pinion speed, r/min.
+    pub pinion_speed_rpm: f64,
+    /// Nominal pinion torque T1, N·m (give this or `gear_torque_nm`).
+    #[serde(default)]
+    pub pinion_torque_nm: Option<f64>,
+    /// Nominal gear torque T2, N·m.
+    #[serde(default)]
+    pub gear_torque_nm: Option<f64>,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Simulation {
+    /// Master communication step, s.
+    pub communication_step_s: f64,
+    /// Give up on steady state after this time, s.
+    pub max_time_s: f64,
+    /// No steady-state check before this time, s.
+    #[serde(default)]
+    pub min_time_s: f64,
+    /// Length of a Kv window in whole pinion revolutions.
+    pub window_revolutions: u32,
+    /// Steady when two consecutive windows' peak and mean force differ by less than this
+    /// fraction.
+    pub steady_tolerance: f64,
+    /// Default stop time of `gearkv run`, s.
+    #[serde(default)]
+    pub run_time_s: Option<f64>,
+    /// Internal step of GearMesh.fmu as fractions of the mesh and natural periods.
+    #[serde(default = "fraction")]
+    pub step_fraction_mesh: f64,
+    #[serde(default = "fraction")]
+    pub step_fraction_natural: f64,
+}
+
+fn fraction() -> f64 {
+    0.02
+}
+
+type Invalid = (String, String);
+
+fn require(key: &str, ok: bool, value: impl std::fmt::Display, allowed: &str) -> Result<(), Invalid> {
+    if ok {
+        Ok(())
+    } else {
+        Err((key.to_string(), format!("{value} is not allowed: {allowed}")))
+    }
+}
+
+fn positive(key: &str, v: f64) -> Result<(), Invalid> {
+    require(key, v.is_finite() && v > 0.0, v, "must be a finite number > 0")
+}
+
+fn non_negative(key: &str, v: f64) -> Result<(), Invalid> {
+    require(key, v.is_finite() && v >= 0.0, v, "must be a finite number >= 0")
+}
+
+impl Case {
+    /// Range checks beyond the schema; the error names the dotted key.
+    pub fn validate(&self) -> Result<(), Invalid> {
+        let m = &self.material;
+        positive("material.youngs_modulus_mpa", m.youngs_modulus_mpa)?;
+        require("material.poisson_ratio", (0.0..0.5).contains(&m.poisson_ratio), m.poisson_ratio, "must be in [0, 0.5)")?;
+        positive("material.density_kg_per_m3", m.density_kg_per_m3)?;
+        require("material.iso1328_grade", (1..=12).contains(&m.iso1328_grade), m.iso1328_grade, "must be in 1..=12")?;
+        match &self.stiffness {
+            StiffnessModel::PotentialEnergy { harmonics, .. } => {
+                require("stiffness.harmonics", (1..=32).contains(harmonics), harmonics, "must be in 1..=32 (GearMesh.fmu's limit)")?
+            }
+            StiffnessModel::Fourier { k_mean_n_per_m, k_cos_n_per_m, k_sin_n_per_m } => {
+                positive("stiffness.k_mean_n_per_m", *k_mean_n_per_m)?;
+                require("stiffness.k_cos_n_per_m", k_cos_n_per_m.len() <= 32, k_cos_n_per_m.len(), "at most 32 harmonics")?;
+                require("stiffness.k_sin_n_per_m", k_sin_n_per_m.len() <= 32, k_sin_n_per_m.len(), "at most 32 harmonics")?;
+            }
+        }
+        let te = &self.te;
+        if te.model == TeSource::Grade {
+            require("te.harmonics", (1..=32).contains(&te.harmonics), te.harmonics, "must be in 1..=32 for a grade-derived TE")?;
+        }
+        require("te.te_cos_m", te.te_cos_m.len() <= 32, te.te_cos_m.len(), "at most 32 harmonics")?;
+        require("te.te_sin_m", te.te_sin_m.len() <= 32, te.te_sin_m.len(), "at most 32 harmonics")?;
+        non_negative("te.runout1_amplitude_m", te.runout1_amplitude_m)?;
+        non_negative("te.runout2_amplitude_m", te.runout2_amplitude_m)?;
+        require("te.pitch_dev_m", te.pitch_dev_m.is_empty() || te.pitch_dev_m.len() == self.pair.z1 as usize, te.pitch_dev_m.len(), "needs one value per pinion tooth (z1) or none")?;
+        non_negative("mesh.backlash_half_m", self.mesh.backlash_half_m)?;
+        require("mesh.damping_ratio", (0.0..=1.0).contains(&self.mesh.damping_ratio), self.mesh.damping_ratio, "must be in [0, 1]")?;
+        match &self.inertia {
+            InertiaSpec::Given { j1_kg_m2, j2_kg_m2 } => {
+                positive("inertia.j1_kg_m2", *j1_kg_m2)?;
+                positive("inertia.j2_kg_m2", *j2_kg_m2)?;
+            }
+            InertiaSpec::Blank { extra_j1_kg_m2, extra_j2_kg_m2 } => {
+                non_negative("inertia.extra_j1_kg_m2", *extra_j1_kg_m2)?;
+                non_negative("inertia.extra_j2_kg_m2", *extra_j2_kg_m2)?;
+            }
+        }
+        let d = &self.drivetrain;
+        if d.drive != DriveKind::ConstantTorque {
+            for (key, shaft) in [("drivetrain.input_shaft", d.input_shaft), ("drivetrain.output_shaft", d.output_shaft)] {
+                let s = shaft.ok_or((key.to_string(), "is required for this drive".to_string()))?;
+                positive(&format!("{key}.stiffness_nm_per_rad"), s.stiffness_nm_per_rad)?;
+                non_negative(&format!("{key}.damping_nm_s_per_rad"), s.damping_nm_s_per_rad)?;
+            }
+            positive("drivetrain.load_inertia_kg_m2", d.load_inertia_kg_m2.unwrap_or(f64::NAN))?;
+        }
+        if d.drive == DriveKind::PiMotor {
+            positive("drivetrain.motor_inertia_kg_m2", d.motor_inertia_kg_m2.unwrap_or(f64::NAN))?;
+            non_negative("drivetrain.kp_nm_s_per_rad", d.kp_nm_s_per_rad.unwrap_or(f64::NAN))?;
+            non_negative("drivetrain.ki_nm_per_rad", d.ki_nm_per_rad.unwrap_or(f64::NAN))?;
+            positive("drivetrain.torque_limit_nm", d.torque_limit_nm.unwrap_or(f64::NAN))?;
+        }
+        if d.start == Start::Ramp {
+            for (key, [a, b]) in [("drivetrain.speed_ramp_s", d.speed_ramp_s), ("drivetrain.load_ramp_s", d.load_ramp_s)] {
+                require(key, a.is_finite() && b.is_finite() && 0.0 <= a && a <= b, format!("[{a}, {b}]"), "must be [start, end] with 0 <= start <= end")?;
+            }
+        }
+        let o = &self.operating;
+        positive("operating.pinion_speed_rpm", o.pinion_speed_rpm)?;
+        match (o.pinion_torque_nm, o.gear_torque_nm) {
+            (Some(t), None) => require("operating.pinion_torque_nm", t.is_finite() && t != 0.0, t, "must be finite and non-zero")?,
+            (None, Some(t)) => require("operating.gear_torque_nm", t.is_finite() && t != 0.0, t, "must be finite and non-zero")?,
+            _ => return Err(("operating".into(), "give exactly one of pinion_torque_nm and gear_torque_nm".into())),
+        }
+        let s = &self.simulation;
+        positive("simulation.communication_step_s", s.communication_step_s)?;
+        positive("simulation.max_time_s", s.max_time_s)?;
+        non_negative("simulation.min_time_s", s.min_time_s)?;
+        require("simulation.min_time_s", s.min_time_s < s.max_time_s, s.min_time_s, "must be below max_time_s")?;
+        require("simulation.window_revolutions", s.window_revolutions >= 1, s.window_revolutions, "must be >= 1")?;
+        require("simulation.steady_tolerance", s.steady_tolerance > 0.0 && s.steady_tolerance < 0.5, s.steady_tolerance, "must be in (0, 0.5)")?;
+        if let Some(t) = s.run_time_s {
+            positive("simulation.run_time_s", t)?;
+        }
+        for (key, v) in [("simulation.step_fraction_mesh", s.step_fraction_mesh), ("simulation.step_fraction_natural", s.step_fraction_natural)] {
+            require(key, (1e-4..=0.25).contains(&v), v, "must be in [1e-4, 0.25]")?;
+        }
+        Ok(())
+    }
+}

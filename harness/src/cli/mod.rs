@@ -1,0 +1,78 @@
+//! The `gearkv` command line.
+
+mod fmu;
+mod kv;
+mod run;
+mod sweep;
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand};
+
+use crate::case::{self, LoadedCase};
+use crate::Error;
+
+/// gearkv: steps GearMesh.fmu against a drivetrain and extracts the dynamic factor Kv.
+#[derive(Parser)]
+#[command(version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Options shared by the commands that run a case.
+#[derive(Args, Clone, Debug)]
+pub struct CaseArgs {
+    /// Case file (TOML) [default: the built-in rated aviation case No.3].
+    #[arg(long)]
+    pub case: Option<PathBuf>,
+    /// Override a case value, e.g. --set mesh.damping_ratio=0.05 (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// Any FMI 2.0 co-simulation FMU with GearMesh's variable names [default: package and use
+    /// this project's GearMesh.fmu; the GEARMESH_FMU environment variable also names one].
+    #[arg(long)]
+    pub fmu: Option<PathBuf>,
+}
+
+impl CaseArgs {
+    pub fn load(&self) -> Result<LoadedCase, Error> {
+        Ok(case::load(self.case.as_deref(), &self.set)?)
+    }
+    pub fn fmu(&self) -> Result<fmi2_import::Fmu, Error> {
+        fmu::open(self.fmu.as_deref())
+    }
+}
+
+#[derive(Subcommand)]
+pub enum Command {
+    /// Kv at one operating point.
+    Kv(kv::KvArgs),
+    /// Kv against pinion speed.
+    Sweep(sweep::SweepArgs),
+    /// A time series and the mesh-force spectrum.
+    Run(run::RunArgs),
+    /// Build the GearMesh cdylib and package GearMesh.fmu.
+    Fmu(fmu::FmuArgs),
+}
+
+/// Runs the parsed command line.
+pub fn run(cli: Cli) -> Result<(), Error> {
+    match cli.command {
+        Command::Kv(a) => kv::run(a),
+        Command::Sweep(a) => sweep::run(a),
+        Command::Run(a) => run::run(a),
+        Command::Fmu(a) => fmu::run(a),
+    }
+}
+
+/// Rejects an output path whose folder does not exist, before a long run.
+pub(crate) fn check_output(path: &Option<PathBuf>, flag: &str) -> Result<(), Error> {
+    if let Some(p) = path {
+        let dir = p.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(std::path::Path::new("."));
+        if !dir.is_dir() {
+            return Err(Error::Usage(format!("{flag} {}: the folder {} does not exist", p.display(), dir.display())));
+        }
+    }
+    Ok(())
+}
