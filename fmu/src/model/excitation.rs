@@ -192,7 +192,8 @@ mod tests {
             let (_, m) = ex.at(phi - d);
             let de = (p.e - m.e) / (2.0 * d);
             let d2e = (p.e - 2.0 * c.e + m.e) / (d * d);
-            assert!((de - c.de).abs() < 1e-9 * c.de.abs().max(1e-5), "de at {phi}: {de} vs {}", c.de);
+            // Central differences carry ~d²·e‴ truncation and ~eps·e/d rounding error.
+            assert!((de - c.de).abs() < 1e-6 * c.de.abs().max(1e-5), "de at {phi}: {de} vs {}", c.de);
             assert!((d2e - c.d2e).abs() < 1e-4 * c.d2e.abs().max(1e-4), "d2e at {phi}: {d2e} vs {}", c.d2e);
         }
     }
