@@ -187,11 +187,21 @@ mod tests {
         let d = 1e-6;
         for i in 0..200 {
             let phi = 0.0123 + i as f64 * 0.0317;
+            // d²e jumps at the mesh-cycle boundaries of the pitch blend: skip points whose
+            // differences would straddle one.
+            let cycle = (20.0 * phi / (2.0 * std::f64::consts::PI)).fract();
+            if !(0.01..=0.99).contains(&cycle) {
+                continue;
+            }
             let (_, c) = ex.at(phi);
             let (_, p) = ex.at(phi + d);
             let (_, m) = ex.at(phi - d);
             let de = (p.e - m.e) / (2.0 * d);
-            let d2e = (p.e - 2.0 * c.e + m.e) / (d * d);
+            // A wider step for the second difference, whose rounding error grows as 1/d².
+            let d2 = 1e-4;
+            let (_, p2) = ex.at(phi + d2);
+            let (_, m2) = ex.at(phi - d2);
+            let d2e = (p2.e - 2.0 * c.e + m2.e) / (d2 * d2);
             // Central differences carry ~d²·e‴ truncation and ~eps·e/d rounding error.
             assert!((de - c.de).abs() < 1e-6 * c.de.abs().max(1e-5), "de at {phi}: {de} vs {}", c.de);
             assert!((d2e - c.d2e).abs() < 1e-4 * c.d2e.abs().max(1e-4), "d2e at {phi}: {d2e} vs {}", c.d2e);
