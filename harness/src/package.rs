@@ -26,6 +26,22 @@ pub const GEARMESH: FmuSpec = FmuSpec {
     overview_html: include_str!("../../fmu/doc/overview.html"),
 };
 
+/// Drivetrain.fmu: the motor, shafts and load that drive GearMesh.fmu in a multi-FMU system.
+pub const DRIVETRAIN: FmuSpec = FmuSpec {
+    table: model_description::drivetrain::TABLE,
+    cargo_package: "drivetrain-fmu",
+    lib_name: "drivetrain_fmu",
+    overview_html: include_str!("../../fmu/drivetrain/doc/overview.html"),
+};
+
+/// Every FMU this workspace builds.
+pub const ALL: [&FmuSpec; 2] = [&GEARMESH, &DRIVETRAIN];
+
+/// The FMU spec whose model identifier is `name` (case-insensitive).
+pub fn by_name(name: &str) -> Option<&'static FmuSpec> {
+    ALL.into_iter().find(|s| s.table.info.model_identifier.eq_ignore_ascii_case(name))
+}
+
 /// The workspace this binary was built from.
 pub fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))

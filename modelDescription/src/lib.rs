@@ -10,6 +10,7 @@ mod guid;
 mod table;
 mod xml;
 
+pub mod drivetrain;
 pub mod gearmesh;
 
 pub use guid::guid_of;

@@ -37,6 +37,8 @@ pub(crate) struct Snapshot<M: Model> {
     time: f64,
     state: State,
     dirty: bool,
+    #[serde(default)]
+    inputs_changed: bool,
 }
 
 fn snapshot_magic() -> u64 {
@@ -57,6 +59,8 @@ pub struct Instance<M: Model> {
     start_time: f64,
     /// Parameters changed since the model last initialized.
     dirty: bool,
+    /// Inputs set since the model last wrote its outputs (while stepping).
+    inputs_changed: bool,
 }
 
 /// Tolerance on matching the importer's communication point with the FMU's own time:
@@ -79,6 +83,7 @@ impl<M: Model> Instance<M> {
             time: 0.0,
             start_time: 0.0,
             dirty: true,
+            inputs_changed: false,
         }
     }
 
@@ -203,6 +208,7 @@ impl<M: Model> Instance<M> {
         self.time = 0.0;
         self.start_time = 0.0;
         self.dirty = true;
+        self.inputs_changed = false;
     }
 
     const GET_STATES: [State; 5] = [
@@ -219,6 +225,11 @@ impl<M: Model> Instance<M> {
         self.require(function, &Self::GET_STATES)?;
         if self.state == State::InitializationMode {
             self.initialize_model(function)?;
+        } else if self.state == State::StepComplete && self.inputs_changed {
+            self.model
+                .update_outputs(&mut self.store, self.time)
+                .map_err(|source| FmiError::Model { function, source })?;
+            self.inputs_changed = false;
         }
         Ok(())
     }
@@ -308,6 +319,12 @@ impl<M: Model> Instance<M> {
         if any_parameter && self.state != State::StepComplete {
             self.dirty = true;
         }
+        let any_input = vrs
+            .iter()
+            .any(|vr| M::TABLE.lookup(*vr).is_some_and(|(def, _)| def.causality == Causality::Input));
+        if any_input && self.state == State::StepComplete {
+            self.inputs_changed = true;
+        }
     }
 
     /// Sets Real variables; nothing is set unless every value is acceptable.
@@ -378,6 +395,9 @@ impl<M: Model> Instance<M> {
         for (vr, v) in vrs.iter().zip(values) {
             self.store.raw_set_derivative(*vr, *v, self.time);
         }
+        if self.state == State::StepComplete && !vrs.is_empty() {
+            self.inputs_changed = true;
+        }
         Ok(())
     }
 
@@ -402,6 +422,7 @@ impl<M: Model> Instance<M> {
         match self.model.do_step(&mut self.store, self.time, h) {
             Ok(()) => {
                 self.time = t + h;
+                self.inputs_changed = false;
                 Ok(())
             }
             Err(source) => {
@@ -438,6 +459,7 @@ impl<M: Model> Instance<M> {
             time: self.time,
             state: self.state,
             dirty: self.dirty,
+            inputs_changed: self.inputs_changed,
         }
     }
 
@@ -453,6 +475,7 @@ impl<M: Model> Instance<M> {
         self.time = snapshot.time;
         self.state = snapshot.state;
         self.dirty = snapshot.dirty;
+        self.inputs_changed = snapshot.inputs_changed;
         Ok(())
     }
 

@@ -37,6 +37,14 @@ pub trait Model: Clone + Serialize + DeserializeOwned {
 
     /// Advances from `t` by `h` (s) and writes the outputs at `t + h`.
     fn do_step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), ModelError>;
+
+    /// Rewrites the outputs at the current time `t` (s) after the importer changed inputs
+    /// between steps. Only a model whose outputs depend directly on its inputs (direct
+    /// feedthrough) needs it; the default leaves the outputs of the last step.
+    fn update_outputs(&mut self, store: &mut Store, t: f64) -> Result<(), ModelError> {
+        let _ = (store, t);
+        Ok(())
+    }
 }
 
 /// Exports the complete FMI 2.0 API (common, co-simulation, and model-exchange entry points

@@ -13,6 +13,9 @@ pub struct Store {
     booleans: Vec<bool>,
     derivatives: Vec<f64>,
     derivative_time: Vec<f64>,
+    /// Whether the importer set a derivative for the input since it last set its value.
+    #[serde(default)]
+    derivative_set: Vec<bool>,
 }
 
 impl Store {
@@ -25,6 +28,7 @@ impl Store {
             booleans: vec![false; n],
             derivatives: vec![0.0; n],
             derivative_time: vec![0.0; n],
+            derivative_set: vec![false; n],
         };
         for (vr, def, _) in table.scalars() {
             let i = vr as usize;
@@ -50,6 +54,13 @@ impl Store {
     pub fn input(&self, var: VarRef, t: f64) -> f64 {
         let i = var.vr as usize;
         self.reals[i] + self.derivatives[i] * (t - self.derivative_time[i])
+    }
+    /// The first time derivative of a Real input that the importer set with
+    /// fmi2SetRealInputDerivatives since it last set the value (unit of the input per s), or
+    /// `None` when it set none, so that a model can choose its own extrapolation.
+    pub fn input_derivative(&self, var: VarRef) -> Option<f64> {
+        let i = var.vr as usize;
+        self.derivative_set.get(i).copied().unwrap_or(false).then(|| self.derivatives[i])
     }
     pub fn integer(&self, var: VarRef) -> i32 {
         self.integers[var.vr as usize]
@@ -77,6 +88,9 @@ impl Store {
     pub(crate) fn raw_set_real(&mut self, vr: u32, value: f64) {
         self.reals[vr as usize] = value;
         self.derivatives[vr as usize] = 0.0;
+        if let Some(set) = self.derivative_set.get_mut(vr as usize) {
+            *set = false;
+        }
     }
     pub(crate) fn raw_set_integer(&mut self, vr: u32, value: i32) {
         self.integers[vr as usize] = value;
@@ -90,6 +104,11 @@ impl Store {
         self.reals[i] += self.derivatives[i] * (at_time - self.derivative_time[i]);
         self.derivatives[i] = value;
         self.derivative_time[i] = at_time;
+        if self.derivative_set.len() < self.reals.len() {
+            // A store restored from an FMU state serialized before this field existed.
+            self.derivative_set.resize(self.reals.len(), false);
+        }
+        self.derivative_set[i] = true;
     }
 }
 
