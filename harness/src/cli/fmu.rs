@@ -9,7 +9,10 @@ use crate::Error;
 
 #[derive(Args)]
 pub struct FmuArgs {
-    /// Output path of the FMU [default: target/fmu/GearMesh.fmu].
+    /// Which FMU to build: gearmesh or drivetrain.
+    #[arg(long, default_value = "gearmesh", value_parser = ["gearmesh", "drivetrain"])]
+    pub model: String,
+    /// Output path of the FMU [default: target/fmu/<GearMesh|Drivetrain>.fmu].
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Package this prebuilt shared library instead of building one with cargo.
@@ -18,7 +21,7 @@ pub struct FmuArgs {
 }
 
 pub fn run(a: FmuArgs) -> Result<(), Error> {
-    let spec = &package::GEARMESH;
+    let spec = package::by_name(&a.model).ok_or_else(|| Error::Usage(format!("--model {}: expected gearmesh or drivetrain", a.model)))?;
     let out = a.out.unwrap_or_else(|| package::default_fmu_path(spec));
     let path = package::package(spec, a.lib.as_deref(), &out, None)?;
     println!("{}", path.display());
