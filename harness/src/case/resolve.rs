@@ -6,11 +6,12 @@ use std::f64::consts::PI;
 use gear_drivetrain::{Drive, Drivetrain, Load, LoadTorque, StepRamp};
 use gear_engineering::geometry::Geometry;
 use gear_engineering::iso1328;
-use gear_engineering::stiffness::{mesh_stiffness_fourier, StiffnessSpec, ToothSpec};
+use gear_engineering::iso6336::stiffness::single_stiffness;
+use gear_engineering::stiffness::{mesh_stiffness_fourier, ReliefShape, StiffnessSpec, TipRelief, ToothSpec};
 use gear_engineering::te::{GradeDeviations, TeExcitation};
 use serde::Serialize;
 
-use super::{Case, CaseError, DriveKind, InertiaSpec, LoadKind, LoadedCase, Start, StiffnessModel, TeSource};
+use super::{Case, CaseError, DriveKind, InertiaSpec, LoadKind, LoadedCase, ReliefDesign, Start, StiffnessModel, TeSource};
 
 /// Start values for the FMU's parameters, by FMI variable name.
 #[derive(Debug, Clone, Default, Serialize)]
@@ -124,12 +125,16 @@ impl LoadedCase {
 
         // Stiffness.
         let k_mean = match &c.stiffness {
-            StiffnessModel::PotentialEnergy { harmonics, root_radius_coeff, tip_relief } => {
+            StiffnessModel::PotentialEnergy { harmonics, root_radius_coeff, tip_relief, tip_relief_design } => {
+                let relief = match tip_relief_design {
+                    Some(design) => Some(design_relief(c, &geometry, t1, static_force, *design).map_err(|e| engineering("stiffness.tip_relief_design", e))?),
+                    None => *tip_relief,
+                };
                 let tooth = ToothSpec {
                     youngs_modulus_mpa: c.material.youngs_modulus_mpa,
                     poisson_ratio: c.material.poisson_ratio,
                     bore_diameter_mm: None,
-                    tip_relief: *tip_relief,
+                    tip_relief: relief,
                 };
                 let mut spec = StiffnessSpec::steel(c.pair.clone());
                 if let Some(r) = root_radius_coeff {
@@ -194,18 +199,21 @@ impl LoadedCase {
         p.array("pitch_dev", &te.pitch_dev_m);
 
         // Inertias.
+        let [b1, b2] = c.pair.face_width_mm.widths_mm();
+        let disc = |d_mm: f64, b_mm: f64| {
+            let r = d_mm * 0.5e-3;
+            0.5 * c.material.density_kg_per_m3 * PI * r.powi(4) * b_mm * 1e-3
+        };
+        let blank = (disc(geometry.pinion.mean_diameter_mm, b1), disc(geometry.wheel.mean_diameter_mm, b2));
+        let equivalent_mass = |j1: f64, j2: f64| j1 * j2 / (j1 * rb2 * rb2 + j2 * rb1 * rb1);
         let (j1, j2) = match c.inertia {
             InertiaSpec::Given { j1_kg_m2, j2_kg_m2 } => (j1_kg_m2, j2_kg_m2),
-            InertiaSpec::Blank { extra_j1_kg_m2, extra_j2_kg_m2 } => {
-                let [b1, b2] = c.pair.face_width_mm.widths_mm();
-                let disc = |d_mm: f64, b_mm: f64| {
-                    let r = d_mm * 0.5e-3;
-                    0.5 * c.material.density_kg_per_m3 * PI * r.powi(4) * b_mm * 1e-3
-                };
-                (
-                    disc(geometry.pinion.mean_diameter_mm, b1) + extra_j1_kg_m2,
-                    disc(geometry.wheel.mean_diameter_mm, b2) + extra_j2_kg_m2,
-                )
+            InertiaSpec::Blank { extra_j1_kg_m2, extra_j2_kg_m2 } => (blank.0 + extra_j1_kg_m2, blank.1 + extra_j2_kg_m2),
+            InertiaSpec::BlankScaledToNaturalFrequency { natural_frequency_hz } => {
+                // m_e scales with a common factor on both inertias.
+                let target_me = k_mean / (2.0 * PI * natural_frequency_hz).powi(2);
+                let scale = target_me / equivalent_mass(blank.0, blank.1);
+                (scale * blank.0, scale * blank.1)
             }
         };
         p.real("J1", j1);
@@ -217,7 +225,7 @@ impl LoadedCase {
         p.real("step_fraction_mesh", c.simulation.step_fraction_mesh);
         p.real("step_fraction_natural", c.simulation.step_fraction_natural);
 
-        let me = j1 * j2 / (j1 * rb2 * rb2 + j2 * rb1 * rb1);
+        let me = equivalent_mass(j1, j2);
         let fe = (k_mean / me).sqrt() / (2.0 * PI);
         let w1 = rpm * 2.0 * PI / 60.0;
         let fm = f64::from(z1) * rpm / 60.0;
@@ -280,6 +288,22 @@ impl LoadedCase {
         dt.validate().map_err(|e| self.error(&format!("drivetrain.{}", e.name), e.to_string()))?;
         Ok(dt)
     }
+}
+
+/// The tip relief of [`ReliefDesign`]: Ca = Fn/(c′·b), length (εα − 1)·pbt (long) or half.
+pub fn design_relief(c: &Case, g: &Geometry, pinion_torque_nm: f64, normal_force_n: f64, design: ReliefDesign) -> Result<TipRelief, gear_engineering::Error> {
+    let b = g.effective_face_width_mm;
+    let ft = 2000.0 * pinion_torque_nm.abs() / g.pinion.reference_diameter_mm;
+    let c_prime = single_stiffness(&c.pair, g, ft / b)?.c_prime_n_per_mm_um;
+    let double_contact = (g.contact_ratio_transverse - 1.0) * g.transverse_base_pitch_mm;
+    Ok(TipRelief {
+        amount_um: normal_force_n.abs() / (c_prime * b),
+        length_mm: match design {
+            ReliefDesign::Long => double_contact,
+            ReliefDesign::Short => 0.5 * double_contact,
+        },
+        shape: ReliefShape::Parabolic,
+    })
 }
 
 /// ISO 1328-1:1995 deviations of both gears at the case's grade, µm.

@@ -59,9 +59,13 @@ pub enum StiffnessModel {
         /// Basic-rack root radius coefficient ρf* (default 0.38).
         #[serde(default)]
         root_radius_coeff: Option<f64>,
-        /// Tip relief of both gears.
+        /// Tip relief of both gears, given.
         #[serde(default)]
         tip_relief: Option<TipRelief>,
+        /// Tip relief of both gears designed to the nominal load instead: see
+        /// [`ReliefDesign`].
+        #[serde(default)]
+        tip_relief_design: Option<ReliefDesign>,
     },
     /// Given Fourier coefficients in mesh phase ψ = z1·φ1.
     Fourier {
@@ -71,6 +75,16 @@ pub enum StiffnessModel {
         #[serde(default)]
         k_sin_n_per_m: Vec<f64>,
     },
+}
+
+/// The usual design rule for profile modification: a parabolic tip relief whose amount is the
+/// single-pair deflection at the nominal load, Ca = Fn/(c′·b) (c′ from ISO 6336-1), over the
+/// double-contact roll length (εα − 1)·pbt from the tip ("long") or half of it ("short").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ReliefDesign {
+    Long,
+    Short,
 }
 
 /// The static transmission error.
@@ -144,6 +158,10 @@ pub enum InertiaSpec {
         #[serde(default)]
         extra_j2_kg_m2: f64,
     },
+    /// The blank discs scaled by one common factor (the hubs and shafts a drawing of the
+    /// wheels alone does not show) so that the mesh's natural frequency √(k_mean/m_e)/2π is
+    /// the given one, e.g. a measured or FE-computed torsional mesh mode.
+    BlankScaledToNaturalFrequency { natural_frequency_hz: f64 },
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -283,8 +301,9 @@ impl Case {
         positive("material.density_kg_per_m3", m.density_kg_per_m3)?;
         require("material.iso1328_grade", (1..=12).contains(&m.iso1328_grade), m.iso1328_grade, "must be in 1..=12")?;
         match &self.stiffness {
-            StiffnessModel::PotentialEnergy { harmonics, .. } => {
-                require("stiffness.harmonics", (1..=32).contains(harmonics), harmonics, "must be in 1..=32 (GearMesh.fmu's limit)")?
+            StiffnessModel::PotentialEnergy { harmonics, tip_relief, tip_relief_design, .. } => {
+                require("stiffness.harmonics", (1..=32).contains(harmonics), harmonics, "must be in 1..=32 (GearMesh.fmu's limit)")?;
+                require("stiffness.tip_relief_design", !(tip_relief.is_some() && tip_relief_design.is_some()), "both", "give tip_relief or tip_relief_design, not both")?;
             }
             StiffnessModel::Fourier { k_mean_n_per_m, k_cos_n_per_m, k_sin_n_per_m } => {
                 positive("stiffness.k_mean_n_per_m", *k_mean_n_per_m)?;
@@ -312,6 +331,7 @@ impl Case {
                 non_negative("inertia.extra_j1_kg_m2", *extra_j1_kg_m2)?;
                 non_negative("inertia.extra_j2_kg_m2", *extra_j2_kg_m2)?;
             }
+            InertiaSpec::BlankScaledToNaturalFrequency { natural_frequency_hz } => positive("inertia.natural_frequency_hz", *natural_frequency_hz)?,
         }
         let d = &self.drivetrain;
         if d.drive != DriveKind::ConstantTorque {
