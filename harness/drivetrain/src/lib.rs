@@ -151,7 +151,9 @@ pub struct Drivetrain {
     pub drive: Drive,
     /// Motor to pinion (unused for a constant-torque drive).
     pub input_shaft: Option<Shaft>,
-    /// Gear to load (unused for a constant-torque drive).
+    /// Gear to load (unused for a constant-torque drive). Without one, the load torque acts
+    /// on the gear directly (as the ADAMS seeds apply it) and the load inertia must be 0
+    /// (include it in the gear's).
     pub output_shaft: Option<Shaft>,
     pub load: Option<Load>,
 }
@@ -176,9 +178,19 @@ impl Drivetrain {
         }
         let missing = |name: &str| Error { name: name.into(), value: f64::NAN, allowed: "is required unless drive.type = \"constant_torque\"".into() };
         self.input_shaft.ok_or_else(|| missing("input_shaft"))?.validate("input_shaft")?;
-        self.output_shaft.ok_or_else(|| missing("output_shaft"))?.validate("output_shaft")?;
         let load = self.load.ok_or_else(|| missing("load"))?;
-        check("load.inertia_kg_m2", load.inertia_kg_m2, load.inertia_kg_m2 > 0.0, "must be > 0")?;
+        match self.output_shaft {
+            Some(shaft) => {
+                shaft.validate("output_shaft")?;
+                check("load.inertia_kg_m2", load.inertia_kg_m2, load.inertia_kg_m2 > 0.0, "must be > 0 with an output shaft")?;
+            }
+            None => check(
+                "load.inertia_kg_m2",
+                load.inertia_kg_m2,
+                load.inertia_kg_m2 == 0.0,
+                "must be 0 without an output shaft (the torque acts on the gear; add the inertia to the gear's)",
+            )?,
+        }
         match load.torque {
             LoadTorque::Constant { torque_nm } => check("load.torque.torque_nm", torque_nm, true, "must be finite"),
             LoadTorque::Step { torque } => torque.validate("load.torque.torque"),
@@ -203,7 +215,10 @@ impl Drivetrain {
         }
         let (angle, speed) = self.motor(t, s);
         let tau1 = self.input_shaft.expect("validated").torque(angle, speed, g.phi1, g.w1);
-        let tau2 = self.output_shaft.expect("validated").torque(g.phi2, g.w2, s.load_angle, s.load_speed);
+        let tau2 = match self.output_shaft {
+            Some(o) => o.torque(g.phi2, g.w2, s.load_angle, s.load_speed),
+            None => self.load.expect("validated").torque.torque(t, g.w2),
+        };
         (tau1, tau2)
     }
 
@@ -219,9 +234,16 @@ impl Drivetrain {
             _ => d.motor_speed,
         };
         let i = self.input_shaft.expect("validated");
-        let o = self.output_shaft.expect("validated");
         let r1 = i.stiffness_nm_per_rad * (motor_speed - g.w1) + i.damping_nm_s_per_rad * (motor_acc - a1);
-        let r2 = o.stiffness_nm_per_rad * (g.w2 - s.load_speed) + o.damping_nm_s_per_rad * (a2 - d.load_speed);
+        let r2 = match self.output_shaft {
+            Some(o) => o.stiffness_nm_per_rad * (g.w2 - s.load_speed) + o.damping_nm_s_per_rad * (a2 - d.load_speed),
+            None => {
+                // d/dt of the load torque acting on the gear directly.
+                let load = self.load.expect("validated").torque;
+                let eps = 1e-6;
+                (load.torque(t + eps, g.w2 + a2 * eps) - load.torque(t - eps, g.w2 - a2 * eps)) / (2.0 * eps)
+            }
+        };
         (r1, r2)
     }
 
@@ -240,8 +262,10 @@ impl Drivetrain {
             d.pi_integral = error;
         }
         let load = self.load.expect("validated");
-        d.load_angle = s.load_speed;
-        d.load_speed = (tau2 - load.torque.torque(t, s.load_speed)) / load.inertia_kg_m2;
+        if self.output_shaft.is_some() {
+            d.load_angle = s.load_speed;
+            d.load_speed = (tau2 - load.torque.torque(t, s.load_speed)) / load.inertia_kg_m2;
+        }
         d
     }
 

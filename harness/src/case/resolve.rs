@@ -283,7 +283,7 @@ impl LoadedCase {
             drive,
             input_shaft: if constant { None } else { d.input_shaft },
             output_shaft: if constant { None } else { d.output_shaft },
-            load: (!constant).then(|| Load { inertia_kg_m2: d.load_inertia_kg_m2.unwrap_or_default(), torque: load_torque }),
+            load: (!constant).then_some(Load { inertia_kg_m2: d.load_inertia_kg_m2.unwrap_or_default(), torque: load_torque }),
         };
         dt.validate().map_err(|e| self.error(&format!("drivetrain.{}", e.name), e.to_string()))?;
         Ok(dt)

@@ -217,6 +217,7 @@ pub struct DrivetrainSpec {
     pub torque_limit_nm: Option<f64>,
     #[serde(default)]
     pub input_shaft: Option<Shaft>,
+    /// Gear to load; without it the load torque acts on the gear directly.
     #[serde(default)]
     pub output_shaft: Option<Shaft>,
     #[serde(default)]
@@ -335,12 +336,16 @@ impl Case {
         }
         let d = &self.drivetrain;
         if d.drive != DriveKind::ConstantTorque {
-            for (key, shaft) in [("drivetrain.input_shaft", d.input_shaft), ("drivetrain.output_shaft", d.output_shaft)] {
-                let s = shaft.ok_or((key.to_string(), "is required for this drive".to_string()))?;
-                positive(&format!("{key}.stiffness_nm_per_rad"), s.stiffness_nm_per_rad)?;
-                non_negative(&format!("{key}.damping_nm_s_per_rad"), s.damping_nm_s_per_rad)?;
+            let input = d.input_shaft.ok_or(("drivetrain.input_shaft".to_string(), "is required for this drive".to_string()))?;
+            positive("drivetrain.input_shaft.stiffness_nm_per_rad", input.stiffness_nm_per_rad)?;
+            non_negative("drivetrain.input_shaft.damping_nm_s_per_rad", input.damping_nm_s_per_rad)?;
+            if let Some(o) = d.output_shaft {
+                positive("drivetrain.output_shaft.stiffness_nm_per_rad", o.stiffness_nm_per_rad)?;
+                non_negative("drivetrain.output_shaft.damping_nm_s_per_rad", o.damping_nm_s_per_rad)?;
+                positive("drivetrain.load_inertia_kg_m2", d.load_inertia_kg_m2.unwrap_or(f64::NAN))?;
+            } else if d.load_inertia_kg_m2.is_some() {
+                return Err(("drivetrain.load_inertia_kg_m2".into(), "without an output_shaft the load torque acts on the gear directly: leave the load inertia out (add it to the gear's)".into()));
             }
-            positive("drivetrain.load_inertia_kg_m2", d.load_inertia_kg_m2.unwrap_or(f64::NAN))?;
         }
         if d.drive == DriveKind::PiMotor {
             positive("drivetrain.motor_inertia_kg_m2", d.motor_inertia_kg_m2.unwrap_or(f64::NAN))?;

@@ -1,15 +1,197 @@
-//! `gearkv sweep`: placeholder until the sweep command lands.
-use clap::Args;
+//! `gearkv sweep`: Kv against pinion speed.
+//!
+//! Without `--direction` the points are independent runs, each started at its speed, in
+//! parallel on all cores. With `--direction up|down` one run carries its state from each speed
+//! to the next (a STEP ramp of the drive's speed between points), so that the jumps of a
+//! nonlinear response with contact loss show (Kahraman & Singh).
 
-use super::CaseArgs;
+use std::path::PathBuf;
+use std::sync::Mutex;
+
+use clap::{Args, ValueEnum};
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+
+use super::kv::kv_at;
+use super::{check_output, CaseArgs};
+use crate::case::{DriveKind, LoadedCase};
+use crate::kv::{measure, KvResult};
+use crate::master::Cosim;
 use crate::Error;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Direction {
+    Up,
+    Down,
+}
 
 #[derive(Args)]
 pub struct SweepArgs {
     #[command(flatten)]
     pub case: CaseArgs,
+    /// Lowest pinion speed, r/min.
+    #[arg(long)]
+    pub from: f64,
+    /// Highest pinion speed, r/min.
+    #[arg(long)]
+    pub to: f64,
+    /// Number of speeds, evenly spaced.
+    #[arg(long, default_value_t = 20)]
+    pub points: usize,
+    /// Carry the state from one speed to the next, sweeping up or down.
+    #[arg(long, value_enum)]
+    pub direction: Option<Direction>,
+    /// Length of the speed ramp between points of a directed sweep, in pinion revolutions.
+    #[arg(long, default_value_t = 50.0)]
+    pub ramp_revolutions: f64,
+    /// Write the results as CSV.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Plot Kv against speed (SVG).
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    /// Print the results as JSON.
+    #[arg(long)]
+    pub json: bool,
 }
 
-pub fn run(_a: SweepArgs) -> Result<(), Error> {
-    Err(Error::Usage("gearkv sweep is not implemented yet".into()))
+/// The speeds of a sweep, r/min, ascending.
+pub fn speeds(from: f64, to: f64, points: usize) -> Result<Vec<f64>, Error> {
+    if !(from.is_finite() && to.is_finite() && from > 0.0 && to >= from) {
+        return Err(Error::Usage(format!("--from {from} --to {to}: speeds must be > 0 r/min with from <= to")));
+    }
+    if points == 0 || (points == 1 && to > from) {
+        return Err(Error::Usage(format!("--points {points}: need at least 2 points for a range (1 when from = to)")));
+    }
+    Ok((0..points).map(|i| if points == 1 { from } else { from + (to - from) * i as f64 / (points - 1) as f64 }).collect())
+}
+
+fn progress(n: usize, quiet: bool) -> ProgressBar {
+    if quiet {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(n as u64);
+    bar.set_style(ProgressStyle::with_template("{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} speeds {msg}").expect("valid template"));
+    bar
+}
+
+/// Independent points in parallel.
+pub fn sweep_parallel(fmu: &fmi2_import::Fmu, case: &LoadedCase, speeds: &[f64], bar: &ProgressBar) -> Result<Vec<KvResult>, Error> {
+    let done = Mutex::new(());
+    let results: Vec<Result<KvResult, Error>> = speeds
+        .par_iter()
+        .map(|rpm| {
+            let r = kv_at(fmu, case, *rpm).map(|(r, _)| r);
+            let _guard = done.lock();
+            bar.inc(1);
+            r
+        })
+        .collect();
+    results.into_iter().zip(speeds).map(|(r, rpm)| r.map_err(|e| Error::Usage(format!("at {rpm} r/min: {e}")))).collect()
+}
+
+/// One run carried from speed to speed in the given order.
+pub fn sweep_directed(fmu: &fmi2_import::Fmu, case: &LoadedCase, speeds: &[f64], ramp_revolutions: f64, bar: &ProgressBar) -> Result<Vec<KvResult>, Error> {
+    if case.case.drivetrain.drive == DriveKind::ConstantTorque {
+        return Err(case
+            .error("drivetrain.drive", "a directed sweep changes the speed through the drive: use speed_source or pi_motor, not constant_torque")
+            .into());
+    }
+    let first = case.resolve_at(speeds[0])?;
+    let sim = &case.case.simulation;
+    let mut cosim = Cosim::new(fmu, &first, sim.communication_step_s, "gearkv-sweep")?;
+    let mut out = Vec::with_capacity(speeds.len());
+    for (i, rpm) in speeds.iter().enumerate() {
+        let nominal = first.nominal.at_speed(*rpm);
+        let mut settle = sim.clone();
+        if i > 0 {
+            let ramp_s = ramp_revolutions * 2.0 * std::f64::consts::PI / nominal.w1_rad_s;
+            cosim.retarget(nominal.w1_rad_s, ramp_s);
+            settle.min_time_s += ramp_s;
+            settle.max_time_s += ramp_s;
+        }
+        out.push(measure(&mut cosim, &settle, &nominal, |_| {}).map_err(|e| Error::Usage(format!("at {rpm} r/min: {e}")))?);
+        bar.inc(1);
+    }
+    cosim.finish()?;
+    Ok(out)
+}
+
+fn write_csv(path: &PathBuf, results: &[KvResult]) -> Result<(), Error> {
+    let mut w = csv::Writer::from_path(path).map_err(|e| Error::Usage(format!("{}: {e}", path.display())))?;
+    w.write_record([
+        "speed_rpm",
+        "speed_ratio_n",
+        "kv",
+        "max_force_n",
+        "min_force_n",
+        "mean_force_n",
+        "static_force_n",
+        "contact_loss_fraction",
+        "back_contact_fraction",
+        "dte_amplitude_m",
+        "steady",
+    ])
+    .map_err(|e| Error::Usage(e.to_string()))?;
+    for r in results {
+        w.write_record([
+            format!("{}", r.speed_rpm),
+            format!("{}", r.speed_ratio_n),
+            format!("{}", r.kv),
+            format!("{}", r.max_force_n),
+            format!("{}", r.min_force_n),
+            format!("{}", r.mean_force_n),
+            format!("{}", r.static_force_n),
+            format!("{}", r.contact_loss_fraction),
+            format!("{}", r.back_contact_fraction),
+            format!("{}", r.dte_amplitude_m),
+            format!("{}", r.steady),
+        ])
+        .map_err(|e| Error::Usage(e.to_string()))?;
+    }
+    w.flush().map_err(|e| Error::io(path, e))
+}
+
+pub fn run(a: SweepArgs) -> Result<(), Error> {
+    check_output(&a.out, "--out")?;
+    check_output(&a.plot, "--plot")?;
+    let case = a.case.load()?;
+    let mut list = speeds(a.from, a.to, a.points)?;
+    if a.direction == Some(Direction::Down) {
+        list.reverse();
+    }
+    if !(a.ramp_revolutions.is_finite() && a.ramp_revolutions > 0.0) {
+        return Err(Error::Usage(format!("--ramp-revolutions {}: must be > 0", a.ramp_revolutions)));
+    }
+    let fmu = a.case.fmu()?;
+    let bar = progress(list.len(), a.json);
+    let results = match a.direction {
+        None => sweep_parallel(&fmu, &case, &list, &bar)?,
+        Some(_) => sweep_directed(&fmu, &case, &list, a.ramp_revolutions, &bar)?,
+    };
+    bar.finish_and_clear();
+    if let Some(path) = &a.out {
+        write_csv(path, &results)?;
+    }
+    if let Some(path) = &a.plot {
+        let nominal = case.resolve()?.nominal;
+        let simulated: Vec<(f64, f64)> = results.iter().map(|r| (r.speed_rpm, r.kv)).collect();
+        let mut sorted = list.clone();
+        sorted.sort_by(f64::total_cmp);
+        let standards = crate::standards::standards_kv(&case, &sorted)?;
+        crate::plot::plot_kv_sweep(path, &simulated, &standards, nominal.natural_frequency_hz, nominal.z1, &format!("Kv of {} against speed", case.case.case.name))?;
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&results).expect("serializable"));
+    } else {
+        println!("{:>12} {:>8} {:>8} {:>12} {:>12} {:>10} {:>7}", "speed_rpm", "N", "Kv", "max_force_n", "min_force_n", "loss_frac", "steady");
+        for r in &results {
+            println!("{:>12.1} {:>8.3} {:>8.4} {:>12.2} {:>12.2} {:>10.4} {:>7}", r.speed_rpm, r.speed_ratio_n, r.kv, r.max_force_n, r.min_force_n, r.contact_loss_fraction, r.steady);
+        }
+    }
+    let unsteady = results.iter().filter(|r| !r.steady).count();
+    if unsteady > 0 {
+        eprintln!("gearkv: warning: {unsteady} of {} points did not reach a steady state within simulation.max_time_s; their Kv is from the last window", results.len());
+    }
+    Ok(())
 }
