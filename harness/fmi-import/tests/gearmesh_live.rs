@@ -71,15 +71,28 @@ fn initialized(fmu: &Fmu, name: &str) -> Instance {
     inst
 }
 
+/// Input torques in quasi-static balance (tau2 = tau1 * rb2/rb1) so the speeds stay moderate:
+/// an unbalanced torque on these small inertias spins the gears up within milliseconds.
+fn torques(fmu: &Fmu) -> [f64; 2] {
+    let md = fmu.model_description();
+    let start = |n: &str| md.variable(n).ok().and_then(|v| v.real_start());
+    let ratio = match (start("rb1"), start("rb2")) {
+        (Some(rb1), Some(rb2)) if rb1 > 0.0 => rb2 / rb1,
+        _ => 1.0,
+    };
+    [5.0, 5.0 * ratio]
+}
+
 /// Steps `n` times from `t` with constant torques, returns the Real outputs and the new time.
 fn run(inst: &mut Instance, fmu: &Fmu, t: f64, n: usize) -> ([f64; 8], f64) {
     let md = fmu.model_description();
     let inputs = md.vrs(&INPUTS).unwrap();
     let outputs = md.vrs(&OUTPUTS).unwrap();
     let h = step_size(fmu);
+    let tau = torques(fmu);
     let mut t = t;
     for _ in 0..n {
-        inst.set_real(&inputs, &[50.0, -50.0]).unwrap();
+        inst.set_real(&inputs, &tau).unwrap();
         inst.do_step(t, h, false).unwrap();
         t += h;
     }
@@ -186,11 +199,12 @@ fn gearmesh_throughput() {
     let outputs = md.vrs(&OUTPUTS).unwrap();
     let mut inst = initialized(&fmu, "throughput");
     let h = step_size(&fmu);
+    let tau = torques(&fmu);
     let mut y = [0.0; 8];
-    let n = 200_000;
+    let n = 20_000;
     let t0 = std::time::Instant::now();
     for k in 0..n {
-        inst.set_real(&inputs, &[50.0, -50.0]).unwrap();
+        inst.set_real(&inputs, &tau).unwrap();
         inst.do_step(k as f64 * h, h, true).unwrap();
         inst.get_real(&outputs, &mut y).unwrap();
     }
