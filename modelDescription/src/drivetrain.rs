@@ -156,7 +156,7 @@ crate::variables! {
     INPUT_SHAFT_DAMPING = VarDef::real("input_shaft_damping", "Torsional damping of the input shaft").parameter()
         .unit("N.m.s/rad").min(0.0).start(0.02);
     /// N·m/rad
-    OUTPUT_SHAFT_STIFFNESS = VarDef::real("output_shaft_stiffness", "Torsional stiffness of the output shaft, gear to load").parameter()
+    OUTPUT_SHAFT_STIFFNESS = VarDef::real("output_shaft_stiffness", "Torsional stiffness of the output shaft, gear to load; 0: no output shaft, the load torque acts on the gear directly (load_inertia must be 0)").parameter()
         .unit("N.m/rad").min(0.0).start(2.0e3);
     /// N·m·s/rad
     OUTPUT_SHAFT_DAMPING = VarDef::real("output_shaft_damping", "Torsional damping of the output shaft").parameter()
@@ -164,7 +164,7 @@ crate::variables! {
 
     // ---- parameters: load ----
     /// kg·m²
-    LOAD_INERTIA = VarDef::real("load_inertia", "Load inertia on the output shaft").parameter()
+    LOAD_INERTIA = VarDef::real("load_inertia", "Load inertia on the output shaft (0 without an output shaft)").parameter()
         .unit("kg.m2").min(0.0).start(1.0e-3);
     /// 0 constant, 1 STEP ramp, 2 speed-proportional.
     LOAD_KIND = VarDef::integer("load_kind", "Load torque: 0 constant load_torque, 1 STEP ramp load_from..load_to, 2 load_coefficient*load_speed")

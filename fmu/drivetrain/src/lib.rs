@@ -161,9 +161,13 @@ pub fn drivetrain_from_store(store: &Store) -> Result<Drivetrain, ModelError> {
         stiffness_nm_per_rad: positive(store, v::INPUT_SHAFT_STIFFNESS, "N.m/rad")?,
         damping_nm_s_per_rad: non_negative(store, v::INPUT_SHAFT_DAMPING, "N.m.s/rad")?,
     };
-    let output_shaft = Shaft {
-        stiffness_nm_per_rad: positive(store, v::OUTPUT_SHAFT_STIFFNESS, "N.m/rad")?,
-        damping_nm_s_per_rad: non_negative(store, v::OUTPUT_SHAFT_DAMPING, "N.m.s/rad")?,
+    // A stiffness of 0 means no output shaft: the load torque acts on the gear directly.
+    let output_shaft = match non_negative(store, v::OUTPUT_SHAFT_STIFFNESS, "N.m/rad")? {
+        0.0 => None,
+        k => Some(Shaft {
+            stiffness_nm_per_rad: k,
+            damping_nm_s_per_rad: non_negative(store, v::OUTPUT_SHAFT_DAMPING, "N.m.s/rad")?,
+        }),
     };
     let torque = match choice(
         store,
@@ -187,14 +191,28 @@ pub fn drivetrain_from_store(store: &Store) -> Result<Drivetrain, ModelError> {
             coefficient_nm_s_per_rad: non_negative(store, v::LOAD_COEFFICIENT, "N.m.s/rad")?,
         },
     };
+    let inertia_kg_m2 = match output_shaft {
+        Some(_) => positive(store, v::LOAD_INERTIA, "kg.m2")?,
+        None => match store.real(v::LOAD_INERTIA) {
+            0.0 => 0.0,
+            j => {
+                return Err(invalid(
+                    v::LOAD_INERTIA,
+                    j,
+                    "kg.m2",
+                    "must be 0 with output_shaft_stiffness = 0 (no output shaft: the load torque acts on the gear; add the inertia to GearMesh's J2)",
+                ))
+            }
+        },
+    };
     let load = Load {
-        inertia_kg_m2: positive(store, v::LOAD_INERTIA, "kg.m2")?,
+        inertia_kg_m2,
         torque,
     };
     let train = Drivetrain {
         drive,
         input_shaft: Some(input_shaft),
-        output_shaft: Some(output_shaft),
+        output_shaft,
         load: Some(load),
     };
     // The checks above use the FMU's names; this one is the equations' own, as a backstop.
@@ -281,35 +299,24 @@ impl DrivetrainModel {
 
     /// Writes every output at `t` with the pinion and gear at `g`.
     fn write_outputs(&self, store: &mut Store, t: f64, g: &GearSide, substeps: u32) {
-        let setup = self.setup.as_ref().expect("written after initialization");
-        let train = &setup.train;
+        let train = &self
+            .setup
+            .as_ref()
+            .expect("written after initialization")
+            .train;
         let s = &self.state;
         let (tau1, tau2) = train.torques(t, s, g);
-        let (
-            motor_angle,
-            motor_speed,
-            reference,
-            motor_torque,
-            load_angle,
-            load_speed,
-            load_torque,
-        ) = match train.drive {
+        // (angle, speed, reference, torque) of the motor; without one, the pinion's.
+        let motor = match train.drive {
             Drive::SpeedSource {
                 speed,
                 angle_offset_rad,
-            } => {
-                let load = train.load.expect("validated");
-                let lt = load.torque.torque(t, s.load_speed);
-                (
-                    speed.integral(t) + angle_offset_rad,
-                    speed.value(t),
-                    speed.value(t),
-                    tau1,
-                    s.load_angle,
-                    s.load_speed,
-                    lt,
-                )
-            }
+            } => (
+                speed.integral(t) + angle_offset_rad,
+                speed.value(t),
+                speed.value(t),
+                tau1,
+            ),
             Drive::PiMotor {
                 speed,
                 kp_nm_s_per_rad,
@@ -320,41 +327,27 @@ impl DrivetrainModel {
                 let command = (kp_nm_s_per_rad * (speed.value(t) - s.motor_speed)
                     + ki_nm_per_rad * s.pi_integral)
                     .clamp(-torque_limit_nm, torque_limit_nm);
-                let load = train.load.expect("validated");
-                let lt = load.torque.torque(t, s.load_speed);
-                (
-                    s.motor_angle,
-                    s.motor_speed,
-                    speed.value(t),
-                    command,
-                    s.load_angle,
-                    s.load_speed,
-                    lt,
-                )
+                (s.motor_angle, s.motor_speed, speed.value(t), command)
             }
-            // No motor or load: report the pinion and the gear themselves.
             Drive::ConstantTorque {
-                pinion_torque_nm,
-                gear_torque_nm,
-            } => (
-                g.phi1,
-                g.w1,
-                g.w1,
-                pinion_torque_nm,
-                g.phi2,
-                g.w2,
-                gear_torque_nm,
-            ),
+                pinion_torque_nm, ..
+            } => (g.phi1, g.w1, g.w1, pinion_torque_nm),
+        };
+        // (angle, speed, torque) of the load; without an output shaft, the gear's.
+        let load = match (train.load, train.output_shaft) {
+            (Some(l), Some(_)) => (s.load_angle, s.load_speed, l.torque.torque(t, s.load_speed)),
+            (Some(l), None) => (g.phi2, g.w2, l.torque.torque(t, g.w2)),
+            (None, _) => (g.phi2, g.w2, tau2),
         };
         store.set_real(v::TAU1, tau1);
         store.set_real(v::TAU2, tau2);
-        store.set_real(v::MOTOR_ANGLE, motor_angle);
-        store.set_real(v::MOTOR_SPEED, motor_speed);
-        store.set_real(v::SPEED_REFERENCE, reference);
-        store.set_real(v::MOTOR_TORQUE, motor_torque);
-        store.set_real(v::LOAD_ANGLE, load_angle);
-        store.set_real(v::LOAD_SPEED, load_speed);
-        store.set_real(v::LOAD_TORQUE, load_torque);
+        store.set_real(v::MOTOR_ANGLE, motor.0);
+        store.set_real(v::MOTOR_SPEED, motor.1);
+        store.set_real(v::SPEED_REFERENCE, motor.2);
+        store.set_real(v::MOTOR_TORQUE, motor.3);
+        store.set_real(v::LOAD_ANGLE, load.0);
+        store.set_real(v::LOAD_SPEED, load.1);
+        store.set_real(v::LOAD_TORQUE, load.2);
         store.set_integer(v::SUBSTEPS, substeps.min(i32::MAX as u32) as i32);
     }
 }
@@ -397,7 +390,7 @@ impl Model for DrivetrainModel {
             f64::INFINITY
         };
 
-        let g = GearMotion::read(store, start_time).at;
+        let mut g = GearMotion::read(store, start_time).at;
         // A speed source's prescribed angle is the ramp's integral plus this offset, rad.
         let mut offset = 0.0;
         let state = if matches!(train.drive, Drive::ConstantTorque { .. }) {
@@ -416,10 +409,18 @@ impl Model for DrivetrainModel {
                 .torque(start_time, w / ratio);
             let tau1 = tau2 / ratio;
             let (mut s, _) = train.steady_start(w, ratio, tau1, tau2);
-            // steady_start twists the shafts against pinion and gear at angle 0: follow the
-            // angles the inputs have now.
-            s.motor_angle += g.phi1;
-            s.load_angle += g.phi2;
+            // Twist each shaft by the torque it carries, against the angles the inputs have
+            // now (steady_start twists them against angle 0, and only when both exist).
+            if let Some(i) = train.input_shaft {
+                s.motor_angle = g.phi1 + tau1 / i.stiffness_nm_per_rad;
+            }
+            if let Some(o) = train.output_shaft {
+                s.load_angle = g.phi2 - tau2 / o.stiffness_nm_per_rad;
+            }
+            // The initial outputs are the steady torques whatever speeds the inputs have yet:
+            // a master propagating initial values may not have set them when it first asks.
+            g.w1 = w;
+            g.w2 = w / ratio;
             offset = s.motor_angle - speed.integral(start_time);
             s
         } else {

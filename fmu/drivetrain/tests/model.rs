@@ -295,3 +295,20 @@ fn bad_parameters_are_refused_by_name_and_range() {
     let e = inst.do_step(0.0, 1.0).unwrap_err().to_string();
     assert!(e.contains("max_substeps = 2"), "{e}");
 }
+
+#[test]
+fn without_an_output_shaft_the_load_torque_acts_on_the_gear() {
+    let mut params = rated(0);
+    params.push(("output_shaft_stiffness", P::R(0.0)));
+    let mut inst = instance::<DrivetrainModel>(&params);
+    let e = inst.exit_initialization_mode().unwrap_err().to_string();
+    assert!(e.contains("load_inertia = 0.0002 kg.m2: must be 0 with output_shaft_stiffness = 0"), "{e}");
+    params.push(("load_inertia", P::R(0.0)));
+    let mut inst = instance::<DrivetrainModel>(&params);
+    inst.exit_initialization_mode().unwrap();
+    for (tau1, tau2) in run_rigid(&mut inst, 100, 1e-5) {
+        assert_eq!(tau2, T2);
+        assert!((tau1 - T2 / RATIO).abs() < 1e-6 * T2, "tau1 = {tau1}");
+    }
+    assert_eq!(get(&mut inst, "load_speed"), W / RATIO);
+}

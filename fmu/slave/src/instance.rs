@@ -57,7 +57,7 @@ pub struct Instance<M: Model> {
     /// Current communication time, s.
     time: f64,
     start_time: f64,
-    /// Parameters changed since the model last initialized.
+    /// Parameters or inputs changed (before stepping) since the model last initialized.
     dirty: bool,
     /// Inputs set since the model last wrote its outputs (while stepping).
     inputs_changed: bool,
@@ -311,19 +311,17 @@ impl<M: Model> Instance<M> {
     const SET_STATES: [State; 3] = [State::Instantiated, State::InitializationMode, State::StepComplete];
 
     fn mark_set(&mut self, vrs: &[u32]) {
-        let any_parameter = vrs.iter().any(|vr| {
-            M::TABLE
-                .lookup(*vr)
-                .is_some_and(|(def, _)| def.causality == Causality::Parameter)
-        });
-        if any_parameter && self.state != State::StepComplete {
+        let any = |causality: Causality| {
+            vrs.iter()
+                .any(|vr| M::TABLE.lookup(*vr).is_some_and(|(def, _)| def.causality == causality))
+        };
+        let (any_parameter, any_input) = (any(Causality::Parameter), any(Causality::Input));
+        if self.state == State::StepComplete {
+            self.inputs_changed |= any_input;
+        } else if any_parameter || any_input {
+            // Before stepping the initial outputs follow the parameters and the inputs (an
+            // initial state may depend on both, as GearMesh's static equilibrium on tau1).
             self.dirty = true;
-        }
-        let any_input = vrs
-            .iter()
-            .any(|vr| M::TABLE.lookup(*vr).is_some_and(|(def, _)| def.causality == Causality::Input));
-        if any_input && self.state == State::StepComplete {
-            self.inputs_changed = true;
         }
     }
 
