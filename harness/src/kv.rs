@@ -9,7 +9,7 @@
 
 use serde::Serialize;
 
-use crate::case::{Nominal, Simulation};
+use crate::case::{LoadedCase, Nominal, Resolved, Simulation};
 use crate::master::{Cosim, Sample};
 use crate::Error;
 
@@ -165,4 +165,14 @@ pub fn measure(cosim: &mut Cosim, sim: &Simulation, nominal: &Nominal, mut on_wi
         }
         previous = Some(w);
     }
+}
+
+/// Kv of `case` at `rpm` with `fmu`.
+pub fn kv_at(fmu: &fmi2_import::Fmu, case: &LoadedCase, rpm: f64) -> Result<(KvResult, Resolved), Error> {
+    let resolved = case.resolve_at(rpm)?;
+    let sim = &case.case.simulation;
+    let mut cosim = Cosim::new(fmu, &resolved, sim.communication_step_s, "gearkv")?;
+    let result = measure(&mut cosim, sim, &resolved.nominal, |_| {})?;
+    cosim.finish()?;
+    Ok((result, resolved))
 }

@@ -227,3 +227,17 @@ impl Cosim {
         Ok(())
     }
 }
+
+/// The samples of a run from 0 to `stop` s.
+pub fn simulate(fmu: &fmi2_import::Fmu, case: &crate::case::LoadedCase, stop: f64) -> Result<(Vec<Sample>, f64), Error> {
+    let resolved = case.resolve()?;
+    let h = case.case.simulation.communication_step_s;
+    let mut cosim = Cosim::new(fmu, &resolved, h, "gearkv-run")?;
+    let steps = (stop / h).round().max(1.0) as usize;
+    let mut samples = Vec::with_capacity(steps);
+    for _ in 0..steps {
+        samples.push(cosim.step()?);
+    }
+    cosim.finish()?;
+    Ok((samples, h))
+}

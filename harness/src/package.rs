@@ -179,3 +179,20 @@ pub fn documentation_html(spec: &FmuSpec) -> String {
         guid = model_description::guid_of(&spec.table),
     )
 }
+
+/// A GearMesh.fmu for tests: `$GEARMESH_FMU` if set (tests/run builds one), else packaged
+/// into target/test-fmu/ with a cargo target folder of its own, since a running `cargo test`
+/// holds the lock on the default one. Built once per process.
+pub fn fmu_for_tests() -> Result<PathBuf, Error> {
+    static PATH: std::sync::OnceLock<Result<PathBuf, String>> = std::sync::OnceLock::new();
+    PATH.get_or_init(|| {
+        if let Some(p) = std::env::var_os("GEARMESH_FMU") {
+            let p = PathBuf::from(p);
+            return if p.is_file() { Ok(p) } else { Err(format!("GEARMESH_FMU = {} does not exist", p.display())) };
+        }
+        let target = workspace_root().join("target").join("test-fmu");
+        package(&GEARMESH, None, &target.join("GearMesh.fmu"), Some(&target)).map_err(|e| e.to_string())
+    })
+    .clone()
+    .map_err(Error::Build)
+}

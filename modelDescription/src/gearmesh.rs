@@ -174,7 +174,7 @@ crate::variables! {
         .min(1.0e-4).max(0.25).start(0.02);
     /// count
     MAX_SUBSTEPS = VarDef::integer("max_substeps", "Most internal steps allowed in one communication step (guards against a hang)")
-        .parameter().min(1.0).start_int(20_000_000);
+        .parameter().min(1.0).start_int(2_000_000);
 }
 
 /// The complete declaration of GearMesh.fmu.

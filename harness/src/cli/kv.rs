@@ -3,8 +3,7 @@
 use clap::Args;
 
 use super::CaseArgs;
-use crate::kv::{measure, KvResult};
-use crate::master::Cosim;
+use crate::kv::kv_at;
 use crate::modal::natural_frequencies_hz;
 use crate::Error;
 
@@ -18,16 +17,6 @@ pub struct KvArgs {
     /// Print the result as JSON.
     #[arg(long)]
     pub json: bool,
-}
-
-/// Kv of `case` at `rpm` with `fmu`.
-pub fn kv_at(fmu: &fmi2_import::Fmu, case: &crate::case::LoadedCase, rpm: f64) -> Result<(KvResult, crate::case::Resolved), Error> {
-    let resolved = case.resolve_at(rpm)?;
-    let sim = &case.case.simulation;
-    let mut cosim = Cosim::new(fmu, &resolved, sim.communication_step_s, "gearkv")?;
-    let result = measure(&mut cosim, sim, &resolved.nominal, |_| {})?;
-    cosim.finish()?;
-    Ok((result, resolved))
 }
 
 pub fn run(a: KvArgs) -> Result<(), Error> {

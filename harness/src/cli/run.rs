@@ -7,7 +7,7 @@ use clap::Args;
 use plotters::prelude::*;
 
 use super::{check_output, CaseArgs};
-use crate::master::{Cosim, Sample};
+use crate::master::{simulate, Sample};
 use crate::spectrum::{amplitude_spectrum, peak_between, Line};
 use crate::Error;
 
@@ -30,20 +30,6 @@ pub struct RunArgs {
     /// Plot the time series and the spectrum (SVG).
     #[arg(long)]
     pub plot: Option<PathBuf>,
-}
-
-/// The samples of a run from 0 to `stop` s.
-pub fn simulate(fmu: &fmi2_import::Fmu, case: &crate::case::LoadedCase, stop: f64) -> Result<(Vec<Sample>, f64), Error> {
-    let resolved = case.resolve()?;
-    let h = case.case.simulation.communication_step_s;
-    let mut cosim = Cosim::new(fmu, &resolved, h, "gearkv-run")?;
-    let steps = (stop / h).round().max(1.0) as usize;
-    let mut samples = Vec::with_capacity(steps);
-    for _ in 0..steps {
-        samples.push(cosim.step()?);
-    }
-    cosim.finish()?;
-    Ok((samples, h))
 }
 
 fn csv_error(path: &Path, e: impl std::fmt::Display) -> Error {

@@ -1,22 +1,13 @@
-//! `gearkv sweep`: Kv against pinion speed.
-//!
-//! Without `--direction` the points are independent runs, each started at its speed, in
-//! parallel on all cores. With `--direction up|down` one run carries its state from each speed
-//! to the next (a STEP ramp of the drive's speed between points), so that the jumps of a
-//! nonlinear response with contact loss show (Kahraman & Singh).
+//! `gearkv sweep`: Kv against pinion speed (see [`crate::sweep`]).
 
 use std::path::PathBuf;
-use std::sync::Mutex;
 
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
-use rayon::prelude::*;
 
-use super::kv::kv_at;
 use super::{check_output, CaseArgs};
-use crate::case::{DriveKind, LoadedCase};
-use crate::kv::{measure, KvResult};
-use crate::master::Cosim;
+use crate::kv::KvResult;
+use crate::sweep;
 use crate::Error;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -55,66 +46,13 @@ pub struct SweepArgs {
     pub json: bool,
 }
 
-/// The speeds of a sweep, r/min, ascending.
-pub fn speeds(from: f64, to: f64, points: usize) -> Result<Vec<f64>, Error> {
-    if !(from.is_finite() && to.is_finite() && from > 0.0 && to >= from) {
-        return Err(Error::Usage(format!("--from {from} --to {to}: speeds must be > 0 r/min with from <= to")));
-    }
-    if points == 0 || (points == 1 && to > from) {
-        return Err(Error::Usage(format!("--points {points}: need at least 2 points for a range (1 when from = to)")));
-    }
-    Ok((0..points).map(|i| if points == 1 { from } else { from + (to - from) * i as f64 / (points - 1) as f64 }).collect())
-}
-
 fn progress(n: usize, quiet: bool) -> ProgressBar {
     if quiet {
         return ProgressBar::hidden();
     }
     let bar = ProgressBar::new(n as u64);
-    bar.set_style(ProgressStyle::with_template("{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} speeds {msg}").expect("valid template"));
+    bar.set_style(ProgressStyle::with_template("{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} speeds").expect("valid template"));
     bar
-}
-
-/// Independent points in parallel.
-pub fn sweep_parallel(fmu: &fmi2_import::Fmu, case: &LoadedCase, speeds: &[f64], bar: &ProgressBar) -> Result<Vec<KvResult>, Error> {
-    let done = Mutex::new(());
-    let results: Vec<Result<KvResult, Error>> = speeds
-        .par_iter()
-        .map(|rpm| {
-            let r = kv_at(fmu, case, *rpm).map(|(r, _)| r);
-            let _guard = done.lock();
-            bar.inc(1);
-            r
-        })
-        .collect();
-    results.into_iter().zip(speeds).map(|(r, rpm)| r.map_err(|e| Error::Usage(format!("at {rpm} r/min: {e}")))).collect()
-}
-
-/// One run carried from speed to speed in the given order.
-pub fn sweep_directed(fmu: &fmi2_import::Fmu, case: &LoadedCase, speeds: &[f64], ramp_revolutions: f64, bar: &ProgressBar) -> Result<Vec<KvResult>, Error> {
-    if case.case.drivetrain.drive == DriveKind::ConstantTorque {
-        return Err(case
-            .error("drivetrain.drive", "a directed sweep changes the speed through the drive: use speed_source or pi_motor, not constant_torque")
-            .into());
-    }
-    let first = case.resolve_at(speeds[0])?;
-    let sim = &case.case.simulation;
-    let mut cosim = Cosim::new(fmu, &first, sim.communication_step_s, "gearkv-sweep")?;
-    let mut out = Vec::with_capacity(speeds.len());
-    for (i, rpm) in speeds.iter().enumerate() {
-        let nominal = first.nominal.at_speed(*rpm);
-        let mut settle = sim.clone();
-        if i > 0 {
-            let ramp_s = ramp_revolutions * 2.0 * std::f64::consts::PI / nominal.w1_rad_s;
-            cosim.retarget(nominal.w1_rad_s, ramp_s);
-            settle.min_time_s += ramp_s;
-            settle.max_time_s += ramp_s;
-        }
-        out.push(measure(&mut cosim, &settle, &nominal, |_| {}).map_err(|e| Error::Usage(format!("at {rpm} r/min: {e}")))?);
-        bar.inc(1);
-    }
-    cosim.finish()?;
-    Ok(out)
 }
 
 fn write_csv(path: &PathBuf, results: &[KvResult]) -> Result<(), Error> {
@@ -156,18 +94,15 @@ pub fn run(a: SweepArgs) -> Result<(), Error> {
     check_output(&a.out, "--out")?;
     check_output(&a.plot, "--plot")?;
     let case = a.case.load()?;
-    let mut list = speeds(a.from, a.to, a.points)?;
+    let mut list = sweep::speeds(a.from, a.to, a.points)?;
     if a.direction == Some(Direction::Down) {
         list.reverse();
-    }
-    if !(a.ramp_revolutions.is_finite() && a.ramp_revolutions > 0.0) {
-        return Err(Error::Usage(format!("--ramp-revolutions {}: must be > 0", a.ramp_revolutions)));
     }
     let fmu = a.case.fmu()?;
     let bar = progress(list.len(), a.json);
     let results = match a.direction {
-        None => sweep_parallel(&fmu, &case, &list, &bar)?,
-        Some(_) => sweep_directed(&fmu, &case, &list, a.ramp_revolutions, &bar)?,
+        None => sweep::parallel(&fmu, &case, &list, &bar)?,
+        Some(_) => sweep::directed(&fmu, &case, &list, a.ramp_revolutions, &bar)?,
     };
     bar.finish_and_clear();
     if let Some(path) = &a.out {

@@ -1,0 +1,118 @@
+//! The C boundary called directly: null pointers, bad arguments and bad handles give an error
+//! status (or NULL from fmi2Instantiate), never a crash.
+
+use std::ffi::{c_char, CStr, CString};
+use std::ptr::{null, null_mut};
+
+use fmi2_slave::ffi::*;
+use fmi2_slave::Model;
+use gearmesh_fmu::GearMesh;
+use gearmesh_fmu::__fmi2_exports::*;
+
+const ERROR: i32 = 3;
+const OK: i32 = 0;
+
+fn callbacks() -> Fmi2CallbackFunctions {
+    Fmi2CallbackFunctions { logger: None, allocate_memory: None, free_memory: None, step_finished: None, component_environment: null_mut() }
+}
+
+fn guid() -> CString {
+    CString::new(model_description::guid_of(&GearMesh::TABLE)).unwrap()
+}
+
+fn instantiate(name: *const c_char, ty: i32, guid: *const c_char, cb: *const Fmi2CallbackFunctions) -> Fmi2Component {
+    // SAFETY: pointers are null or valid C strings / callbacks that outlive the call.
+    unsafe { fmi2Instantiate(name, ty, guid, c"file:///tmp/resources".as_ptr(), cb, 0, 0) }
+}
+
+#[test]
+fn instantiate_refuses_bad_arguments_with_null() {
+    let cb = callbacks();
+    let g = guid();
+    assert!(instantiate(c"x".as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), null()).is_null());
+    assert!(instantiate(null(), FMI2_CO_SIMULATION, g.as_ptr(), &cb).is_null());
+    assert!(instantiate(c"x".as_ptr(), FMI2_CO_SIMULATION, null(), &cb).is_null());
+    assert!(instantiate(c"x".as_ptr(), FMI2_CO_SIMULATION, c"{wrong}".as_ptr(), &cb).is_null());
+    assert!(instantiate(c"x".as_ptr(), FMI2_MODEL_EXCHANGE, g.as_ptr(), &cb).is_null());
+    let c = instantiate(c"x".as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), &cb);
+    assert!(!c.is_null());
+    // SAFETY: c is a live instance, freed once.
+    unsafe { fmi2FreeInstance(c) };
+}
+
+#[test]
+fn every_call_refuses_a_null_instance() {
+    let vr = [0u32];
+    let mut x = [0.0f64];
+    let mut i = [0i32];
+    let mut state: Fmi2FmuState = null_mut();
+    let mut size = 0usize;
+    // SAFETY: a null component must be refused before anything is dereferenced.
+    unsafe {
+        fmi2FreeInstance(null_mut());
+        assert_eq!(fmi2SetupExperiment(null_mut(), 0, 0.0, 0.0, 0, 1.0), ERROR);
+        assert_eq!(fmi2EnterInitializationMode(null_mut()), ERROR);
+        assert_eq!(fmi2ExitInitializationMode(null_mut()), ERROR);
+        assert_eq!(fmi2Terminate(null_mut()), ERROR);
+        assert_eq!(fmi2Reset(null_mut()), ERROR);
+        assert_eq!(fmi2GetReal(null_mut(), vr.as_ptr(), 1, x.as_mut_ptr()), ERROR);
+        assert_eq!(fmi2SetReal(null_mut(), vr.as_ptr(), 1, x.as_ptr()), ERROR);
+        assert_eq!(fmi2GetInteger(null_mut(), vr.as_ptr(), 1, i.as_mut_ptr()), ERROR);
+        assert_eq!(fmi2SetBoolean(null_mut(), vr.as_ptr(), 1, i.as_ptr()), ERROR);
+        assert_eq!(fmi2DoStep(null_mut(), 0.0, 1e-3, 1), ERROR);
+        assert_eq!(fmi2GetFMUstate(null_mut(), &mut state), ERROR);
+        assert_eq!(fmi2SerializedFMUstateSize(null_mut(), state, &mut size), ERROR);
+        assert_eq!(fmi2SetRealInputDerivatives(null_mut(), vr.as_ptr(), 1, i.as_ptr(), x.as_ptr()), ERROR);
+        assert_eq!(fmi2GetRealStatus(null_mut(), FMI2_LAST_SUCCESSFUL_TIME, x.as_mut_ptr()), ERROR);
+        assert_eq!(fmi2CancelStep(null_mut()), ERROR);
+        assert_eq!(fmi2SetTime(null_mut(), 0.0), ERROR);
+    }
+}
+
+#[test]
+fn null_arrays_states_and_short_buffers_are_refused() {
+    let cb = callbacks();
+    let g = guid();
+    let c = instantiate(c"x".as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), &cb);
+    let mut x = [0.0f64; 4];
+    // SAFETY: c is live; the null pointers must be refused, the others are valid.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(fmi2EnterInitializationMode(c), OK);
+        assert_eq!(fmi2SetReal(c, null(), 1, x.as_ptr()), ERROR);
+        assert_eq!(fmi2SetReal(c, [0u32].as_ptr(), 1, null()), ERROR);
+        assert_eq!(fmi2SetReal(c, null(), 0, null()), OK, "nothing to set");
+        assert_eq!(fmi2GetReal(c, [2u32].as_ptr(), 1, null_mut()), ERROR);
+        assert_eq!(fmi2ExitInitializationMode(c), OK);
+        assert_eq!(fmi2GetReal(c, [2u32, 3].as_ptr(), 2, x.as_mut_ptr()), OK);
+        assert_eq!(fmi2GetFMUstate(c, null_mut()), ERROR);
+        assert_eq!(fmi2SetFMUstate(c, null_mut()), ERROR);
+        let mut bogus = 0u64;
+        assert_eq!(fmi2SetFMUstate(c, &mut bogus as *mut u64 as Fmi2FmuState), ERROR, "not a state of this FMU");
+        let mut state: Fmi2FmuState = null_mut();
+        assert_eq!(fmi2GetFMUstate(c, &mut state), OK);
+        let mut size = 0usize;
+        assert_eq!(fmi2SerializedFMUstateSize(c, state, &mut size), OK);
+        assert!(size > 0);
+        let mut buf = vec![0 as c_char; size];
+        assert_eq!(fmi2SerializeFMUstate(c, state, buf.as_mut_ptr(), size - 1), ERROR, "buffer too short");
+        assert_eq!(fmi2SerializeFMUstate(c, state, buf.as_mut_ptr(), size), OK);
+        let mut restored: Fmi2FmuState = null_mut();
+        assert_eq!(fmi2DeSerializeFMUstate(c, buf.as_ptr(), size, &mut restored), OK);
+        assert_eq!(fmi2DeSerializeFMUstate(c, buf.as_ptr(), size / 2, &mut restored), ERROR, "truncated state");
+        assert_eq!(fmi2SetFMUstate(c, restored), OK);
+        assert_eq!(fmi2FreeFMUstate(c, &mut restored), OK);
+        assert!(restored.is_null());
+        assert_eq!(fmi2FreeFMUstate(c, &mut restored), OK, "freeing a null state is a no-op");
+        assert_eq!(fmi2FreeFMUstate(c, &mut state), OK);
+        assert_eq!(fmi2GetDirectionalDerivative(c, null(), 0, null(), 0, null(), null_mut()), ERROR);
+        assert_eq!(fmi2GetRealOutputDerivatives(c, null(), 0, null(), null_mut()), ERROR);
+        assert_eq!(fmi2GetRealStatus(c, FMI2_DO_STEP_STATUS, x.as_mut_ptr()), ERROR);
+        assert_eq!(fmi2SetDebugLogging(c, 1, 1, [c"logNoSuchCategory".as_ptr()].as_ptr()), ERROR);
+        assert_eq!(fmi2SetDebugLogging(c, 1, 1, [c"logEvents".as_ptr()].as_ptr()), OK);
+        assert_eq!(fmi2EnterEventMode(c), ERROR, "model exchange is not supported");
+        fmi2FreeInstance(c);
+        assert_eq!(CStr::from_ptr(fmi2GetVersion()).to_str().unwrap(), "2.0");
+        assert_eq!(CStr::from_ptr(fmi2GetTypesPlatform()).to_str().unwrap(), "default");
+    }
+}

@@ -1,0 +1,69 @@
+//! Kv against pinion speed.
+//!
+//! Independent points run in parallel on all cores, each started at its speed. A directed
+//! sweep carries one run's state from each speed to the next (a STEP ramp of the drive's speed
+//! between points), so that the jumps of a nonlinear response with contact loss show
+//! (Kahraman & Singh).
+
+use indicatif::ProgressBar;
+use rayon::prelude::*;
+
+use crate::case::{DriveKind, LoadedCase};
+use crate::kv::{kv_at, measure, KvResult};
+use crate::master::Cosim;
+use crate::Error;
+
+/// The speeds of a sweep, r/min, ascending.
+pub fn speeds(from: f64, to: f64, points: usize) -> Result<Vec<f64>, Error> {
+    if !(from.is_finite() && to.is_finite() && from > 0.0 && to >= from) {
+        return Err(Error::Usage(format!("--from {from} --to {to}: speeds must be > 0 r/min with from <= to")));
+    }
+    if points == 0 || (points == 1 && to > from) {
+        return Err(Error::Usage(format!("--points {points}: need at least 2 points for a range (1 when from = to)")));
+    }
+    Ok((0..points).map(|i| if points == 1 { from } else { from + (to - from) * i as f64 / (points - 1) as f64 }).collect())
+}
+
+/// Independent points in parallel; `bar` advances as points finish.
+pub fn parallel(fmu: &fmi2_import::Fmu, case: &LoadedCase, speeds: &[f64], bar: &ProgressBar) -> Result<Vec<KvResult>, Error> {
+    let results: Vec<Result<KvResult, Error>> = speeds
+        .par_iter()
+        .map(|rpm| {
+            let r = kv_at(fmu, case, *rpm).map(|(r, _)| r);
+            bar.inc(1);
+            r
+        })
+        .collect();
+    results.into_iter().zip(speeds).map(|(r, rpm)| r.map_err(|e| Error::Usage(format!("at {rpm} r/min: {e}")))).collect()
+}
+
+/// One run carried from speed to speed in the given order, ramping the drive over
+/// `ramp_revolutions` pinion revolutions between points.
+pub fn directed(fmu: &fmi2_import::Fmu, case: &LoadedCase, speeds: &[f64], ramp_revolutions: f64, bar: &ProgressBar) -> Result<Vec<KvResult>, Error> {
+    if case.case.drivetrain.drive == DriveKind::ConstantTorque {
+        return Err(case
+            .error("drivetrain.drive", "a directed sweep changes the speed through the drive: use speed_source or pi_motor, not constant_torque")
+            .into());
+    }
+    if !(ramp_revolutions.is_finite() && ramp_revolutions > 0.0) {
+        return Err(Error::Usage(format!("--ramp-revolutions {ramp_revolutions}: must be > 0")));
+    }
+    let first = case.resolve_at(speeds[0])?;
+    let sim = &case.case.simulation;
+    let mut cosim = Cosim::new(fmu, &first, sim.communication_step_s, "gearkv-sweep")?;
+    let mut out = Vec::with_capacity(speeds.len());
+    for (i, rpm) in speeds.iter().enumerate() {
+        let nominal = first.nominal.at_speed(*rpm);
+        let mut settle = sim.clone();
+        if i > 0 {
+            let ramp_s = ramp_revolutions * 2.0 * std::f64::consts::PI / nominal.w1_rad_s;
+            cosim.retarget(nominal.w1_rad_s, ramp_s);
+            settle.min_time_s += ramp_s;
+            settle.max_time_s += ramp_s;
+        }
+        out.push(measure(&mut cosim, &settle, &nominal, |_| {}).map_err(|e| Error::Usage(format!("at {rpm} r/min: {e}")))?);
+        bar.inc(1);
+    }
+    cosim.finish()?;
+    Ok(out)
+}

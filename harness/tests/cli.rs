@@ -1,0 +1,100 @@
+//! The `gearkv` command line: outputs, and clear errors for bad input.
+
+use std::process::Command;
+
+fn gearkv(args: &[&str]) -> (bool, String, String) {
+    let fmu = gearkv::package::fmu_for_tests().expect("GearMesh.fmu for the tests");
+    let out = Command::new(env!("CARGO_BIN_EXE_gearkv"))
+        .args(args)
+        .env("GEARMESH_FMU", &fmu)
+        .output()
+        .expect("gearkv runs");
+    (out.status.success(), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
+}
+
+#[test]
+fn kv_json_has_the_documented_keys() {
+    let (ok, out, err) = gearkv(&["kv", "--json"]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    for key in [
+        "kv",
+        "speed_rpm",
+        "static_force_n",
+        "max_force_n",
+        "min_force_n",
+        "contact_loss_fraction",
+        "mesh_frequency_hz",
+        "natural_frequency_hz",
+        "speed_ratio_n",
+    ] {
+        assert!(v[key].is_number(), "{key} missing in {out}");
+    }
+    assert_eq!(v["speed_rpm"], 54600.0);
+    assert!((v["mesh_frequency_hz"].as_f64().unwrap() - 18200.0).abs() < 1e-6);
+}
+
+#[test]
+fn a_bad_override_names_the_key_and_the_allowed_range() {
+    let (ok, _, err) = gearkv(&["kv", "--set", "mesh.damping_ratio=-1"]);
+    assert!(!ok);
+    assert!(err.contains("mesh.damping_ratio") && err.contains("[0, 1]"), "{err}");
+    let (ok, _, err) = gearkv(&["kv", "--set", "no_equals_sign"]);
+    assert!(!ok);
+    assert!(err.contains("dotted.key=value"), "{err}");
+}
+
+#[test]
+fn a_bad_case_file_names_file_key_and_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("bad.toml");
+    let text = std::fs::read_to_string(gearkv::package::workspace_root().join("harness/cases/aviation_no3_rated.toml")).unwrap();
+    let text = text.replacen("pinion_speed_rpm = 54600.0", "pinion_speed_rpm = -5.0", 1);
+    std::fs::write(&path, &text).unwrap();
+    let line = text.lines().position(|l| l.starts_with("pinion_speed_rpm")).unwrap() + 1;
+    let (ok, _, err) = gearkv(&["kv", "--case", path.to_str().unwrap()]);
+    assert!(!ok);
+    assert!(err.contains(&format!("bad.toml:{line}")) && err.contains("operating.pinion_speed_rpm"), "{err}");
+    let (ok, _, err) = gearkv(&["kv", "--case", "/nonexistent/case.toml"]);
+    assert!(!ok);
+    assert!(err.contains("/nonexistent/case.toml") && err.contains("cannot read"), "{err}");
+}
+
+#[test]
+fn bad_command_line_values_are_refused() {
+    let (ok, _, err) = gearkv(&["kv", "--speed", "-100"]);
+    assert!(!ok && err.contains("--speed"), "{err}");
+    let (ok, _, err) = gearkv(&["sweep", "--from", "30000", "--to", "20000", "--points", "3"]);
+    assert!(!ok && err.contains("--from"), "{err}");
+    let (ok, _, err) = gearkv(&["run", "--stop", "0.01", "--out", "/nonexistent/dir/x.csv"]);
+    assert!(!ok && err.contains("does not exist"), "{err}");
+    let (ok, _, err) = gearkv(&["kv", "--fmu", "/nonexistent.fmu"]);
+    assert!(!ok && err.contains("/nonexistent.fmu"), "{err}");
+}
+
+#[test]
+fn run_writes_series_and_spectrum() {
+    let dir = tempfile::tempdir().unwrap();
+    let series = dir.path().join("series.csv");
+    let spectrum = dir.path().join("spectrum.csv");
+    let plot = dir.path().join("run.svg");
+    let (ok, out, err) = gearkv(&[
+        "run",
+        "--stop",
+        "0.01",
+        "--out",
+        series.to_str().unwrap(),
+        "--spectrum",
+        spectrum.to_str().unwrap(),
+        "--plot",
+        plot.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    assert!(out.contains("mean mesh force"), "{out}");
+    let csv = std::fs::read_to_string(&series).unwrap();
+    assert!(csv.starts_with("time_s,phi1_rad,w1_rad_s"));
+    assert_eq!(csv.lines().count(), 1 + 500); // 0.01 s in steps of 2e-5 s
+    assert!(std::fs::read_to_string(&spectrum).unwrap().starts_with("frequency_hz,mesh_force_amplitude_n"));
+    let svg = std::fs::read_to_string(&plot).unwrap();
+    assert!(svg.contains("mesh force (N)") && svg.contains("frequency (Hz)"));
+}
