@@ -37,6 +37,9 @@ fn invalid_parameters_are_refused_at_exit_initialization() {
     ];
     for (name, value, named) in reals {
         let mut inst = in_init(&fmu);
+        if *name == "k_cos[1]" {
+            inst.set_integer(&[md.vr("k_harmonics").unwrap()], &[1]).unwrap();
+        }
         inst.set_real(&[md.vr(name).unwrap()], &[*value]).unwrap();
         let e = inst.exit_initialization_mode().expect_err(name);
         let m = message(&e);
