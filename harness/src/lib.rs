@@ -7,6 +7,7 @@ pub mod kv;
 pub mod master;
 pub mod modal;
 pub mod package;
+pub mod system;
 
 use std::path::{Path, PathBuf};
 

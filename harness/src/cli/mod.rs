@@ -2,8 +2,10 @@
 
 mod fmu;
 mod kv;
+mod params;
 mod run;
 mod sweep;
+mod system;
 
 use std::path::PathBuf;
 
@@ -52,8 +54,12 @@ pub enum Command {
     Sweep(sweep::SweepArgs),
     /// A time series and the mesh-force spectrum.
     Run(run::RunArgs),
-    /// Build the GearMesh cdylib and package GearMesh.fmu.
+    /// Build the GearMesh (or Drivetrain) cdylib and package GearMesh.fmu (Drivetrain.fmu).
     Fmu(fmu::FmuArgs),
+    /// The FMU start values a case resolves to (for other tools; --json).
+    Params(params::ParamsArgs),
+    /// Write the case's Drivetrain.fmu + GearMesh.fmu system as .ssp and OspSystemStructure.xml.
+    System(system::SystemArgs),
 }
 
 /// Runs the parsed command line.
@@ -63,6 +69,8 @@ pub fn run(cli: Cli) -> Result<(), Error> {
         Command::Sweep(a) => sweep::run(a),
         Command::Run(a) => run::run(a),
         Command::Fmu(a) => fmu::run(a),
+        Command::Params(a) => params::run(a),
+        Command::System(a) => system::run(a),
     }
 }
 

@@ -1,0 +1,91 @@
+//! `gearkv params`: the FMU start values a case resolves to, for other tools (the Python
+//! scripts in harness/fmpy read them, so that both sides run exactly the same parameters).
+
+use clap::Args;
+use serde_json::{json, Map, Value};
+
+use super::CaseArgs;
+use crate::case::FmuParams;
+use crate::system::SystemParams;
+use crate::Error;
+
+#[derive(Args)]
+pub struct ParamsArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Pinion speed, r/min [default: the case's operating speed].
+    #[arg(long)]
+    pub speed: Option<f64>,
+    /// Print JSON: {"gearmesh": {name: value}, "drivetrain_fmu": {name: value}, "drivetrain",
+    /// "nominal", "simulation", "start", "step_s" (the case's), "system_step_s" (the system
+    /// files'), "stop_s"}; JSON numbers with a fraction are Reals, without one Integers,
+    /// true/false Booleans.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `{name: value}` with Reals as JSON floats, Integers as JSON integers.
+fn to_map(p: &FmuParams) -> Map<String, Value> {
+    let mut m = Map::new();
+    for (n, v) in &p.reals {
+        // serde_json writes every f64 with a fraction or an exponent, so it reads back as a float
+        m.insert(n.clone(), json!(*v));
+    }
+    for (n, v) in &p.integers {
+        m.insert(n.clone(), json!(*v));
+    }
+    for (n, v) in &p.booleans {
+        m.insert(n.clone(), json!(*v));
+    }
+    m
+}
+
+/// The JSON document `gearkv params --json` prints.
+pub fn params_json(case: &crate::case::LoadedCase, rpm: f64) -> Result<Value, Error> {
+    let resolved = case.resolve_at(rpm)?;
+    let sys = SystemParams::new(&resolved, &case.case.simulation);
+    Ok(json!({
+        "case": resolved.name,
+        "step_s": case.case.simulation.communication_step_s,
+        "system_step_s": sys.step_s,
+        "stop_s": sys.stop_s,
+        "start": resolved.start,
+        "gearmesh": to_map(&sys.gearmesh),
+        "drivetrain_fmu": to_map(&sys.drivetrain),
+        "drivetrain": resolved.drivetrain,
+        "nominal": resolved.nominal,
+        "simulation": case.case.simulation,
+    }))
+}
+
+pub fn run(a: ParamsArgs) -> Result<(), Error> {
+    let case = a.case.load()?;
+    let rpm = a.speed.unwrap_or(case.case.operating.pinion_speed_rpm);
+    if !(rpm.is_finite() && rpm > 0.0) {
+        return Err(Error::Usage(format!(
+            "--speed {rpm}: the pinion speed must be a number > 0 (r/min)"
+        )));
+    }
+    let v = params_json(&case, rpm)?;
+    if a.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&v).expect("serializable")
+        );
+        return Ok(());
+    }
+    println!(
+        "case {} at {rpm} r/min",
+        v["case"].as_str().unwrap_or_default()
+    );
+    for (fmu, key) in [
+        ("GearMesh.fmu", "gearmesh"),
+        ("Drivetrain.fmu", "drivetrain_fmu"),
+    ] {
+        println!("\n{fmu} start values:");
+        for (n, x) in v[key].as_object().into_iter().flatten() {
+            println!("  {n:<24} {x}");
+        }
+    }
+    Ok(())
+}
