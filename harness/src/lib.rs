@@ -7,6 +7,8 @@ pub mod kv;
 pub mod master;
 pub mod modal;
 pub mod package;
+pub mod plot;
+pub mod standards;
 pub mod system;
 
 use std::path::{Path, PathBuf};
@@ -34,6 +36,10 @@ pub enum Error {
     Coupling(String),
     #[error("{0}")]
     Usage(String),
+    #[error("gear engineering: {0}")]
+    Engineering(#[from] gear_engineering::Error),
+    #[error("plotting {}: {message}", path.display())]
+    Plot { path: PathBuf, message: String },
 }
 
 impl Error {

@@ -5,7 +5,7 @@ mod locate;
 mod resolve;
 mod schema;
 
-pub use resolve::{FmuParams, Nominal, Resolved};
+pub use resolve::{design_relief, FmuParams, Nominal, Resolved};
 pub use schema::*;
 
 use std::path::{Path, PathBuf};

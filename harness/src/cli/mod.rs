@@ -3,7 +3,9 @@
 mod fmu;
 mod kv;
 mod params;
+mod rate;
 mod run;
+mod stiffness;
 mod sweep;
 mod system;
 
@@ -60,6 +62,10 @@ pub enum Command {
     Params(params::ParamsArgs),
     /// Write the case's Drivetrain.fmu + GearMesh.fmu system as .ssp and OspSystemStructure.xml.
     System(system::SystemArgs),
+    /// Rate the pair by the standards: geometry, ISO 6336-1 stiffness, Kv by Methods B, C, AGMA.
+    Rate(rate::RateArgs),
+    /// Mesh stiffness k(ψ) over one mesh cycle: pairs in contact, total, Fourier fit.
+    Stiffness(stiffness::StiffnessArgs),
 }
 
 /// Runs the parsed command line.
@@ -69,6 +75,8 @@ pub fn run(cli: Cli) -> Result<(), Error> {
         Command::Sweep(a) => sweep::run(a),
         Command::Run(a) => run::run(a),
         Command::Fmu(a) => fmu::run(a),
+        Command::Rate(a) => rate::run(a),
+        Command::Stiffness(a) => stiffness::run(a),
         Command::Params(a) => params::run(a),
         Command::System(a) => system::run(a),
     }
