@@ -3,20 +3,38 @@
 //! B and C and AGMA 2001 with the range (or validity) each falls in. Assumptions: see
 //! [`crate::standards`].
 
+use std::path::PathBuf;
+
 use clap::Args;
 use gear_engineering::iso6336::method_b::SpeedRange;
 use gear_engineering::rating::{Outcome, RatingReport};
 use gear_engineering::stiffness::TipRelief;
 
-use super::CaseArgs;
-use crate::case::{LoadedCase, StiffnessModel};
+use crate::case::{self, LoadedCase, StiffnessModel};
 use crate::standards::{iso_resonance_speed_rpm, rate_case, StiffnessSource};
 use crate::Error;
+
+/// The case options of the commands that run no FMU (`rate`, `stiffness`).
+#[derive(Args, Clone, Debug)]
+pub struct CaseFileArgs {
+    /// Case file (TOML) [default: the built-in rated aviation case No.3].
+    #[arg(long)]
+    pub case: Option<PathBuf>,
+    /// Override a case value, e.g. --set operating.pinion_torque_nm=12 (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+}
+
+impl CaseFileArgs {
+    pub fn load(&self) -> Result<LoadedCase, Error> {
+        Ok(case::load(self.case.as_deref(), &self.set)?)
+    }
+}
 
 #[derive(Args)]
 pub struct RateArgs {
     #[command(flatten)]
-    pub case: CaseArgs,
+    pub case: CaseFileArgs,
     /// Pinion speed, r/min [default: the case's operating speed].
     #[arg(long)]
     pub speed: Option<f64>,

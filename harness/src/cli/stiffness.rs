@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use gear_engineering::stiffness::{mesh_stiffness_curve, FOURIER_SAMPLES};
 
-use super::CaseArgs;
+use super::rate::CaseFileArgs;
 use crate::case::{FmuParams, StiffnessModel};
 use crate::plot::{self, Series, Style, PALETTE};
 use crate::standards::{rate_case, stiffness_spec, StiffnessSource};
@@ -21,7 +21,7 @@ const PAIR_COLORS: [plotters::style::RGBColor; 3] = [PALETTE[2], PALETTE[5], PAL
 #[derive(Args)]
 pub struct StiffnessArgs {
     #[command(flatten)]
-    pub case: CaseArgs,
+    pub case: CaseFileArgs,
     /// Write k(ψ) to this CSV file (columns with units in the header).
     #[arg(long)]
     pub out: Option<PathBuf>,
