@@ -9,6 +9,8 @@ pub mod modal;
 pub mod package;
 pub mod plot;
 pub mod standards;
+pub mod spectrum;
+pub mod sweep;
 pub mod system;
 
 use std::path::{Path, PathBuf};
