@@ -1,0 +1,139 @@
+"""Cases: the TOML file (read with tomllib) and the FMU start values it resolves to.
+
+The stiffness and TE harmonics are derived from the gear geometry by the Rust side
+(gear-engineering), so the start values come from ``gearkv params --case FILE --json``; this
+module finds and runs gearkv, and checks that the TOML and the resolved values agree.
+"""
+import json
+import math
+import os
+import shutil
+import subprocess
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[3]
+DEFAULT_CASE = REPO / "harness" / "cases" / "aviation_no3_rated.toml"
+
+
+class CaseError(Exception):
+    """A case that cannot be read or resolved; the message names the file and the key."""
+
+
+def gearkv_command():
+    """The command that runs gearkv: $GEARKV, target/release/gearkv, gearkv on PATH, or cargo."""
+    env = os.environ.get("GEARKV")
+    if env:
+        return [env]
+    built = REPO / "target" / "release" / "gearkv"
+    if built.is_file() and os.access(built, os.X_OK):
+        return [str(built)]
+    on_path = shutil.which("gearkv")
+    if on_path:
+        return [on_path]
+    return ["cargo", "run", "--quiet", "--release", "-p", "gearkv", "--manifest-path",
+            str(REPO / "Cargo.toml"), "--"]
+
+
+def run_gearkv(args, timeout=600):
+    """Runs gearkv with `args` and returns its stdout; raises CaseError with its stderr."""
+    cmd = gearkv_command() + [str(a) for a in args]
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    except FileNotFoundError as e:
+        raise CaseError(f"cannot run gearkv ({cmd[0]}): {e}; build it with "
+                        "`cargo build --release -p gearkv` or set GEARKV") from e
+    if p.returncode != 0:
+        raise CaseError(f"{' '.join(cmd)} failed (exit {p.returncode}):\n{p.stderr.strip()}")
+    return p.stdout
+
+
+def read_toml(path):
+    """The case file as a dict (tomllib)."""
+    path = Path(path)
+    try:
+        with open(path, "rb") as f:
+            return tomllib.load(f)
+    except FileNotFoundError as e:
+        raise CaseError(f"{path}: no such case file") from e
+    except tomllib.TOMLDecodeError as e:
+        raise CaseError(f"{path}: {e}") from e
+
+
+@dataclass
+class Case:
+    """A case resolved at one pinion speed."""
+    path: Path
+    toml: dict
+    resolved: dict
+    overrides: list = field(default_factory=list)
+
+    @property
+    def name(self):
+        return self.resolved["case"]
+
+    @property
+    def gearmesh(self):
+        """GearMesh.fmu start values {name: value} (float Real, int Integer, bool Boolean)."""
+        return self.resolved["gearmesh"]
+
+    @property
+    def drivetrain_fmu(self):
+        """Drivetrain.fmu start values {name: value}."""
+        return self.resolved["drivetrain_fmu"]
+
+    @property
+    def drivetrain(self):
+        """The drivetrain (gear-drivetrain's serde form) for the Python master."""
+        return self.resolved["drivetrain"]
+
+    @property
+    def nominal(self):
+        return self.resolved["nominal"]
+
+    @property
+    def simulation(self):
+        return self.resolved["simulation"]
+
+    @property
+    def start(self):
+        return self.resolved["start"]
+
+    @property
+    def speed_rpm(self):
+        return self.nominal["speed_rpm"]
+
+
+def load(path=None, speed_rpm=None, overrides=()):
+    """Reads the case TOML at `path` (default: the rated aviation case) and resolves it at
+    `speed_rpm` (default: its operating speed) through ``gearkv params``."""
+    path = Path(path) if path is not None else DEFAULT_CASE
+    toml = read_toml(path)
+    args = ["params", "--case", path, "--json"]
+    if speed_rpm is not None:
+        if not (isinstance(speed_rpm, (int, float)) and math.isfinite(speed_rpm) and speed_rpm > 0):
+            raise CaseError(f"speed = {speed_rpm!r} r/min: must be a number > 0")
+        args += ["--speed", repr(float(speed_rpm))]
+    for o in overrides:
+        args += ["--set", o]
+    resolved = json.loads(run_gearkv(args))
+    case = Case(path=path, toml=toml, resolved=resolved, overrides=list(overrides))
+    check_consistent(case)
+    return case
+
+
+def check_consistent(case):
+    """The TOML as tomllib reads it and gearkv's resolution must describe the same case."""
+    t, r = case.toml, case.resolved
+    problems = []
+    if t.get("case", {}).get("name") != r["case"]:
+        problems.append(f"case.name {t.get('case', {}).get('name')!r} vs {r['case']!r}")
+    overridden = {o.split("=", 1)[0].strip() for o in case.overrides}
+    for key, value in t.get("simulation", {}).items():
+        if f"simulation.{key}" not in overridden and key in r["simulation"] and r["simulation"][key] != value:
+            problems.append(f"simulation.{key} = {value!r} in the file, {r['simulation'][key]!r} resolved")
+    if "pair" in t and "pair.z1" not in overridden and t["pair"].get("z1") != case.gearmesh.get("z1"):
+        problems.append(f"pair.z1 = {t['pair'].get('z1')} vs GearMesh z1 = {case.gearmesh.get('z1')}")
+    if problems:
+        raise CaseError(f"{case.path}: the TOML and gearkv's resolution disagree: " + "; ".join(problems))

@@ -1,0 +1,29 @@
+"""Finding (or packaging) the FMUs the scripts run."""
+import os
+from pathlib import Path
+
+from .case import REPO, CaseError, run_gearkv
+
+
+def gearmesh_fmu(explicit=None):
+    """`explicit`, else $GEARMESH_FMU, else target/fmu/GearMesh.fmu (packaged by gearkv now if
+    missing)."""
+    return _fmu(explicit, "GEARMESH_FMU", "GearMesh", "gearmesh")
+
+
+def drivetrain_fmu(explicit=None):
+    """`explicit`, else $DRIVETRAIN_FMU, else target/fmu/Drivetrain.fmu (packaged if missing)."""
+    return _fmu(explicit, "DRIVETRAIN_FMU", "Drivetrain", "drivetrain")
+
+
+def _fmu(explicit, env, identifier, model):
+    for candidate in (explicit, os.environ.get(env)):
+        if candidate:
+            p = Path(candidate)
+            if not p.is_file():
+                raise CaseError(f"{p}: no such FMU file")
+            return p
+    default = REPO / "target" / "fmu" / f"{identifier}.fmu"
+    if not default.is_file():
+        run_gearkv(["fmu", "--model", model, "--out", default])
+    return default
