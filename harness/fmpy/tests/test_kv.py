@@ -1,0 +1,107 @@
+"""The Python drivetrain + fmpy master gives gearkv's Kv (Rust) to within 1 %, on the rated case
+and on one with contact loss; and its parts behave as gear-drivetrain's."""
+import math
+
+import pytest
+from conftest import CONTACT_LOSS, run_module
+
+from gearkv_fmpy import case as cases
+from gearkv_fmpy.drivetrain import Drivetrain, GearSide, StepRamp
+from gearkv_fmpy.kv import Acc, agree, kv_of_series
+from gearkv_fmpy.master import CouplingError, Cosim
+from gearkv_fmpy.sweep import kv_at
+
+
+@pytest.mark.parametrize("overrides", [[], CONTACT_LOSS], ids=["rated", "contact_loss"])
+def test_python_kv_agrees_with_gearkv(overrides, gearmesh_fmu, gearkv_kv):
+    c = cases.load(overrides=overrides)
+    py = kv_at(gearmesh_fmu, c)
+    rust = gearkv_kv(overrides)
+    print(f"{c.name} {overrides}: Kv Python {py['kv']:.6f}, Rust {rust['kv']:.6f}, "
+          f"contact loss {py['contact_loss_fraction']:.3f} / {rust['contact_loss_fraction']:.3f}")
+    assert py["steady"] and rust["steady"]
+    assert py["kv"] == pytest.approx(rust["kv"], rel=0.01)
+    assert py["contact_loss_fraction"] == pytest.approx(rust["contact_loss_fraction"], abs=0.01)
+    if overrides:
+        assert py["contact_loss_fraction"] > 0.05, "this case is meant to lose contact"
+    else:
+        assert py["contact_loss_fraction"] == 0.0
+
+
+def test_kv_command_prints_gearkv_keys(gearmesh_fmu, workdir):
+    import json
+    import os
+    os.environ.setdefault("GEARMESH_FMU", str(gearmesh_fmu))
+    p, _ = run_module(["gearkv_fmpy", "kv", "--json", "--fmu", gearmesh_fmu], workdir)
+    assert p.returncode == 0, p.stderr
+    r = json.loads(p.stdout)
+    for key in ("kv", "max_force_n", "static_force_n", "contact_loss_fraction", "steady", "window_s"):
+        assert key in r
+    assert 1.0 < r["kv"] < 3.0
+
+
+def test_a_bad_case_is_refused_by_name(workdir):
+    bad = workdir / "bad.toml"
+    bad.write_text(cases.DEFAULT_CASE.read_text().replace("damping_ratio =", "damping_ratio = -1.0 #", 1))
+    with pytest.raises(cases.CaseError, match="mesh.damping_ratio"):
+        cases.load(bad)
+    with pytest.raises(cases.CaseError, match="no such case file"):
+        cases.load(workdir / "missing.toml")
+    with pytest.raises(cases.CaseError, match="speed"):
+        cases.load(speed_rpm=-5.0)
+
+
+def test_too_long_a_step_is_refused(gearmesh_fmu, rated):
+    with pytest.raises(CouplingError, match="input_shaft"):
+        Cosim(gearmesh_fmu, rated, h=1e-3)
+
+
+def test_step_ramp_matches_its_closed_forms():
+    r = StepRamp(0.1, 1.0, 0.4, 7.0)
+    assert r.value(0.0) == 1.0 and r.value(0.5) == 7.0
+    assert r.value(0.25) == pytest.approx(4.0, abs=1e-12)
+    n, t_end = 20000, 0.55
+    dt = t_end / n
+    numeric = sum(r.value((i + 0.5) * dt) * dt for i in range(n))
+    assert numeric == pytest.approx(r.integral(t_end), abs=1e-7)
+    for t in (0.15, 0.25, 0.35):
+        fd = (r.value(t + 1e-6) - r.value(t - 1e-6)) / 2e-6
+        assert fd == pytest.approx(r.derivative(t), abs=1e-5)
+    assert StepRamp.constant(3.0).integral(2.0) == 6.0
+
+
+def test_drivetrain_steady_start_holds_the_torques(rated):
+    n = rated.nominal
+    dt = Drivetrain(rated.drivetrain)
+    ratio = n["z2"] / n["z1"]
+    w = n["w1_rad_s"]
+    s = dt.steady_start(w, ratio, n["pinion_torque_nm"], n["gear_torque_nm"])
+    h = 2e-5
+    for i in range(200):
+        t = i * h
+        g = lambda tt: GearSide(w * tt, w, w * tt / ratio, w / ratio)
+        s = dt.advance(t, h, s, g)
+    tau2 = dt.torques(200 * h, s, GearSide(w * 200 * h, w, w * 200 * h / ratio, w / ratio))[1]
+    assert tau2 == pytest.approx(n["gear_torque_nm"], rel=1e-6)
+
+
+def test_kv_windows_and_agreement():
+    def sample(t, fmax):
+        return {"t": t, "mesh_force_max": fmax, "mesh_force_min": 100.0, "mesh_force_mean": 500.0,
+                "dte_max": 1e-6, "dte_min": -1e-6, "time_separated": 0.0, "time_back_contact": 0.0, "w1": 100.0}
+    a = Acc(0.0)
+    for i in range(10):
+        a.add(sample(i * 0.1, 600.0 + i))
+    w = a.finish(1.0)
+    assert w["max_force_n"] == 609.0 and w["mean_force_n"] == 500.0
+    assert agree(w, dict(w, max_force_n=611.0), 500.0, 0.005)
+    assert not agree(w, dict(w, max_force_n=620.0), 500.0, 0.005)
+    nominal = {"static_force_n": 500.0, "w1_rad_s": 100.0, "speed_rpm": 955.0, "mesh_frequency_hz": 1.0,
+               "natural_frequency_hz": 1.0, "speed_ratio_n": 1.0}
+    sim = {"window_revolutions": 1, "steady_tolerance": 0.005}
+    h = 2 * math.pi / 100.0 / 50  # 50 steps a revolution
+    series = [sample((i + 1) * h, 750.0) for i in range(200)]
+    r = kv_of_series(series, nominal, sim, h)
+    assert r["kv"] == pytest.approx(1.5) and r["steady"]
+    with pytest.raises(ValueError, match="two windows"):
+        kv_of_series(series[:60], nominal, sim, h)
