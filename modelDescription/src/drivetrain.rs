@@ -167,7 +167,7 @@ crate::variables! {
     LOAD_INERTIA = VarDef::real("load_inertia", "Load inertia on the output shaft (0 without an output shaft)").parameter()
         .unit("kg.m2").min(0.0).start(1.0e-3);
     /// 0 constant, 1 STEP ramp, 2 speed-proportional.
-    LOAD_KIND = VarDef::integer("load_kind", "Load torque: 0 constant load_torque, 1 STEP ramp load_from..load_to, 2 load_coefficient*load_speed")
+    LOAD_KIND = VarDef::integer("load_kind", "Load torque: 0 constant load_torque_constant, 1 STEP ramp load_from..load_to, 2 load_coefficient*load_speed")
         .parameter().min(0.0).max(2.0).start_int(LOAD_CONSTANT);
     /// N·m
     LOAD_TORQUE_CONSTANT = VarDef::real("load_torque_constant", "Constant load torque (load_kind = 0)").parameter().unit("N.m").start(11.7);
