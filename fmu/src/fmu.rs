@@ -66,9 +66,12 @@ impl Model for GearMesh {
         let phi1 = store.real(v::PHI1_START);
         let w1 = store.real(v::W1_START);
         let (k, te) = p.excitation.at(phi1);
-        let (q, q_rate) = if store.boolean(v::START_IN_EQUILIBRIUM) {
+        let (w1, q, q_rate) = if store.boolean(v::START_IN_EQUILIBRIUM) {
             // The static deflection under the driving torque at the start phase, with no
-            // relative motion other than following the TE.
+            // relative motion other than following the TE: q̇ = de/dt. That relative speed is
+            // shared between the gears so that the pair's angular momentum is that of rigid
+            // rotation at w1_start (else a steep TE flank at the start phase would shift the
+            // free pair's mean speed).
             let force = store.input(v::TAU1, start_time) / p.rb1;
             let b = p.backlash_half;
             let x = if force > 0.0 {
@@ -78,11 +81,15 @@ impl Model for GearMesh {
             } else {
                 0.0
             };
-            (x + te.e, te.de * w1)
+            // Solve rb1·ω1 − rb2·ω2 = de/dφ1·ω1 and J1·ω1 + J2·ω2·rb1/rb2 = (J1 + J2·(rb1/rb2)²)·w1_start.
+            let r = p.rb1 / p.rb2;
+            let momentum = (p.j1 + p.j2 * r * r) * w1;
+            let w1_split = momentum / (p.j1 + p.j2 * r * (r - te.de / p.rb2));
+            (w1_split, x + te.e, te.de * w1_split)
         } else {
             let phi2 = store.real(v::PHI2_START);
             let w2 = store.real(v::W2_START);
-            (p.rb1 * phi1 - p.rb2 * phi2, p.rb1 * w1 - p.rb2 * w2)
+            (w1, p.rb1 * phi1 - p.rb2 * phi2, p.rb1 * w1 - p.rb2 * w2)
         };
         self.y = [phi1, w1, q, q_rate];
         if !self.y.iter().all(|x| x.is_finite()) {

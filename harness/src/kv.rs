@@ -4,7 +4,8 @@
 //! pinion revolutions (the multibody-gearbox seed takes the maximum over one input-shaft
 //! revolution; a window of several revolutions also covers the runout and pitch-error orders).
 //! The FMU's per-step `mesh_force_max`/`mesh_force_min` give the peaks between communication
-//! points. Steady state is detected: consecutive windows must agree in peak and mean force
+//! points. A window is a whole number of hunting-tooth periods (see [`window_revolutions`]).
+//! Steady state is detected: consecutive windows must agree in peak and mean force
 //! (relative to the static force) and in pinion speed to within the case's tolerance.
 
 use serde::Serialize;
@@ -141,12 +142,34 @@ fn agree(a: &Window, b: &Window, f0: f64, tol: f64) -> bool {
         && (a.mean_w1_rad_s - b.mean_w1_rad_s).abs() <= tol * a.mean_w1_rad_s.abs().max(1e-9)
 }
 
+/// The pinion revolutions after which the same pinion tooth meets the same gear tooth again
+/// (the hunting-tooth period), z2/gcd(z1, z2): only then do both gears' runouts and every
+/// pitch deviation repeat.
+pub fn hunting_revolutions(z1: u32, z2: u32) -> u32 {
+    let gcd = |mut a: u32, mut b: u32| {
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    };
+    z2 / gcd(z1, z2).max(1)
+}
+
+/// The window length actually used: at least `requested` pinion revolutions, rounded up to a
+/// whole number of hunting-tooth periods, so that consecutive windows of a periodic response
+/// see the same excitation.
+pub fn window_revolutions(requested: u32, z1: u32, z2: u32) -> u32 {
+    let period = hunting_revolutions(z1, z2).max(1);
+    requested.div_ceil(period).max(1) * period
+}
+
 /// Runs `cosim` until steady at the operating point `nominal` (or until `max_time_s` after
 /// its current time) and returns the Kv of the last window. `on_window` sees each window.
 pub fn measure(cosim: &mut Cosim, sim: &Simulation, nominal: &Nominal, mut on_window: impl FnMut(&Window)) -> Result<KvResult, Error> {
     let t0 = cosim.t;
     let revolution = 2.0 * std::f64::consts::PI / nominal.w1_rad_s;
-    let steps = ((f64::from(sim.window_revolutions) * revolution) / cosim.h).round().max(1.0) as usize;
+    let revolutions = window_revolutions(sim.window_revolutions, nominal.z1, nominal.z2);
+    let steps = ((f64::from(revolutions) * revolution) / cosim.h).round().max(1.0) as usize;
     while cosim.t < t0 + sim.min_time_s {
         cosim.step()?;
     }
@@ -175,4 +198,17 @@ pub fn kv_at(fmu: &fmi2_import::Fmu, case: &LoadedCase, rpm: f64) -> Result<(KvR
     let result = measure(&mut cosim, sim, &resolved.nominal, |_| {})?;
     cosim.finish()?;
     Ok((result, resolved))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn windows_cover_whole_hunting_tooth_periods() {
+        assert_eq!(hunting_revolutions(20, 26), 13);
+        assert_eq!(window_revolutions(20, 20, 26), 26);
+        assert_eq!(window_revolutions(2, 30, 70), 7);
+        assert_eq!(window_revolutions(1, 17, 17), 1);
+    }
 }

@@ -62,7 +62,7 @@ fn a_bad_case_file_names_file_key_and_line() {
 
 #[test]
 fn bad_command_line_values_are_refused() {
-    let (ok, _, err) = gearkv(&["kv", "--speed", "-100"]);
+    let (ok, _, err) = gearkv(&["kv", "--speed=-100"]);
     assert!(!ok && err.contains("--speed"), "{err}");
     let (ok, _, err) = gearkv(&["sweep", "--from", "30000", "--to", "20000", "--points", "3"]);
     assert!(!ok && err.contains("--from"), "{err}");

@@ -162,7 +162,7 @@ crate::variables! {
     /// rad/s
     W2_START = VarDef::real("w2_start", "Initial gear speed (ignored when start_in_equilibrium)").parameter().unit("rad/s").start(0.0);
     /// flag
-    START_IN_EQUILIBRIUM = VarDef::boolean("start_in_equilibrium", "Start with the mean static deflection under tau1 and the gear speed w1*rb1/rb2")
+    START_IN_EQUILIBRIUM = VarDef::boolean("start_in_equilibrium", "Start at the static deflection under tau1 at the start phase, the pair turning rigidly at w1_start (same angular momentum)")
         .parameter().start_bool(true);
 
     // ---- parameters: internal integration ----

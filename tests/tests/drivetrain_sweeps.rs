@@ -1,0 +1,75 @@
+//! The other drivetrains, and directed sweeps that carry the state from speed to speed.
+
+use gearkv::case;
+use gearkv::kv::kv_at;
+use gearkv::sweep;
+use gearmesh_tests::open_gearmesh;
+use indicatif::ProgressBar;
+
+/// A PI speed-controlled motor with its inertia and a speed-proportional load reach the
+/// operating speed and give the same Kv as the speed-source drive: the couplings are soft,
+/// so the mesh sees the same boundary conditions.
+#[test]
+fn pi_motor_with_speed_proportional_load() {
+    let fmu = open_gearmesh();
+    let pi = case::load(
+        None,
+        &[
+            "drivetrain.drive=\"pi_motor\"".into(),
+            "drivetrain.motor_inertia_kg_m2=1e-4".into(),
+            "drivetrain.kp_nm_s_per_rad=0.05".into(),
+            "drivetrain.ki_nm_per_rad=5.0".into(),
+            "drivetrain.torque_limit_nm=50".into(),
+            "drivetrain.load=\"speed_proportional\"".into(),
+        ],
+    )
+    .unwrap();
+    let (r, resolved) = kv_at(&fmu, &pi, 54_600.0).unwrap();
+    let (reference, _) = kv_at(&fmu, &case::load(None, &[]).unwrap(), 54_600.0).unwrap();
+    println!("PI motor: Kv {:.4}, speed-source drive: Kv {:.4}", r.kv, reference.kv);
+    assert!(r.steady);
+    assert!((r.mean_force_n - r.static_force_n).abs() < 0.01 * r.static_force_n, "mean force {}", r.mean_force_n);
+    assert!((r.kv - reference.kv).abs() < 0.02, "{} vs {}", r.kv, reference.kv);
+    // The linearised drivetrain has the motor's rigid-body mode at 0 Hz and the mesh mode.
+    let modes = gearkv::modal::natural_frequencies_hz(&resolved.nominal, &resolved.drivetrain);
+    assert_eq!(modes.len(), 4);
+    assert!(modes[0].abs() < 1e-3 && (modes[3] - 9144.0).abs() < 20.0, "{modes:?}");
+}
+
+/// Kahraman & Singh: with contact loss the response is multivalued near resonance. Sweeping
+/// down, the run stays on the upper (impacting) branch below the speed where the up-sweep
+/// jumps onto it.
+#[test]
+fn up_and_down_sweeps_show_the_jump() {
+    let fmu = open_gearmesh();
+    let c = case::load(None, &[]).unwrap();
+    let speeds = sweep::speeds(23_000.0, 27_000.0, 5).unwrap();
+    let up = sweep::directed(&fmu, &c, &speeds, 50.0, &ProgressBar::hidden()).unwrap();
+    let down_speeds: Vec<f64> = speeds.iter().rev().copied().collect();
+    let down = sweep::directed(&fmu, &c, &down_speeds, 50.0, &ProgressBar::hidden()).unwrap();
+    for (u, d) in up.iter().zip(down.iter().rev()) {
+        println!("{:>8.0} r/min: up Kv {:.3} (loss {:.3}), down Kv {:.3} (loss {:.3})", u.speed_rpm, u.kv, u.contact_loss_fraction, d.kv, d.contact_loss_fraction);
+        assert_eq!(u.speed_rpm, d.speed_rpm);
+        assert!(u.steady && d.steady);
+    }
+    // At 25,000 r/min (N ≈ 0.93) the branches differ.
+    let (u, d) = (&up[2], &down[2]);
+    assert_eq!(u.speed_rpm, 25_000.0);
+    assert_eq!(u.contact_loss_fraction, 0.0);
+    assert!(d.contact_loss_fraction > 0.2 && d.kv > u.kv + 0.5, "up {:.3}, down {:.3}", u.kv, d.kv);
+    // Away from the jump both directions agree.
+    assert!((up[0].kv - down[4].kv).abs() < 0.01 && (up[4].kv - down[0].kv).abs() < 0.01);
+}
+
+/// A directed sweep needs a drive that sets the speed.
+#[test]
+fn a_directed_sweep_refuses_a_constant_torque_drive() {
+    let fmu = open_gearmesh();
+    let c = case::load(None, &["drivetrain.drive=\"constant_torque\"".into()]).unwrap();
+    let e = sweep::directed(&fmu, &c, &[50_000.0, 54_600.0], 50.0, &ProgressBar::hidden()).unwrap_err();
+    assert!(e.to_string().contains("drivetrain.drive"), "{e}");
+    // The isolated mesh itself runs, and at N ≈ 2 gives nearly the drivetrain's Kv.
+    let (r, _) = kv_at(&fmu, &c, 54_600.0).unwrap();
+    println!("constant-torque drive: Kv {:.4}", r.kv);
+    assert!(r.steady && (r.kv - 1.347).abs() < 0.05, "Kv {}", r.kv);
+}
