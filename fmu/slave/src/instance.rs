@@ -25,8 +25,10 @@ pub enum State {
 pub(crate) const INSTANCE_MAGIC: u64 = 0x4745_4152_4d45_5348;
 pub(crate) const SNAPSHOT_MAGIC: u64 = 0x4745_4152_5354_4154;
 
-/// Everything an FMU state (fmi2GetFMUstate) restores.
+/// Everything an FMU state (fmi2GetFMUstate) restores. `repr(C)` with the magic first, so
+/// that checking a pointer the importer hands back reads only its first 8 bytes.
 #[derive(Clone, Serialize, Deserialize)]
+#[repr(C)]
 #[serde(bound = "M: Model")]
 pub(crate) struct Snapshot<M: Model> {
     #[serde(skip, default = "snapshot_magic")]
@@ -45,7 +47,8 @@ fn snapshot_magic() -> u64 {
     SNAPSHOT_MAGIC
 }
 
-/// A co-simulation instance of model `M`.
+/// A co-simulation instance of model `M` (`repr(C)` with the magic first, as [`Snapshot`]).
+#[repr(C)]
 pub struct Instance<M: Model> {
     pub(crate) magic: u64,
     name: CString,
