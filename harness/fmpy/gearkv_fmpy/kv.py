@@ -1,7 +1,7 @@
 """The dynamic factor Kv, defined as gearkv defines it (harness/src/kv.rs):
 
 Kv = maximum mesh force / static mesh force (T1/rb1) over a steady-state window of whole pinion
-revolutions, the peaks between communication points taken from the FMU's per-step
+revolutions (rounded up to whole hunting-tooth periods, z2/gcd(z1, z2) revolutions), the peaks between communication points taken from the FMU's per-step
 mesh_force_max/mesh_force_min. Steady state: two consecutive windows agree in peak, minimum
 and mean force (relative to the static force) and in pinion speed within the case's tolerance.
 """
@@ -66,9 +66,22 @@ def result(window, nominal, steady, simulated):
             "simulated_s": simulated}
 
 
+def hunting_revolutions(z1, z2):
+    """Pinion revolutions until the same teeth meet again, z2/gcd(z1, z2)."""
+    return z2 // max(math.gcd(z1, z2), 1)
+
+
+def window_revolutions(requested, z1, z2):
+    """At least `requested` revolutions, rounded up to whole hunting-tooth periods (as gearkv),
+    so that consecutive windows of a periodic response see the same excitation."""
+    period = max(hunting_revolutions(z1, z2), 1)
+    return max(-(-requested // period), 1) * period
+
+
 def window_steps(nominal, simulation, h):
     revolution = 2 * math.pi / nominal["w1_rad_s"]
-    return max(1, round(simulation["window_revolutions"] * revolution / h))
+    revolutions = window_revolutions(simulation["window_revolutions"], nominal["z1"], nominal["z2"])
+    return max(1, round(revolutions * revolution / h))
 
 
 def measure(step, t0, h, simulation, nominal, on_window=None):

@@ -96,7 +96,10 @@ def test_kv_windows_and_agreement():
     assert w["max_force_n"] == 609.0 and w["mean_force_n"] == 500.0
     assert agree(w, dict(w, max_force_n=611.0), 500.0, 0.005)
     assert not agree(w, dict(w, max_force_n=620.0), 500.0, 0.005)
-    nominal = {"static_force_n": 500.0, "w1_rad_s": 100.0, "speed_rpm": 955.0, "mesh_frequency_hz": 1.0,
+    from gearkv_fmpy.kv import hunting_revolutions, window_revolutions
+    assert hunting_revolutions(20, 26) == 13 and window_revolutions(20, 20, 26) == 26
+    assert window_revolutions(2, 30, 70) == 7 and window_revolutions(1, 17, 17) == 1
+    nominal = {"static_force_n": 500.0, "w1_rad_s": 100.0, "speed_rpm": 955.0, "mesh_frequency_hz": 1.0, "z1": 17, "z2": 17,
                "natural_frequency_hz": 1.0, "speed_ratio_n": 1.0}
     sim = {"window_revolutions": 1, "steady_tolerance": 0.005}
     h = 2 * math.pi / 100.0 / 50  # 50 steps a revolution
