@@ -198,15 +198,17 @@ fn substep(mesh: &Mesh, inputs: &impl Inputs, t: f64, dt: f64, y: &mut [f64; 4],
     let mut left = dt;
     for _ in 0..MAX_EVENTS_PER_SUBSTEP {
         let trial = rk4(mesh, inputs, now, y, left, *region);
-        let x_trial = mesh.state(&trial, *region).x;
+        let m = mesh.state(&trial, *region);
+        let x_trial = m.x;
         let target = mesh.classify(x_trial);
         if target == *region || !locate {
-            // Without backlash the laws of the regions coincide (no kink to locate).
+            // Without backlash the laws of the regions coincide (no kink to locate), so the
+            // state just evaluated is also the one to record.
             account(stats, *region, left);
             *y = trial;
             now += left;
             *region = target;
-            record(mesh, stats, now, y, *region);
+            stats.sample(now, m.force, m.x, target);
             return;
         }
         let (level, entered) = mesh.boundary(*region, target);

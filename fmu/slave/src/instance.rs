@@ -2,12 +2,11 @@
 
 use std::ffi::CString;
 
-use model_description::{Causality, VarType, Variability};
+use model_description::{Causality, VarDef, VarType, Variability};
 use serde::{Deserialize, Serialize};
 
 use crate::ffi::{Fmi2CallbackFunctions, Status};
 use crate::log::{emit, Category};
-use crate::store::type_of;
 use crate::{FmiError, Model, Store};
 
 /// The FMI 2.0 co-simulation states (standard, section 4.2.4).
@@ -64,6 +63,10 @@ pub struct Instance<M: Model> {
     dirty: bool,
     /// Inputs set since the model last wrote its outputs (while stepping).
     inputs_changed: bool,
+    /// Declaration and element of each value reference (a lookup per get/set element).
+    index: Vec<(&'static VarDef, u32)>,
+    /// This model's GUID, stamped on its FMU states.
+    guid: String,
 }
 
 /// Tolerance on matching the importer's communication point with the FMU's own time:
@@ -87,7 +90,14 @@ impl<M: Model> Instance<M> {
             start_time: 0.0,
             dirty: true,
             inputs_changed: false,
+            index: M::TABLE.scalars().map(|(_, def, element)| (def, element)).collect(),
+            guid: model_description::guid_of(&M::TABLE),
         }
+    }
+
+    /// The declaration holding `vr`, with the element index.
+    fn lookup(&self, vr: u32) -> Option<(&'static VarDef, u32)> {
+        self.index.get(vr as usize).copied()
     }
 
     pub fn state(&self) -> State {
@@ -237,8 +247,8 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    fn check_type(function: &'static str, vr: u32, ty: VarType, expected: &'static str) -> Result<(), FmiError> {
-        if type_of(&M::TABLE, vr) == Some(ty) {
+    fn check_type(&self, function: &'static str, vr: u32, ty: VarType, expected: &'static str) -> Result<(), FmiError> {
+        if self.lookup(vr).map(|(def, _)| def.ty) == Some(ty) {
             Ok(())
         } else {
             Err(FmiError::UnknownVr { function, vr, expected })
@@ -249,7 +259,7 @@ impl<M: Model> Instance<M> {
         const F: &str = "fmi2GetReal";
         self.prepare_get(F)?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            Self::check_type(F, *vr, VarType::Real, "Real")?;
+            self.check_type(F, *vr, VarType::Real, "Real")?;
             *o = self.store.raw_real(*vr);
         }
         Ok(())
@@ -259,7 +269,7 @@ impl<M: Model> Instance<M> {
         const F: &str = "fmi2GetInteger";
         self.prepare_get(F)?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            Self::check_type(F, *vr, VarType::Integer, "Integer")?;
+            self.check_type(F, *vr, VarType::Integer, "Integer")?;
             *o = self.store.raw_integer(*vr);
         }
         Ok(())
@@ -269,7 +279,7 @@ impl<M: Model> Instance<M> {
         const F: &str = "fmi2GetBoolean";
         self.prepare_get(F)?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            Self::check_type(F, *vr, VarType::Boolean, "Boolean")?;
+            self.check_type(F, *vr, VarType::Boolean, "Boolean")?;
             *o = self.store.raw_boolean(*vr);
         }
         Ok(())
@@ -278,8 +288,8 @@ impl<M: Model> Instance<M> {
     /// Checks that `vr` (of type `ty`) may be set now with `value`: causality and
     /// variability against the state, finiteness, and the declared min/max.
     fn check_set(&self, function: &'static str, vr: u32, ty: VarType, expected: &'static str, value: f64) -> Result<(), FmiError> {
-        Self::check_type(function, vr, ty, expected)?;
-        let (def, element) = M::TABLE.lookup(vr).expect("type checked above");
+        self.check_type(function, vr, ty, expected)?;
+        let (def, element) = self.lookup(vr).expect("type checked above");
         let name = def.element_name(element);
         let allowed = match self.state {
             State::Instantiated | State::InitializationMode => def.settable_before_init(),
@@ -316,7 +326,7 @@ impl<M: Model> Instance<M> {
     fn mark_set(&mut self, vrs: &[u32]) {
         let any = |causality: Causality| {
             vrs.iter()
-                .any(|vr| M::TABLE.lookup(*vr).is_some_and(|(def, _)| def.causality == causality))
+                .any(|vr| self.lookup(*vr).is_some_and(|(def, _)| def.causality == causality))
         };
         let (any_parameter, any_input) = (any(Causality::Parameter), any(Causality::Input));
         if self.state == State::StepComplete {
@@ -374,8 +384,8 @@ impl<M: Model> Instance<M> {
         const F: &str = "fmi2SetRealInputDerivatives";
         self.require(F, &[State::InitializationMode, State::StepComplete])?;
         for ((vr, order), v) in vrs.iter().zip(orders).zip(values) {
-            Self::check_type(F, *vr, VarType::Real, "Real")?;
-            let (def, element) = M::TABLE.lookup(*vr).expect("type checked above");
+            self.check_type(F, *vr, VarType::Real, "Real")?;
+            let (def, element) = self.lookup(*vr).expect("type checked above");
             let name = def.element_name(element);
             if def.causality != Causality::Input {
                 return Err(FmiError::InvalidArgument {
@@ -454,7 +464,7 @@ impl<M: Model> Instance<M> {
     pub(crate) fn snapshot(&self) -> Snapshot<M> {
         Snapshot {
             magic: SNAPSHOT_MAGIC,
-            guid: model_description::guid_of(&M::TABLE),
+            guid: self.guid.clone(),
             model: self.model.clone(),
             store: self.store.clone(),
             time: self.time,
@@ -465,7 +475,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub(crate) fn restore(&mut self, snapshot: &Snapshot<M>) -> Result<(), FmiError> {
-        if snapshot.guid != model_description::guid_of(&M::TABLE) {
+        if snapshot.guid != self.guid {
             return Err(FmiError::InvalidArgument {
                 function: "fmi2SetFMUstate",
                 reason: "the FMU state was saved by a different FMU (GUID mismatch)".into(),

@@ -1,7 +1,7 @@
 //! The values of every declared variable, indexed by value reference, with the table-driven
 //! rules of who may set what and when.
 
-use model_description::{Start, VarRef, VarType, VariableTable};
+use model_description::{Start, VarRef, VariableTable};
 use serde::{Deserialize, Serialize};
 
 /// One value per scalar variable (value references are dense, `0..n`), plus the first time
@@ -110,9 +110,4 @@ impl Store {
         }
         self.derivative_set[i] = true;
     }
-}
-
-/// The base type of `vr` in `table`, if it exists.
-pub(crate) fn type_of(table: &VariableTable, vr: u32) -> Option<VarType> {
-    table.lookup(vr).map(|(def, _)| def.ty)
 }

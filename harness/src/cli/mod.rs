@@ -1,5 +1,6 @@
 //! The `gearkv` command line.
 
+mod bench;
 mod fmu;
 mod kv;
 mod params;
@@ -56,6 +57,8 @@ pub enum Command {
     Sweep(sweep::SweepArgs),
     /// A time series and the mesh-force spectrum.
     Run(run::RunArgs),
+    /// Time one rated Kv point and a sweep (benchmark figures).
+    Bench(bench::BenchArgs),
     /// Build the GearMesh (or Drivetrain) cdylib and package GearMesh.fmu (Drivetrain.fmu).
     Fmu(fmu::FmuArgs),
     /// The FMU start values a case resolves to (for other tools; --json).
@@ -75,6 +78,7 @@ pub fn run(cli: Cli) -> Result<(), Error> {
         Command::Sweep(a) => sweep::run(a),
         Command::Run(a) => run::run(a),
         Command::Fmu(a) => fmu::run(a),
+        Command::Bench(a) => bench::run(a),
         Command::Rate(a) => rate::run(a),
         Command::Stiffness(a) => stiffness::run(a),
         Command::Params(a) => params::run(a),
