@@ -302,7 +302,10 @@ fn without_an_output_shaft_the_load_torque_acts_on_the_gear() {
     params.push(("output_shaft_stiffness", P::R(0.0)));
     let mut inst = instance::<DrivetrainModel>(&params);
     let e = inst.exit_initialization_mode().unwrap_err().to_string();
-    assert!(e.contains("load_inertia = 0.0002 kg.m2: must be 0 with output_shaft_stiffness = 0"), "{e}");
+    assert!(
+        e.contains("load_inertia = 0.0002 kg.m2: must be 0 with output_shaft_stiffness = 0"),
+        "{e}"
+    );
     params.push(("load_inertia", P::R(0.0)));
     let mut inst = instance::<DrivetrainModel>(&params);
     inst.exit_initialization_mode().unwrap();
