@@ -8,13 +8,27 @@ use fmi2_slave::{Instance, Model};
 use gearmesh_fmu::GearMesh;
 
 fn rated() -> Instance<GearMesh> {
-    let cb = Fmi2CallbackFunctions { logger: None, allocate_memory: None, free_memory: None, step_finished: None, component_environment: std::ptr::null_mut() };
+    let cb = Fmi2CallbackFunctions {
+        logger: None,
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: std::ptr::null_mut(),
+    };
     let mut inst = Instance::<GearMesh>::new("bench", cb, false);
     let vr = |n: &str| GearMesh::TABLE.vr_by_name(n).unwrap();
     inst.setup_experiment(0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
     let k = 5.0e7;
-    let mut reals = vec![("J1", 5.7e-6), ("J2", 1.2e-5), ("k_mean", k), ("w1_start", 5717.7), ("tau1", 9.0), ("tau2", 9.0 * 0.017673 / 0.0135946), ("damping_ratio", 0.03)];
+    let mut reals = vec![
+        ("J1", 5.7e-6),
+        ("J2", 1.2e-5),
+        ("k_mean", k),
+        ("w1_start", 5717.7),
+        ("tau1", 9.0),
+        ("tau2", 9.0 * 0.017673 / 0.0135946),
+        ("damping_ratio", 0.03),
+    ];
     let names: Vec<(String, f64)> = (1..=24)
         .map(|n| (format!("k_cos[{n}]"), 0.2 * k / (n * n) as f64))
         .chain((1..=6).map(|n| (format!("te_sin[{n}]"), -1.5e-6 / n as f64)))
@@ -23,7 +37,8 @@ fn rated() -> Instance<GearMesh> {
     for (n, v) in &reals {
         inst.set_real(&[vr(n)], &[*v]).unwrap();
     }
-    inst.set_integer(&[vr("k_harmonics"), vr("te_harmonics")], &[24, 6]).unwrap();
+    inst.set_integer(&[vr("k_harmonics"), vr("te_harmonics")], &[24, 6])
+        .unwrap();
     inst.exit_initialization_mode().unwrap();
     inst
 }
@@ -38,7 +53,11 @@ fn bench(c: &mut Criterion) {
         t += h;
     }
     let mut substeps = [0];
-    inst.get_integer(&[GearMesh::TABLE.vr_by_name("substeps").unwrap()], &mut substeps).unwrap();
+    inst.get_integer(
+        &[GearMesh::TABLE.vr_by_name("substeps").unwrap()],
+        &mut substeps,
+    )
+    .unwrap();
     println!("internal steps per doStep of {h} s: {}", substeps[0]);
     c.bench_function("doStep 20 us, rated aviation pair", |b| {
         b.iter(|| {

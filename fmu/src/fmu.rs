@@ -36,7 +36,14 @@ impl GearMesh {
         store.set_real(v::MESH_PHASE, f64::from(p.excitation.z1) * phi1);
         store.set_real(v::MESH_FORCE_MAX, stats.force_max);
         store.set_real(v::MESH_FORCE_MIN, stats.force_min);
-        store.set_real(v::MESH_FORCE_MEAN, if h > 0.0 { stats.force_mean(h) } else { m.force });
+        store.set_real(
+            v::MESH_FORCE_MEAN,
+            if h > 0.0 {
+                stats.force_mean(h)
+            } else {
+                m.force
+            },
+        );
         store.set_real(v::DTE_MAX, stats.dte_max);
         store.set_real(v::DTE_MIN, stats.dte_min);
         store.set_real(v::TIME_SEPARATED, stats.time_separated);
@@ -58,7 +65,11 @@ impl Model for GearMesh {
     const TABLE: VariableTable = v::TABLE;
 
     fn new() -> Self {
-        Self { params: None, y: [0.0; 4], region: Contact::Drive }
+        Self {
+            params: None,
+            y: [0.0; 4],
+            region: Contact::Drive,
+        }
     }
 
     fn initialize(&mut self, store: &mut Store, start_time: f64) -> Result<(), ModelError> {
@@ -93,7 +104,10 @@ impl Model for GearMesh {
         };
         self.y = [phi1, w1, q, q_rate];
         if !self.y.iter().all(|x| x.is_finite()) {
-            return Err(ModelError::Invalid(format!("the initial state {:?} is not finite", self.y)));
+            return Err(ModelError::Invalid(format!(
+                "the initial state {:?} is not finite",
+                self.y
+            )));
         }
         let mesh = Mesh { p: &p };
         self.region = mesh.classify(mesh.state(&self.y, Contact::Drive).x);
@@ -112,7 +126,8 @@ impl Model for GearMesh {
         let inputs = |time: f64| (store.input(v::TAU1, time), store.input(v::TAU2, time));
         let mut stats = self.stats_now(t);
         let (mut y, mut region) = (self.y, self.region);
-        advance(&mesh, &inputs, t, h, &mut y, &mut region, &mut stats).map_err(ModelError::StepFailed)?;
+        advance(&mesh, &inputs, t, h, &mut y, &mut region, &mut stats)
+            .map_err(ModelError::StepFailed)?;
         self.y = y;
         self.region = region;
         self.write_outputs(store, &stats, h);

@@ -114,11 +114,23 @@ impl StepStats {
 }
 
 fn add(y: &[f64; 4], k: &[f64; 4], s: f64) -> [f64; 4] {
-    [y[0] + s * k[0], y[1] + s * k[1], y[2] + s * k[2], y[3] + s * k[3]]
+    [
+        y[0] + s * k[0],
+        y[1] + s * k[1],
+        y[2] + s * k[2],
+        y[3] + s * k[3],
+    ]
 }
 
 /// One classical RK4 step of `h` s from (t, y) with the law of `region`.
-pub fn rk4(mesh: &Mesh, inputs: &impl Inputs, t: f64, y: &[f64; 4], h: f64, region: Contact) -> [f64; 4] {
+pub fn rk4(
+    mesh: &Mesh,
+    inputs: &impl Inputs,
+    t: f64,
+    y: &[f64; 4],
+    h: f64,
+    region: Contact,
+) -> [f64; 4] {
     let f = |t: f64, y: &[f64; 4]| {
         let (tau1, tau2) = inputs.torques(t);
         mesh.rhs(y, region, tau1, tau2)
@@ -141,9 +153,17 @@ pub fn max_substep(mesh: &Mesh, w1: f64) -> f64 {
     // Heavy damping is a faster rate than the natural frequency: keep RK4 well inside its
     // stability region for it too.
     let damping_rate = p.damping / p.equivalent_mass;
-    let damped = if damping_rate > 0.0 { 0.5 / damping_rate } else { f64::INFINITY };
+    let damped = if damping_rate > 0.0 {
+        0.5 / damping_rate
+    } else {
+        f64::INFINITY
+    };
     let mesh_rate = f64::from(p.excitation.z1) * w1.abs();
-    let mesh_period = if mesh_rate > 0.0 { p.step_fraction_mesh * 2.0 * PI / mesh_rate } else { f64::INFINITY };
+    let mesh_period = if mesh_rate > 0.0 {
+        p.step_fraction_mesh * 2.0 * PI / mesh_rate
+    } else {
+        f64::INFINITY
+    };
     natural.min(damped).min(mesh_period)
 }
 
@@ -179,7 +199,10 @@ pub fn advance(
         now = if n <= 1.0 { t_end } else { now + dt };
         stats.substeps += 1;
         if stats.substeps > p.max_substeps {
-            return Err(format!("more than max_substeps = {} internal steps in one communication step", p.max_substeps));
+            return Err(format!(
+                "more than max_substeps = {} internal steps in one communication step",
+                p.max_substeps
+            ));
         }
         if !y.iter().all(|v| v.is_finite()) {
             return Err(format!(
@@ -192,7 +215,15 @@ pub fn advance(
 }
 
 /// One internal step of `dt` s, split at every contact transition inside it.
-fn substep(mesh: &Mesh, inputs: &impl Inputs, t: f64, dt: f64, y: &mut [f64; 4], region: &mut Contact, stats: &mut StepStats) {
+fn substep(
+    mesh: &Mesh,
+    inputs: &impl Inputs,
+    t: f64,
+    dt: f64,
+    y: &mut [f64; 4],
+    region: &mut Contact,
+    stats: &mut StepStats,
+) {
     let locate = mesh.p.backlash_half > 0.0;
     let mut now = t;
     let mut left = dt;
@@ -214,7 +245,11 @@ fn substep(mesh: &Mesh, inputs: &impl Inputs, t: f64, dt: f64, y: &mut [f64; 4],
         let (level, entered) = mesh.boundary(*region, target);
         let g0 = mesh.state(y, *region).x - level;
         let g1 = x_trial - level;
-        let theta = illinois(g0, g1, |th| mesh.state(&rk4(mesh, inputs, now, y, th * left, *region), *region).x - level);
+        let theta = illinois(g0, g1, |th| {
+            mesh.state(&rk4(mesh, inputs, now, y, th * left, *region), *region)
+                .x
+                - level
+        });
         let step = theta * left;
         *y = rk4(mesh, inputs, now, y, step, *region);
         account(stats, *region, step);

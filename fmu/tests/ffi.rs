@@ -6,21 +6,32 @@ use std::ptr::{null, null_mut};
 
 use fmi2_slave::ffi::*;
 use fmi2_slave::Model;
-use gearmesh_fmu::GearMesh;
 use gearmesh_fmu::__fmi2_exports::*;
+use gearmesh_fmu::GearMesh;
 
 const ERROR: i32 = 3;
 const OK: i32 = 0;
 
 fn callbacks() -> Fmi2CallbackFunctions {
-    Fmi2CallbackFunctions { logger: None, allocate_memory: None, free_memory: None, step_finished: None, component_environment: null_mut() }
+    Fmi2CallbackFunctions {
+        logger: None,
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: null_mut(),
+    }
 }
 
 fn guid() -> CString {
     CString::new(model_description::guid_of(&GearMesh::TABLE)).unwrap()
 }
 
-fn instantiate(name: *const c_char, ty: i32, guid: *const c_char, cb: *const Fmi2CallbackFunctions) -> Fmi2Component {
+fn instantiate(
+    name: *const c_char,
+    ty: i32,
+    guid: *const c_char,
+    cb: *const Fmi2CallbackFunctions,
+) -> Fmi2Component {
     // SAFETY: pointers are null or valid C strings / callbacks that outlive the call.
     unsafe { fmi2Instantiate(name, ty, guid, c"file:///tmp/resources".as_ptr(), cb, 0, 0) }
 }
@@ -55,15 +66,33 @@ fn every_call_refuses_a_null_instance() {
         assert_eq!(fmi2ExitInitializationMode(null_mut()), ERROR);
         assert_eq!(fmi2Terminate(null_mut()), ERROR);
         assert_eq!(fmi2Reset(null_mut()), ERROR);
-        assert_eq!(fmi2GetReal(null_mut(), vr.as_ptr(), 1, x.as_mut_ptr()), ERROR);
+        assert_eq!(
+            fmi2GetReal(null_mut(), vr.as_ptr(), 1, x.as_mut_ptr()),
+            ERROR
+        );
         assert_eq!(fmi2SetReal(null_mut(), vr.as_ptr(), 1, x.as_ptr()), ERROR);
-        assert_eq!(fmi2GetInteger(null_mut(), vr.as_ptr(), 1, i.as_mut_ptr()), ERROR);
-        assert_eq!(fmi2SetBoolean(null_mut(), vr.as_ptr(), 1, i.as_ptr()), ERROR);
+        assert_eq!(
+            fmi2GetInteger(null_mut(), vr.as_ptr(), 1, i.as_mut_ptr()),
+            ERROR
+        );
+        assert_eq!(
+            fmi2SetBoolean(null_mut(), vr.as_ptr(), 1, i.as_ptr()),
+            ERROR
+        );
         assert_eq!(fmi2DoStep(null_mut(), 0.0, 1e-3, 1), ERROR);
         assert_eq!(fmi2GetFMUstate(null_mut(), &mut state), ERROR);
-        assert_eq!(fmi2SerializedFMUstateSize(null_mut(), state, &mut size), ERROR);
-        assert_eq!(fmi2SetRealInputDerivatives(null_mut(), vr.as_ptr(), 1, i.as_ptr(), x.as_ptr()), ERROR);
-        assert_eq!(fmi2GetRealStatus(null_mut(), FMI2_LAST_SUCCESSFUL_TIME, x.as_mut_ptr()), ERROR);
+        assert_eq!(
+            fmi2SerializedFMUstateSize(null_mut(), state, &mut size),
+            ERROR
+        );
+        assert_eq!(
+            fmi2SetRealInputDerivatives(null_mut(), vr.as_ptr(), 1, i.as_ptr(), x.as_ptr()),
+            ERROR
+        );
+        assert_eq!(
+            fmi2GetRealStatus(null_mut(), FMI2_LAST_SUCCESSFUL_TIME, x.as_mut_ptr()),
+            ERROR
+        );
         assert_eq!(fmi2CancelStep(null_mut()), ERROR);
         assert_eq!(fmi2SetTime(null_mut(), 0.0), ERROR);
     }
@@ -88,31 +117,72 @@ fn null_arrays_states_and_short_buffers_are_refused() {
         assert_eq!(fmi2GetFMUstate(c, null_mut()), ERROR);
         assert_eq!(fmi2SetFMUstate(c, null_mut()), ERROR);
         let mut bogus = 0u64;
-        assert_eq!(fmi2SetFMUstate(c, &mut bogus as *mut u64 as Fmi2FmuState), ERROR, "not a state of this FMU");
+        assert_eq!(
+            fmi2SetFMUstate(c, &mut bogus as *mut u64 as Fmi2FmuState),
+            ERROR,
+            "not a state of this FMU"
+        );
         let mut state: Fmi2FmuState = null_mut();
         assert_eq!(fmi2GetFMUstate(c, &mut state), OK);
         let mut size = 0usize;
         assert_eq!(fmi2SerializedFMUstateSize(c, state, &mut size), OK);
         assert!(size > 0);
         let mut buf = vec![0 as c_char; size];
-        assert_eq!(fmi2SerializeFMUstate(c, state, buf.as_mut_ptr(), size - 1), ERROR, "buffer too short");
+        assert_eq!(
+            fmi2SerializeFMUstate(c, state, buf.as_mut_ptr(), size - 1),
+            ERROR,
+            "buffer too short"
+        );
         assert_eq!(fmi2SerializeFMUstate(c, state, buf.as_mut_ptr(), size), OK);
         let mut restored: Fmi2FmuState = null_mut();
-        assert_eq!(fmi2DeSerializeFMUstate(c, buf.as_ptr(), size, &mut restored), OK);
-        assert_eq!(fmi2DeSerializeFMUstate(c, buf.as_ptr(), size / 2, &mut restored), ERROR, "truncated state");
+        assert_eq!(
+            fmi2DeSerializeFMUstate(c, buf.as_ptr(), size, &mut restored),
+            OK
+        );
+        assert_eq!(
+            fmi2DeSerializeFMUstate(c, buf.as_ptr(), size / 2, &mut restored),
+            ERROR,
+            "truncated state"
+        );
         assert_eq!(fmi2SetFMUstate(c, restored), OK);
         assert_eq!(fmi2FreeFMUstate(c, &mut restored), OK);
         assert!(restored.is_null());
-        assert_eq!(fmi2FreeFMUstate(c, &mut restored), OK, "freeing a null state is a no-op");
+        assert_eq!(
+            fmi2FreeFMUstate(c, &mut restored),
+            OK,
+            "freeing a null state is a no-op"
+        );
         assert_eq!(fmi2FreeFMUstate(c, &mut state), OK);
-        assert_eq!(fmi2GetDirectionalDerivative(c, null(), 0, null(), 0, null(), null_mut()), ERROR);
-        assert_eq!(fmi2GetRealOutputDerivatives(c, null(), 0, null(), null_mut()), ERROR);
-        assert_eq!(fmi2GetRealStatus(c, FMI2_DO_STEP_STATUS, x.as_mut_ptr()), ERROR);
-        assert_eq!(fmi2SetDebugLogging(c, 1, 1, [c"logNoSuchCategory".as_ptr()].as_ptr()), ERROR);
-        assert_eq!(fmi2SetDebugLogging(c, 1, 1, [c"logEvents".as_ptr()].as_ptr()), OK);
-        assert_eq!(fmi2EnterEventMode(c), ERROR, "model exchange is not supported");
+        assert_eq!(
+            fmi2GetDirectionalDerivative(c, null(), 0, null(), 0, null(), null_mut()),
+            ERROR
+        );
+        assert_eq!(
+            fmi2GetRealOutputDerivatives(c, null(), 0, null(), null_mut()),
+            ERROR
+        );
+        assert_eq!(
+            fmi2GetRealStatus(c, FMI2_DO_STEP_STATUS, x.as_mut_ptr()),
+            ERROR
+        );
+        assert_eq!(
+            fmi2SetDebugLogging(c, 1, 1, [c"logNoSuchCategory".as_ptr()].as_ptr()),
+            ERROR
+        );
+        assert_eq!(
+            fmi2SetDebugLogging(c, 1, 1, [c"logEvents".as_ptr()].as_ptr()),
+            OK
+        );
+        assert_eq!(
+            fmi2EnterEventMode(c),
+            ERROR,
+            "model exchange is not supported"
+        );
         fmi2FreeInstance(c);
         assert_eq!(CStr::from_ptr(fmi2GetVersion()).to_str().unwrap(), "2.0");
-        assert_eq!(CStr::from_ptr(fmi2GetTypesPlatform()).to_str().unwrap(), "default");
+        assert_eq!(
+            CStr::from_ptr(fmi2GetTypesPlatform()).to_str().unwrap(),
+            "default"
+        );
     }
 }

@@ -52,7 +52,18 @@ struct Acc {
 
 impl Acc {
     fn new(start: f64) -> Self {
-        Self { start, n: 0, max: f64::NEG_INFINITY, min: f64::INFINITY, force_sum: 0.0, dte_max: f64::NEG_INFINITY, dte_min: f64::INFINITY, out: 0.0, back: 0.0, w_sum: 0.0 }
+        Self {
+            start,
+            n: 0,
+            max: f64::NEG_INFINITY,
+            min: f64::INFINITY,
+            force_sum: 0.0,
+            dte_max: f64::NEG_INFINITY,
+            dte_min: f64::INFINITY,
+            out: 0.0,
+            back: 0.0,
+            w_sum: 0.0,
+        }
     }
     fn add(&mut self, s: &Sample) {
         self.n += 1;
@@ -165,11 +176,18 @@ pub fn window_revolutions(requested: u32, z1: u32, z2: u32) -> u32 {
 
 /// Runs `cosim` until steady at the operating point `nominal` (or until `max_time_s` after
 /// its current time) and returns the Kv of the last window. `on_window` sees each window.
-pub fn measure(cosim: &mut Cosim, sim: &Simulation, nominal: &Nominal, mut on_window: impl FnMut(&Window)) -> Result<KvResult, Error> {
+pub fn measure(
+    cosim: &mut Cosim,
+    sim: &Simulation,
+    nominal: &Nominal,
+    mut on_window: impl FnMut(&Window),
+) -> Result<KvResult, Error> {
     let t0 = cosim.t;
     let revolution = 2.0 * std::f64::consts::PI / nominal.w1_rad_s;
     let revolutions = window_revolutions(sim.window_revolutions, nominal.z1, nominal.z2);
-    let steps = ((f64::from(revolutions) * revolution) / cosim.h).round().max(1.0) as usize;
+    let steps = ((f64::from(revolutions) * revolution) / cosim.h)
+        .round()
+        .max(1.0) as usize;
     while cosim.t < t0 + sim.min_time_s {
         cosim.step()?;
     }
@@ -181,8 +199,11 @@ pub fn measure(cosim: &mut Cosim, sim: &Simulation, nominal: &Nominal, mut on_wi
         }
         let w = acc.finish(cosim.t);
         on_window(&w);
-        let speed_ok = (w.mean_w1_rad_s - nominal.w1_rad_s).abs() <= sim.steady_tolerance * nominal.w1_rad_s;
-        let steady = speed_ok && previous.is_some_and(|p| agree(&p, &w, nominal.static_force_n, sim.steady_tolerance));
+        let speed_ok =
+            (w.mean_w1_rad_s - nominal.w1_rad_s).abs() <= sim.steady_tolerance * nominal.w1_rad_s;
+        let steady = speed_ok
+            && previous
+                .is_some_and(|p| agree(&p, &w, nominal.static_force_n, sim.steady_tolerance));
         if steady || cosim.t - t0 >= sim.max_time_s {
             return Ok(KvResult::from_window(&w, nominal, steady, cosim.t - t0));
         }
@@ -191,7 +212,11 @@ pub fn measure(cosim: &mut Cosim, sim: &Simulation, nominal: &Nominal, mut on_wi
 }
 
 /// Kv of `case` at `rpm` with `fmu`.
-pub fn kv_at(fmu: &fmi2_import::Fmu, case: &LoadedCase, rpm: f64) -> Result<(KvResult, Resolved), Error> {
+pub fn kv_at(
+    fmu: &fmi2_import::Fmu,
+    case: &LoadedCase,
+    rpm: f64,
+) -> Result<(KvResult, Resolved), Error> {
     let resolved = case.resolve_at(rpm)?;
     let sim = &case.case.simulation;
     let mut cosim = Cosim::new(fmu, &resolved, sim.communication_step_s, "gearkv")?;

@@ -8,8 +8,8 @@ pub mod master;
 pub mod modal;
 pub mod package;
 pub mod plot;
-pub mod standards;
 pub mod spectrum;
+pub mod standards;
 pub mod sweep;
 pub mod system;
 
@@ -46,6 +46,9 @@ pub enum Error {
 
 impl Error {
     pub fn io(path: &Path, source: std::io::Error) -> Self {
-        Self::Io { path: path.to_path_buf(), source }
+        Self::Io {
+            path: path.to_path_buf(),
+            source,
+        }
     }
 }

@@ -110,7 +110,10 @@ impl Cosim {
         }
         let vars = Vars {
             tau: [find(fmu, "tau1")?, find(fmu, "tau2")?],
-            reals: REAL_OUTPUTS.iter().map(|v| find(fmu, v)).collect::<Result<_, _>>()?,
+            reals: REAL_OUTPUTS
+                .iter()
+                .map(|v| find(fmu, v))
+                .collect::<Result<_, _>>()?,
             ints: vec![find(fmu, "contact_state")?],
         };
         let interpolate = fmu.model_description().co_simulation.can_interpolate_inputs;
@@ -131,14 +134,25 @@ impl Cosim {
             inst.set_boolean(&[find(fmu, name)?], &[*v])?;
         }
         let ratio = f64::from(n.z2) / f64::from(n.z1);
+        let mut drivetrain = resolved.drivetrain;
         let (state, w1, tau1, tau2) = match resolved.start {
             Start::AtSpeed => {
-                let (s, _) = resolved.drivetrain.steady_start(n.w1_rad_s, ratio, n.pinion_torque_nm, n.gear_torque_nm);
+                let (mut s, _) = drivetrain.steady_start(
+                    n.w1_rad_s,
+                    ratio,
+                    n.pinion_torque_nm,
+                    n.gear_torque_nm,
+                );
+                let twist = s.motor_angle;
+                drivetrain.set_motor_angle(0.0, &mut s, twist);
                 (s, n.w1_rad_s, n.pinion_torque_nm, n.gear_torque_nm)
             }
             Start::Ramp => (State::default(), 0.0, 0.0, 0.0),
         };
-        inst.set_real(&[find(fmu, "phi1_start")?, find(fmu, "w1_start")?], &[0.0, w1])?;
+        inst.set_real(
+            &[find(fmu, "phi1_start")?, find(fmu, "w1_start")?],
+            &[0.0, w1],
+        )?;
         inst.set_boolean(&[find(fmu, "start_in_equilibrium")?], &[true])?;
         inst.set_real(&vars.tau, &[tau1, tau2])?;
         inst.exit_initialization_mode()?;
@@ -146,7 +160,7 @@ impl Cosim {
             inst,
             vars,
             interpolate,
-            drivetrain: resolved.drivetrain,
+            drivetrain,
             state,
             gear: GearSide::default(),
             accel: (0.0, 0.0),
@@ -163,7 +177,12 @@ impl Cosim {
         let mut state = [0];
         self.inst.get_integer(&self.vars.ints, &mut state)?;
         let b = &self.buf;
-        let g = GearSide { phi1: b[0], w1: b[1], phi2: b[2], w2: b[3] };
+        let g = GearSide {
+            phi1: b[0],
+            w1: b[1],
+            phi2: b[2],
+            w2: b[3],
+        };
         let s = Sample {
             t: self.t,
             phi1: b[0],
@@ -195,19 +214,26 @@ impl Cosim {
         self.inst.set_real(&self.vars.tau, &[tau1, tau2])?;
         if self.interpolate {
             let (r1, r2) = dt.torque_rates(t, &self.state, &self.gear, self.accel.0, self.accel.1);
-            self.inst.set_real_input_derivatives(&self.vars.tau, &[1, 1], &[r1, r2])?;
+            self.inst
+                .set_real_input_derivatives(&self.vars.tau, &[1, 1], &[r1, r2])?;
         }
         self.inst.do_step(t, h, true)?;
         self.t = t + h;
         let (g1, mut sample) = self.read()?;
         let g0 = self.gear;
         let lerp = |a: f64, b: f64, tt: f64| a + (b - a) * (tt - t) / h;
-        dt.advance(t, h, &mut self.state, |tt| GearSide {
-            phi1: lerp(g0.phi1, g1.phi1, tt),
-            w1: lerp(g0.w1, g1.w1, tt),
-            phi2: lerp(g0.phi2, g1.phi2, tt),
-            w2: lerp(g0.w2, g1.w2, tt),
-        }, 1);
+        dt.advance(
+            t,
+            h,
+            &mut self.state,
+            |tt| GearSide {
+                phi1: lerp(g0.phi1, g1.phi1, tt),
+                w1: lerp(g0.w1, g1.w1, tt),
+                phi2: lerp(g0.phi2, g1.phi2, tt),
+                w2: lerp(g0.w2, g1.w2, tt),
+            },
+            1,
+        );
         self.accel = ((g1.w1 - g0.w1) / h, (g1.w2 - g0.w2) / h);
         self.gear = g1;
         sample.tau1 = tau1;
@@ -229,7 +255,11 @@ impl Cosim {
 }
 
 /// The samples of a run from 0 to `stop` s.
-pub fn simulate(fmu: &fmi2_import::Fmu, case: &crate::case::LoadedCase, stop: f64) -> Result<(Vec<Sample>, f64), Error> {
+pub fn simulate(
+    fmu: &fmi2_import::Fmu,
+    case: &crate::case::LoadedCase,
+    stop: f64,
+) -> Result<(Vec<Sample>, f64), Error> {
     let resolved = case.resolve()?;
     let h = case.case.simulation.communication_step_s;
     let mut cosim = Cosim::new(fmu, &resolved, h, "gearkv-run")?;

@@ -48,7 +48,9 @@ pub fn natural_frequencies_hz(n: &Nominal, dt: &Drivetrain) -> Vec<f64> {
         spring(Some(gear), l, 1.0, 1.0, s.stiffness_nm_per_rad);
     }
     // M^{-1/2} K M^{-1/2} is symmetric with the same eigenvalues ω².
-    let scaled = DMatrix::from_fn(size, size, |i, j| k[(i, j)] / (inertia[i] * inertia[j]).sqrt());
+    let scaled = DMatrix::from_fn(size, size, |i, j| {
+        k[(i, j)] / (inertia[i] * inertia[j]).sqrt()
+    });
     let mut f: Vec<f64> = SymmetricEigen::new(scaled)
         .eigenvalues
         .iter()

@@ -39,7 +39,8 @@ pub const ALL: [&FmuSpec; 2] = [&GEARMESH, &DRIVETRAIN];
 
 /// The FMU spec whose model identifier is `name` (case-insensitive).
 pub fn by_name(name: &str) -> Option<&'static FmuSpec> {
-    ALL.into_iter().find(|s| s.table.info.model_identifier.eq_ignore_ascii_case(name))
+    ALL.into_iter()
+        .find(|s| s.table.info.model_identifier.eq_ignore_ascii_case(name))
 }
 
 /// The workspace this binary was built from.
@@ -55,7 +56,9 @@ pub fn default_fmu_path(spec: &FmuSpec) -> PathBuf {
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| workspace_root().join("target"));
-    target.join("fmu").join(format!("{}.fmu", spec.table.info.model_identifier))
+    target
+        .join("fmu")
+        .join(format!("{}.fmu", spec.table.info.model_identifier))
 }
 
 /// Builds the cdylib in release mode with cargo and returns the path of the shared library.
@@ -64,10 +67,16 @@ pub fn default_fmu_path(spec: &FmuSpec) -> PathBuf {
 pub fn build_cdylib(spec: &FmuSpec, target_dir: Option<&Path>) -> Result<PathBuf, Error> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let mut cmd = Command::new(&cargo);
-    cmd.args(["build", "--release", "--message-format=json-render-diagnostics", "-p", spec.cargo_package])
-        .current_dir(workspace_root())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::inherit());
+    cmd.args([
+        "build",
+        "--release",
+        "--message-format=json-render-diagnostics",
+        "-p",
+        spec.cargo_package,
+    ])
+    .current_dir(workspace_root())
+    .stdout(Stdio::piped())
+    .stderr(Stdio::inherit());
     if let Some(dir) = target_dir {
         cmd.arg("--target-dir").arg(dir);
     }
@@ -79,7 +88,9 @@ pub fn build_cdylib(spec: &FmuSpec, target_dir: Option<&Path>) -> Result<PathBuf
     let mut artifact = None;
     for line in BufReader::new(stdout).lines() {
         let line = line.map_err(|e| Error::Build(e.to_string()))?;
-        let Ok(msg) = serde_json::from_str::<serde_json::Value>(&line) else { continue };
+        let Ok(msg) = serde_json::from_str::<serde_json::Value>(&line) else {
+            continue;
+        };
         if msg["reason"] == "compiler-artifact" && msg["target"]["name"] == spec.lib_name {
             if let Some(files) = msg["filenames"].as_array() {
                 artifact = files
@@ -93,9 +104,17 @@ pub fn build_cdylib(spec: &FmuSpec, target_dir: Option<&Path>) -> Result<PathBuf
     }
     let status = child.wait().map_err(|e| Error::Build(e.to_string()))?;
     if !status.success() {
-        return Err(Error::Build(format!("cargo build -p {} failed ({status})", spec.cargo_package)));
+        return Err(Error::Build(format!(
+            "cargo build -p {} failed ({status})",
+            spec.cargo_package
+        )));
     }
-    artifact.ok_or_else(|| Error::Build(format!("cargo built {} but reported no .so for it", spec.cargo_package)))
+    artifact.ok_or_else(|| {
+        Error::Build(format!(
+            "cargo built {} but reported no .so for it",
+            spec.cargo_package
+        ))
+    })
 }
 
 /// Writes the FMU archive at `out` from the shared library `lib`.
@@ -109,7 +128,8 @@ pub fn write_fmu(spec: &FmuSpec, lib: &Path, out: &Path) -> Result<(), Error> {
     let tmp = out.with_extension("fmu.partial");
     let file = std::fs::File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
     let mut zip = zip::ZipWriter::new(file);
-    let options = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    let options = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
     let id = spec.table.info.model_identifier;
     let docs = documentation_html(spec);
     let entries: [(String, &[u8]); 3] = [
@@ -127,7 +147,12 @@ pub fn write_fmu(spec: &FmuSpec, lib: &Path, out: &Path) -> Result<(), Error> {
 }
 
 /// Builds (unless `lib` is given) and packages the FMU at `out`.
-pub fn package(spec: &FmuSpec, lib: Option<&Path>, out: &Path, target_dir: Option<&Path>) -> Result<PathBuf, Error> {
+pub fn package(
+    spec: &FmuSpec,
+    lib: Option<&Path>,
+    out: &Path,
+    target_dir: Option<&Path>,
+) -> Result<PathBuf, Error> {
     let lib = match lib {
         Some(l) => l.to_path_buf(),
         None => build_cdylib(spec, target_dir)?,
@@ -137,7 +162,9 @@ pub fn package(spec: &FmuSpec, lib: Option<&Path>, out: &Path, target_dir: Optio
 }
 
 fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 /// documentation/index.html: the overview and a table of every variable from the table.
@@ -145,7 +172,11 @@ pub fn documentation_html(spec: &FmuSpec) -> String {
     let info = &spec.table.info;
     let mut rows = String::new();
     for def in spec.table.vars {
-        let name = if def.count > 1 { format!("{}[1..{}]", def.name, def.count) } else { def.name.to_string() };
+        let name = if def.count > 1 {
+            format!("{}[1..{}]", def.name, def.count)
+        } else {
+            def.name.to_string()
+        };
         let causality = format!("{:?}", def.causality).to_lowercase();
         let ty = match def.ty {
             VarType::Real => "Real",
@@ -160,9 +191,17 @@ pub fn documentation_html(spec: &FmuSpec) -> String {
         };
         let range = match (def.min, def.max) {
             (None, None) => String::new(),
-            (lo, hi) => format!("[{}, {}]", lo.map_or("-inf".into(), |v| v.to_string()), hi.map_or("inf".into(), |v| v.to_string())),
+            (lo, hi) => format!(
+                "[{}, {}]",
+                lo.map_or("-inf".into(), |v| v.to_string()),
+                hi.map_or("inf".into(), |v| v.to_string())
+            ),
         };
-        let class = if def.causality == Causality::Parameter { "param" } else { "io" };
+        let class = if def.causality == Causality::Parameter {
+            "param"
+        } else {
+            "io"
+        };
         rows.push_str(&format!(
             "<tr class=\"{class}\"><td><code>{}</code></td><td>{ty}</td><td>{causality}</td><td>{}</td><td>{start}</td><td>{range}</td><td>{}</td></tr>\n",
             escape(&name),
@@ -188,10 +227,15 @@ pub fn fmu_for_tests() -> Result<PathBuf, Error> {
     PATH.get_or_init(|| {
         if let Some(p) = std::env::var_os("GEARMESH_FMU") {
             let p = PathBuf::from(p);
-            return if p.is_file() { Ok(p) } else { Err(format!("GEARMESH_FMU = {} does not exist", p.display())) };
+            return if p.is_file() {
+                Ok(p)
+            } else {
+                Err(format!("GEARMESH_FMU = {} does not exist", p.display()))
+            };
         }
         let target = workspace_root().join("target").join("test-fmu");
-        package(&GEARMESH, None, &target.join("GearMesh.fmu"), Some(&target)).map_err(|e| e.to_string())
+        package(&GEARMESH, None, &target.join("GearMesh.fmu"), Some(&target))
+            .map_err(|e| e.to_string())
     })
     .clone()
     .map_err(Error::Build)

@@ -20,7 +20,11 @@ pub fn amplitude_spectrum(signal: &[f64], dt: f64) -> Vec<Line> {
     let mean = signal.iter().sum::<f64>() / n as f64;
     let window = |i: usize| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / n as f64).cos();
     let gain: f64 = (0..n).map(window).sum();
-    let mut buf: Vec<Complex<f64>> = signal.iter().enumerate().map(|(i, x)| Complex::new((x - mean) * window(i), 0.0)).collect();
+    let mut buf: Vec<Complex<f64>> = signal
+        .iter()
+        .enumerate()
+        .map(|(i, x)| Complex::new((x - mean) * window(i), 0.0))
+        .collect();
     FftPlanner::new().plan_fft_forward(n).process(&mut buf);
     (0..=n / 2)
         .map(|k| Line {
@@ -46,7 +50,9 @@ mod tests {
     #[test]
     fn a_sinusoid_shows_at_its_frequency_with_its_amplitude() {
         let dt = 1e-4;
-        let signal: Vec<f64> = (0..10_000).map(|i| 3.0 + 2.5 * (2.0 * std::f64::consts::PI * 733.0 * i as f64 * dt).sin()).collect();
+        let signal: Vec<f64> = (0..10_000)
+            .map(|i| 3.0 + 2.5 * (2.0 * std::f64::consts::PI * 733.0 * i as f64 * dt).sin())
+            .collect();
         let s = amplitude_spectrum(&signal, dt);
         let p = peak_between(&s, 10.0, 5000.0).unwrap();
         assert!((p.frequency_hz - 733.0).abs() <= 1.0, "{p:?}");

@@ -16,16 +16,33 @@ use crate::Error;
 /// The speeds of a sweep, r/min, ascending.
 pub fn speeds(from: f64, to: f64, points: usize) -> Result<Vec<f64>, Error> {
     if !(from.is_finite() && to.is_finite() && from > 0.0 && to >= from) {
-        return Err(Error::Usage(format!("--from {from} --to {to}: speeds must be > 0 r/min with from <= to")));
+        return Err(Error::Usage(format!(
+            "--from {from} --to {to}: speeds must be > 0 r/min with from <= to"
+        )));
     }
     if points == 0 || (points == 1 && to > from) {
-        return Err(Error::Usage(format!("--points {points}: need at least 2 points for a range (1 when from = to)")));
+        return Err(Error::Usage(format!(
+            "--points {points}: need at least 2 points for a range (1 when from = to)"
+        )));
     }
-    Ok((0..points).map(|i| if points == 1 { from } else { from + (to - from) * i as f64 / (points - 1) as f64 }).collect())
+    Ok((0..points)
+        .map(|i| {
+            if points == 1 {
+                from
+            } else {
+                from + (to - from) * i as f64 / (points - 1) as f64
+            }
+        })
+        .collect())
 }
 
 /// Independent points in parallel; `bar` advances as points finish.
-pub fn parallel(fmu: &fmi2_import::Fmu, case: &LoadedCase, speeds: &[f64], bar: &ProgressBar) -> Result<Vec<KvResult>, Error> {
+pub fn parallel(
+    fmu: &fmi2_import::Fmu,
+    case: &LoadedCase,
+    speeds: &[f64],
+    bar: &ProgressBar,
+) -> Result<Vec<KvResult>, Error> {
     let results: Vec<Result<KvResult, Error>> = speeds
         .par_iter()
         .map(|rpm| {
@@ -34,19 +51,31 @@ pub fn parallel(fmu: &fmi2_import::Fmu, case: &LoadedCase, speeds: &[f64], bar: 
             r
         })
         .collect();
-    results.into_iter().zip(speeds).map(|(r, rpm)| r.map_err(|e| Error::Usage(format!("at {rpm} r/min: {e}")))).collect()
+    results
+        .into_iter()
+        .zip(speeds)
+        .map(|(r, rpm)| r.map_err(|e| Error::Usage(format!("at {rpm} r/min: {e}"))))
+        .collect()
 }
 
 /// One run carried from speed to speed in the given order, ramping the drive over
 /// `ramp_revolutions` pinion revolutions between points.
-pub fn directed(fmu: &fmi2_import::Fmu, case: &LoadedCase, speeds: &[f64], ramp_revolutions: f64, bar: &ProgressBar) -> Result<Vec<KvResult>, Error> {
+pub fn directed(
+    fmu: &fmi2_import::Fmu,
+    case: &LoadedCase,
+    speeds: &[f64],
+    ramp_revolutions: f64,
+    bar: &ProgressBar,
+) -> Result<Vec<KvResult>, Error> {
     if case.case.drivetrain.drive == DriveKind::ConstantTorque {
         return Err(case
             .error("drivetrain.drive", "a directed sweep changes the speed through the drive: use speed_source or pi_motor, not constant_torque")
             .into());
     }
     if !(ramp_revolutions.is_finite() && ramp_revolutions > 0.0) {
-        return Err(Error::Usage(format!("--ramp-revolutions {ramp_revolutions}: must be > 0")));
+        return Err(Error::Usage(format!(
+            "--ramp-revolutions {ramp_revolutions}: must be > 0"
+        )));
     }
     let first = case.resolve_at(speeds[0])?;
     let sim = &case.case.simulation;
@@ -61,7 +90,10 @@ pub fn directed(fmu: &fmi2_import::Fmu, case: &LoadedCase, speeds: &[f64], ramp_
             settle.min_time_s += ramp_s;
             settle.max_time_s += ramp_s;
         }
-        out.push(measure(&mut cosim, &settle, &nominal, |_| {}).map_err(|e| Error::Usage(format!("at {rpm} r/min: {e}")))?);
+        out.push(
+            measure(&mut cosim, &settle, &nominal, |_| {})
+                .map_err(|e| Error::Usage(format!("at {rpm} r/min: {e}")))?,
+        );
         bar.inc(1);
     }
     cosim.finish()?;

@@ -9,7 +9,11 @@ fn gearkv(args: &[&str]) -> (bool, String, String) {
         .env("GEARMESH_FMU", &fmu)
         .output()
         .expect("gearkv runs");
-    (out.status.success(), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
 }
 
 #[test]
@@ -38,7 +42,10 @@ fn kv_json_has_the_documented_keys() {
 fn a_bad_override_names_the_key_and_the_allowed_range() {
     let (ok, _, err) = gearkv(&["kv", "--set", "mesh.damping_ratio=-1"]);
     assert!(!ok);
-    assert!(err.contains("mesh.damping_ratio") && err.contains("[0, 1]"), "{err}");
+    assert!(
+        err.contains("mesh.damping_ratio") && err.contains("[0, 1]"),
+        "{err}"
+    );
     let (ok, _, err) = gearkv(&["kv", "--set", "no_equals_sign"]);
     assert!(!ok);
     assert!(err.contains("dotted.key=value"), "{err}");
@@ -48,16 +55,29 @@ fn a_bad_override_names_the_key_and_the_allowed_range() {
 fn a_bad_case_file_names_file_key_and_line() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("bad.toml");
-    let text = std::fs::read_to_string(gearkv::package::workspace_root().join("harness/cases/aviation_no3_rated.toml")).unwrap();
+    let text = std::fs::read_to_string(
+        gearkv::package::workspace_root().join("harness/cases/aviation_no3_rated.toml"),
+    )
+    .unwrap();
     let text = text.replacen("pinion_speed_rpm = 54600.0", "pinion_speed_rpm = -5.0", 1);
     std::fs::write(&path, &text).unwrap();
-    let line = text.lines().position(|l| l.starts_with("pinion_speed_rpm")).unwrap() + 1;
+    let line = text
+        .lines()
+        .position(|l| l.starts_with("pinion_speed_rpm"))
+        .unwrap()
+        + 1;
     let (ok, _, err) = gearkv(&["kv", "--case", path.to_str().unwrap()]);
     assert!(!ok);
-    assert!(err.contains(&format!("bad.toml:{line}")) && err.contains("operating.pinion_speed_rpm"), "{err}");
+    assert!(
+        err.contains(&format!("bad.toml:{line}")) && err.contains("operating.pinion_speed_rpm"),
+        "{err}"
+    );
     let (ok, _, err) = gearkv(&["kv", "--case", "/nonexistent/case.toml"]);
     assert!(!ok);
-    assert!(err.contains("/nonexistent/case.toml") && err.contains("cannot read"), "{err}");
+    assert!(
+        err.contains("/nonexistent/case.toml") && err.contains("cannot read"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -94,7 +114,9 @@ fn run_writes_series_and_spectrum() {
     let csv = std::fs::read_to_string(&series).unwrap();
     assert!(csv.starts_with("time_s,phi1_rad,w1_rad_s"));
     assert_eq!(csv.lines().count(), 1 + 500); // 0.01 s in steps of 2e-5 s
-    assert!(std::fs::read_to_string(&spectrum).unwrap().starts_with("frequency_hz,mesh_force_amplitude_n"));
+    assert!(std::fs::read_to_string(&spectrum)
+        .unwrap()
+        .starts_with("frequency_hz,mesh_force_amplitude_n"));
     let svg = std::fs::read_to_string(&plot).unwrap();
     assert!(svg.contains("mesh force (N)") && svg.contains("frequency (Hz)"));
 }

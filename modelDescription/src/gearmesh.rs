@@ -15,16 +15,76 @@ pub const MAX_HARMONICS: u32 = 32;
 pub const MAX_PITCH_TEETH: u32 = 128;
 
 const UNITS: &[Unit] = &[
-    Unit { name: "rad", kg: 0, m: 0, s: 0, rad: 1 },
-    Unit { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1 },
-    Unit { name: "s", kg: 0, m: 0, s: 1, rad: 0 },
-    Unit { name: "m", kg: 0, m: 1, s: 0, rad: 0 },
-    Unit { name: "m/s", kg: 0, m: 1, s: -1, rad: 0 },
-    Unit { name: "N", kg: 1, m: 1, s: -2, rad: 0 },
-    Unit { name: "N.m", kg: 1, m: 2, s: -2, rad: 0 },
-    Unit { name: "N/m", kg: 1, m: 0, s: -2, rad: 0 },
-    Unit { name: "N.s/m", kg: 1, m: 0, s: -1, rad: 0 },
-    Unit { name: "kg.m2", kg: 1, m: 2, s: 0, rad: 0 },
+    Unit {
+        name: "rad",
+        kg: 0,
+        m: 0,
+        s: 0,
+        rad: 1,
+    },
+    Unit {
+        name: "rad/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 1,
+    },
+    Unit {
+        name: "s",
+        kg: 0,
+        m: 0,
+        s: 1,
+        rad: 0,
+    },
+    Unit {
+        name: "m",
+        kg: 0,
+        m: 1,
+        s: 0,
+        rad: 0,
+    },
+    Unit {
+        name: "m/s",
+        kg: 0,
+        m: 1,
+        s: -1,
+        rad: 0,
+    },
+    Unit {
+        name: "N",
+        kg: 1,
+        m: 1,
+        s: -2,
+        rad: 0,
+    },
+    Unit {
+        name: "N.m",
+        kg: 1,
+        m: 2,
+        s: -2,
+        rad: 0,
+    },
+    Unit {
+        name: "N/m",
+        kg: 1,
+        m: 0,
+        s: -2,
+        rad: 0,
+    },
+    Unit {
+        name: "N.s/m",
+        kg: 1,
+        m: 0,
+        s: -1,
+        rad: 0,
+    },
+    Unit {
+        name: "kg.m2",
+        kg: 1,
+        m: 2,
+        s: 0,
+        rad: 0,
+    },
 ];
 
 crate::variables! {
@@ -218,7 +278,10 @@ mod tests {
         assert_eq!(TAU2.vr, 1);
         assert_eq!(K_SIN.vr, K_COS.vr + MAX_HARMONICS);
         assert_eq!(TABLE.vr_by_name("k_cos[3]"), Some(K_COS.element(2)));
-        assert_eq!(TABLE.lookup(PITCH_DEV.element(5)).map(|(d, i)| (d.name, i)), Some(("pitch_dev", 5)));
+        assert_eq!(
+            TABLE.lookup(PITCH_DEV.element(5)).map(|(d, i)| (d.name, i)),
+            Some(("pitch_dev", 5))
+        );
     }
 
     #[test]
@@ -226,8 +289,17 @@ mod tests {
         let xml = crate::write_model_description(&TABLE).unwrap();
         assert!(xml.contains("fmiVersion=\"2.0\""));
         assert!(xml.contains("name=\"k_cos[32]\""));
-        let outputs = VARIABLES.iter().filter(|v| v.causality == crate::Causality::Output).count();
-        let section = xml.split("<Outputs>").nth(1).unwrap().split("</Outputs>").next().unwrap();
+        let outputs = VARIABLES
+            .iter()
+            .filter(|v| v.causality == crate::Causality::Output)
+            .count();
+        let section = xml
+            .split("<Outputs>")
+            .nth(1)
+            .unwrap()
+            .split("</Outputs>")
+            .next()
+            .unwrap();
         assert_eq!(section.matches("<Unknown").count(), outputs);
     }
 
@@ -236,7 +308,10 @@ mod tests {
         let a = crate::guid_of(&TABLE);
         let mut vars = VARIABLES.to_vec();
         vars[0].description = "changed";
-        let changed = VariableTable { info: TABLE.info, vars: Box::leak(vars.into_boxed_slice()) };
+        let changed = VariableTable {
+            info: TABLE.info,
+            vars: Box::leak(vars.into_boxed_slice()),
+        };
         assert_ne!(a, crate::guid_of(&changed));
         assert_eq!(a.len(), 38);
     }

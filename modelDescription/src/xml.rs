@@ -2,7 +2,9 @@
 
 use serde::Serialize;
 
-use crate::{guid_of, Causality, Error, Initial, Start, VarDef, VarType, Variability, VariableTable};
+use crate::{
+    guid_of, Causality, Error, Initial, Start, VarDef, VarType, Variability, VariableTable,
+};
 
 #[derive(Serialize)]
 #[serde(rename = "fmiModelDescription")]
@@ -254,13 +256,19 @@ fn check(table: &VariableTable) -> Result<(), Error> {
                 | (VarType::Boolean, Start::Boolean(_))
         );
         if needs_start && !typed_start {
-            return Err(fail(format!("{} needs a start value of its own type", def.name)));
+            return Err(fail(format!(
+                "{} needs a start value of its own type",
+                def.name
+            )));
         }
         if forbids_start && def.start != Start::None {
             return Err(fail(format!("{} must not have a start value", def.name)));
         }
         if def.ty != VarType::Real && def.variability == Variability::Continuous {
-            return Err(fail(format!("{} is not Real and so cannot be continuous", def.name)));
+            return Err(fail(format!(
+                "{} is not Real and so cannot be continuous",
+                def.name
+            )));
         }
     }
     Ok(())
@@ -317,7 +325,10 @@ pub fn write_model_description(table: &VariableTable) -> Result<String, Error> {
             outputs.push(Unknown { index });
         }
         let initial_unknown = (def.causality == Causality::Output
-            && matches!(def.initial, Some(Initial::Approx) | Some(Initial::Calculated)))
+            && matches!(
+                def.initial,
+                Some(Initial::Approx) | Some(Initial::Calculated)
+            ))
             || def.causality == Causality::CalculatedParameter;
         if initial_unknown {
             initial_unknowns.push(Unknown { index });
@@ -386,5 +397,7 @@ pub fn write_model_description(table: &VariableTable) -> Result<String, Error> {
     let mut ser = quick_xml::se::Serializer::new(&mut body);
     ser.indent(' ', 2);
     doc.serialize(ser)?;
-    Ok(format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"))
+    Ok(format!(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"
+    ))
 }

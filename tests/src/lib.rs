@@ -14,5 +14,8 @@ pub fn open_gearmesh() -> fmi2_import::Fmu {
 
 /// A case shipped in harness/cases/.
 pub fn case_path(name: &str) -> PathBuf {
-    gearkv::package::workspace_root().join("harness").join("cases").join(name)
+    gearkv::package::workspace_root()
+        .join("harness")
+        .join("cases")
+        .join(name)
 }

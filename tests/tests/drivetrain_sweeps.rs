@@ -26,14 +26,29 @@ fn pi_motor_with_speed_proportional_load() {
     .unwrap();
     let (r, resolved) = kv_at(&fmu, &pi, 54_600.0).unwrap();
     let (reference, _) = kv_at(&fmu, &case::load(None, &[]).unwrap(), 54_600.0).unwrap();
-    println!("PI motor: Kv {:.4}, speed-source drive: Kv {:.4}", r.kv, reference.kv);
+    println!(
+        "PI motor: Kv {:.4}, speed-source drive: Kv {:.4}",
+        r.kv, reference.kv
+    );
     assert!(r.steady);
-    assert!((r.mean_force_n - r.static_force_n).abs() < 0.01 * r.static_force_n, "mean force {}", r.mean_force_n);
-    assert!((r.kv - reference.kv).abs() < 0.02, "{} vs {}", r.kv, reference.kv);
+    assert!(
+        (r.mean_force_n - r.static_force_n).abs() < 0.01 * r.static_force_n,
+        "mean force {}",
+        r.mean_force_n
+    );
+    assert!(
+        (r.kv - reference.kv).abs() < 0.02,
+        "{} vs {}",
+        r.kv,
+        reference.kv
+    );
     // The linearised drivetrain has the motor's rigid-body mode at 0 Hz and the mesh mode.
     let modes = gearkv::modal::natural_frequencies_hz(&resolved.nominal, &resolved.drivetrain);
     assert_eq!(modes.len(), 4);
-    assert!(modes[0].abs() < 1e-3 && (modes[3] - 9144.0).abs() < 20.0, "{modes:?}");
+    assert!(
+        modes[0].abs() < 1e-3 && (modes[3] - 9144.0).abs() < 20.0,
+        "{modes:?}"
+    );
 }
 
 /// Kahraman & Singh: with contact loss the response is multivalued near resonance. Sweeping
@@ -48,7 +63,10 @@ fn up_and_down_sweeps_show_the_jump() {
     let down_speeds: Vec<f64> = speeds.iter().rev().copied().collect();
     let down = sweep::directed(&fmu, &c, &down_speeds, 50.0, &ProgressBar::hidden()).unwrap();
     for (u, d) in up.iter().zip(down.iter().rev()) {
-        println!("{:>8.0} r/min: up Kv {:.3} (loss {:.3}), down Kv {:.3} (loss {:.3})", u.speed_rpm, u.kv, u.contact_loss_fraction, d.kv, d.contact_loss_fraction);
+        println!(
+            "{:>8.0} r/min: up Kv {:.3} (loss {:.3}), down Kv {:.3} (loss {:.3})",
+            u.speed_rpm, u.kv, u.contact_loss_fraction, d.kv, d.contact_loss_fraction
+        );
         assert_eq!(u.speed_rpm, d.speed_rpm);
         assert!(u.steady && d.steady);
     }
@@ -56,7 +74,12 @@ fn up_and_down_sweeps_show_the_jump() {
     let (u, d) = (&up[2], &down[2]);
     assert_eq!(u.speed_rpm, 25_000.0);
     assert_eq!(u.contact_loss_fraction, 0.0);
-    assert!(d.contact_loss_fraction > 0.2 && d.kv > u.kv + 0.5, "up {:.3}, down {:.3}", u.kv, d.kv);
+    assert!(
+        d.contact_loss_fraction > 0.2 && d.kv > u.kv + 0.5,
+        "up {:.3}, down {:.3}",
+        u.kv,
+        d.kv
+    );
     // Away from the jump both directions agree.
     assert!((up[0].kv - down[4].kv).abs() < 0.01 && (up[4].kv - down[0].kv).abs() < 0.01);
 }
@@ -66,7 +89,14 @@ fn up_and_down_sweeps_show_the_jump() {
 fn a_directed_sweep_refuses_a_constant_torque_drive() {
     let fmu = open_gearmesh();
     let c = case::load(None, &["drivetrain.drive=\"constant_torque\"".into()]).unwrap();
-    let e = sweep::directed(&fmu, &c, &[50_000.0, 54_600.0], 50.0, &ProgressBar::hidden()).unwrap_err();
+    let e = sweep::directed(
+        &fmu,
+        &c,
+        &[50_000.0, 54_600.0],
+        50.0,
+        &ProgressBar::hidden(),
+    )
+    .unwrap_err();
     assert!(e.to_string().contains("drivetrain.drive"), "{e}");
     // The isolated mesh itself runs, and at N ≈ 2 gives nearly the drivetrain's Kv.
     let (r, _) = kv_at(&fmu, &c, 54_600.0).unwrap();

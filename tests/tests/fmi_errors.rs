@@ -7,7 +7,11 @@ use gearmesh_tests::open_gearmesh;
 /// The FMU's log message of a failed call.
 fn message(e: &Error) -> String {
     match e {
-        Error::Call { log, .. } => log.iter().map(|r| r.message.clone()).collect::<Vec<_>>().join(" | "),
+        Error::Call { log, .. } => log
+            .iter()
+            .map(|r| r.message.clone())
+            .collect::<Vec<_>>()
+            .join(" | "),
         other => panic!("expected an FMI call error, got {other}"),
     }
 }
@@ -38,7 +42,8 @@ fn invalid_parameters_are_refused_at_exit_initialization() {
     for (name, value, named) in reals {
         let mut inst = in_init(&fmu);
         if *name == "k_cos[1]" {
-            inst.set_integer(&[md.vr("k_harmonics").unwrap()], &[1]).unwrap();
+            inst.set_integer(&[md.vr("k_harmonics").unwrap()], &[1])
+                .unwrap();
         }
         inst.set_real(&[md.vr(name).unwrap()], &[*value]).unwrap();
         let e = inst.exit_initialization_mode().expect_err(name);
@@ -49,7 +54,9 @@ fn invalid_parameters_are_refused_at_exit_initialization() {
     for (name, value, named) in ints {
         let mut inst = in_init(&fmu);
         // The declared min refuses these at the set already.
-        let e = inst.set_integer(&[md.vr(name).unwrap()], &[*value]).expect_err(name);
+        let e = inst
+            .set_integer(&[md.vr(name).unwrap()], &[*value])
+            .expect_err(name);
         assert!(message(&e).contains(named), "{}", message(&e));
     }
 }
@@ -60,13 +67,27 @@ fn out_of_range_and_non_finite_values_are_refused_when_set() {
     let fmu = open_gearmesh();
     let md = fmu.model_description().clone();
     let mut inst = in_init(&fmu);
-    for (name, value) in [("backlash_half", -1e-6), ("damping_ratio", -0.1), ("J1", f64::NAN), ("tau1", f64::INFINITY), ("step_fraction_mesh", 0.9)] {
-        let e = inst.set_real(&[md.vr(name).unwrap()], &[value]).expect_err(name);
+    for (name, value) in [
+        ("backlash_half", -1e-6),
+        ("damping_ratio", -0.1),
+        ("J1", f64::NAN),
+        ("tau1", f64::INFINITY),
+        ("step_fraction_mesh", 0.9),
+    ] {
+        let e = inst
+            .set_real(&[md.vr(name).unwrap()], &[value])
+            .expect_err(name);
         let m = message(&e);
         assert!(m.contains(name), "{name} = {value}: {m}");
     }
-    let e = inst.set_integer(&[md.vr("k_harmonics").unwrap()], &[33]).expect_err("33 harmonics");
-    assert!(message(&e).contains("k_harmonics") && message(&e).contains("32"), "{}", message(&e));
+    let e = inst
+        .set_integer(&[md.vr("k_harmonics").unwrap()], &[33])
+        .expect_err("33 harmonics");
+    assert!(
+        message(&e).contains("k_harmonics") && message(&e).contains("32"),
+        "{}",
+        message(&e)
+    );
     // The instance is still usable: the refused values were not applied.
     inst.exit_initialization_mode().unwrap();
 }
@@ -78,37 +99,84 @@ fn wrong_state_and_bad_calls() {
     let fmu = open_gearmesh();
     let md = fmu.model_description().clone();
     let mut inst = fmu.instantiate("states", false).unwrap();
-    let e = inst.do_step(0.0, 1e-4, true).expect_err("doStep before initialization");
-    assert!(message(&e).contains("fmi2DoStep") && message(&e).contains("Instantiated"), "{}", message(&e));
+    let e = inst
+        .do_step(0.0, 1e-4, true)
+        .expect_err("doStep before initialization");
+    assert!(
+        message(&e).contains("fmi2DoStep") && message(&e).contains("Instantiated"),
+        "{}",
+        message(&e)
+    );
     let mut out = [0.0];
-    assert!(inst.get_real(&[md.vr("mesh_force").unwrap()], &mut out).is_err());
+    assert!(inst
+        .get_real(&[md.vr("mesh_force").unwrap()], &mut out)
+        .is_err());
     inst.setup_experiment(None, 0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
-    let e = inst.setup_experiment(None, 0.0, None).expect_err("setup twice");
+    let e = inst
+        .setup_experiment(None, 0.0, None)
+        .expect_err("setup twice");
     assert!(message(&e).contains("fmi2SetupExperiment"));
-    inst.set_real(&[md.vr("tau1").unwrap(), md.vr("tau2").unwrap()], &[5.0, 5.0 * 0.017673 / 0.0135946]).unwrap();
+    inst.set_real(
+        &[md.vr("tau1").unwrap(), md.vr("tau2").unwrap()],
+        &[5.0, 5.0 * 0.017673 / 0.0135946],
+    )
+    .unwrap();
     inst.exit_initialization_mode().unwrap();
 
-    let e = inst.set_real(&[md.vr("J1").unwrap()], &[1e-5]).expect_err("fixed parameter after init");
-    assert!(message(&e).contains("J1") && message(&e).contains("fixed parameter"), "{}", message(&e));
-    let e = inst.set_real(&[md.vr("mesh_force").unwrap()], &[1.0]).expect_err("setting an output");
+    let e = inst
+        .set_real(&[md.vr("J1").unwrap()], &[1e-5])
+        .expect_err("fixed parameter after init");
+    assert!(
+        message(&e).contains("J1") && message(&e).contains("fixed parameter"),
+        "{}",
+        message(&e)
+    );
+    let e = inst
+        .set_real(&[md.vr("mesh_force").unwrap()], &[1.0])
+        .expect_err("setting an output");
     assert!(message(&e).contains("mesh_force"), "{}", message(&e));
-    let e = inst.get_real(&[99_999], &mut out).expect_err("unknown value reference");
+    let e = inst
+        .get_real(&[99_999], &mut out)
+        .expect_err("unknown value reference");
     assert!(message(&e).contains("99999"), "{}", message(&e));
-    let e = inst.set_real(&[md.vr("tau1").unwrap()], &[f64::NAN]).expect_err("NaN input");
-    assert!(message(&e).contains("tau1") && message(&e).contains("finite"), "{}", message(&e));
+    let e = inst
+        .set_real(&[md.vr("tau1").unwrap()], &[f64::NAN])
+        .expect_err("NaN input");
+    assert!(
+        message(&e).contains("tau1") && message(&e).contains("finite"),
+        "{}",
+        message(&e)
+    );
     for h in [0.0, -1e-4, f64::NAN] {
         let e = inst.do_step(0.0, h, true).expect_err("bad step");
-        assert!(message(&e).contains("communicationStepSize"), "{}", message(&e));
+        assert!(
+            message(&e).contains("communicationStepSize"),
+            "{}",
+            message(&e)
+        );
     }
-    let e = inst.do_step(0.5, 1e-4, true).expect_err("wrong communication point");
-    assert!(message(&e).contains("currentCommunicationPoint"), "{}", message(&e));
-    let e = inst.set_real_input_derivatives(&[md.vr("tau1").unwrap()], &[2], &[1.0]).expect_err("second derivative");
+    let e = inst
+        .do_step(0.5, 1e-4, true)
+        .expect_err("wrong communication point");
+    assert!(
+        message(&e).contains("currentCommunicationPoint"),
+        "{}",
+        message(&e)
+    );
+    let e = inst
+        .set_real_input_derivatives(&[md.vr("tau1").unwrap()], &[2], &[1.0])
+        .expect_err("second derivative");
     assert!(message(&e).contains("order 2"), "{}", message(&e));
     // Still stepping normally after all that.
     inst.do_step(0.0, 1e-4, true).unwrap();
-    inst.get_real(&[md.vr("mesh_force").unwrap()], &mut out).unwrap();
-    assert!((out[0] - 5.0 / 0.0135946).abs() < 1.0, "mesh force {}", out[0]);
+    inst.get_real(&[md.vr("mesh_force").unwrap()], &mut out)
+        .unwrap();
+    assert!(
+        (out[0] - 5.0 / 0.0135946).abs() < 1.0,
+        "mesh force {}",
+        out[0]
+    );
     inst.terminate().unwrap();
 }
 
@@ -119,7 +187,8 @@ fn an_overlong_step_is_refused_not_hung() {
     let fmu = open_gearmesh();
     let md = fmu.model_description().clone();
     let mut inst = in_init(&fmu);
-    inst.set_integer(&[md.vr("max_substeps").unwrap()], &[1000]).unwrap();
+    inst.set_integer(&[md.vr("max_substeps").unwrap()], &[1000])
+        .unwrap();
     inst.exit_initialization_mode().unwrap();
     let started = std::time::Instant::now();
     let e = inst.do_step(0.0, 10.0, true).expect_err("10 s in one step");
@@ -138,7 +207,11 @@ fn two_instances_are_independent() {
     let run = |inst: &mut Instance, tau: f64| {
         inst.setup_experiment(None, 0.0, None).unwrap();
         inst.enter_initialization_mode().unwrap();
-        inst.set_real(&[md.vr("tau1").unwrap(), md.vr("tau2").unwrap()], &[tau, tau * 0.017673 / 0.0135946]).unwrap();
+        inst.set_real(
+            &[md.vr("tau1").unwrap(), md.vr("tau2").unwrap()],
+            &[tau, tau * 0.017673 / 0.0135946],
+        )
+        .unwrap();
         inst.exit_initialization_mode().unwrap();
     };
     let mut a = fmu.instantiate("a", false).unwrap();

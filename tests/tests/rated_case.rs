@@ -17,13 +17,28 @@ fn rated_kv_brackets_the_seed_value() {
     let (grade5, _) = kv_at(&fmu, &rated, 54_600.0).unwrap();
     let ideal_case = case::load(None, &["te.model=\"none\"".into()]).unwrap();
     let (ideal, _) = kv_at(&fmu, &ideal_case, 54_600.0).unwrap();
-    println!("Kv at 54,600 r/min: {:.4} with the grade-5 TE, {:.4} with ideal teeth (seed: 1.22)", grade5.kv, ideal.kv);
+    println!(
+        "Kv at 54,600 r/min: {:.4} with the grade-5 TE, {:.4} with ideal teeth (seed: 1.22)",
+        grade5.kv, ideal.kv
+    );
     assert!(grade5.steady && ideal.steady);
-    assert!((grade5.speed_ratio_n - 2.02).abs() < 0.01, "N = {}", grade5.speed_ratio_n);
-    assert!(ideal.kv < 1.22 && 1.22 < grade5.kv, "the seed's 1.22 is not between {:.4} and {:.4}", ideal.kv, grade5.kv);
+    assert!(
+        (grade5.speed_ratio_n - 2.02).abs() < 0.01,
+        "N = {}",
+        grade5.speed_ratio_n
+    );
+    assert!(
+        ideal.kv < 1.22 && 1.22 < grade5.kv,
+        "the seed's 1.22 is not between {:.4} and {:.4}",
+        ideal.kv,
+        grade5.kv
+    );
     // Both within 0.15 of the seed's value: far from the ISO Method B 2.99 it quotes.
     assert!((grade5.kv - 1.22).abs() < 0.15 && (ideal.kv - 1.22).abs() < 0.15);
-    assert_eq!(grade5.contact_loss_fraction, 0.0, "no contact loss at the rated point");
+    assert_eq!(
+        grade5.contact_loss_fraction, 0.0,
+        "no contact loss at the rated point"
+    );
 }
 
 /// The shape the seed reports over speed: Kv rises to a resonance peak near N ≈ 1, then
@@ -33,20 +48,49 @@ fn kv_over_speed_peaks_near_resonance_and_levels_off_supercritical() {
     let fmu = open_gearmesh();
     let rated = case::load(None, &[]).unwrap();
     let n_to_rpm = |n: f64| n * 27_008.0; // fe = 9002.7 Hz ⇒ N = 1 at 60·fe/z1 r/min
-    let ratios = [0.6, 0.8, 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.6, 1.8, 2.0, 2.2, 2.4, 2.6];
+    let ratios = [
+        0.6, 0.8, 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.6, 1.8, 2.0, 2.2, 2.4, 2.6,
+    ];
     let speeds: Vec<f64> = ratios.iter().map(|n| n_to_rpm(*n)).collect();
-    let results = gearkv::sweep::parallel(&fmu, &rated, &speeds, &indicatif::ProgressBar::hidden()).unwrap();
+    let results =
+        gearkv::sweep::parallel(&fmu, &rated, &speeds, &indicatif::ProgressBar::hidden()).unwrap();
     for r in &results {
-        println!("N = {:.3}: Kv = {:.4} (loss {:.3}, steady {})", r.speed_ratio_n, r.kv, r.contact_loss_fraction, r.steady);
+        println!(
+            "N = {:.3}: Kv = {:.4} (loss {:.3}, steady {})",
+            r.speed_ratio_n, r.kv, r.contact_loss_fraction, r.steady
+        );
     }
-    let (i_peak, peak) = results.iter().enumerate().max_by(|a, b| a.1.kv.total_cmp(&b.1.kv)).unwrap();
-    assert!((0.85..=1.2).contains(&ratios[i_peak]), "peak Kv {:.3} at N = {}", peak.kv, ratios[i_peak]);
-    let supercritical: Vec<f64> = results.iter().filter(|r| r.speed_ratio_n >= 1.75).map(|r| r.kv).collect();
+    let (i_peak, peak) = results
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.kv.total_cmp(&b.1.kv))
+        .unwrap();
+    assert!(
+        (0.85..=1.2).contains(&ratios[i_peak]),
+        "peak Kv {:.3} at N = {}",
+        peak.kv,
+        ratios[i_peak]
+    );
+    let supercritical: Vec<f64> = results
+        .iter()
+        .filter(|r| r.speed_ratio_n >= 1.75)
+        .map(|r| r.kv)
+        .collect();
     let mean = supercritical.iter().sum::<f64>() / supercritical.len() as f64;
-    assert!(peak.kv > 1.5 * mean, "resonance peak {:.3} vs supercritical level {mean:.3}", peak.kv);
+    assert!(
+        peak.kv > 1.5 * mean,
+        "resonance peak {:.3} vs supercritical level {mean:.3}",
+        peak.kv
+    );
     // Falls after the peak...
     let after: Vec<f64> = results[i_peak..].iter().map(|r| r.kv).collect();
-    assert!(after.windows(2).filter(|w| w[1] > w[0] + 0.02).count() == 0, "Kv rises again after the peak: {after:?}");
+    assert!(
+        after.windows(2).filter(|w| w[1] > w[0] + 0.02).count() == 0,
+        "Kv rises again after the peak: {after:?}"
+    );
     // ... and levels off: the supercritical values stay within 5 % of their mean.
-    assert!(supercritical.iter().all(|k| (k - mean).abs() < 0.05 * mean), "supercritical Kv {supercritical:?}");
+    assert!(
+        supercritical.iter().all(|k| (k - mean).abs() < 0.05 * mean),
+        "supercritical Kv {supercritical:?}"
+    );
 }

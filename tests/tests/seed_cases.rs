@@ -17,12 +17,23 @@ fn adams_30_70_run_up_reaches_the_kinematic_speed_and_the_static_mean_force() {
     let w2 = steady.iter().map(|s| s.w2).sum::<f64>() / n;
     let force = steady.iter().map(|s| s.force_mean).sum::<f64>() / n;
     let nominal = c.resolve().unwrap().nominal;
-    println!("gear speed {:.2} deg/s, mean force {force:.1} N (static {:.1} N)", w2.to_degrees(), nominal.static_force_n);
+    println!(
+        "gear speed {:.2} deg/s, mean force {force:.1} N (static {:.1} N)",
+        w2.to_degrees(),
+        nominal.static_force_n
+    );
     // Kinematics: 2450·30/70 = 1050 deg/s (the seed's ADAMS: 1051.4).
-    assert!((w2.to_degrees() - 1050.0).abs() < 0.5, "gear speed {} deg/s", w2.to_degrees());
+    assert!(
+        (w2.to_degrees() - 1050.0).abs() < 0.5,
+        "gear speed {} deg/s",
+        w2.to_degrees()
+    );
     // Torque balance: the mean mesh force is T2/rb2 (≈ 4561 N).
     assert!((nominal.static_force_n - 450.0 / nominal.rb2_m).abs() < 1e-9 * nominal.static_force_n);
-    assert!((force - nominal.static_force_n).abs() < 0.01 * nominal.static_force_n, "mean force {force} N");
+    assert!(
+        (force - nominal.static_force_n).abs() < 0.01 * nominal.static_force_n,
+        "mean force {force} N"
+    );
     assert!((nominal.static_force_n - 4561.0).abs() < 5.0);
     // Spectrum: the mesh line at 204.2 Hz and its harmonics.
     let forces: Vec<f64> = steady.iter().map(|s| s.force).collect();
@@ -30,12 +41,23 @@ fn adams_30_70_run_up_reaches_the_kinematic_speed_and_the_static_mean_force() {
     let resolution = 1.0 / (forces.len() as f64 * h);
     let fm = 2450.0 / 360.0 * 30.0;
     let peak = peak_between(&lines, 100.0, 300.0).unwrap();
-    println!("mesh line {:.2} Hz, {:.2} N (resolution {resolution:.2} Hz)", peak.frequency_hz, peak.amplitude);
-    assert!((peak.frequency_hz - fm).abs() <= resolution, "mesh line at {} Hz", peak.frequency_hz);
+    println!(
+        "mesh line {:.2} Hz, {:.2} N (resolution {resolution:.2} Hz)",
+        peak.frequency_hz, peak.amplitude
+    );
+    assert!(
+        (peak.frequency_hz - fm).abs() <= resolution,
+        "mesh line at {} Hz",
+        peak.frequency_hz
+    );
     for k in [2.0, 3.0] {
-        let harmonic = peak_between(&lines, k * fm - 3.0 * resolution, k * fm + 3.0 * resolution).unwrap();
+        let harmonic =
+            peak_between(&lines, k * fm - 3.0 * resolution, k * fm + 3.0 * resolution).unwrap();
         let around = peak_between(&lines, k * fm + 0.3 * fm, k * fm + 0.7 * fm).unwrap();
-        assert!(harmonic.amplitude > 5.0 * around.amplitude, "harmonic {k}: {harmonic:?} vs {around:?}");
+        assert!(
+            harmonic.amplitude > 5.0 * around.amplitude,
+            "harmonic {k}: {harmonic:?} vs {around:?}"
+        );
     }
 }
 
@@ -49,14 +71,27 @@ fn multibody_55_75_mean_force_and_mesh_line() {
     let force = steady.iter().map(|s| s.force_mean).sum::<f64>() / steady.len() as f64;
     println!("mean mesh force {force:.1} N");
     // The seed: 2340.4 N along the line of action (2200 N tangential, 800.7 N radial).
-    assert!((force - 2340.4).abs() < 0.01 * 2340.4, "mean force {force} N");
+    assert!(
+        (force - 2340.4).abs() < 0.01 * 2340.4,
+        "mean force {force} N"
+    );
     let tangential = force * 20f64.to_radians().cos();
-    assert!((tangential - 2200.0).abs() < 0.01 * 2200.0, "tangential {tangential} N");
+    assert!(
+        (tangential - 2200.0).abs() < 0.01 * 2200.0,
+        "tangential {tangential} N"
+    );
     assert!((tangential * 20f64.to_radians().tan() - 800.7).abs() < 0.01 * 800.7);
     let forces: Vec<f64> = steady.iter().map(|s| s.force).collect();
     let lines = amplitude_spectrum(&forces, h);
     let resolution = 1.0 / (forces.len() as f64 * h);
     let peak = peak_between(&lines, 300.0, 1500.0).unwrap();
-    println!("mesh line {:.2} Hz ({resolution:.2} Hz resolution)", peak.frequency_hz);
-    assert!((peak.frequency_hz - 733.33).abs() <= resolution, "mesh line at {} Hz", peak.frequency_hz);
+    println!(
+        "mesh line {:.2} Hz ({resolution:.2} Hz resolution)",
+        peak.frequency_hz
+    );
+    assert!(
+        (peak.frequency_hz - 733.33).abs() <= resolution,
+        "mesh line at {} Hz",
+        peak.frequency_hz
+    );
 }

@@ -90,7 +90,10 @@ impl<M: Model> Instance<M> {
             start_time: 0.0,
             dirty: true,
             inputs_changed: false,
-            index: M::TABLE.scalars().map(|(_, def, element)| (def, element)).collect(),
+            index: M::TABLE
+                .scalars()
+                .map(|(_, def, element)| (def, element))
+                .collect(),
             guid: model_description::guid_of(&M::TABLE),
         }
     }
@@ -157,7 +160,11 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<(), FmiError> {
+    pub fn setup_experiment(
+        &mut self,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<(), FmiError> {
         const F: &str = "fmi2SetupExperiment";
         self.require(F, &[State::Instantiated])?;
         if !start_time.is_finite() {
@@ -170,7 +177,9 @@ impl<M: Model> Instance<M> {
             if !(stop.is_finite() && stop >= start_time) {
                 return Err(FmiError::InvalidArgument {
                     function: F,
-                    reason: format!("stopTime = {stop} must be finite and not before startTime = {start_time}"),
+                    reason: format!(
+                        "stopTime = {stop} must be finite and not before startTime = {start_time}"
+                    ),
                 });
             }
         }
@@ -204,7 +213,11 @@ impl<M: Model> Instance<M> {
             return Err(e);
         }
         self.state = State::StepComplete;
-        self.log(Status::Ok, Category::Events, &format!("initialized at t = {} s", self.time));
+        self.log(
+            Status::Ok,
+            Category::Events,
+            &format!("initialized at t = {} s", self.time),
+        );
         Ok(())
     }
 
@@ -247,11 +260,21 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    fn check_type(&self, function: &'static str, vr: u32, ty: VarType, expected: &'static str) -> Result<(), FmiError> {
+    fn check_type(
+        &self,
+        function: &'static str,
+        vr: u32,
+        ty: VarType,
+        expected: &'static str,
+    ) -> Result<(), FmiError> {
         if self.lookup(vr).map(|(def, _)| def.ty) == Some(ty) {
             Ok(())
         } else {
-            Err(FmiError::UnknownVr { function, vr, expected })
+            Err(FmiError::UnknownVr {
+                function,
+                vr,
+                expected,
+            })
         }
     }
 
@@ -287,7 +310,14 @@ impl<M: Model> Instance<M> {
 
     /// Checks that `vr` (of type `ty`) may be set now with `value`: causality and
     /// variability against the state, finiteness, and the declared min/max.
-    fn check_set(&self, function: &'static str, vr: u32, ty: VarType, expected: &'static str, value: f64) -> Result<(), FmiError> {
+    fn check_set(
+        &self,
+        function: &'static str,
+        vr: u32,
+        ty: VarType,
+        expected: &'static str,
+        value: f64,
+    ) -> Result<(), FmiError> {
         self.check_type(function, vr, ty, expected)?;
         let (def, element) = self.lookup(vr).expect("type checked above");
         let name = def.element_name(element);
@@ -312,21 +342,40 @@ impl<M: Model> Instance<M> {
             });
         }
         if !value.is_finite() {
-            return Err(FmiError::NonFinite { function, name, value });
+            return Err(FmiError::NonFinite {
+                function,
+                name,
+                value,
+            });
         }
-        let (min, max) = (def.min.unwrap_or(f64::NEG_INFINITY), def.max.unwrap_or(f64::INFINITY));
+        let (min, max) = (
+            def.min.unwrap_or(f64::NEG_INFINITY),
+            def.max.unwrap_or(f64::INFINITY),
+        );
         if value < min || value > max {
-            return Err(FmiError::OutOfRange { function, name, value, min, max });
+            return Err(FmiError::OutOfRange {
+                function,
+                name,
+                value,
+                min,
+                max,
+            });
         }
         Ok(())
     }
 
-    const SET_STATES: [State; 3] = [State::Instantiated, State::InitializationMode, State::StepComplete];
+    const SET_STATES: [State; 3] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+    ];
 
     fn mark_set(&mut self, vrs: &[u32]) {
         let any = |causality: Causality| {
-            vrs.iter()
-                .any(|vr| self.lookup(*vr).is_some_and(|(def, _)| def.causality == causality))
+            vrs.iter().any(|vr| {
+                self.lookup(*vr)
+                    .is_some_and(|(def, _)| def.causality == causality)
+            })
         };
         let (any_parameter, any_input) = (any(Causality::Parameter), any(Causality::Input));
         if self.state == State::StepComplete {
@@ -380,7 +429,12 @@ impl<M: Model> Instance<M> {
 
     /// Sets first time derivatives of Real inputs (canInterpolateInputs); the input then
     /// follows a ramp from the current communication point.
-    pub fn set_real_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Result<(), FmiError> {
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), FmiError> {
         const F: &str = "fmi2SetRealInputDerivatives";
         self.require(F, &[State::InitializationMode, State::StepComplete])?;
         for ((vr, order), v) in vrs.iter().zip(orders).zip(values) {
@@ -396,11 +450,17 @@ impl<M: Model> Instance<M> {
             if *order != 1 {
                 return Err(FmiError::InvalidArgument {
                     function: F,
-                    reason: format!("derivative order {order} of {name}: only order 1 is supported"),
+                    reason: format!(
+                        "derivative order {order} of {name}: only order 1 is supported"
+                    ),
                 });
             }
             if !v.is_finite() {
-                return Err(FmiError::NonFinite { function: F, name, value: *v });
+                return Err(FmiError::NonFinite {
+                    function: F,
+                    name,
+                    value: *v,
+                });
             }
         }
         for (vr, v) in vrs.iter().zip(values) {
@@ -438,7 +498,10 @@ impl<M: Model> Instance<M> {
             }
             Err(source) => {
                 self.state = State::Error;
-                Err(FmiError::Model { function: F, source })
+                Err(FmiError::Model {
+                    function: F,
+                    source,
+                })
             }
         }
     }
@@ -447,7 +510,12 @@ impl<M: Model> Instance<M> {
     pub fn last_successful_time(&self) -> Result<f64, FmiError> {
         self.require(
             "fmi2GetRealStatus",
-            &[State::StepComplete, State::StepFailed, State::Terminated, State::Error],
+            &[
+                State::StepComplete,
+                State::StepFailed,
+                State::Terminated,
+                State::Error,
+            ],
         )?;
         Ok(self.time)
     }
@@ -456,7 +524,12 @@ impl<M: Model> Instance<M> {
     pub fn terminated(&self) -> Result<bool, FmiError> {
         self.require(
             "fmi2GetBooleanStatus",
-            &[State::StepComplete, State::StepFailed, State::Terminated, State::Error],
+            &[
+                State::StepComplete,
+                State::StepFailed,
+                State::Terminated,
+                State::Error,
+            ],
         )?;
         Ok(false)
     }

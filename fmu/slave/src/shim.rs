@@ -41,7 +41,10 @@ unsafe fn with_instance<M: Model>(
         Ok(Ok(())) => Status::Ok as Fmi2Status,
         Ok(Err(e)) => instance.fail(&e) as Fmi2Status,
         Err(payload) => {
-            instance.poison(&format!("{function}: internal error: {}", panic_message(&*payload)));
+            instance.poison(&format!(
+                "{function}: internal error: {}",
+                panic_message(&*payload)
+            ));
             Status::Error as Fmi2Status
         }
     }
@@ -51,7 +54,12 @@ unsafe fn with_instance<M: Model>(
 ///
 /// # Safety
 /// A non-null `ptr` must point to `n` valid elements.
-unsafe fn slice<'a, T>(ptr: *const T, n: usize, function: &'static str, argument: &'static str) -> Result<&'a [T], FmiError> {
+unsafe fn slice<'a, T>(
+    ptr: *const T,
+    n: usize,
+    function: &'static str,
+    argument: &'static str,
+) -> Result<&'a [T], FmiError> {
     if n == 0 {
         Ok(&[])
     } else if ptr.is_null() {
@@ -64,7 +72,12 @@ unsafe fn slice<'a, T>(ptr: *const T, n: usize, function: &'static str, argument
 
 /// # Safety
 /// As [`slice`], for writing.
-unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, function: &'static str, argument: &'static str) -> Result<&'a mut [T], FmiError> {
+unsafe fn slice_mut<'a, T>(
+    ptr: *mut T,
+    n: usize,
+    function: &'static str,
+    argument: &'static str,
+) -> Result<&'a mut [T], FmiError> {
     if n == 0 {
         Ok(&mut [])
     } else if ptr.is_null() {
@@ -79,12 +92,21 @@ unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, function: &'static str, argume
 /// A non-null `ptr` must be a NUL-terminated string.
 unsafe fn string(ptr: *const c_char) -> Option<String> {
     // SAFETY: by the contract above.
-    (!ptr.is_null()).then(|| unsafe { CStr::from_ptr(ptr) }.to_string_lossy().into_owned())
+    (!ptr.is_null()).then(|| {
+        unsafe { CStr::from_ptr(ptr) }
+            .to_string_lossy()
+            .into_owned()
+    })
 }
 
 /// # Safety
 /// A non-null `ptr` must be valid for a write of `T`.
-unsafe fn write<T>(ptr: *mut T, value: T, function: &'static str, argument: &'static str) -> Result<(), FmiError> {
+unsafe fn write<T>(
+    ptr: *mut T,
+    value: T,
+    function: &'static str,
+    argument: &'static str,
+) -> Result<(), FmiError> {
     if ptr.is_null() {
         return Err(FmiError::NullPointer { function, argument });
     }
@@ -123,9 +145,19 @@ pub unsafe fn instantiate<M: Model>(
         // SAFETY: the importer passes NUL-terminated strings or null.
         let name = unsafe { string(instance_name) };
         let fail = |message: String| {
-            let shown = CString::new(name.clone().unwrap_or_else(|| M::TABLE.info.model_name.into()).replace('\0', " "))
-                .unwrap_or_default();
-            emit(&callbacks, &shown, Status::Error, Category::Error, &format!("fmi2Instantiate: {message}"));
+            let shown = CString::new(
+                name.clone()
+                    .unwrap_or_else(|| M::TABLE.info.model_name.into())
+                    .replace('\0', " "),
+            )
+            .unwrap_or_default();
+            emit(
+                &callbacks,
+                &shown,
+                Status::Error,
+                Category::Error,
+                &format!("fmi2Instantiate: {message}"),
+            );
             std::ptr::null_mut()
         };
         let Some(name) = name.clone() else {
@@ -172,14 +204,24 @@ pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
 
 /// # Safety
 /// FMI 2.0 contract of fmi2SetDebugLogging.
-pub unsafe fn set_debug_logging<M: Model>(c: Fmi2Component, on: Fmi2Boolean, n: usize, categories: *const Fmi2String) -> Fmi2Status {
+pub unsafe fn set_debug_logging<M: Model>(
+    c: Fmi2Component,
+    on: Fmi2Boolean,
+    n: usize,
+    categories: *const Fmi2String,
+) -> Fmi2Status {
     const F: &str = "fmi2SetDebugLogging";
     // SAFETY: FMI contract.
     unsafe {
         with_instance::<M>(c, F, |inst| {
             let names = slice(categories, n, F, "categories")?
                 .iter()
-                .map(|p| string(*p).ok_or(FmiError::NullPointer { function: F, argument: "categories[i]" }))
+                .map(|p| {
+                    string(*p).ok_or(FmiError::NullPointer {
+                        function: F,
+                        argument: "categories[i]",
+                    })
+                })
                 .collect::<Result<Vec<_>, _>>()?;
             inst.set_debug_logging(on != FMI2_FALSE, &names)
         })
@@ -198,21 +240,33 @@ pub unsafe fn setup_experiment<M: Model>(
 ) -> Fmi2Status {
     let stop = (stop_time_defined != FMI2_FALSE).then_some(stop_time);
     // SAFETY: FMI contract.
-    unsafe { with_instance::<M>(c, "fmi2SetupExperiment", |i| i.setup_experiment(start_time, stop)) }
+    unsafe {
+        with_instance::<M>(c, "fmi2SetupExperiment", |i| {
+            i.setup_experiment(start_time, stop)
+        })
+    }
 }
 
 /// # Safety
 /// FMI 2.0 contract.
 pub unsafe fn enter_initialization_mode<M: Model>(c: Fmi2Component) -> Fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { with_instance::<M>(c, "fmi2EnterInitializationMode", |i| i.enter_initialization_mode()) }
+    unsafe {
+        with_instance::<M>(c, "fmi2EnterInitializationMode", |i| {
+            i.enter_initialization_mode()
+        })
+    }
 }
 
 /// # Safety
 /// FMI 2.0 contract.
 pub unsafe fn exit_initialization_mode<M: Model>(c: Fmi2Component) -> Fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { with_instance::<M>(c, "fmi2ExitInitializationMode", |i| i.exit_initialization_mode()) }
+    unsafe {
+        with_instance::<M>(c, "fmi2ExitInitializationMode", |i| {
+            i.exit_initialization_mode()
+        })
+    }
 }
 
 /// # Safety
@@ -238,7 +292,12 @@ macro_rules! getter {
     ($name:ident, $fmi:literal, $ty:ty, $method:ident, $conv:expr, $default:expr) => {
         /// # Safety
         /// FMI 2.0 contract.
-        pub unsafe fn $name<M: Model>(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, value: *mut $ty) -> Fmi2Status {
+        pub unsafe fn $name<M: Model>(
+            c: Fmi2Component,
+            vr: *const Fmi2ValueReference,
+            n: usize,
+            value: *mut $ty,
+        ) -> Fmi2Status {
             // SAFETY: FMI contract: arrays of n elements.
             unsafe {
                 with_instance::<M>(c, $fmi, |inst| {
@@ -260,12 +319,18 @@ macro_rules! setter {
     ($name:ident, $fmi:literal, $ty:ty, $method:ident, $conv:expr) => {
         /// # Safety
         /// FMI 2.0 contract.
-        pub unsafe fn $name<M: Model>(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, value: *const $ty) -> Fmi2Status {
+        pub unsafe fn $name<M: Model>(
+            c: Fmi2Component,
+            vr: *const Fmi2ValueReference,
+            n: usize,
+            value: *const $ty,
+        ) -> Fmi2Status {
             // SAFETY: FMI contract: arrays of n elements.
             unsafe {
                 with_instance::<M>(c, $fmi, |inst| {
                     let vrs = slice(vr, n, $fmi, "vr")?;
-                    let values: Vec<_> = slice(value, n, $fmi, "value")?.iter().map($conv).collect();
+                    let values: Vec<_> =
+                        slice(value, n, $fmi, "value")?.iter().map($conv).collect();
                     inst.$method(vrs, &values)
                 })
             }
@@ -274,17 +339,48 @@ macro_rules! setter {
 }
 
 getter!(get_real, "fmi2GetReal", Fmi2Real, get_real, |v: f64| v, 0.0);
-getter!(get_integer, "fmi2GetInteger", Fmi2Integer, get_integer, |v: i32| v, 0);
-getter!(get_boolean, "fmi2GetBoolean", Fmi2Boolean, get_boolean, |v: bool| v as Fmi2Boolean, false);
+getter!(
+    get_integer,
+    "fmi2GetInteger",
+    Fmi2Integer,
+    get_integer,
+    |v: i32| v,
+    0
+);
+getter!(
+    get_boolean,
+    "fmi2GetBoolean",
+    Fmi2Boolean,
+    get_boolean,
+    |v: bool| v as Fmi2Boolean,
+    false
+);
 setter!(set_real, "fmi2SetReal", Fmi2Real, set_real, |v: &f64| *v);
-setter!(set_integer, "fmi2SetInteger", Fmi2Integer, set_integer, |v: &i32| *v);
-setter!(set_boolean, "fmi2SetBoolean", Fmi2Boolean, set_boolean, |v: &i32| *v != FMI2_FALSE);
+setter!(
+    set_integer,
+    "fmi2SetInteger",
+    Fmi2Integer,
+    set_integer,
+    |v: &i32| *v
+);
+setter!(
+    set_boolean,
+    "fmi2SetBoolean",
+    Fmi2Boolean,
+    set_boolean,
+    |v: &i32| *v != FMI2_FALSE
+);
 
 /// The FMU has no String variables: any value reference is unknown.
 ///
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn get_string<M: Model>(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, _value: *mut Fmi2String) -> Fmi2Status {
+pub unsafe fn get_string<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    _value: *mut Fmi2String,
+) -> Fmi2Status {
     const F: &str = "fmi2GetString";
     // SAFETY: FMI contract.
     unsafe { with_instance::<M>(c, F, |_| no_strings(F, slice(vr, n, F, "vr")?)) }
@@ -292,7 +388,12 @@ pub unsafe fn get_string<M: Model>(c: Fmi2Component, vr: *const Fmi2ValueReferen
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn set_string<M: Model>(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, _value: *const Fmi2String) -> Fmi2Status {
+pub unsafe fn set_string<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    _value: *const Fmi2String,
+) -> Fmi2Status {
     const F: &str = "fmi2SetString";
     // SAFETY: FMI contract.
     unsafe { with_instance::<M>(c, F, |_| no_strings(F, slice(vr, n, F, "vr")?)) }
@@ -301,17 +402,27 @@ pub unsafe fn set_string<M: Model>(c: Fmi2Component, vr: *const Fmi2ValueReferen
 fn no_strings(function: &'static str, vrs: &[u32]) -> Result<(), FmiError> {
     match vrs.first() {
         None => Ok(()),
-        Some(vr) => Err(FmiError::UnknownVr { function, vr: *vr, expected: "String" }),
+        Some(vr) => Err(FmiError::UnknownVr {
+            function,
+            vr: *vr,
+            expected: "String",
+        }),
     }
 }
 
 /// # Safety
 /// A non-null `state` must be a pointer this layer returned and not yet freed.
-unsafe fn snapshot_ref<'a, M: Model>(state: Fmi2FmuState, function: &'static str) -> Result<&'a mut Snapshot<M>, FmiError> {
+unsafe fn snapshot_ref<'a, M: Model>(
+    state: Fmi2FmuState,
+    function: &'static str,
+) -> Result<&'a mut Snapshot<M>, FmiError> {
     let ptr = state as *mut Snapshot<M>;
     // SAFETY: null or a live snapshot by the contract above.
     if ptr.is_null() || unsafe { (*ptr).magic } != SNAPSHOT_MAGIC {
-        return Err(FmiError::InvalidArgument { function, reason: "not an FMU state of this FMU".into() });
+        return Err(FmiError::InvalidArgument {
+            function,
+            reason: "not an FMU state of this FMU".into(),
+        });
     }
     // SAFETY: as above.
     Ok(unsafe { &mut *ptr })
@@ -321,9 +432,16 @@ unsafe fn snapshot_ref<'a, M: Model>(state: Fmi2FmuState, function: &'static str
 ///
 /// # Safety
 /// `state` is valid for reads and writes; `*state` is null or a live snapshot.
-unsafe fn store_snapshot<M: Model>(state: *mut Fmi2FmuState, snapshot: Snapshot<M>, function: &'static str) -> Result<(), FmiError> {
+unsafe fn store_snapshot<M: Model>(
+    state: *mut Fmi2FmuState,
+    snapshot: Snapshot<M>,
+    function: &'static str,
+) -> Result<(), FmiError> {
     if state.is_null() {
-        return Err(FmiError::NullPointer { function, argument: "FMUstate" });
+        return Err(FmiError::NullPointer {
+            function,
+            argument: "FMUstate",
+        });
     }
     // SAFETY: by the contract above.
     unsafe {
@@ -360,7 +478,10 @@ pub unsafe fn free_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuStat
     unsafe {
         with_instance::<M>(c, F, |_| {
             if state.is_null() {
-                return Err(FmiError::NullPointer { function: F, argument: "FMUstate" });
+                return Err(FmiError::NullPointer {
+                    function: F,
+                    argument: "FMUstate",
+                });
             }
             if !(*state).is_null() {
                 let snapshot = snapshot_ref::<M>(*state, F)?;
@@ -375,7 +496,11 @@ pub unsafe fn free_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuStat
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn serialized_fmu_state_size<M: Model>(c: Fmi2Component, state: Fmi2FmuState, size: *mut usize) -> Fmi2Status {
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    size: *mut usize,
+) -> Fmi2Status {
     const F: &str = "fmi2SerializedFMUstateSize";
     // SAFETY: FMI contract.
     unsafe {
@@ -388,7 +513,12 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(c: Fmi2Component, state: Fmi2F
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn serialize_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FmuState, out: *mut Fmi2Byte, size: usize) -> Fmi2Status {
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    out: *mut Fmi2Byte,
+    size: usize,
+) -> Fmi2Status {
     const F: &str = "fmi2SerializeFMUstate";
     // SAFETY: FMI contract.
     unsafe {
@@ -397,7 +527,10 @@ pub unsafe fn serialize_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FmuStat
             if size < bytes.len() {
                 return Err(FmiError::InvalidArgument {
                     function: F,
-                    reason: format!("buffer of {size} bytes is smaller than the {} the state needs", bytes.len()),
+                    reason: format!(
+                        "buffer of {size} bytes is smaller than the {} the state needs",
+                        bytes.len()
+                    ),
                 });
             }
             let out = slice_mut(out as *mut u8, bytes.len(), F, "serializedState")?;
@@ -409,7 +542,12 @@ pub unsafe fn serialize_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FmuStat
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn deserialize_fmu_state<M: Model>(c: Fmi2Component, bytes: *const Fmi2Byte, size: usize, state: *mut Fmi2FmuState) -> Fmi2Status {
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: Fmi2Component,
+    bytes: *const Fmi2Byte,
+    size: usize,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
     const F: &str = "fmi2DeSerializeFMUstate";
     // SAFETY: FMI contract.
     unsafe {
@@ -434,27 +572,45 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
     // SAFETY: FMI contract: arrays of n elements.
     unsafe {
         with_instance::<M>(c, F, |inst| {
-            inst.set_real_input_derivatives(slice(vr, n, F, "vr")?, slice(order, n, F, "order")?, slice(value, n, F, "value")?)
+            inst.set_real_input_derivatives(
+                slice(vr, n, F, "vr")?,
+                slice(order, n, F, "order")?,
+                slice(value, n, F, "value")?,
+            )
         })
     }
 }
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn do_step<M: Model>(c: Fmi2Component, t: f64, h: f64, _no_set_prior: Fmi2Boolean) -> Fmi2Status {
+pub unsafe fn do_step<M: Model>(
+    c: Fmi2Component,
+    t: f64,
+    h: f64,
+    _no_set_prior: Fmi2Boolean,
+) -> Fmi2Status {
     // SAFETY: FMI contract.
     unsafe { with_instance::<M>(c, "fmi2DoStep", |i| i.do_step(t, h)) }
 }
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn get_real_status<M: Model>(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut f64) -> Fmi2Status {
+pub unsafe fn get_real_status<M: Model>(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut f64,
+) -> Fmi2Status {
     const F: &str = "fmi2GetRealStatus";
     // SAFETY: FMI contract.
     unsafe {
         with_instance::<M>(c, F, |inst| {
             if kind != FMI2_LAST_SUCCESSFUL_TIME {
-                return Err(FmiError::InvalidArgument { function: F, reason: format!("status kind {kind}: only fmi2LastSuccessfulTime (2) is a Real status") });
+                return Err(FmiError::InvalidArgument {
+                    function: F,
+                    reason: format!(
+                        "status kind {kind}: only fmi2LastSuccessfulTime (2) is a Real status"
+                    ),
+                });
             }
             write(value, inst.last_successful_time()?, F, "value")
         })
@@ -463,13 +619,22 @@ pub unsafe fn get_real_status<M: Model>(c: Fmi2Component, kind: Fmi2StatusKind, 
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn get_boolean_status<M: Model>(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2Boolean) -> Fmi2Status {
+pub unsafe fn get_boolean_status<M: Model>(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
     const F: &str = "fmi2GetBooleanStatus";
     // SAFETY: FMI contract.
     unsafe {
         with_instance::<M>(c, F, |inst| {
             if kind != FMI2_TERMINATED {
-                return Err(FmiError::InvalidArgument { function: F, reason: format!("status kind {kind}: only fmi2Terminated (3) is a Boolean status") });
+                return Err(FmiError::InvalidArgument {
+                    function: F,
+                    reason: format!(
+                        "status kind {kind}: only fmi2Terminated (3) is a Boolean status"
+                    ),
+                });
             }
             write(value, inst.terminated()? as Fmi2Boolean, F, "value")
         })
@@ -480,12 +645,21 @@ pub unsafe fn get_boolean_status<M: Model>(c: Fmi2Component, kind: Fmi2StatusKin
 ///
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn unsupported<M: Model>(c: Fmi2Component, function: &'static str, reason: &'static str) -> Fmi2Status {
+pub unsafe fn unsupported<M: Model>(
+    c: Fmi2Component,
+    function: &'static str,
+    reason: &'static str,
+) -> Fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { with_instance::<M>(c, function, |_| Err(FmiError::Unsupported { function, reason })) }
+    unsafe {
+        with_instance::<M>(c, function, |_| {
+            Err(FmiError::Unsupported { function, reason })
+        })
+    }
 }
 
-pub const NOT_ASYNC: &str = "the FMU declares canRunAsynchronuously=\"false\": doStep never returns fmi2Pending";
+pub const NOT_ASYNC: &str =
+    "the FMU declares canRunAsynchronuously=\"false\": doStep never returns fmi2Pending";
 pub const NO_OUTPUT_DERIVATIVES: &str = "the FMU declares maxOutputDerivativeOrder=\"0\"";
 pub const NO_DIRECTIONAL: &str = "the FMU declares providesDirectionalDerivative=\"false\"";
 pub const NO_MODEL_EXCHANGE: &str = "this is a co-simulation FMU; model exchange is not supported";
@@ -505,52 +679,380 @@ macro_rules! __export_fmi2_impl {
             use $crate::shim::{self, Int, Ptr};
             type M = $m;
 
-            #[no_mangle] pub extern "C" fn fmi2GetTypesPlatform() -> *const std::ffi::c_char { shim::get_types_platform() }
-            #[no_mangle] pub extern "C" fn fmi2GetVersion() -> *const std::ffi::c_char { shim::get_version() }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetDebugLogging(c: Fmi2Component, on: Fmi2Boolean, n: usize, cat: *const Fmi2String) -> Fmi2Status { unsafe { shim::set_debug_logging::<M>(c, on, n, cat) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2Instantiate(name: Fmi2String, ty: Fmi2Type, guid: Fmi2String, res: Fmi2String, f: *const Fmi2CallbackFunctions, visible: Fmi2Boolean, logging: Fmi2Boolean) -> Fmi2Component { unsafe { shim::instantiate::<M>(name, ty, guid, res, f, visible, logging) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) { unsafe { shim::free_instance::<M>(c) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetupExperiment(c: Fmi2Component, td: Fmi2Boolean, tol: f64, t0: f64, sd: Fmi2Boolean, t1: f64) -> Fmi2Status { unsafe { shim::setup_experiment::<M>(c, td, tol, t0, sd, t1) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status { unsafe { shim::enter_initialization_mode::<M>(c) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status { unsafe { shim::exit_initialization_mode::<M>(c) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status { unsafe { shim::terminate::<M>(c) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status { unsafe { shim::reset::<M>(c) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetReal(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *mut Fmi2Real) -> Fmi2Status { unsafe { shim::get_real::<M>(c, vr, n, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetInteger(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *mut Fmi2Integer) -> Fmi2Status { unsafe { shim::get_integer::<M>(c, vr, n, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *mut Fmi2Boolean) -> Fmi2Status { unsafe { shim::get_boolean::<M>(c, vr, n, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetString(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *mut Fmi2String) -> Fmi2Status { unsafe { shim::get_string::<M>(c, vr, n, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetReal(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *const Fmi2Real) -> Fmi2Status { unsafe { shim::set_real::<M>(c, vr, n, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetInteger(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *const Fmi2Integer) -> Fmi2Status { unsafe { shim::set_integer::<M>(c, vr, n, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *const Fmi2Boolean) -> Fmi2Status { unsafe { shim::set_boolean::<M>(c, vr, n, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetString(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *const Fmi2String) -> Fmi2Status { unsafe { shim::set_string::<M>(c, vr, n, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, s: *mut Fmi2FmuState) -> Fmi2Status { unsafe { shim::get_fmu_state::<M>(c, s) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, s: Fmi2FmuState) -> Fmi2Status { unsafe { shim::set_fmu_state::<M>(c, s) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, s: *mut Fmi2FmuState) -> Fmi2Status { unsafe { shim::free_fmu_state::<M>(c, s) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, s: Fmi2FmuState, size: *mut usize) -> Fmi2Status { unsafe { shim::serialized_fmu_state_size::<M>(c, s, size) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, s: Fmi2FmuState, b: *mut Fmi2Byte, size: usize) -> Fmi2Status { unsafe { shim::serialize_fmu_state::<M>(c, s, b, size) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Fmi2Component, b: *const Fmi2Byte, size: usize, s: *mut Fmi2FmuState) -> Fmi2Status { unsafe { shim::deserialize_fmu_state::<M>(c, b, size, s) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: Fmi2Component, _u: *const Fmi2ValueReference, _nu: usize, _z: *const Fmi2ValueReference, _nz: usize, _dv: *const Fmi2Real, _dz: *mut Fmi2Real) -> Fmi2Status { unsafe { shim::unsupported::<M>(c, "fmi2GetDirectionalDerivative", shim::NO_DIRECTIONAL) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, o: *const Fmi2Integer, v: *const Fmi2Real) -> Fmi2Status { unsafe { shim::set_real_input_derivatives::<M>(c, vr, n, o, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: Fmi2Component, _vr: *const Fmi2ValueReference, _n: usize, _o: *const Fmi2Integer, _v: *mut Fmi2Real) -> Fmi2Status { unsafe { shim::unsupported::<M>(c, "fmi2GetRealOutputDerivatives", shim::NO_OUTPUT_DERIVATIVES) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2DoStep(c: Fmi2Component, t: f64, h: f64, ns: Fmi2Boolean) -> Fmi2Status { unsafe { shim::do_step::<M>(c, t, h, ns) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status { unsafe { shim::unsupported::<M>(c, "fmi2CancelStep", shim::NOT_ASYNC) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, _k: Fmi2StatusKind, _v: *mut Fmi2Status) -> Fmi2Status { unsafe { shim::unsupported::<M>(c, "fmi2GetStatus", shim::NOT_ASYNC) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, k: Fmi2StatusKind, v: *mut Fmi2Real) -> Fmi2Status { unsafe { shim::get_real_status::<M>(c, k, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, _k: Fmi2StatusKind, _v: *mut Fmi2Integer) -> Fmi2Status { unsafe { shim::unsupported::<M>(c, "fmi2GetIntegerStatus", "no Integer status is defined for co-simulation") } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, k: Fmi2StatusKind, v: *mut Fmi2Boolean) -> Fmi2Status { unsafe { shim::get_boolean_status::<M>(c, k, v) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, _k: Fmi2StatusKind, _v: *mut Fmi2String) -> Fmi2Status { unsafe { shim::unsupported::<M>(c, "fmi2GetStringStatus", shim::NOT_ASYNC) } }
+            #[no_mangle]
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const std::ffi::c_char {
+                shim::get_types_platform()
+            }
+            #[no_mangle]
+            pub extern "C" fn fmi2GetVersion() -> *const std::ffi::c_char {
+                shim::get_version()
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: Fmi2Component,
+                on: Fmi2Boolean,
+                n: usize,
+                cat: *const Fmi2String,
+            ) -> Fmi2Status {
+                unsafe { shim::set_debug_logging::<M>(c, on, n, cat) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Instantiate(
+                name: Fmi2String,
+                ty: Fmi2Type,
+                guid: Fmi2String,
+                res: Fmi2String,
+                f: *const Fmi2CallbackFunctions,
+                visible: Fmi2Boolean,
+                logging: Fmi2Boolean,
+            ) -> Fmi2Component {
+                unsafe { shim::instantiate::<M>(name, ty, guid, res, f, visible, logging) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
+                unsafe { shim::free_instance::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: Fmi2Component,
+                td: Fmi2Boolean,
+                tol: f64,
+                t0: f64,
+                sd: Fmi2Boolean,
+                t1: f64,
+            ) -> Fmi2Status {
+                unsafe { shim::setup_experiment::<M>(c, td, tol, t0, sd, t1) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
+                unsafe { shim::enter_initialization_mode::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
+                unsafe { shim::exit_initialization_mode::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
+                unsafe { shim::terminate::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
+                unsafe { shim::reset::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *mut Fmi2Real,
+            ) -> Fmi2Status {
+                unsafe { shim::get_real::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *mut Fmi2Integer,
+            ) -> Fmi2Status {
+                unsafe { shim::get_integer::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *mut Fmi2Boolean,
+            ) -> Fmi2Status {
+                unsafe { shim::get_boolean::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetString(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *mut Fmi2String,
+            ) -> Fmi2Status {
+                unsafe { shim::get_string::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *const Fmi2Real,
+            ) -> Fmi2Status {
+                unsafe { shim::set_real::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *const Fmi2Integer,
+            ) -> Fmi2Status {
+                unsafe { shim::set_integer::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *const Fmi2Boolean,
+            ) -> Fmi2Status {
+                unsafe { shim::set_boolean::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetString(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                v: *const Fmi2String,
+            ) -> Fmi2Status {
+                unsafe { shim::set_string::<M>(c, vr, n, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: Fmi2Component,
+                s: *mut Fmi2FmuState,
+            ) -> Fmi2Status {
+                unsafe { shim::get_fmu_state::<M>(c, s) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: Fmi2Component,
+                s: Fmi2FmuState,
+            ) -> Fmi2Status {
+                unsafe { shim::set_fmu_state::<M>(c, s) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: Fmi2Component,
+                s: *mut Fmi2FmuState,
+            ) -> Fmi2Status {
+                unsafe { shim::free_fmu_state::<M>(c, s) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: Fmi2Component,
+                s: Fmi2FmuState,
+                size: *mut usize,
+            ) -> Fmi2Status {
+                unsafe { shim::serialized_fmu_state_size::<M>(c, s, size) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: Fmi2Component,
+                s: Fmi2FmuState,
+                b: *mut Fmi2Byte,
+                size: usize,
+            ) -> Fmi2Status {
+                unsafe { shim::serialize_fmu_state::<M>(c, s, b, size) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: Fmi2Component,
+                b: *const Fmi2Byte,
+                size: usize,
+                s: *mut Fmi2FmuState,
+            ) -> Fmi2Status {
+                unsafe { shim::deserialize_fmu_state::<M>(c, b, size, s) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: Fmi2Component,
+                _u: *const Fmi2ValueReference,
+                _nu: usize,
+                _z: *const Fmi2ValueReference,
+                _nz: usize,
+                _dv: *const Fmi2Real,
+                _dz: *mut Fmi2Real,
+            ) -> Fmi2Status {
+                unsafe {
+                    shim::unsupported::<M>(c, "fmi2GetDirectionalDerivative", shim::NO_DIRECTIONAL)
+                }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                n: usize,
+                o: *const Fmi2Integer,
+                v: *const Fmi2Real,
+            ) -> Fmi2Status {
+                unsafe { shim::set_real_input_derivatives::<M>(c, vr, n, o, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: Fmi2Component,
+                _vr: *const Fmi2ValueReference,
+                _n: usize,
+                _o: *const Fmi2Integer,
+                _v: *mut Fmi2Real,
+            ) -> Fmi2Status {
+                unsafe {
+                    shim::unsupported::<M>(
+                        c,
+                        "fmi2GetRealOutputDerivatives",
+                        shim::NO_OUTPUT_DERIVATIVES,
+                    )
+                }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: Fmi2Component,
+                t: f64,
+                h: f64,
+                ns: Fmi2Boolean,
+            ) -> Fmi2Status {
+                unsafe { shim::do_step::<M>(c, t, h, ns) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
+                unsafe { shim::unsupported::<M>(c, "fmi2CancelStep", shim::NOT_ASYNC) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: Fmi2Component,
+                _k: Fmi2StatusKind,
+                _v: *mut Fmi2Status,
+            ) -> Fmi2Status {
+                unsafe { shim::unsupported::<M>(c, "fmi2GetStatus", shim::NOT_ASYNC) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: Fmi2Component,
+                k: Fmi2StatusKind,
+                v: *mut Fmi2Real,
+            ) -> Fmi2Status {
+                unsafe { shim::get_real_status::<M>(c, k, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: Fmi2Component,
+                _k: Fmi2StatusKind,
+                _v: *mut Fmi2Integer,
+            ) -> Fmi2Status {
+                unsafe {
+                    shim::unsupported::<M>(
+                        c,
+                        "fmi2GetIntegerStatus",
+                        "no Integer status is defined for co-simulation",
+                    )
+                }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: Fmi2Component,
+                k: Fmi2StatusKind,
+                v: *mut Fmi2Boolean,
+            ) -> Fmi2Status {
+                unsafe { shim::get_boolean_status::<M>(c, k, v) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: Fmi2Component,
+                _k: Fmi2StatusKind,
+                _v: *mut Fmi2String,
+            ) -> Fmi2Status {
+                unsafe { shim::unsupported::<M>(c, "fmi2GetStringStatus", shim::NOT_ASYNC) }
+            }
             // Model-exchange entry points, exported so that importers resolving every FMI 2.0
             // symbol load the binary; each reports that model exchange is not supported.
-            #[no_mangle] pub unsafe extern "C" fn fmi2EnterEventMode(c: Fmi2Component) -> Fmi2Status { unsafe { shim::unsupported::<M>(c, "fmi2EnterEventMode", shim::NO_MODEL_EXCHANGE) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2NewDiscreteStates(c: Fmi2Component, _i: Ptr) -> Fmi2Status { unsafe { shim::unsupported::<M>(c, "fmi2NewDiscreteStates", shim::NO_MODEL_EXCHANGE) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: Fmi2Component) -> Fmi2Status { unsafe { shim::unsupported::<M>(c, "fmi2EnterContinuousTimeMode", shim::NO_MODEL_EXCHANGE) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2CompletedIntegratorStep(c: Fmi2Component, _n: Int, _e: Ptr, _t: Ptr) -> Fmi2Status { unsafe { shim::unsupported::<M>(c, "fmi2CompletedIntegratorStep", shim::NO_MODEL_EXCHANGE) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetTime(c: Fmi2Component, _t: f64) -> Fmi2Status { unsafe { shim::unsupported::<M>(c, "fmi2SetTime", shim::NO_MODEL_EXCHANGE) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2SetContinuousStates(c: Fmi2Component, _x: Ptr, _n: usize) -> Fmi2Status { unsafe { shim::unsupported::<M>(c, "fmi2SetContinuousStates", shim::NO_MODEL_EXCHANGE) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetDerivatives(c: Fmi2Component, _x: Ptr, _n: usize) -> Fmi2Status { unsafe { shim::unsupported::<M>(c, "fmi2GetDerivatives", shim::NO_MODEL_EXCHANGE) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetEventIndicators(c: Fmi2Component, _x: Ptr, _n: usize) -> Fmi2Status { unsafe { shim::unsupported::<M>(c, "fmi2GetEventIndicators", shim::NO_MODEL_EXCHANGE) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetContinuousStates(c: Fmi2Component, _x: Ptr, _n: usize) -> Fmi2Status { unsafe { shim::unsupported::<M>(c, "fmi2GetContinuousStates", shim::NO_MODEL_EXCHANGE) } }
-            #[no_mangle] pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: Fmi2Component, _x: Ptr, _n: usize) -> Fmi2Status { unsafe { shim::unsupported::<M>(c, "fmi2GetNominalsOfContinuousStates", shim::NO_MODEL_EXCHANGE) } }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: Fmi2Component) -> Fmi2Status {
+                unsafe { shim::unsupported::<M>(c, "fmi2EnterEventMode", shim::NO_MODEL_EXCHANGE) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(
+                c: Fmi2Component,
+                _i: Ptr,
+            ) -> Fmi2Status {
+                unsafe {
+                    shim::unsupported::<M>(c, "fmi2NewDiscreteStates", shim::NO_MODEL_EXCHANGE)
+                }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: Fmi2Component) -> Fmi2Status {
+                unsafe {
+                    shim::unsupported::<M>(
+                        c,
+                        "fmi2EnterContinuousTimeMode",
+                        shim::NO_MODEL_EXCHANGE,
+                    )
+                }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: Fmi2Component,
+                _n: Int,
+                _e: Ptr,
+                _t: Ptr,
+            ) -> Fmi2Status {
+                unsafe {
+                    shim::unsupported::<M>(
+                        c,
+                        "fmi2CompletedIntegratorStep",
+                        shim::NO_MODEL_EXCHANGE,
+                    )
+                }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetTime(c: Fmi2Component, _t: f64) -> Fmi2Status {
+                unsafe { shim::unsupported::<M>(c, "fmi2SetTime", shim::NO_MODEL_EXCHANGE) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: Fmi2Component,
+                _x: Ptr,
+                _n: usize,
+            ) -> Fmi2Status {
+                unsafe {
+                    shim::unsupported::<M>(c, "fmi2SetContinuousStates", shim::NO_MODEL_EXCHANGE)
+                }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDerivatives(
+                c: Fmi2Component,
+                _x: Ptr,
+                _n: usize,
+            ) -> Fmi2Status {
+                unsafe { shim::unsupported::<M>(c, "fmi2GetDerivatives", shim::NO_MODEL_EXCHANGE) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: Fmi2Component,
+                _x: Ptr,
+                _n: usize,
+            ) -> Fmi2Status {
+                unsafe {
+                    shim::unsupported::<M>(c, "fmi2GetEventIndicators", shim::NO_MODEL_EXCHANGE)
+                }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: Fmi2Component,
+                _x: Ptr,
+                _n: usize,
+            ) -> Fmi2Status {
+                unsafe {
+                    shim::unsupported::<M>(c, "fmi2GetContinuousStates", shim::NO_MODEL_EXCHANGE)
+                }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: Fmi2Component,
+                _x: Ptr,
+                _n: usize,
+            ) -> Fmi2Status {
+                unsafe {
+                    shim::unsupported::<M>(
+                        c,
+                        "fmi2GetNominalsOfContinuousStates",
+                        shim::NO_MODEL_EXCHANGE,
+                    )
+                }
+            }
         }
     };
 }

@@ -60,7 +60,11 @@ impl Store {
     /// `None` when it set none, so that a model can choose its own extrapolation.
     pub fn input_derivative(&self, var: VarRef) -> Option<f64> {
         let i = var.vr as usize;
-        self.derivative_set.get(i).copied().unwrap_or(false).then(|| self.derivatives[i])
+        self.derivative_set
+            .get(i)
+            .copied()
+            .unwrap_or(false)
+            .then(|| self.derivatives[i])
     }
     pub fn integer(&self, var: VarRef) -> i32 {
         self.integers[var.vr as usize]

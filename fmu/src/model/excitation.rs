@@ -68,8 +68,15 @@ impl FourierSeries {
     pub fn extrema(&self) -> (f64, f64) {
         let samples = 64 * self.harmonics().max(1) + 64;
         (0..samples)
-            .map(|i| self.value(&Harmonics::new(2.0 * PI * i as f64 / samples as f64, self.harmonics())))
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)))
+            .map(|i| {
+                self.value(&Harmonics::new(
+                    2.0 * PI * i as f64 / samples as f64,
+                    self.harmonics(),
+                ))
+            })
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                (lo.min(v), hi.max(v))
+            })
     }
 }
 
@@ -122,7 +129,11 @@ impl Excitation {
         let h = Harmonics::new(psi, self.order());
         let k = self.stiffness.value(&h);
         let (e, de, d2e) = self.te.value_d1_d2(&h);
-        let mut te = TeValue { e, de: z1 * de, d2e: z1 * z1 * d2e };
+        let mut te = TeValue {
+            e,
+            de: z1 * de,
+            d2e: z1 * z1 * d2e,
+        };
         let ratio = z1 / f64::from(self.z2);
         for (runout, r) in self.runout.iter().zip([1.0, ratio]) {
             if runout.amplitude != 0.0 {
@@ -165,9 +176,26 @@ mod tests {
         Excitation {
             z1: 20,
             z2: 26,
-            stiffness: FourierSeries { mean: 5e7, cos: vec![4e6, 1e6], sin: vec![2e6, -5e5] },
-            te: FourierSeries { mean: 0.0, cos: vec![2e-6, 5e-7, 1e-7], sin: vec![-1e-6, 0.0, 3e-7] },
-            runout: [Runout { amplitude: 5e-6, phase: 0.3 }, Runout { amplitude: 3e-6, phase: -1.0 }],
+            stiffness: FourierSeries {
+                mean: 5e7,
+                cos: vec![4e6, 1e6],
+                sin: vec![2e6, -5e5],
+            },
+            te: FourierSeries {
+                mean: 0.0,
+                cos: vec![2e-6, 5e-7, 1e-7],
+                sin: vec![-1e-6, 0.0, 3e-7],
+            },
+            runout: [
+                Runout {
+                    amplitude: 5e-6,
+                    phase: 0.3,
+                },
+                Runout {
+                    amplitude: 3e-6,
+                    phase: -1.0,
+                },
+            ],
             pitch: (0..20).map(|i| 1e-6 * ((i * 7) % 5) as f64).collect(),
         }
     }
@@ -203,8 +231,16 @@ mod tests {
             let (_, m2) = ex.at(phi - d2);
             let d2e = (p2.e - 2.0 * c.e + m2.e) / (d2 * d2);
             // Central differences carry ~d²·e‴ truncation and ~eps·e/d rounding error.
-            assert!((de - c.de).abs() < 1e-6 * c.de.abs().max(1e-5), "de at {phi}: {de} vs {}", c.de);
-            assert!((d2e - c.d2e).abs() < 1e-4 * c.d2e.abs().max(1e-4), "d2e at {phi}: {d2e} vs {}", c.d2e);
+            assert!(
+                (de - c.de).abs() < 1e-6 * c.de.abs().max(1e-5),
+                "de at {phi}: {de} vs {}",
+                c.de
+            );
+            assert!(
+                (d2e - c.d2e).abs() < 1e-4 * c.d2e.abs().max(1e-4),
+                "d2e at {phi}: {d2e} vs {}",
+                c.d2e
+            );
         }
     }
 

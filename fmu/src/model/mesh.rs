@@ -73,7 +73,13 @@ impl Mesh<'_> {
             Contact::Separated => (0.0, self.p.damping_in_backlash),
         };
         let force = elastic + if damped { self.p.damping * x_rate } else { 0.0 };
-        MeshState { k, te, x, x_rate, force }
+        MeshState {
+            k,
+            te,
+            x,
+            x_rate,
+            force,
+        }
     }
 
     /// dy/dt under torques `tau1` (driving) and `tau2` (load), N·m.

@@ -18,8 +18,18 @@ pub struct ParamError {
     pub allowed: String,
 }
 
-fn err(name: impl Into<String>, value: impl ToString, unit: &'static str, allowed: impl Into<String>) -> ParamError {
-    ParamError { name: name.into(), value: value.to_string(), unit, allowed: allowed.into() }
+fn err(
+    name: impl Into<String>,
+    value: impl ToString,
+    unit: &'static str,
+    allowed: impl Into<String>,
+) -> ParamError {
+    ParamError {
+        name: name.into(),
+        value: value.to_string(),
+        unit,
+        allowed: allowed.into(),
+    }
 }
 
 /// Everything the equations need, in SI units.
@@ -74,7 +84,12 @@ fn finite(store: &Store, var: VarRef, unit: &'static str) -> Result<f64, ParamEr
     if x.is_finite() {
         Ok(x)
     } else {
-        Err(err(v::VARIABLES[var.index].name, x, unit, "must be a finite number"))
+        Err(err(
+            v::VARIABLES[var.index].name,
+            x,
+            unit,
+            "must be a finite number",
+        ))
     }
 }
 
@@ -83,13 +98,24 @@ fn harmonics(store: &Store, count: VarRef) -> Result<usize, ParamError> {
     if (0..=MAX_HARMONICS as i32).contains(&n) {
         Ok(n as usize)
     } else {
-        Err(err(v::VARIABLES[count.index].name, n, "", format!("must be in 0..={MAX_HARMONICS} (harmonics supported)")))
+        Err(err(
+            v::VARIABLES[count.index].name,
+            n,
+            "",
+            format!("must be in 0..={MAX_HARMONICS} (harmonics supported)"),
+        ))
     }
 }
 
 /// The first `n` elements of a coefficient array; a non-zero element beyond `n` is refused
 /// rather than silently ignored.
-fn coefficients(store: &Store, array: VarRef, n: usize, count: VarRef, unit: &'static str) -> Result<Vec<f64>, ParamError> {
+fn coefficients(
+    store: &Store,
+    array: VarRef,
+    n: usize,
+    count: VarRef,
+    unit: &'static str,
+) -> Result<Vec<f64>, ParamError> {
     let def = &v::VARIABLES[array.index];
     let mut out = Vec::with_capacity(n);
     for i in 0..array.count {
@@ -113,7 +139,12 @@ fn teeth(store: &Store, var: VarRef) -> Result<u32, ParamError> {
     if z >= 1 {
         Ok(z as u32)
     } else {
-        Err(err(v::VARIABLES[var.index].name, z, "teeth", "must be >= 1"))
+        Err(err(
+            v::VARIABLES[var.index].name,
+            z,
+            "teeth",
+            "must be >= 1",
+        ))
     }
 }
 
@@ -167,12 +198,25 @@ impl Params {
                 return Err(err(name, x, "m", "must be a finite number"));
             }
             if i >= z1 && x != 0.0 {
-                return Err(err(name, x, "m", format!("is set but the pinion has only z1 = {z1} teeth")));
+                return Err(err(
+                    name,
+                    x,
+                    "m",
+                    format!("is set but the pinion has only z1 = {z1} teeth"),
+                ));
             }
         }
         if (0..z1.min(v::PITCH_DEV.count)).any(|i| store.real_at(v::PITCH_DEV, i) != 0.0) {
             if z1 > v::PITCH_DEV.count {
-                return Err(err("z1", z1, "teeth", format!("pitch deviations are supported for at most {} teeth", v::PITCH_DEV.count)));
+                return Err(err(
+                    "z1",
+                    z1,
+                    "teeth",
+                    format!(
+                        "pitch deviations are supported for at most {} teeth",
+                        v::PITCH_DEV.count
+                    ),
+                ));
             }
             pitch = (0..z1).map(|i| store.real_at(v::PITCH_DEV, i)).collect();
         }
@@ -180,7 +224,8 @@ impl Params {
         let backlash_half = non_negative(store, v::BACKLASH_HALF, "m")?;
         let equivalent_mass = j1 * j2 / (j1 * rb2 * rb2 + j2 * rb1 * rb1);
         let damping = if store.boolean(v::USE_DAMPING_RATIO) {
-            2.0 * non_negative(store, v::DAMPING_RATIO, "1")? * (stiffness.mean * equivalent_mass).sqrt()
+            2.0 * non_negative(store, v::DAMPING_RATIO, "1")?
+                * (stiffness.mean * equivalent_mass).sqrt()
         } else {
             non_negative(store, v::MESH_DAMPING, "N.s/m")?
         };
@@ -189,7 +234,12 @@ impl Params {
             if x.is_finite() && (1e-4..=0.25).contains(&x) {
                 Ok(x)
             } else {
-                Err(err(v::VARIABLES[var.index].name, x, "1", "must be in [1e-4, 0.25]"))
+                Err(err(
+                    v::VARIABLES[var.index].name,
+                    x,
+                    "1",
+                    "must be in [1e-4, 0.25]",
+                ))
             }
         };
         let max_substeps = store.integer(v::MAX_SUBSTEPS);
@@ -201,7 +251,14 @@ impl Params {
             j2,
             rb1,
             rb2,
-            excitation: Excitation { z1, z2, stiffness, te, runout, pitch },
+            excitation: Excitation {
+                z1,
+                z2,
+                stiffness,
+                te,
+                runout,
+                pitch,
+            },
             backlash_half,
             damping,
             damping_in_backlash: store.boolean(v::DAMPING_IN_BACKLASH),

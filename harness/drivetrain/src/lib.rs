@@ -25,7 +25,11 @@ fn check(name: &str, value: f64, ok: bool, allowed: &str) -> Result<(), Error> {
     if ok && value.is_finite() {
         Ok(())
     } else {
-        Err(Error { name: name.into(), value, allowed: allowed.into() })
+        Err(Error {
+            name: name.into(),
+            value,
+            allowed: allowed.into(),
+        })
     }
 }
 
@@ -43,11 +47,22 @@ pub struct Shaft {
 impl Shaft {
     /// Torque transmitted from side a to side b, N·m.
     pub fn torque(&self, angle_a: f64, speed_a: f64, angle_b: f64, speed_b: f64) -> f64 {
-        self.stiffness_nm_per_rad * (angle_a - angle_b) + self.damping_nm_s_per_rad * (speed_a - speed_b)
+        self.stiffness_nm_per_rad * (angle_a - angle_b)
+            + self.damping_nm_s_per_rad * (speed_a - speed_b)
     }
     fn validate(&self, name: &str) -> Result<(), Error> {
-        check(&format!("{name}.stiffness_nm_per_rad"), self.stiffness_nm_per_rad, self.stiffness_nm_per_rad > 0.0, "must be > 0")?;
-        check(&format!("{name}.damping_nm_s_per_rad"), self.damping_nm_s_per_rad, self.damping_nm_s_per_rad >= 0.0, "must be >= 0")
+        check(
+            &format!("{name}.stiffness_nm_per_rad"),
+            self.stiffness_nm_per_rad,
+            self.stiffness_nm_per_rad > 0.0,
+            "must be > 0",
+        )?;
+        check(
+            &format!("{name}.damping_nm_s_per_rad"),
+            self.damping_nm_s_per_rad,
+            self.damping_nm_s_per_rad >= 0.0,
+            "must be >= 0",
+        )
     }
 }
 
@@ -77,18 +92,27 @@ pub enum Drive {
     },
     /// Balanced constant torques applied directly to the free pair (no shafts, no load):
     /// τ1 on the pinion, τ2 = τ1·rb2/rb1 resisting on the gear.
-    ConstantTorque { pinion_torque_nm: f64, gear_torque_nm: f64 },
+    ConstantTorque {
+        pinion_torque_nm: f64,
+        gear_torque_nm: f64,
+    },
 }
 
 /// The resisting torque of the load, N·m.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum LoadTorque {
-    Constant { torque_nm: f64 },
+    Constant {
+        torque_nm: f64,
+    },
     /// An ADAMS STEP ramp in time (N·m).
-    Step { torque: StepRamp },
+    Step {
+        torque: StepRamp,
+    },
     /// T = coefficient·ω (fan or generator-like), N·m·s/rad.
-    SpeedProportional { coefficient_nm_s_per_rad: f64 },
+    SpeedProportional {
+        coefficient_nm_s_per_rad: f64,
+    },
 }
 
 impl LoadTorque {
@@ -96,7 +120,9 @@ impl LoadTorque {
         match self {
             LoadTorque::Constant { torque_nm } => *torque_nm,
             LoadTorque::Step { torque } => torque.value(t),
-            LoadTorque::SpeedProportional { coefficient_nm_s_per_rad } => coefficient_nm_s_per_rad * speed,
+            LoadTorque::SpeedProportional {
+                coefficient_nm_s_per_rad,
+            } => coefficient_nm_s_per_rad * speed,
         }
     }
 }
@@ -162,22 +188,67 @@ impl Drivetrain {
     /// Checks the description; names the offending key.
     pub fn validate(&self) -> Result<(), Error> {
         match &self.drive {
-            Drive::ConstantTorque { pinion_torque_nm, gear_torque_nm } => {
-                check("drive.pinion_torque_nm", *pinion_torque_nm, true, "must be finite")?;
-                check("drive.gear_torque_nm", *gear_torque_nm, true, "must be finite")?;
+            Drive::ConstantTorque {
+                pinion_torque_nm,
+                gear_torque_nm,
+            } => {
+                check(
+                    "drive.pinion_torque_nm",
+                    *pinion_torque_nm,
+                    true,
+                    "must be finite",
+                )?;
+                check(
+                    "drive.gear_torque_nm",
+                    *gear_torque_nm,
+                    true,
+                    "must be finite",
+                )?;
                 return Ok(());
             }
             Drive::SpeedSource { speed, .. } => speed.validate("drive.speed")?,
-            Drive::PiMotor { speed, inertia_kg_m2, kp_nm_s_per_rad, ki_nm_per_rad, torque_limit_nm } => {
+            Drive::PiMotor {
+                speed,
+                inertia_kg_m2,
+                kp_nm_s_per_rad,
+                ki_nm_per_rad,
+                torque_limit_nm,
+            } => {
                 speed.validate("drive.speed")?;
-                check("drive.inertia_kg_m2", *inertia_kg_m2, *inertia_kg_m2 > 0.0, "must be > 0")?;
-                check("drive.kp_nm_s_per_rad", *kp_nm_s_per_rad, *kp_nm_s_per_rad >= 0.0, "must be >= 0")?;
-                check("drive.ki_nm_per_rad", *ki_nm_per_rad, *ki_nm_per_rad >= 0.0, "must be >= 0")?;
-                check("drive.torque_limit_nm", *torque_limit_nm, *torque_limit_nm > 0.0, "must be > 0")?;
+                check(
+                    "drive.inertia_kg_m2",
+                    *inertia_kg_m2,
+                    *inertia_kg_m2 > 0.0,
+                    "must be > 0",
+                )?;
+                check(
+                    "drive.kp_nm_s_per_rad",
+                    *kp_nm_s_per_rad,
+                    *kp_nm_s_per_rad >= 0.0,
+                    "must be >= 0",
+                )?;
+                check(
+                    "drive.ki_nm_per_rad",
+                    *ki_nm_per_rad,
+                    *ki_nm_per_rad >= 0.0,
+                    "must be >= 0",
+                )?;
+                check(
+                    "drive.torque_limit_nm",
+                    *torque_limit_nm,
+                    *torque_limit_nm > 0.0,
+                    "must be > 0",
+                )?;
             }
         }
-        let missing = |name: &str| Error { name: name.into(), value: f64::NAN, allowed: "is required unless drive.type = \"constant_torque\"".into() };
-        self.input_shaft.ok_or_else(|| missing("input_shaft"))?.validate("input_shaft")?;
+        let missing = |name: &str| Error {
+            name: name.into(),
+            value: f64::NAN,
+            allowed: "is required unless drive.type = \"constant_torque\"".into(),
+        };
+        self.input_shaft
+            .ok_or_else(|| missing("input_shaft"))?
+            .validate("input_shaft")?;
         let load = self.load.ok_or_else(|| missing("load"))?;
         match self.output_shaft {
             Some(shaft) => {
@@ -192,29 +263,46 @@ impl Drivetrain {
             )?,
         }
         match load.torque {
-            LoadTorque::Constant { torque_nm } => check("load.torque.torque_nm", torque_nm, true, "must be finite"),
-            LoadTorque::Step { torque } => torque.validate("load.torque.torque"),
-            LoadTorque::SpeedProportional { coefficient_nm_s_per_rad } => {
-                check("load.torque.coefficient_nm_s_per_rad", coefficient_nm_s_per_rad, coefficient_nm_s_per_rad >= 0.0, "must be >= 0")
+            LoadTorque::Constant { torque_nm } => {
+                check("load.torque.torque_nm", torque_nm, true, "must be finite")
             }
+            LoadTorque::Step { torque } => torque.validate("load.torque.torque"),
+            LoadTorque::SpeedProportional {
+                coefficient_nm_s_per_rad,
+            } => check(
+                "load.torque.coefficient_nm_s_per_rad",
+                coefficient_nm_s_per_rad,
+                coefficient_nm_s_per_rad >= 0.0,
+                "must be >= 0",
+            ),
         }
     }
 
     /// The motor's angle and speed at `t` (prescribed, or the PI motor's states).
     fn motor(&self, t: f64, s: &State) -> (f64, f64) {
         match &self.drive {
-            Drive::SpeedSource { speed, angle_offset_rad } => (speed.integral(t) + angle_offset_rad, speed.value(t)),
+            Drive::SpeedSource {
+                speed,
+                angle_offset_rad,
+            } => (speed.integral(t) + angle_offset_rad, speed.value(t)),
             _ => (s.motor_angle, s.motor_speed),
         }
     }
 
     /// Torques on the pinion (driving, τ1) and on the gear (resisting, τ2), N·m.
     pub fn torques(&self, t: f64, s: &State, g: &GearSide) -> (f64, f64) {
-        if let Drive::ConstantTorque { pinion_torque_nm, gear_torque_nm } = self.drive {
+        if let Drive::ConstantTorque {
+            pinion_torque_nm,
+            gear_torque_nm,
+        } = self.drive
+        {
             return (pinion_torque_nm, gear_torque_nm);
         }
         let (angle, speed) = self.motor(t, s);
-        let tau1 = self.input_shaft.expect("validated").torque(angle, speed, g.phi1, g.w1);
+        let tau1 = self
+            .input_shaft
+            .expect("validated")
+            .torque(angle, speed, g.phi1, g.w1);
         let tau2 = match self.output_shaft {
             Some(o) => o.torque(g.phi2, g.w2, s.load_angle, s.load_speed),
             None => self.load.expect("validated").torque.torque(t, g.w2),
@@ -234,14 +322,19 @@ impl Drivetrain {
             _ => d.motor_speed,
         };
         let i = self.input_shaft.expect("validated");
-        let r1 = i.stiffness_nm_per_rad * (motor_speed - g.w1) + i.damping_nm_s_per_rad * (motor_acc - a1);
+        let r1 = i.stiffness_nm_per_rad * (motor_speed - g.w1)
+            + i.damping_nm_s_per_rad * (motor_acc - a1);
         let r2 = match self.output_shaft {
-            Some(o) => o.stiffness_nm_per_rad * (g.w2 - s.load_speed) + o.damping_nm_s_per_rad * (a2 - d.load_speed),
+            Some(o) => {
+                o.stiffness_nm_per_rad * (g.w2 - s.load_speed)
+                    + o.damping_nm_s_per_rad * (a2 - d.load_speed)
+            }
             None => {
                 // d/dt of the load torque acting on the gear directly.
                 let load = self.load.expect("validated").torque;
                 let eps = 1e-6;
-                (load.torque(t + eps, g.w2 + a2 * eps) - load.torque(t - eps, g.w2 - a2 * eps)) / (2.0 * eps)
+                (load.torque(t + eps, g.w2 + a2 * eps) - load.torque(t - eps, g.w2 - a2 * eps))
+                    / (2.0 * eps)
             }
         };
         (r1, r2)
@@ -254,9 +347,17 @@ impl Drivetrain {
             return d;
         }
         let (tau1, tau2) = self.torques(t, s, g);
-        if let Drive::PiMotor { speed, inertia_kg_m2, kp_nm_s_per_rad, ki_nm_per_rad, torque_limit_nm } = &self.drive {
+        if let Drive::PiMotor {
+            speed,
+            inertia_kg_m2,
+            kp_nm_s_per_rad,
+            ki_nm_per_rad,
+            torque_limit_nm,
+        } = &self.drive
+        {
             let error = speed.value(t) - s.motor_speed;
-            let command = (kp_nm_s_per_rad * error + ki_nm_per_rad * s.pi_integral).clamp(-torque_limit_nm, *torque_limit_nm);
+            let command = (kp_nm_s_per_rad * error + ki_nm_per_rad * s.pi_integral)
+                .clamp(-torque_limit_nm, *torque_limit_nm);
             d.motor_angle = s.motor_speed;
             d.motor_speed = (command - tau1) / inertia_kg_m2;
             d.pi_integral = error;
@@ -271,7 +372,14 @@ impl Drivetrain {
 
     /// Advances the drivetrain's states over `[t, t + h]` by RK4, with the gear side given as a
     /// function of time (the master's extrapolation of the mesh over the step).
-    pub fn advance(&self, t: f64, h: f64, s: &mut State, gear: impl Fn(f64) -> GearSide, substeps: usize) {
+    pub fn advance(
+        &self,
+        t: f64,
+        h: f64,
+        s: &mut State,
+        gear: impl Fn(f64) -> GearSide,
+        substeps: usize,
+    ) {
         let n = substeps.max(1);
         let dt = h / n as f64;
         for i in 0..n {
@@ -290,13 +398,26 @@ impl Drivetrain {
     }
 
     /// A state in steady rotation at pinion speed `w1` (rad/s) with ratio `ratio` = z2/z1 and
-    /// the shafts pre-twisted by the torques `tau1` and `tau2` they transmit, so that a run
-    /// starts near its steady state. Returns the state and the pinion/gear angles (rad).
+    /// each shaft pre-twisted by the torque it transmits (`tau1`, `tau2`) against pinion and
+    /// gear angles 0, so that a run starts near its steady state. For a speed source the
+    /// motor angle is applied through [`Drivetrain::set_motor_angle`]. Returns the state and
+    /// the pinion/gear angles (rad).
     pub fn steady_start(&self, w1: f64, ratio: f64, tau1: f64, tau2: f64) -> (State, GearSide) {
-        let g = GearSide { phi1: 0.0, w1, phi2: 0.0, w2: w1 / ratio };
-        let mut s = State { motor_speed: w1, load_speed: w1 / ratio, ..State::default() };
-        if let (Some(i), Some(o)) = (self.input_shaft, self.output_shaft) {
+        let g = GearSide {
+            phi1: 0.0,
+            w1,
+            phi2: 0.0,
+            w2: w1 / ratio,
+        };
+        let mut s = State {
+            motor_speed: w1,
+            load_speed: w1 / ratio,
+            ..State::default()
+        };
+        if let Some(i) = self.input_shaft {
             s.motor_angle = tau1 / i.stiffness_nm_per_rad;
+        }
+        if let Some(o) = self.output_shaft {
             s.load_angle = -tau2 / o.stiffness_nm_per_rad;
         }
         if let Drive::PiMotor { ki_nm_per_rad, .. } = self.drive {
@@ -307,18 +428,44 @@ impl Drivetrain {
         (s, g)
     }
 
+    /// Puts the motor at `angle` (rad) at time `t`: a speed source's prescribed angle is
+    /// offset, a PI motor's state set.
+    pub fn set_motor_angle(&mut self, t: f64, s: &mut State, angle: f64) {
+        if let Drive::SpeedSource {
+            speed,
+            angle_offset_rad,
+        } = &mut self.drive
+        {
+            *angle_offset_rad = angle - speed.integral(t);
+        }
+        s.motor_angle = angle;
+    }
+
     /// Replaces the motor's speed target by a STEP ramp from its current value at `t` to `w`
     /// (rad/s) over `ramp_s`, keeping the motor angle continuous. No effect on a
     /// constant-torque drive.
     pub fn retarget(&mut self, t: f64, w: f64, ramp_s: f64) {
         match &mut self.drive {
-            Drive::SpeedSource { speed, angle_offset_rad } => {
+            Drive::SpeedSource {
+                speed,
+                angle_offset_rad,
+            } => {
                 let angle = speed.integral(t) + *angle_offset_rad;
-                *speed = StepRamp { start_s: t, from: speed.value(t), end_s: t + ramp_s, to: w };
+                *speed = StepRamp {
+                    start_s: t,
+                    from: speed.value(t),
+                    end_s: t + ramp_s,
+                    to: w,
+                };
                 *angle_offset_rad = angle - speed.integral(t);
             }
             Drive::PiMotor { speed, .. } => {
-                *speed = StepRamp { start_s: t, from: speed.value(t), end_s: t + ramp_s, to: w };
+                *speed = StepRamp {
+                    start_s: t,
+                    from: speed.value(t),
+                    end_s: t + ramp_s,
+                    to: w,
+                };
             }
             Drive::ConstantTorque { .. } => {}
         }
@@ -333,10 +480,16 @@ impl Drivetrain {
                 Drive::PiMotor { inertia_kg_m2, .. } => 1.0 / inertia_kg_m2,
                 _ => 0.0, // a speed source is an infinite inertia
             };
-            rates.push(("input_shaft", (i.stiffness_nm_per_rad * (1.0 / j1 + jm)).sqrt()));
+            rates.push((
+                "input_shaft",
+                (i.stiffness_nm_per_rad * (1.0 / j1 + jm)).sqrt(),
+            ));
         }
         if let (Some(o), Some(l)) = (self.output_shaft, self.load) {
-            rates.push(("output_shaft", (o.stiffness_nm_per_rad * (1.0 / j2 + 1.0 / l.inertia_kg_m2)).sqrt()));
+            rates.push((
+                "output_shaft",
+                (o.stiffness_nm_per_rad * (1.0 / j2 + 1.0 / l.inertia_kg_m2)).sqrt(),
+            ));
         }
         rates
     }

@@ -20,14 +20,29 @@ pub struct StepRamp {
 impl StepRamp {
     /// A constant value.
     pub fn constant(value: f64) -> Self {
-        Self { start_s: 0.0, from: value, end_s: 0.0, to: value }
+        Self {
+            start_s: 0.0,
+            from: value,
+            end_s: 0.0,
+            to: value,
+        }
     }
 
     pub(crate) fn validate(&self, name: &str) -> Result<(), crate::Error> {
-        for (key, v) in [("start_s", self.start_s), ("from", self.from), ("end_s", self.end_s), ("to", self.to)] {
+        for (key, v) in [
+            ("start_s", self.start_s),
+            ("from", self.from),
+            ("end_s", self.end_s),
+            ("to", self.to),
+        ] {
             crate::check(&format!("{name}.{key}"), v, true, "must be finite")?;
         }
-        crate::check(&format!("{name}.end_s"), self.end_s, self.end_s >= self.start_s, "must not be before start_s")
+        crate::check(
+            &format!("{name}.end_s"),
+            self.end_s,
+            self.end_s >= self.start_s,
+            "must not be before start_s",
+        )
     }
 
     fn fraction(&self, t: f64) -> Option<f64> {
@@ -62,7 +77,11 @@ impl StepRamp {
         let u = ((t - self.start_s) / d).min(1.0);
         // ∫ (from + Δ(3u² − 2u³)) d·du = d·(from·u + Δ(u³ − u⁴/2))
         let during = d * (self.from * u + (self.to - self.from) * (u.powi(3) - 0.5 * u.powi(4)));
-        let after = if t > self.end_s { self.to * (t - self.end_s) } else { 0.0 };
+        let after = if t > self.end_s {
+            self.to * (t - self.end_s)
+        } else {
+            0.0
+        };
         before + during + after
     }
 }
@@ -73,7 +92,12 @@ mod tests {
 
     #[test]
     fn step_blends_smoothly_and_integrates_exactly() {
-        let r = StepRamp { start_s: 0.1, from: 1.0, end_s: 0.4, to: 7.0 };
+        let r = StepRamp {
+            start_s: 0.1,
+            from: 1.0,
+            end_s: 0.4,
+            to: 7.0,
+        };
         assert_eq!(r.value(0.0), 1.0);
         assert_eq!(r.value(0.5), 7.0);
         assert!((r.value(0.25) - 4.0).abs() < 1e-12);
@@ -82,7 +106,11 @@ mod tests {
         let t_end = 0.55;
         let dt = t_end / n as f64;
         let num: f64 = (0..n).map(|i| r.value((i as f64 + 0.5) * dt) * dt).sum();
-        assert!((num - r.integral(t_end)).abs() < 1e-8, "{num} vs {}", r.integral(t_end));
+        assert!(
+            (num - r.integral(t_end)).abs() < 1e-8,
+            "{num} vs {}",
+            r.integral(t_end)
+        );
         for t in [0.15, 0.25, 0.35] {
             let fd = (r.value(t + 1e-6) - r.value(t - 1e-6)) / 2e-6;
             assert!((fd - r.derivative(t)).abs() < 1e-5);

@@ -14,8 +14,14 @@ pub fn line_of(text: &str, dotted: &str) -> Option<usize> {
             }
             continue;
         }
-        let Some((key, value)) = line.split_once('=') else { continue };
-        let full = if table.is_empty() { key.trim().to_string() } else { format!("{table}.{}", key.trim()) };
+        let Some((key, value)) = line.split_once('=') else {
+            continue;
+        };
+        let full = if table.is_empty() {
+            key.trim().to_string()
+        } else {
+            format!("{table}.{}", key.trim())
+        };
         if full == dotted {
             return Some(i + 1);
         }
@@ -25,7 +31,10 @@ pub fn line_of(text: &str, dotted: &str) -> Option<usize> {
         }
         // The parent table's line is the best we know for a key that is missing.
         if best.is_none() && dotted.starts_with(&format!("{table}.")) && !table.is_empty() {
-            best = text.lines().position(|l| l.trim() == format!("[{table}]")).map(|p| p + 1);
+            best = text
+                .lines()
+                .position(|l| l.trim() == format!("[{table}]"))
+                .map(|p| p + 1);
         }
     }
     best

@@ -72,7 +72,9 @@ fn parse_override(spec: &str) -> Result<(String, toml::Value), String> {
         .ok_or_else(|| format!("--set {spec:?}: expected dotted.key=value"))?;
     let key = key.trim();
     if key.is_empty() || key.split('.').any(|p| p.trim().is_empty()) {
-        return Err(format!("--set {spec:?}: the key {key:?} is not a dotted key"));
+        return Err(format!(
+            "--set {spec:?}: the key {key:?} is not a dotted key"
+        ));
     }
     let value = value.trim();
     let parsed = toml::from_str::<toml::Table>(&format!("v = {value}"))
@@ -87,7 +89,9 @@ fn apply_override(table: &mut toml::Table, key: &str, value: toml::Value) -> Res
     let last = parts.pop().expect("non-empty key");
     let mut t = table;
     for (i, p) in parts.iter().enumerate() {
-        let entry = t.entry(p.to_string()).or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        let entry = t
+            .entry(p.to_string())
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
         t = entry
             .as_table_mut()
             .ok_or_else(|| format!("--set {key}: {} is not a table", parts[..=i].join(".")))?;
@@ -135,22 +139,40 @@ pub fn parse(source: Source, text: String, overrides: &[String]) -> Result<Loade
             let mut table: toml::Table = toml::from_str(&text).expect("parsed above");
             let mut keys = Vec::new();
             for spec in overrides {
-                let (key, value) = parse_override(spec).map_err(|m| fail(spec.clone(), None, true, m))?;
-                apply_override(&mut table, &key, value).map_err(|m| fail(key.clone(), None, true, m))?;
+                let (key, value) =
+                    parse_override(spec).map_err(|m| fail(spec.clone(), None, true, m))?;
+                apply_override(&mut table, &key, value)
+                    .map_err(|m| fail(key.clone(), None, true, m))?;
                 keys.push(key);
             }
-            let case: Case = toml::Value::Table(table)
-                .try_into()
-                .map_err(|e: toml::de::Error| fail(keys.join(", "), None, true, e.message().to_string()))?;
+            let case: Case =
+                toml::Value::Table(table)
+                    .try_into()
+                    .map_err(|e: toml::de::Error| {
+                        fail(keys.join(", "), None, true, e.message().to_string())
+                    })?;
             return finish(source, text, case, keys);
         }
     };
     finish(source, text, case, Vec::new())
 }
 
-fn finish(source: Source, text: String, case: Case, overrides: Vec<String>) -> Result<LoadedCase, CaseError> {
-    let loaded = LoadedCase { case, source, text, overrides };
-    loaded.case.validate().map_err(|(key, msg)| loaded.error(&key, msg))?;
+fn finish(
+    source: Source,
+    text: String,
+    case: Case,
+    overrides: Vec<String>,
+) -> Result<LoadedCase, CaseError> {
+    let loaded = LoadedCase {
+        case,
+        source,
+        text,
+        overrides,
+    };
+    loaded
+        .case
+        .validate()
+        .map_err(|(key, msg)| loaded.error(&key, msg))?;
     Ok(loaded)
 }
 
@@ -167,7 +189,11 @@ mod tests {
     #[test]
     fn unknown_keys_are_rejected_with_their_line() {
         let text = DEFAULT_CASE.replacen("[mesh]\n", "[mesh]\nbacklash_typo = 1.0\n", 1);
-        let line = text.lines().position(|l| l.starts_with("backlash_typo")).unwrap() + 1;
+        let line = text
+            .lines()
+            .position(|l| l.starts_with("backlash_typo"))
+            .unwrap()
+            + 1;
         let e = parse(Source::BuiltIn, text, &[]).unwrap_err();
         assert_eq!(e.line, Some(line), "{e}");
         assert!(e.message.contains("backlash_typo"), "{e}");
@@ -176,7 +202,12 @@ mod tests {
     #[test]
     fn out_of_range_values_name_file_key_and_line() {
         let text = DEFAULT_CASE.to_string();
-        let e = parse(Source::BuiltIn, text.clone(), &["mesh.damping_ratio=-0.5".into()]).unwrap_err();
+        let e = parse(
+            Source::BuiltIn,
+            text.clone(),
+            &["mesh.damping_ratio=-0.5".into()],
+        )
+        .unwrap_err();
         assert_eq!(e.key, "mesh.damping_ratio");
         assert!(e.overridden);
         assert_eq!(e.line, locate::line_of(&text, "mesh.damping_ratio"));

@@ -7,11 +7,16 @@ use gear_drivetrain::{Drive, Drivetrain, Load, LoadTorque, StepRamp};
 use gear_engineering::geometry::Geometry;
 use gear_engineering::iso1328;
 use gear_engineering::iso6336::stiffness::single_stiffness;
-use gear_engineering::stiffness::{mesh_stiffness_fourier, ReliefShape, StiffnessSpec, TipRelief, ToothSpec};
+use gear_engineering::stiffness::{
+    mesh_stiffness_fourier, ReliefShape, StiffnessSpec, TipRelief, ToothSpec,
+};
 use gear_engineering::te::{GradeDeviations, TeExcitation};
 use serde::Serialize;
 
-use super::{Case, CaseError, DriveKind, InertiaSpec, LoadKind, LoadedCase, ReliefDesign, Start, StiffnessModel, TeSource};
+use super::{
+    Case, CaseError, DriveKind, InertiaSpec, LoadKind, LoadedCase, ReliefDesign, Start,
+    StiffnessModel, TeSource,
+};
 
 /// Start values for the FMU's parameters, by FMI variable name.
 #[derive(Debug, Clone, Default, Serialize)]
@@ -125,9 +130,17 @@ impl LoadedCase {
 
         // Stiffness.
         let k_mean = match &c.stiffness {
-            StiffnessModel::PotentialEnergy { harmonics, root_radius_coeff, tip_relief, tip_relief_design } => {
+            StiffnessModel::PotentialEnergy {
+                harmonics,
+                root_radius_coeff,
+                tip_relief,
+                tip_relief_design,
+            } => {
                 let relief = match tip_relief_design {
-                    Some(design) => Some(design_relief(c, &geometry, t1, static_force, *design).map_err(|e| engineering("stiffness.tip_relief_design", e))?),
+                    Some(design) => Some(
+                        design_relief(c, &geometry, t1, static_force, *design)
+                            .map_err(|e| engineering("stiffness.tip_relief_design", e))?,
+                    ),
                     None => *tip_relief,
                 };
                 let tooth = ToothSpec {
@@ -143,14 +156,19 @@ impl LoadedCase {
                 spec.pinion = tooth.clone();
                 spec.gear = tooth;
                 spec.nominal_load_n = Some(static_force.abs());
-                let fit = mesh_stiffness_fourier(&spec, *harmonics).map_err(|e| engineering("stiffness", e))?;
+                let fit = mesh_stiffness_fourier(&spec, *harmonics)
+                    .map_err(|e| engineering("stiffness", e))?;
                 p.real("k_mean", fit.k_mean_n_per_m);
                 p.integers.push(("k_harmonics".into(), *harmonics as i32));
                 p.array("k_cos", &fit.k_cos_n_per_m);
                 p.array("k_sin", &fit.k_sin_n_per_m);
                 fit.k_mean_n_per_m
             }
-            StiffnessModel::Fourier { k_mean_n_per_m, k_cos_n_per_m, k_sin_n_per_m } => {
+            StiffnessModel::Fourier {
+                k_mean_n_per_m,
+                k_cos_n_per_m,
+                k_sin_n_per_m,
+            } => {
                 let n = k_cos_n_per_m.len().max(k_sin_n_per_m.len());
                 let pad = |v: &Vec<f64>| {
                     let mut v = v.clone();
@@ -171,14 +189,20 @@ impl LoadedCase {
             TeSource::Grade => {
                 let deviations = match te.deviations_um {
                     Some(d) => d,
-                    None => grade_deviations(c, &geometry).map_err(|e| engineering("material.iso1328_grade", e))?,
+                    None => grade_deviations(c, &geometry)
+                        .map_err(|e| engineering("material.iso1328_grade", e))?,
                 };
                 let deviations = if te.include_runout {
                     deviations
                 } else {
-                    GradeDeviations { runout_pinion_um: 0.0, runout_gear_um: 0.0, ..deviations }
+                    GradeDeviations {
+                        runout_pinion_um: 0.0,
+                        runout_gear_um: 0.0,
+                        ..deviations
+                    }
                 };
-                TeExcitation::from_grade(&deviations, te.harmonics).map_err(|e| engineering("te", e))?
+                TeExcitation::from_grade(&deviations, te.harmonics)
+                    .map_err(|e| engineering("te", e))?
             }
             TeSource::Fourier | TeSource::None => TeExcitation::zero(0).expect("zero harmonics"),
         };
@@ -189,12 +213,19 @@ impl LoadedCase {
             excitation.te_cos_m.resize(n, 0.0);
             excitation.te_sin_m.resize(n, 0.0);
         }
-        p.integers.push(("te_harmonics".into(), excitation.te_cos_m.len() as i32));
+        p.integers
+            .push(("te_harmonics".into(), excitation.te_cos_m.len() as i32));
         p.array("te_cos", &excitation.te_cos_m);
         p.array("te_sin", &excitation.te_sin_m);
-        p.real("runout1_amplitude", excitation.runout1_amplitude_m + te.runout1_amplitude_m);
+        p.real(
+            "runout1_amplitude",
+            excitation.runout1_amplitude_m + te.runout1_amplitude_m,
+        );
         p.real("runout1_phase", te.runout1_phase_rad);
-        p.real("runout2_amplitude", excitation.runout2_amplitude_m + te.runout2_amplitude_m);
+        p.real(
+            "runout2_amplitude",
+            excitation.runout2_amplitude_m + te.runout2_amplitude_m,
+        );
         p.real("runout2_phase", te.runout2_phase_rad);
         p.array("pitch_dev", &te.pitch_dev_m);
 
@@ -204,12 +235,20 @@ impl LoadedCase {
             let r = d_mm * 0.5e-3;
             0.5 * c.material.density_kg_per_m3 * PI * r.powi(4) * b_mm * 1e-3
         };
-        let blank = (disc(geometry.pinion.mean_diameter_mm, b1), disc(geometry.wheel.mean_diameter_mm, b2));
+        let blank = (
+            disc(geometry.pinion.mean_diameter_mm, b1),
+            disc(geometry.wheel.mean_diameter_mm, b2),
+        );
         let equivalent_mass = |j1: f64, j2: f64| j1 * j2 / (j1 * rb2 * rb2 + j2 * rb1 * rb1);
         let (j1, j2) = match c.inertia {
             InertiaSpec::Given { j1_kg_m2, j2_kg_m2 } => (j1_kg_m2, j2_kg_m2),
-            InertiaSpec::Blank { extra_j1_kg_m2, extra_j2_kg_m2 } => (blank.0 + extra_j1_kg_m2, blank.1 + extra_j2_kg_m2),
-            InertiaSpec::BlankScaledToNaturalFrequency { natural_frequency_hz } => {
+            InertiaSpec::Blank {
+                extra_j1_kg_m2,
+                extra_j2_kg_m2,
+            } => (blank.0 + extra_j1_kg_m2, blank.1 + extra_j2_kg_m2),
+            InertiaSpec::BlankScaledToNaturalFrequency {
+                natural_frequency_hz,
+            } => {
                 // m_e scales with a common factor on both inertias.
                 let target_me = k_mean / (2.0 * PI * natural_frequency_hz).powi(2);
                 let scale = target_me / equivalent_mass(blank.0, blank.1);
@@ -221,7 +260,8 @@ impl LoadedCase {
         p.real("backlash_half", c.mesh.backlash_half_m);
         p.real("damping_ratio", c.mesh.damping_ratio);
         p.booleans.push(("use_damping_ratio".into(), true));
-        p.booleans.push(("damping_in_backlash".into(), c.mesh.damping_in_backlash));
+        p.booleans
+            .push(("damping_in_backlash".into(), c.mesh.damping_in_backlash));
         p.real("step_fraction_mesh", c.simulation.step_fraction_mesh);
         p.real("step_fraction_natural", c.simulation.step_fraction_natural);
 
@@ -248,27 +288,51 @@ impl LoadedCase {
             speed_ratio_n: fm / fe,
         };
         let drivetrain = self.drivetrain(&nominal)?;
-        Ok(Resolved { name: c.case.name.clone(), params: p, nominal, geometry, drivetrain, start: c.drivetrain.start })
+        Ok(Resolved {
+            name: c.case.name.clone(),
+            params: p,
+            nominal,
+            geometry,
+            drivetrain,
+            start: c.drivetrain.start,
+        })
     }
 
     fn drivetrain(&self, n: &Nominal) -> Result<Drivetrain, CaseError> {
         let d = &self.case.drivetrain;
         let ramp = d.start == Start::Ramp;
         let speed = if ramp {
-            StepRamp { start_s: d.speed_ramp_s[0], from: 0.0, end_s: d.speed_ramp_s[1], to: n.w1_rad_s }
+            StepRamp {
+                start_s: d.speed_ramp_s[0],
+                from: 0.0,
+                end_s: d.speed_ramp_s[1],
+                to: n.w1_rad_s,
+            }
         } else {
             StepRamp::constant(n.w1_rad_s)
         };
         let w2 = n.w1_rad_s * f64::from(n.z1) / f64::from(n.z2);
         let load_torque = match d.load {
             LoadKind::Constant if ramp => LoadTorque::Step {
-                torque: StepRamp { start_s: d.load_ramp_s[0], from: 0.0, end_s: d.load_ramp_s[1], to: n.gear_torque_nm },
+                torque: StepRamp {
+                    start_s: d.load_ramp_s[0],
+                    from: 0.0,
+                    end_s: d.load_ramp_s[1],
+                    to: n.gear_torque_nm,
+                },
             },
-            LoadKind::Constant => LoadTorque::Constant { torque_nm: n.gear_torque_nm },
-            LoadKind::SpeedProportional => LoadTorque::SpeedProportional { coefficient_nm_s_per_rad: n.gear_torque_nm / w2 },
+            LoadKind::Constant => LoadTorque::Constant {
+                torque_nm: n.gear_torque_nm,
+            },
+            LoadKind::SpeedProportional => LoadTorque::SpeedProportional {
+                coefficient_nm_s_per_rad: n.gear_torque_nm / w2,
+            },
         };
         let drive = match d.drive {
-            DriveKind::SpeedSource => Drive::SpeedSource { speed, angle_offset_rad: 0.0 },
+            DriveKind::SpeedSource => Drive::SpeedSource {
+                speed,
+                angle_offset_rad: 0.0,
+            },
             DriveKind::PiMotor => Drive::PiMotor {
                 speed,
                 inertia_kg_m2: d.motor_inertia_kg_m2.unwrap_or_default(),
@@ -276,22 +340,35 @@ impl LoadedCase {
                 ki_nm_per_rad: d.ki_nm_per_rad.unwrap_or_default(),
                 torque_limit_nm: d.torque_limit_nm.unwrap_or_default(),
             },
-            DriveKind::ConstantTorque => Drive::ConstantTorque { pinion_torque_nm: n.pinion_torque_nm, gear_torque_nm: n.pinion_torque_nm * n.rb2_m / n.rb1_m },
+            DriveKind::ConstantTorque => Drive::ConstantTorque {
+                pinion_torque_nm: n.pinion_torque_nm,
+                gear_torque_nm: n.pinion_torque_nm * n.rb2_m / n.rb1_m,
+            },
         };
         let constant = d.drive == DriveKind::ConstantTorque;
         let dt = Drivetrain {
             drive,
             input_shaft: if constant { None } else { d.input_shaft },
             output_shaft: if constant { None } else { d.output_shaft },
-            load: (!constant).then_some(Load { inertia_kg_m2: d.load_inertia_kg_m2.unwrap_or_default(), torque: load_torque }),
+            load: (!constant).then_some(Load {
+                inertia_kg_m2: d.load_inertia_kg_m2.unwrap_or_default(),
+                torque: load_torque,
+            }),
         };
-        dt.validate().map_err(|e| self.error(&format!("drivetrain.{}", e.name), e.to_string()))?;
+        dt.validate()
+            .map_err(|e| self.error(&format!("drivetrain.{}", e.name), e.to_string()))?;
         Ok(dt)
     }
 }
 
 /// The tip relief of [`ReliefDesign`]: Ca = Fn/(c′·b), length (εα − 1)·pbt (long) or half.
-pub fn design_relief(c: &Case, g: &Geometry, pinion_torque_nm: f64, normal_force_n: f64, design: ReliefDesign) -> Result<TipRelief, gear_engineering::Error> {
+pub fn design_relief(
+    c: &Case,
+    g: &Geometry,
+    pinion_torque_nm: f64,
+    normal_force_n: f64,
+    design: ReliefDesign,
+) -> Result<TipRelief, gear_engineering::Error> {
     let b = g.effective_face_width_mm;
     let ft = 2000.0 * pinion_torque_nm.abs() / g.pinion.reference_diameter_mm;
     let c_prime = single_stiffness(&c.pair, g, ft / b)?.c_prime_n_per_mm_um;
@@ -310,9 +387,15 @@ pub fn design_relief(c: &Case, g: &Geometry, pinion_torque_nm: f64, normal_force
 fn grade_deviations(c: &Case, g: &Geometry) -> Result<GradeDeviations, gear_engineering::Error> {
     let q = c.material.iso1328_grade;
     let m = c.pair.module_mm;
-    let (d1, d2) = (g.pinion.reference_diameter_mm, g.wheel.reference_diameter_mm);
+    let (d1, d2) = (
+        g.pinion.reference_diameter_mm,
+        g.wheel.reference_diameter_mm,
+    );
     let fpb = |d: f64| -> Result<f64, gear_engineering::Error> {
-        Ok(iso1328::base_pitch_fpb_um(iso1328::single_pitch_fpt_um(q, m, d)?, g.transverse_pressure_angle_deg))
+        Ok(iso1328::base_pitch_fpb_um(
+            iso1328::single_pitch_fpt_um(q, m, d)?,
+            g.transverse_pressure_angle_deg,
+        ))
     };
     Ok(GradeDeviations {
         base_pitch_um: fpb(d1)?.max(fpb(d2)?),

@@ -1,10 +1,10 @@
 //! The case-file schema. Every quantity carries its unit in its key.
 
+use gear_drivetrain::Shaft;
 use gear_engineering::geometry::GearPair;
 use gear_engineering::iso6336::Material;
 use gear_engineering::stiffness::TipRelief;
 use gear_engineering::te::GradeDeviations;
-use gear_drivetrain::Shaft;
 use serde::{Deserialize, Serialize};
 
 /// A complete case: the gear pair, its excitation, the drivetrain and the run.
@@ -149,7 +149,10 @@ fn yes() -> bool {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(tag = "model", rename_all = "snake_case", deny_unknown_fields)]
 pub enum InertiaSpec {
-    Given { j1_kg_m2: f64, j2_kg_m2: f64 },
+    Given {
+        j1_kg_m2: f64,
+        j2_kg_m2: f64,
+    },
     /// Solid discs of the mean tooth diameter (da + df)/2 and the face width, from the
     /// material density, plus hub and shaft shares.
     Blank {
@@ -161,7 +164,9 @@ pub enum InertiaSpec {
     /// The blank discs scaled by one common factor (the hubs and shafts a drawing of the
     /// wheels alone does not show) so that the mesh's natural frequency √(k_mean/m_e)/2π is
     /// the given one, e.g. a measured or FE-computed torsional mesh mode.
-    BlankScaledToNaturalFrequency { natural_frequency_hz: f64 },
+    BlankScaledToNaturalFrequency {
+        natural_frequency_hz: f64,
+    },
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -277,20 +282,38 @@ fn fraction() -> f64 {
 
 type Invalid = (String, String);
 
-fn require(key: &str, ok: bool, value: impl std::fmt::Display, allowed: &str) -> Result<(), Invalid> {
+fn require(
+    key: &str,
+    ok: bool,
+    value: impl std::fmt::Display,
+    allowed: &str,
+) -> Result<(), Invalid> {
     if ok {
         Ok(())
     } else {
-        Err((key.to_string(), format!("{value} is not allowed: {allowed}")))
+        Err((
+            key.to_string(),
+            format!("{value} is not allowed: {allowed}"),
+        ))
     }
 }
 
 fn positive(key: &str, v: f64) -> Result<(), Invalid> {
-    require(key, v.is_finite() && v > 0.0, v, "must be a finite number > 0")
+    require(
+        key,
+        v.is_finite() && v > 0.0,
+        v,
+        "must be a finite number > 0",
+    )
 }
 
 fn non_negative(key: &str, v: f64) -> Result<(), Invalid> {
-    require(key, v.is_finite() && v >= 0.0, v, "must be a finite number >= 0")
+    require(
+        key,
+        v.is_finite() && v >= 0.0,
+        v,
+        "must be a finite number >= 0",
+    )
 }
 
 impl Case {
@@ -298,85 +321,230 @@ impl Case {
     pub fn validate(&self) -> Result<(), Invalid> {
         let m = &self.material;
         positive("material.youngs_modulus_mpa", m.youngs_modulus_mpa)?;
-        require("material.poisson_ratio", (0.0..0.5).contains(&m.poisson_ratio), m.poisson_ratio, "must be in [0, 0.5)")?;
+        require(
+            "material.poisson_ratio",
+            (0.0..0.5).contains(&m.poisson_ratio),
+            m.poisson_ratio,
+            "must be in [0, 0.5)",
+        )?;
         positive("material.density_kg_per_m3", m.density_kg_per_m3)?;
-        require("material.iso1328_grade", (1..=12).contains(&m.iso1328_grade), m.iso1328_grade, "must be in 1..=12")?;
+        require(
+            "material.iso1328_grade",
+            (1..=12).contains(&m.iso1328_grade),
+            m.iso1328_grade,
+            "must be in 1..=12",
+        )?;
         match &self.stiffness {
-            StiffnessModel::PotentialEnergy { harmonics, tip_relief, tip_relief_design, .. } => {
-                require("stiffness.harmonics", (1..=32).contains(harmonics), harmonics, "must be in 1..=32 (GearMesh.fmu's limit)")?;
-                require("stiffness.tip_relief_design", !(tip_relief.is_some() && tip_relief_design.is_some()), "both", "give tip_relief or tip_relief_design, not both")?;
+            StiffnessModel::PotentialEnergy {
+                harmonics,
+                tip_relief,
+                tip_relief_design,
+                ..
+            } => {
+                require(
+                    "stiffness.harmonics",
+                    (1..=32).contains(harmonics),
+                    harmonics,
+                    "must be in 1..=32 (GearMesh.fmu's limit)",
+                )?;
+                require(
+                    "stiffness.tip_relief_design",
+                    !(tip_relief.is_some() && tip_relief_design.is_some()),
+                    "both",
+                    "give tip_relief or tip_relief_design, not both",
+                )?;
             }
-            StiffnessModel::Fourier { k_mean_n_per_m, k_cos_n_per_m, k_sin_n_per_m } => {
+            StiffnessModel::Fourier {
+                k_mean_n_per_m,
+                k_cos_n_per_m,
+                k_sin_n_per_m,
+            } => {
                 positive("stiffness.k_mean_n_per_m", *k_mean_n_per_m)?;
-                require("stiffness.k_cos_n_per_m", k_cos_n_per_m.len() <= 32, k_cos_n_per_m.len(), "at most 32 harmonics")?;
-                require("stiffness.k_sin_n_per_m", k_sin_n_per_m.len() <= 32, k_sin_n_per_m.len(), "at most 32 harmonics")?;
+                require(
+                    "stiffness.k_cos_n_per_m",
+                    k_cos_n_per_m.len() <= 32,
+                    k_cos_n_per_m.len(),
+                    "at most 32 harmonics",
+                )?;
+                require(
+                    "stiffness.k_sin_n_per_m",
+                    k_sin_n_per_m.len() <= 32,
+                    k_sin_n_per_m.len(),
+                    "at most 32 harmonics",
+                )?;
             }
         }
         let te = &self.te;
         if te.model == TeSource::Grade {
-            require("te.harmonics", (1..=32).contains(&te.harmonics), te.harmonics, "must be in 1..=32 for a grade-derived TE")?;
+            require(
+                "te.harmonics",
+                (1..=32).contains(&te.harmonics),
+                te.harmonics,
+                "must be in 1..=32 for a grade-derived TE",
+            )?;
         }
-        require("te.te_cos_m", te.te_cos_m.len() <= 32, te.te_cos_m.len(), "at most 32 harmonics")?;
-        require("te.te_sin_m", te.te_sin_m.len() <= 32, te.te_sin_m.len(), "at most 32 harmonics")?;
+        require(
+            "te.te_cos_m",
+            te.te_cos_m.len() <= 32,
+            te.te_cos_m.len(),
+            "at most 32 harmonics",
+        )?;
+        require(
+            "te.te_sin_m",
+            te.te_sin_m.len() <= 32,
+            te.te_sin_m.len(),
+            "at most 32 harmonics",
+        )?;
         non_negative("te.runout1_amplitude_m", te.runout1_amplitude_m)?;
         non_negative("te.runout2_amplitude_m", te.runout2_amplitude_m)?;
-        require("te.pitch_dev_m", te.pitch_dev_m.is_empty() || te.pitch_dev_m.len() == self.pair.z1 as usize, te.pitch_dev_m.len(), "needs one value per pinion tooth (z1) or none")?;
+        require(
+            "te.pitch_dev_m",
+            te.pitch_dev_m.is_empty() || te.pitch_dev_m.len() == self.pair.z1 as usize,
+            te.pitch_dev_m.len(),
+            "needs one value per pinion tooth (z1) or none",
+        )?;
         non_negative("mesh.backlash_half_m", self.mesh.backlash_half_m)?;
-        require("mesh.damping_ratio", (0.0..=1.0).contains(&self.mesh.damping_ratio), self.mesh.damping_ratio, "must be in [0, 1]")?;
+        require(
+            "mesh.damping_ratio",
+            (0.0..=1.0).contains(&self.mesh.damping_ratio),
+            self.mesh.damping_ratio,
+            "must be in [0, 1]",
+        )?;
         match &self.inertia {
             InertiaSpec::Given { j1_kg_m2, j2_kg_m2 } => {
                 positive("inertia.j1_kg_m2", *j1_kg_m2)?;
                 positive("inertia.j2_kg_m2", *j2_kg_m2)?;
             }
-            InertiaSpec::Blank { extra_j1_kg_m2, extra_j2_kg_m2 } => {
+            InertiaSpec::Blank {
+                extra_j1_kg_m2,
+                extra_j2_kg_m2,
+            } => {
                 non_negative("inertia.extra_j1_kg_m2", *extra_j1_kg_m2)?;
                 non_negative("inertia.extra_j2_kg_m2", *extra_j2_kg_m2)?;
             }
-            InertiaSpec::BlankScaledToNaturalFrequency { natural_frequency_hz } => positive("inertia.natural_frequency_hz", *natural_frequency_hz)?,
+            InertiaSpec::BlankScaledToNaturalFrequency {
+                natural_frequency_hz,
+            } => positive("inertia.natural_frequency_hz", *natural_frequency_hz)?,
         }
         let d = &self.drivetrain;
         if d.drive != DriveKind::ConstantTorque {
-            let input = d.input_shaft.ok_or(("drivetrain.input_shaft".to_string(), "is required for this drive".to_string()))?;
-            positive("drivetrain.input_shaft.stiffness_nm_per_rad", input.stiffness_nm_per_rad)?;
-            non_negative("drivetrain.input_shaft.damping_nm_s_per_rad", input.damping_nm_s_per_rad)?;
+            let input = d.input_shaft.ok_or((
+                "drivetrain.input_shaft".to_string(),
+                "is required for this drive".to_string(),
+            ))?;
+            positive(
+                "drivetrain.input_shaft.stiffness_nm_per_rad",
+                input.stiffness_nm_per_rad,
+            )?;
+            non_negative(
+                "drivetrain.input_shaft.damping_nm_s_per_rad",
+                input.damping_nm_s_per_rad,
+            )?;
             if let Some(o) = d.output_shaft {
-                positive("drivetrain.output_shaft.stiffness_nm_per_rad", o.stiffness_nm_per_rad)?;
-                non_negative("drivetrain.output_shaft.damping_nm_s_per_rad", o.damping_nm_s_per_rad)?;
-                positive("drivetrain.load_inertia_kg_m2", d.load_inertia_kg_m2.unwrap_or(f64::NAN))?;
+                positive(
+                    "drivetrain.output_shaft.stiffness_nm_per_rad",
+                    o.stiffness_nm_per_rad,
+                )?;
+                non_negative(
+                    "drivetrain.output_shaft.damping_nm_s_per_rad",
+                    o.damping_nm_s_per_rad,
+                )?;
+                positive(
+                    "drivetrain.load_inertia_kg_m2",
+                    d.load_inertia_kg_m2.unwrap_or(f64::NAN),
+                )?;
             } else if d.load_inertia_kg_m2.is_some() {
                 return Err(("drivetrain.load_inertia_kg_m2".into(), "without an output_shaft the load torque acts on the gear directly: leave the load inertia out (add it to the gear's)".into()));
             }
         }
         if d.drive == DriveKind::PiMotor {
-            positive("drivetrain.motor_inertia_kg_m2", d.motor_inertia_kg_m2.unwrap_or(f64::NAN))?;
-            non_negative("drivetrain.kp_nm_s_per_rad", d.kp_nm_s_per_rad.unwrap_or(f64::NAN))?;
-            non_negative("drivetrain.ki_nm_per_rad", d.ki_nm_per_rad.unwrap_or(f64::NAN))?;
-            positive("drivetrain.torque_limit_nm", d.torque_limit_nm.unwrap_or(f64::NAN))?;
+            positive(
+                "drivetrain.motor_inertia_kg_m2",
+                d.motor_inertia_kg_m2.unwrap_or(f64::NAN),
+            )?;
+            non_negative(
+                "drivetrain.kp_nm_s_per_rad",
+                d.kp_nm_s_per_rad.unwrap_or(f64::NAN),
+            )?;
+            non_negative(
+                "drivetrain.ki_nm_per_rad",
+                d.ki_nm_per_rad.unwrap_or(f64::NAN),
+            )?;
+            positive(
+                "drivetrain.torque_limit_nm",
+                d.torque_limit_nm.unwrap_or(f64::NAN),
+            )?;
         }
         if d.start == Start::Ramp {
-            for (key, [a, b]) in [("drivetrain.speed_ramp_s", d.speed_ramp_s), ("drivetrain.load_ramp_s", d.load_ramp_s)] {
-                require(key, a.is_finite() && b.is_finite() && 0.0 <= a && a <= b, format!("[{a}, {b}]"), "must be [start, end] with 0 <= start <= end")?;
+            for (key, [a, b]) in [
+                ("drivetrain.speed_ramp_s", d.speed_ramp_s),
+                ("drivetrain.load_ramp_s", d.load_ramp_s),
+            ] {
+                require(
+                    key,
+                    a.is_finite() && b.is_finite() && 0.0 <= a && a <= b,
+                    format!("[{a}, {b}]"),
+                    "must be [start, end] with 0 <= start <= end",
+                )?;
             }
         }
         let o = &self.operating;
         positive("operating.pinion_speed_rpm", o.pinion_speed_rpm)?;
         match (o.pinion_torque_nm, o.gear_torque_nm) {
-            (Some(t), None) => require("operating.pinion_torque_nm", t.is_finite() && t != 0.0, t, "must be finite and non-zero")?,
-            (None, Some(t)) => require("operating.gear_torque_nm", t.is_finite() && t != 0.0, t, "must be finite and non-zero")?,
-            _ => return Err(("operating".into(), "give exactly one of pinion_torque_nm and gear_torque_nm".into())),
+            (Some(t), None) => require(
+                "operating.pinion_torque_nm",
+                t.is_finite() && t != 0.0,
+                t,
+                "must be finite and non-zero",
+            )?,
+            (None, Some(t)) => require(
+                "operating.gear_torque_nm",
+                t.is_finite() && t != 0.0,
+                t,
+                "must be finite and non-zero",
+            )?,
+            _ => {
+                return Err((
+                    "operating".into(),
+                    "give exactly one of pinion_torque_nm and gear_torque_nm".into(),
+                ))
+            }
         }
         let s = &self.simulation;
         positive("simulation.communication_step_s", s.communication_step_s)?;
         positive("simulation.max_time_s", s.max_time_s)?;
         non_negative("simulation.min_time_s", s.min_time_s)?;
-        require("simulation.min_time_s", s.min_time_s < s.max_time_s, s.min_time_s, "must be below max_time_s")?;
-        require("simulation.window_revolutions", s.window_revolutions >= 1, s.window_revolutions, "must be >= 1")?;
-        require("simulation.steady_tolerance", s.steady_tolerance > 0.0 && s.steady_tolerance < 0.5, s.steady_tolerance, "must be in (0, 0.5)")?;
+        require(
+            "simulation.min_time_s",
+            s.min_time_s < s.max_time_s,
+            s.min_time_s,
+            "must be below max_time_s",
+        )?;
+        require(
+            "simulation.window_revolutions",
+            s.window_revolutions >= 1,
+            s.window_revolutions,
+            "must be >= 1",
+        )?;
+        require(
+            "simulation.steady_tolerance",
+            s.steady_tolerance > 0.0 && s.steady_tolerance < 0.5,
+            s.steady_tolerance,
+            "must be in (0, 0.5)",
+        )?;
         if let Some(t) = s.run_time_s {
             positive("simulation.run_time_s", t)?;
         }
-        for (key, v) in [("simulation.step_fraction_mesh", s.step_fraction_mesh), ("simulation.step_fraction_natural", s.step_fraction_natural)] {
-            require(key, (1e-4..=0.25).contains(&v), v, "must be in [1e-4, 0.25]")?;
+        for (key, v) in [
+            ("simulation.step_fraction_mesh", s.step_fraction_mesh),
+            ("simulation.step_fraction_natural", s.step_fraction_natural),
+        ] {
+            require(
+                key,
+                (1e-4..=0.25).contains(&v),
+                v,
+                "must be in [1e-4, 0.25]",
+            )?;
         }
         Ok(())
     }

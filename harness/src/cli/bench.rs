@@ -32,7 +32,9 @@ pub struct BenchArgs {
 
 pub fn run(a: BenchArgs) -> Result<(), Error> {
     if a.repeat == 0 {
-        return Err(Error::Usage("--repeat 0: need at least one repetition".into()));
+        return Err(Error::Usage(
+            "--repeat 0: need at least one repetition".into(),
+        ));
     }
     let case = a.case.load()?;
     let fmu = a.case.fmu()?;
@@ -69,10 +71,16 @@ pub fn run(a: BenchArgs) -> Result<(), Error> {
         "threads": threads,
     });
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&figures).expect("serializable"));
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&figures).expect("serializable")
+        );
     } else {
         println!("one Kv point at {rpm} r/min      {best:.3} s best, {median:.3} s median of {} ({simulated:.4} s simulated, Kv {kv:.4})", a.repeat);
-        println!("cost per simulated second       {:.2} s wall (single thread, FMU load included)", best / simulated);
+        println!(
+            "cost per simulated second       {:.2} s wall (single thread, FMU load included)",
+            best / simulated
+        );
         println!("{}-point sweep {}-{} r/min  {sweep_s:.2} s wall on {threads} threads ({sweep_simulated:.2} s simulated, {:.2} s CPU per simulated s)", a.points, a.from, a.to, sweep_s * threads as f64 / sweep_simulated);
     }
     Ok(())

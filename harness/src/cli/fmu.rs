@@ -21,7 +21,12 @@ pub struct FmuArgs {
 }
 
 pub fn run(a: FmuArgs) -> Result<(), Error> {
-    let spec = package::by_name(&a.model).ok_or_else(|| Error::Usage(format!("--model {}: expected gearmesh or drivetrain", a.model)))?;
+    let spec = package::by_name(&a.model).ok_or_else(|| {
+        Error::Usage(format!(
+            "--model {}: expected gearmesh or drivetrain",
+            a.model
+        ))
+    })?;
     let out = a.out.unwrap_or_else(|| package::default_fmu_path(spec));
     let path = package::package(spec, a.lib.as_deref(), &out, None)?;
     println!("{}", path.display());
@@ -41,7 +46,10 @@ pub fn open(explicit: Option<&Path>) -> Result<fmi2_import::Fmu, Error> {
                 match package::package(spec, None, &out, None) {
                     Ok(p) => p,
                     Err(e) if out.is_file() => {
-                        eprintln!("gearkv: warning: could not rebuild the FMU ({e}); using {}", out.display());
+                        eprintln!(
+                            "gearkv: warning: could not rebuild the FMU ({e}); using {}",
+                            out.display()
+                        );
                         out
                     }
                     Err(e) => return Err(e),

@@ -23,7 +23,9 @@ pub fn run(a: KvArgs) -> Result<(), Error> {
     let case = a.case.load()?;
     let rpm = a.speed.unwrap_or(case.case.operating.pinion_speed_rpm);
     if !(rpm.is_finite() && rpm > 0.0) {
-        return Err(Error::Usage(format!("--speed {rpm}: the pinion speed must be a number > 0 (r/min)")));
+        return Err(Error::Usage(format!(
+            "--speed {rpm}: the pinion speed must be a number > 0 (r/min)"
+        )));
     }
     let fmu = a.case.fmu()?;
     let (r, resolved) = kv_at(&fmu, &case, rpm)?;
@@ -32,20 +34,45 @@ pub fn run(a: KvArgs) -> Result<(), Error> {
         let mut v = serde_json::to_value(&r).expect("serializable");
         v["case"] = resolved.name.clone().into();
         v["natural_frequencies_hz"] = modes.into();
-        println!("{}", serde_json::to_string_pretty(&v).expect("serializable"));
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&v).expect("serializable")
+        );
     } else {
         println!("case                      {}", resolved.name);
-        println!("pinion speed              {:.1} r/min   (N = fm/fe = {:.3})", r.speed_rpm, r.speed_ratio_n);
+        println!(
+            "pinion speed              {:.1} r/min   (N = fm/fe = {:.3})",
+            r.speed_rpm, r.speed_ratio_n
+        );
         println!("mesh frequency fm         {:.1} Hz", r.mesh_frequency_hz);
         println!("mesh natural frequency fe {:.1} Hz", r.natural_frequency_hz);
         println!("static mesh force         {:.2} N", r.static_force_n);
-        println!("max / min mesh force      {:.2} N / {:.2} N   (mean {:.2} N)", r.max_force_n, r.min_force_n, r.mean_force_n);
+        println!(
+            "max / min mesh force      {:.2} N / {:.2} N   (mean {:.2} N)",
+            r.max_force_n, r.min_force_n, r.mean_force_n
+        );
         println!("Kv                        {:.4}", r.kv);
-        println!("out of contact            {:.3} % of the time ({:.3} % on the back flank)", 100.0 * r.contact_loss_fraction, 100.0 * r.back_contact_fraction);
-        println!("DTE amplitude             {:.3} µm", r.dte_amplitude_m * 1e6);
-        println!("steady state              {} (window {:.4} s from t = {:.4} s, {:.4} s simulated)", if r.steady { "yes" } else { "NOT REACHED" }, r.window_s, r.window_start_s, r.simulated_s);
+        println!(
+            "out of contact            {:.3} % of the time ({:.3} % on the back flank)",
+            100.0 * r.contact_loss_fraction,
+            100.0 * r.back_contact_fraction
+        );
+        println!(
+            "DTE amplitude             {:.3} µm",
+            r.dte_amplitude_m * 1e6
+        );
+        println!(
+            "steady state              {} (window {:.4} s from t = {:.4} s, {:.4} s simulated)",
+            if r.steady { "yes" } else { "NOT REACHED" },
+            r.window_s,
+            r.window_start_s,
+            r.simulated_s
+        );
         let shown: Vec<String> = modes.iter().map(|f| format!("{f:.1}")).collect();
-        println!("natural frequencies       {} Hz (linearised drivetrain, mean mesh stiffness)", shown.join(", "));
+        println!(
+            "natural frequencies       {} Hz (linearised drivetrain, mean mesh stiffness)",
+            shown.join(", ")
+        );
     }
     if !r.steady {
         return Err(Error::Usage(format!(

@@ -89,9 +89,16 @@ pub fn run(cli: Cli) -> Result<(), Error> {
 /// Rejects an output path whose folder does not exist, before a long run.
 pub(crate) fn check_output(path: &Option<PathBuf>, flag: &str) -> Result<(), Error> {
     if let Some(p) = path {
-        let dir = p.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(std::path::Path::new("."));
+        let dir = p
+            .parent()
+            .filter(|d| !d.as_os_str().is_empty())
+            .unwrap_or(std::path::Path::new("."));
         if !dir.is_dir() {
-            return Err(Error::Usage(format!("{flag} {}: the folder {} does not exist", p.display(), dir.display())));
+            return Err(Error::Usage(format!(
+                "{flag} {}: the folder {} does not exist",
+                p.display(),
+                dir.display()
+            )));
         }
     }
     Ok(())

@@ -51,12 +51,16 @@ fn progress(n: usize, quiet: bool) -> ProgressBar {
         return ProgressBar::hidden();
     }
     let bar = ProgressBar::new(n as u64);
-    bar.set_style(ProgressStyle::with_template("{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} speeds").expect("valid template"));
+    bar.set_style(
+        ProgressStyle::with_template("{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} speeds")
+            .expect("valid template"),
+    );
     bar
 }
 
 fn write_csv(path: &PathBuf, results: &[KvResult]) -> Result<(), Error> {
-    let mut w = csv::Writer::from_path(path).map_err(|e| Error::Usage(format!("{}: {e}", path.display())))?;
+    let mut w = csv::Writer::from_path(path)
+        .map_err(|e| Error::Usage(format!("{}: {e}", path.display())))?;
     w.write_record([
         "speed_rpm",
         "speed_ratio_n",
@@ -114,14 +118,36 @@ pub fn run(a: SweepArgs) -> Result<(), Error> {
         let mut sorted = list.clone();
         sorted.sort_by(f64::total_cmp);
         let standards = crate::standards::standards_kv(&case, &sorted)?;
-        crate::plot::plot_kv_sweep(path, &simulated, &standards, nominal.natural_frequency_hz, nominal.z1, &format!("Kv of {} against speed", case.case.case.name))?;
+        crate::plot::plot_kv_sweep(
+            path,
+            &simulated,
+            &standards,
+            nominal.natural_frequency_hz,
+            nominal.z1,
+            &format!("Kv of {} against speed", case.case.case.name),
+        )?;
     }
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&results).expect("serializable"));
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&results).expect("serializable")
+        );
     } else {
-        println!("{:>12} {:>8} {:>8} {:>12} {:>12} {:>10} {:>7}", "speed_rpm", "N", "Kv", "max_force_n", "min_force_n", "loss_frac", "steady");
+        println!(
+            "{:>12} {:>8} {:>8} {:>12} {:>12} {:>10} {:>7}",
+            "speed_rpm", "N", "Kv", "max_force_n", "min_force_n", "loss_frac", "steady"
+        );
         for r in &results {
-            println!("{:>12.1} {:>8.3} {:>8.4} {:>12.2} {:>12.2} {:>10.4} {:>7}", r.speed_rpm, r.speed_ratio_n, r.kv, r.max_force_n, r.min_force_n, r.contact_loss_fraction, r.steady);
+            println!(
+                "{:>12.1} {:>8.3} {:>8.4} {:>12.2} {:>12.2} {:>10.4} {:>7}",
+                r.speed_rpm,
+                r.speed_ratio_n,
+                r.kv,
+                r.max_force_n,
+                r.min_force_n,
+                r.contact_loss_fraction,
+                r.steady
+            );
         }
     }
     let unsteady = results.iter().filter(|r| !r.steady).count();
