@@ -16,7 +16,7 @@ pub mod gearmesh;
 pub use guid::guid_of;
 pub use table::{
     Capabilities, Causality, DefaultExperiment, Initial, ModelInfo, Start, Unit, VarDef, VarRef,
-    VarType, Variability, VariableTable,
+    VarType, Variability, VariableTable, SLAVE_LOG_CATEGORIES,
 };
 pub use xml::write_model_description;
 

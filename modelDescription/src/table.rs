@@ -228,6 +228,31 @@ pub struct Capabilities {
     pub provides_directional_derivative: bool,
 }
 
+impl Capabilities {
+    /// What an FMU built on the `fmi2-slave` layer provides: variable steps, first-order
+    /// input interpolation, FMU state get/set and serialization; no output derivatives, no
+    /// directional derivatives.
+    pub const SLAVE_LAYER: Capabilities = Capabilities {
+        can_handle_variable_communication_step_size: true,
+        can_interpolate_inputs: true,
+        max_output_derivative_order: 0,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivative: false,
+    };
+}
+
+/// The log categories of the `fmi2-slave` layer, (name, description), in the order of its
+/// `Category` enum.
+pub const SLAVE_LOG_CATEGORIES: &[(&str, &str)] = &[
+    (
+        "logStatusError",
+        "Errors: invalid parameters, wrong calls, failed steps",
+    ),
+    ("logStatusWarning", "Warnings"),
+    ("logEvents", "Initialization and step summaries"),
+];
+
 /// What the XML says about the model besides its variables.
 #[derive(Debug, Clone, Copy)]
 pub struct ModelInfo {

@@ -15,12 +15,9 @@ pub enum Category {
 impl Category {
     pub const ALL: [Category; 3] = [Category::Error, Category::Warning, Category::Events];
 
+    /// The category's name, as declared in every table's LogCategories.
     pub fn name(self) -> &'static str {
-        match self {
-            Category::Error => "logStatusError",
-            Category::Warning => "logStatusWarning",
-            Category::Events => "logEvents",
-        }
+        model_description::SLAVE_LOG_CATEGORIES[self.index()].0
     }
 
     pub fn from_name(name: &str) -> Option<Self> {
