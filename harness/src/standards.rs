@@ -15,10 +15,10 @@
 use gear_engineering::geometry::Geometry;
 use gear_engineering::iso6336::method_b::{self, SpeedRange};
 use gear_engineering::rating::{self, GivenStiffness, Load, OperatingPoint, RatingReport};
-use gear_engineering::stiffness::{StiffnessSpec, TipRelief, ToothSpec};
+use gear_engineering::stiffness::{StiffnessSpec, TipRelief};
 use serde::Serialize;
 
-use crate::case::{design_relief, LoadedCase, StiffnessModel};
+use crate::case::LoadedCase;
 use crate::Error;
 
 /// Which stiffness ISO 6336-1 Method B uses.
@@ -59,55 +59,19 @@ pub fn case_tip_relief(
     geometry: &Geometry,
     load: &NominalLoad,
 ) -> Result<Option<TipRelief>, Error> {
-    match &case.case.stiffness {
-        StiffnessModel::PotentialEnergy {
-            tip_relief_design: Some(design),
-            ..
-        } => Ok(Some(
-            design_relief(
-                &case.case,
-                geometry,
-                load.pinion_torque_nm,
-                load.normal_force_n,
-                *design,
-            )
-            .map_err(|e| case.error("stiffness.tip_relief_design", e.to_string()))?,
-        )),
-        StiffnessModel::PotentialEnergy { tip_relief, .. } => Ok(*tip_relief),
-        StiffnessModel::Fourier { .. } => Ok(None),
-    }
+    Ok(case.tip_relief(geometry, load.pinion_torque_nm, load.normal_force_n)?)
 }
 
 /// The potential-energy stiffness model of the case, exactly as [`LoadedCase::resolve`]
-/// builds it (same material, root radius, relief and nominal load); `None` for a case that
-/// gives Fourier coefficients.
+/// builds it; `None` for a case that gives Fourier coefficients.
 pub fn stiffness_spec(case: &LoadedCase) -> Result<Option<StiffnessSpec>, Error> {
-    let c = &case.case;
-    let StiffnessModel::PotentialEnergy {
-        root_radius_coeff, ..
-    } = &c.stiffness
-    else {
-        return Ok(None);
-    };
-    let geometry = c
+    let geometry = case
+        .case
         .pair
         .geometry()
         .map_err(|e| case.error("pair", e.to_string()))?;
     let load = nominal_load(case)?;
-    let tooth = ToothSpec {
-        youngs_modulus_mpa: c.material.youngs_modulus_mpa,
-        poisson_ratio: c.material.poisson_ratio,
-        bore_diameter_mm: None,
-        tip_relief: case_tip_relief(case, &geometry, &load)?,
-    };
-    let mut spec = StiffnessSpec::steel(c.pair.clone());
-    if let Some(r) = root_radius_coeff {
-        spec.root_radius_coeff = *r;
-    }
-    spec.pinion = tooth.clone();
-    spec.gear = tooth;
-    spec.nominal_load_n = Some(load.normal_force_n.abs());
-    Ok(Some(spec))
+    Ok(case.stiffness_spec(&geometry, load.pinion_torque_nm, load.normal_force_n)?)
 }
 
 /// The ISO 6336 / AGMA operating point of the case at pinion speed `rpm` (r/min > 0), with

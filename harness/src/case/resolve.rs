@@ -130,32 +130,10 @@ impl LoadedCase {
 
         // Stiffness.
         let k_mean = match &c.stiffness {
-            StiffnessModel::PotentialEnergy {
-                harmonics,
-                root_radius_coeff,
-                tip_relief,
-                tip_relief_design,
-            } => {
-                let relief = match tip_relief_design {
-                    Some(design) => Some(
-                        design_relief(c, &geometry, t1, static_force, *design)
-                            .map_err(|e| engineering("stiffness.tip_relief_design", e))?,
-                    ),
-                    None => *tip_relief,
-                };
-                let tooth = ToothSpec {
-                    youngs_modulus_mpa: c.material.youngs_modulus_mpa,
-                    poisson_ratio: c.material.poisson_ratio,
-                    bore_diameter_mm: None,
-                    tip_relief: relief,
-                };
-                let mut spec = StiffnessSpec::steel(c.pair.clone());
-                if let Some(r) = root_radius_coeff {
-                    spec.root_radius_coeff = *r;
-                }
-                spec.pinion = tooth.clone();
-                spec.gear = tooth;
-                spec.nominal_load_n = Some(static_force.abs());
+            StiffnessModel::PotentialEnergy { harmonics, .. } => {
+                let spec = self
+                    .stiffness_spec(&geometry, t1, static_force)?
+                    .expect("a potential-energy model");
                 let fit = mesh_stiffness_fourier(&spec, *harmonics)
                     .map_err(|e| engineering("stiffness", e))?;
                 p.real("k_mean", fit.k_mean_n_per_m);
@@ -296,6 +274,58 @@ impl LoadedCase {
             drivetrain,
             start: c.drivetrain.start,
         })
+    }
+
+    /// The tip relief of both gears the stiffness model has: given, or designed to the
+    /// nominal load (pinion torque `t1` in N·m, normal force `fn_n` in N); `None` without one.
+    pub fn tip_relief(
+        &self,
+        geometry: &Geometry,
+        t1: f64,
+        fn_n: f64,
+    ) -> Result<Option<TipRelief>, CaseError> {
+        match &self.case.stiffness {
+            StiffnessModel::PotentialEnergy {
+                tip_relief_design: Some(design),
+                ..
+            } => design_relief(&self.case, geometry, t1, fn_n, *design)
+                .map(Some)
+                .map_err(|e| self.error("stiffness.tip_relief_design", e.to_string())),
+            StiffnessModel::PotentialEnergy { tip_relief, .. } => Ok(*tip_relief),
+            StiffnessModel::Fourier { .. } => Ok(None),
+        }
+    }
+
+    /// The potential-energy stiffness model GearMesh's k(ψ) is fitted to (material, root
+    /// radius, relief, nominal load), at pinion torque `t1` (N·m) and normal force `fn_n` (N);
+    /// `None` for a case that gives Fourier coefficients.
+    pub fn stiffness_spec(
+        &self,
+        geometry: &Geometry,
+        t1: f64,
+        fn_n: f64,
+    ) -> Result<Option<StiffnessSpec>, CaseError> {
+        let c = &self.case;
+        let StiffnessModel::PotentialEnergy {
+            root_radius_coeff, ..
+        } = &c.stiffness
+        else {
+            return Ok(None);
+        };
+        let tooth = ToothSpec {
+            youngs_modulus_mpa: c.material.youngs_modulus_mpa,
+            poisson_ratio: c.material.poisson_ratio,
+            bore_diameter_mm: None,
+            tip_relief: self.tip_relief(geometry, t1, fn_n)?,
+        };
+        let mut spec = StiffnessSpec::steel(c.pair.clone());
+        if let Some(r) = root_radius_coeff {
+            spec.root_radius_coeff = *r;
+        }
+        spec.pinion = tooth.clone();
+        spec.gear = tooth;
+        spec.nominal_load_n = Some(fn_n.abs());
+        Ok(Some(spec))
     }
 
     fn drivetrain(&self, n: &Nominal) -> Result<Drivetrain, CaseError> {
