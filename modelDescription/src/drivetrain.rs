@@ -10,6 +10,7 @@
 //! to the pinion, `tau2 = k_out·(φ2 − θL) + c_out·(ω2 − ωL)` the output shaft's torque from
 //! the gear to the load.
 
+use crate::units;
 use crate::{Capabilities, DefaultExperiment, ModelInfo, Unit, VarDef, VariableTable};
 
 /// `drive`: a motor whose speed is prescribed (the STEP ramp), through the input shaft.
@@ -30,55 +31,13 @@ pub const LOAD_SPEED_PROPORTIONAL: i32 = 2;
 const RATED_SPEED: f64 = 54_600.0 * std::f64::consts::PI / 30.0;
 
 const UNITS: &[Unit] = &[
-    Unit {
-        name: "rad",
-        kg: 0,
-        m: 0,
-        s: 0,
-        rad: 1,
-    },
-    Unit {
-        name: "rad/s",
-        kg: 0,
-        m: 0,
-        s: -1,
-        rad: 1,
-    },
-    Unit {
-        name: "s",
-        kg: 0,
-        m: 0,
-        s: 1,
-        rad: 0,
-    },
-    Unit {
-        name: "N.m",
-        kg: 1,
-        m: 2,
-        s: -2,
-        rad: 0,
-    },
-    Unit {
-        name: "N.m/rad",
-        kg: 1,
-        m: 2,
-        s: -2,
-        rad: -1,
-    },
-    Unit {
-        name: "N.m.s/rad",
-        kg: 1,
-        m: 2,
-        s: -1,
-        rad: -1,
-    },
-    Unit {
-        name: "kg.m2",
-        kg: 1,
-        m: 2,
-        s: 0,
-        rad: 0,
-    },
+    units::RAD,
+    units::RAD_PER_S,
+    units::S,
+    units::N_M,
+    units::N_M_PER_RAD,
+    units::N_M_S_PER_RAD,
+    units::KG_M2,
 ];
 
 crate::variables! {

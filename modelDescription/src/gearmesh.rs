@@ -7,6 +7,7 @@
 //! `tau1` drives the pinion (positive accelerates it), `tau2` loads the gear (positive
 //! decelerates it). The mesh force F is positive on the drive flank.
 
+use crate::units;
 use crate::{Capabilities, DefaultExperiment, ModelInfo, Unit, VarDef, VariableTable};
 
 /// Most Fourier harmonics supported in the stiffness and the TE series.
@@ -15,76 +16,16 @@ pub const MAX_HARMONICS: u32 = 32;
 pub const MAX_PITCH_TEETH: u32 = 128;
 
 const UNITS: &[Unit] = &[
-    Unit {
-        name: "rad",
-        kg: 0,
-        m: 0,
-        s: 0,
-        rad: 1,
-    },
-    Unit {
-        name: "rad/s",
-        kg: 0,
-        m: 0,
-        s: -1,
-        rad: 1,
-    },
-    Unit {
-        name: "s",
-        kg: 0,
-        m: 0,
-        s: 1,
-        rad: 0,
-    },
-    Unit {
-        name: "m",
-        kg: 0,
-        m: 1,
-        s: 0,
-        rad: 0,
-    },
-    Unit {
-        name: "m/s",
-        kg: 0,
-        m: 1,
-        s: -1,
-        rad: 0,
-    },
-    Unit {
-        name: "N",
-        kg: 1,
-        m: 1,
-        s: -2,
-        rad: 0,
-    },
-    Unit {
-        name: "N.m",
-        kg: 1,
-        m: 2,
-        s: -2,
-        rad: 0,
-    },
-    Unit {
-        name: "N/m",
-        kg: 1,
-        m: 0,
-        s: -2,
-        rad: 0,
-    },
-    Unit {
-        name: "N.s/m",
-        kg: 1,
-        m: 0,
-        s: -1,
-        rad: 0,
-    },
-    Unit {
-        name: "kg.m2",
-        kg: 1,
-        m: 2,
-        s: 0,
-        rad: 0,
-    },
+    units::RAD,
+    units::RAD_PER_S,
+    units::S,
+    units::M,
+    units::M_PER_S,
+    units::N,
+    units::N_M,
+    units::N_PER_M,
+    units::N_S_PER_M,
+    units::KG_M2,
 ];
 
 crate::variables! {

@@ -10,6 +10,8 @@ mod guid;
 mod table;
 mod xml;
 
+pub mod units;
+
 pub mod drivetrain;
 pub mod gearmesh;
 
