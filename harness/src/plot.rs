@@ -233,17 +233,19 @@ fn draw_legend<'a, 'b: 'a>(
         .map_err(|e| plot_error(path, e))
 }
 
-/// An x–y line plot of `series` with axis descriptions (give the unit, e.g. "time (s)"),
-/// a title and a legend at `legend`, written to the SVG `path`.
-pub fn xy_plot(
+/// An x–y line chart of `series` on `area` (a whole plot or one panel of it), with axis
+/// descriptions (give the unit, e.g. "time (s)"), an optional caption and a legend at
+/// `legend`. The axes span the series' points (y padded by 8 %).
+#[allow(clippy::too_many_arguments)]
+pub fn xy_panel(
+    area: &DrawingArea<SVGBackend<'_>, Shift>,
     path: &Path,
-    title: &str,
+    caption: Option<&str>,
     x_desc: &str,
     y_desc: &str,
     series: &[Series],
     legend: SeriesLabelPosition,
 ) -> Result<(), Error> {
-    let root = open_svg(path)?;
     let err = |e| plot_error(path, e);
     let xs = padded_range(
         series.iter().flat_map(|s| s.points.iter().map(|p| p.0)),
@@ -253,8 +255,11 @@ pub fn xy_plot(
         series.iter().flat_map(|s| s.points.iter().map(|p| p.1)),
         0.08,
     );
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 22))
+    let mut builder = ChartBuilder::on(area);
+    if let Some(c) = caption {
+        builder.caption(c, ("sans-serif", 22));
+    }
+    let mut chart = builder
         .margin(15)
         .x_label_area_size(50)
         .y_label_area_size(85)
@@ -270,7 +275,49 @@ pub fn xy_plot(
         .draw()
         .map_err(err)?;
     draw_series(&mut chart, path, series)?;
-    draw_legend(&mut chart, path, legend)?;
+    draw_legend(&mut chart, path, legend)
+}
+
+/// An x–y line plot of `series` with axis descriptions (give the unit, e.g. "time (s)"),
+/// a title and a legend at `legend`, written to the SVG `path`.
+pub fn xy_plot(
+    path: &Path,
+    title: &str,
+    x_desc: &str,
+    y_desc: &str,
+    series: &[Series],
+    legend: SeriesLabelPosition,
+) -> Result<(), Error> {
+    let root = open_svg(path)?;
+    xy_panel(&root, path, Some(title), x_desc, y_desc, series, legend)?;
+    root.present().map_err(|e| plot_error(path, e))
+}
+
+/// Stacked panels at `path` under one title, each drawn by [`xy_panel`]:
+/// (x description, y description, series).
+pub fn stacked_plot(
+    path: &Path,
+    title: &str,
+    panels: &[(&str, &str, Vec<Series>)],
+) -> Result<(), Error> {
+    check_plot_path(path)?;
+    let err = |e| plot_error(path, e);
+    let height = SIZE.1 * 3 / 5 * panels.len().max(1) as u32;
+    let root = SVGBackend::new(path, (SIZE.0, height)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let root = root.titled(title, ("sans-serif", 22)).map_err(err)?;
+    for (area, (x_desc, y_desc, series)) in root.split_evenly((panels.len(), 1)).iter().zip(panels)
+    {
+        xy_panel(
+            area,
+            path,
+            None,
+            x_desc,
+            y_desc,
+            series,
+            SeriesLabelPosition::UpperRight,
+        )?;
+    }
     root.present().map_err(err)
 }
 

@@ -4,10 +4,10 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use plotters::prelude::*;
 
 use super::{check_output, CaseArgs};
 use crate::master::{simulate, Sample};
+use crate::plot::{stacked_plot, Series, Style, PALETTE};
 use crate::spectrum::{amplitude_spectrum, peak_between, Line};
 use crate::Error;
 
@@ -87,17 +87,6 @@ fn write_spectrum(path: &Path, lines: &[Line]) -> Result<(), Error> {
     w.flush().map_err(|e| Error::io(path, e))
 }
 
-fn plot_error(e: impl std::fmt::Display) -> Error {
-    Error::Usage(format!("plotting: {e}"))
-}
-
-fn range(values: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
-    let lo = values.clone().fold(f64::INFINITY, f64::min);
-    let hi = values.fold(f64::NEG_INFINITY, f64::max);
-    let pad = ((hi - lo) * 0.05).max(1e-9 * hi.abs().max(1.0));
-    (lo - pad, hi + pad)
-}
-
 fn plot(
     path: &Path,
     title: &str,
@@ -105,136 +94,70 @@ fn plot(
     lines: &[Line],
     mesh_hz: f64,
 ) -> Result<(), Error> {
-    let root = SVGBackend::new(path, (1000, 1100)).into_drawing_area();
-    root.fill(&WHITE).map_err(plot_error)?;
-    let root = root.titled(title, ("sans-serif", 22)).map_err(plot_error)?;
-    let panels = root.split_evenly((3, 1));
-    let t_end = samples.last().map_or(1.0, |s| s.t);
-
-    let (lo, hi) = range(samples.iter().flat_map(|s| [s.force_max, s.force_min]));
-    let mut c = ChartBuilder::on(&panels[0])
-        .margin(10)
-        .x_label_area_size(40)
-        .y_label_area_size(70)
-        .build_cartesian_2d(0.0..t_end, lo..hi)
-        .map_err(plot_error)?;
-    c.configure_mesh()
-        .x_desc("time (s)")
-        .y_desc("mesh force (N)")
-        .draw()
-        .map_err(plot_error)?;
-    c.draw_series(LineSeries::new(
-        samples.iter().map(|s| (s.t, s.force_max)),
-        RED.mix(0.6),
-    ))
-    .map_err(plot_error)?
-    .label("max within step")
-    .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], RED));
-    c.draw_series(LineSeries::new(
-        samples.iter().map(|s| (s.t, s.force_min)),
-        BLUE.mix(0.6),
-    ))
-    .map_err(plot_error)?
-    .label("min within step")
-    .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLUE));
-    c.draw_series(LineSeries::new(
-        samples.iter().map(|s| (s.t, s.force)),
-        BLACK,
-    ))
-    .map_err(plot_error)?
-    .label("at step end")
-    .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLACK));
-    c.configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(plot_error)?;
-
+    let series = |label: &str, color: usize, f: &dyn Fn(&Sample) -> f64| {
+        Series::new(
+            label,
+            samples.iter().map(|s| (s.t, f(s))).collect(),
+            PALETTE[color],
+            Style::Line(1),
+        )
+    };
     let rpm = 60.0 / (2.0 * std::f64::consts::PI);
-    let (lo, hi) = range(samples.iter().flat_map(|s| [s.w1 * rpm, s.w2 * rpm]));
-    let mut c = ChartBuilder::on(&panels[1])
-        .margin(10)
-        .x_label_area_size(40)
-        .y_label_area_size(70)
-        .build_cartesian_2d(0.0..t_end, lo..hi)
-        .map_err(plot_error)?;
-    c.configure_mesh()
-        .x_desc("time (s)")
-        .y_desc("speed (r/min)")
-        .draw()
-        .map_err(plot_error)?;
-    c.draw_series(LineSeries::new(
-        samples.iter().map(|s| (s.t, s.w1 * rpm)),
-        RED,
-    ))
-    .map_err(plot_error)?
-    .label("pinion")
-    .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], RED));
-    c.draw_series(LineSeries::new(
-        samples.iter().map(|s| (s.t, s.w2 * rpm)),
-        BLUE,
-    ))
-    .map_err(plot_error)?
-    .label("gear")
-    .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLUE));
-    c.configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(plot_error)?;
-
     let f_max = (6.0 * mesh_hz)
         .min(lines.last().map_or(1.0, |l| l.frequency_hz))
         .max(1.0);
-    let shown: Vec<&Line> = lines.iter().filter(|l| l.frequency_hz <= f_max).collect();
-    let a_max = shown
+    let shown: Vec<(f64, f64)> = lines
         .iter()
-        .map(|l| l.amplitude)
-        .fold(0.0, f64::max)
-        .max(1e-12)
-        * 1.1;
-    let mut c = ChartBuilder::on(&panels[2])
-        .margin(10)
-        .x_label_area_size(40)
-        .y_label_area_size(70)
-        .build_cartesian_2d(0.0..f_max, 0.0..a_max)
-        .map_err(plot_error)?;
-    c.configure_mesh()
-        .x_desc("frequency (Hz)")
-        .y_desc("mesh force amplitude (N)")
-        .draw()
-        .map_err(plot_error)?;
-    c.draw_series(LineSeries::new(
-        shown.iter().map(|l| (l.frequency_hz, l.amplitude)),
-        BLACK,
-    ))
-    .map_err(plot_error)?
-    .label("Hann-windowed spectrum")
-    .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLACK));
-    let mut k = 1.0;
-    while k * mesh_hz <= f_max {
-        c.draw_series(LineSeries::new(
-            [(k * mesh_hz, 0.0), (k * mesh_hz, a_max)],
-            GREEN.mix(0.4),
-        ))
-        .map_err(plot_error)?;
-        k += 1.0;
-    }
-    c.configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(plot_error)?;
-    root.present().map_err(plot_error)
+        .filter(|l| l.frequency_hz <= f_max)
+        .map(|l| (l.frequency_hz, l.amplitude))
+        .collect();
+    let a_max = shown.iter().map(|p| p.1).fold(0.0, f64::max);
+    // The mesh harmonics as vertical lines, separated by non-finite points (gaps).
+    let harmonics: Vec<(f64, f64)> = (1..)
+        .map(|k| f64::from(k) * mesh_hz)
+        .take_while(|f| *f <= f_max)
+        .flat_map(|f| [(f, 0.0), (f, a_max), (f64::NAN, f64::NAN)])
+        .collect();
+    let panels = [
+        (
+            "time (s)",
+            "mesh force (N)",
+            vec![
+                series("max within step", 1, &|s| s.force_max),
+                series("min within step", 0, &|s| s.force_min),
+                series("at step end", 7, &|s| s.force),
+            ],
+        ),
+        (
+            "time (s)",
+            "speed (r/min)",
+            vec![
+                series("pinion", 1, &|s| s.w1 * rpm),
+                series("gear", 0, &|s| s.w2 * rpm),
+            ],
+        ),
+        (
+            "frequency (Hz)",
+            "mesh force amplitude (N)",
+            vec![
+                Series::new("Hann-windowed spectrum", shown, PALETTE[7], Style::Line(1)),
+                Series::new(
+                    "mesh frequency and harmonics",
+                    harmonics,
+                    PALETTE[2],
+                    Style::Dashed(1),
+                ),
+            ],
+        ),
+    ];
+    stacked_plot(path, title, &panels)
 }
 
 pub fn run(a: RunArgs) -> Result<(), Error> {
-    for (p, flag) in [
-        (&a.out, "--out"),
-        (&a.spectrum, "--spectrum"),
-        (&a.plot, "--plot"),
-    ] {
-        check_output(p, flag)?;
+    check_output(&a.out, "--out")?;
+    check_output(&a.spectrum, "--spectrum")?;
+    if let Some(p) = &a.plot {
+        crate::plot::check_plot_path(p)?;
     }
     let case = a.case.load()?;
     let stop = a

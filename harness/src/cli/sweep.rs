@@ -96,7 +96,9 @@ fn write_csv(path: &PathBuf, results: &[KvResult]) -> Result<(), Error> {
 
 pub fn run(a: SweepArgs) -> Result<(), Error> {
     check_output(&a.out, "--out")?;
-    check_output(&a.plot, "--plot")?;
+    if let Some(p) = &a.plot {
+        crate::plot::check_plot_path(p)?;
+    }
     let case = a.case.load()?;
     let mut list = sweep::speeds(a.from, a.to, a.points)?;
     if a.direction == Some(Direction::Down) {
