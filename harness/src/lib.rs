@@ -24,8 +24,8 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
-    #[error("building the FMU: {0}")]
-    Build(String),
+    #[error(transparent)]
+    Packaging(#[from] fmu_packaging::Error),
     #[error(transparent)]
     ModelDescription(#[from] model_description::Error),
     #[error("writing the FMU archive: {0}")]

@@ -3,10 +3,8 @@
 use std::process::Command;
 
 fn gearkv(args: &[&str]) -> (bool, String, String) {
-    let fmu = gearkv::package::fmu_for_tests().expect("GearMesh.fmu for the tests");
     let out = Command::new(env!("CARGO_BIN_EXE_gearkv"))
         .args(args)
-        .env("GEARMESH_FMU", &fmu)
         .output()
         .expect("gearkv runs");
     (
@@ -56,7 +54,7 @@ fn a_bad_case_file_names_file_key_and_line() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("bad.toml");
     let text = std::fs::read_to_string(
-        gearkv::package::workspace_root().join("harness/cases/aviation_no3_rated.toml"),
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/aviation_no3_rated.toml"),
     )
     .unwrap();
     let text = text.replacen("pinion_speed_rpm = 54600.0", "pinion_speed_rpm = -5.0", 1);
@@ -119,4 +117,57 @@ fn run_writes_series_and_spectrum() {
         .starts_with("frequency_hz,mesh_force_amplitude_n"));
     let svg = std::fs::read_to_string(&plot).unwrap();
     assert!(svg.contains("mesh force (N)") && svg.contains("frequency (Hz)"));
+}
+
+/// The FMUs are built into gearkv: several runs at once, from a folder outside the checkout
+/// and without cargo on PATH, all succeed and agree.
+#[test]
+fn concurrent_runs_from_any_folder_need_no_cargo() {
+    let dir = tempfile::tempdir().unwrap();
+    let runs: Vec<_> = (0..4)
+        .map(|i| {
+            let out = dir.path().join(format!("GearMesh-{i}.fmu"));
+            let fmu = Command::new(env!("CARGO_BIN_EXE_gearkv"))
+                .args(["fmu", "--out"])
+                .arg(&out)
+                .current_dir(dir.path())
+                .env("PATH", "/nonexistent")
+                .env_remove("CARGO")
+                .env_remove("GEARMESH_FMU")
+                .spawn()
+                .expect("gearkv fmu starts");
+            let kv = Command::new(env!("CARGO_BIN_EXE_gearkv"))
+                .args(["kv", "--json"])
+                .current_dir(dir.path())
+                .env("PATH", "/nonexistent")
+                .env_remove("CARGO")
+                .env_remove("GEARMESH_FMU")
+                .stdout(std::process::Stdio::piped())
+                .stderr(std::process::Stdio::piped())
+                .spawn()
+                .expect("gearkv kv starts");
+            (out, fmu, kv)
+        })
+        .collect();
+    let mut kvs = Vec::new();
+    for (out, mut fmu, kv) in runs {
+        assert!(fmu.wait().unwrap().success(), "gearkv fmu failed");
+        let bytes = std::fs::read(&out).unwrap();
+        assert!(
+            bytes.starts_with(b"PK"),
+            "{} is not a zip archive",
+            out.display()
+        );
+        let o = kv.wait_with_output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+        kvs.push(v["kv"].as_f64().unwrap());
+    }
+    assert!(kvs.iter().all(|k| *k == kvs[0]), "{kvs:?}");
+    // Nothing but the archives written: the runs left no build products in the folder.
+    let names: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names.len(), 4, "{names:?}");
 }

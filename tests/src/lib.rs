@@ -2,20 +2,22 @@
 
 use std::path::PathBuf;
 
-/// Path of a GearMesh.fmu built from this workspace (see `gearkv::package::fmu_for_tests`).
-pub fn gearmesh_fmu() -> PathBuf {
-    gearkv::package::fmu_for_tests().unwrap_or_else(|e| panic!("GearMesh.fmu for the tests: {e}"))
+/// The GearMesh.fmu under test, opened: `$GEARMESH_FMU` if set (tests/run packages one), else
+/// the one built into gearkv (unpacked into a temporary folder that goes with the `Fmu`).
+pub fn open_gearmesh() -> fmi2_import::Fmu {
+    gearkv::package::open_gearmesh(None)
+        .unwrap_or_else(|e| panic!("GearMesh.fmu for the tests: {e}"))
 }
 
-/// The opened FMU.
-pub fn open_gearmesh() -> fmi2_import::Fmu {
-    fmi2_import::Fmu::open(gearmesh_fmu()).expect("GearMesh.fmu opens")
+/// The workspace root.
+pub fn workspace_root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("tests/ sits in the workspace")
+        .to_path_buf()
 }
 
 /// A case shipped in harness/cases/.
 pub fn case_path(name: &str) -> PathBuf {
-    gearkv::package::workspace_root()
-        .join("harness")
-        .join("cases")
-        .join(name)
+    workspace_root().join("harness").join("cases").join(name)
 }

@@ -6,13 +6,14 @@ from .case import REPO, CaseError, run_gearkv
 
 
 def gearmesh_fmu(explicit=None):
-    """`explicit`, else $GEARMESH_FMU, else target/fmu/GearMesh.fmu (packaged by gearkv now if
-    missing)."""
+    """`explicit`, else $GEARMESH_FMU, else the FMU built into gearkv, written to
+    target/fmu/GearMesh.fmu."""
     return _fmu(explicit, "GEARMESH_FMU", "GearMesh", "gearmesh")
 
 
 def drivetrain_fmu(explicit=None):
-    """`explicit`, else $DRIVETRAIN_FMU, else target/fmu/Drivetrain.fmu (packaged if missing)."""
+    """`explicit`, else $DRIVETRAIN_FMU, else the FMU built into gearkv, written to
+    target/fmu/Drivetrain.fmu."""
     return _fmu(explicit, "DRIVETRAIN_FMU", "Drivetrain", "drivetrain")
 
 
@@ -24,6 +25,6 @@ def _fmu(explicit, env, identifier, model):
                 raise CaseError(f"{p}: no such FMU file")
             return p
     default = REPO / "target" / "fmu" / f"{identifier}.fmu"
-    if not default.is_file():
-        run_gearkv(["fmu", "--model", model, "--out", default])
+    # Always the gearkv binary's own FMU (written atomically), never a stale file.
+    run_gearkv(["fmu", "--model", model, "--out", default])
     return default

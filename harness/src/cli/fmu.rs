@@ -12,10 +12,10 @@ pub struct FmuArgs {
     /// Which FMU to build: gearmesh or drivetrain.
     #[arg(long, default_value = "gearmesh", value_parser = ["gearmesh", "drivetrain"])]
     pub model: String,
-    /// Output path of the FMU [default: target/fmu/<GearMesh|Drivetrain>.fmu].
+    /// Output path of the FMU [default: target/fmu/<GearMesh|Drivetrain>.fmu under the current folder].
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Package this prebuilt shared library instead of building one with cargo.
+    /// Package this prebuilt shared library instead of the binary built into gearkv.
     #[arg(long)]
     pub lib: Option<PathBuf>,
 }
@@ -28,34 +28,12 @@ pub fn run(a: FmuArgs) -> Result<(), Error> {
         ))
     })?;
     let out = a.out.unwrap_or_else(|| package::default_fmu_path(spec));
-    let path = package::package(spec, a.lib.as_deref(), &out, None)?;
-    println!("{}", path.display());
+    package::write_fmu(spec, a.lib.as_deref(), &out)?;
+    println!("{}", out.display());
     Ok(())
 }
 
-/// The FMU to run: `--fmu`, else $GEARMESH_FMU, else this project's, packaged now (cargo
-/// rebuilds it only when its sources changed).
+/// The FMU to run: `--fmu`, else $GEARMESH_FMU, else the one built into gearkv.
 pub fn open(explicit: Option<&Path>) -> Result<fmi2_import::Fmu, Error> {
-    let path = match explicit {
-        Some(p) => p.to_path_buf(),
-        None => match std::env::var_os("GEARMESH_FMU") {
-            Some(p) => PathBuf::from(p),
-            None => {
-                let spec = &package::GEARMESH;
-                let out = package::default_fmu_path(spec);
-                match package::package(spec, None, &out, None) {
-                    Ok(p) => p,
-                    Err(e) if out.is_file() => {
-                        eprintln!(
-                            "gearkv: warning: could not rebuild the FMU ({e}); using {}",
-                            out.display()
-                        );
-                        out
-                    }
-                    Err(e) => return Err(e),
-                }
-            }
-        },
-    };
-    Ok(fmi2_import::Fmu::open(&path)?)
+    package::open_gearmesh(explicit)
 }

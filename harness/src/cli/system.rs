@@ -15,7 +15,7 @@ pub struct SystemArgs {
     #[command(flatten)]
     pub case: CaseArgs,
     /// Output folder: <DIR>/GearSystem.ssp and <DIR>/osp/OspSystemStructure.xml with the FMUs
-    /// [default: target/system].
+    /// [default: target/system under the current folder].
     #[arg(long)]
     pub out_dir: Option<PathBuf>,
     /// Use this Drivetrain.fmu instead of packaging one [GearMesh.fmu: --fmu or $GEARMESH_FMU].
@@ -26,12 +26,20 @@ pub struct SystemArgs {
     pub stop: Option<f64>,
 }
 
-/// `explicit`, else the packaged FMU of `spec` (built now if needed).
-fn fmu_path(explicit: Option<PathBuf>, spec: &package::FmuSpec) -> Result<PathBuf, Error> {
+/// `explicit`, else the FMU of `spec` built into gearkv, written into `scratch`.
+fn fmu_path(
+    explicit: Option<PathBuf>,
+    spec: &package::FmuSpec,
+    scratch: &std::path::Path,
+) -> Result<PathBuf, Error> {
     match explicit {
         Some(p) if p.is_file() => Ok(p),
         Some(p) => Err(Error::Usage(format!("{}: no such FMU file", p.display()))),
-        None => package::package(spec, None, &package::default_fmu_path(spec), None),
+        None => {
+            let path = scratch.join(format!("{}.fmu", spec.identifier()));
+            package::write_fmu(spec, None, &path)?;
+            Ok(path)
+        }
     }
 }
 
@@ -47,21 +55,19 @@ pub fn run(a: SystemArgs) -> Result<(), Error> {
         }
         sys.stop_s = stop;
     }
+    let scratch = tempfile::tempdir().map_err(|e| Error::io(&std::env::temp_dir(), e))?;
     let gearmesh = fmu_path(
         a.case
             .fmu
             .clone()
             .or_else(|| std::env::var_os("GEARMESH_FMU").map(PathBuf::from)),
         &package::GEARMESH,
+        scratch.path(),
     )?;
-    let drivetrain = fmu_path(a.drivetrain_fmu, &package::DRIVETRAIN)?;
-    let dir = a.out_dir.unwrap_or_else(|| {
-        package::default_fmu_path(&package::GEARMESH)
-            .parent()
-            .and_then(|p| p.parent())
-            .expect("target/fmu/X.fmu")
-            .join("system")
-    });
+    let drivetrain = fmu_path(a.drivetrain_fmu, &package::DRIVETRAIN, scratch.path())?;
+    let dir = a
+        .out_dir
+        .unwrap_or_else(|| PathBuf::from("target").join("system"));
     let fmus = FmuFiles {
         gearmesh: &gearmesh,
         drivetrain: &drivetrain,

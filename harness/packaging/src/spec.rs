@@ -1,0 +1,44 @@
+//! The FMUs this workspace builds.
+
+use model_description::VariableTable;
+
+/// An FMU of this workspace: its variable table, the cargo package of its cdylib, and the HTML
+/// that explains its physics and conventions.
+pub struct FmuSpec {
+    pub table: VariableTable,
+    pub cargo_package: &'static str,
+    pub lib_name: &'static str,
+    pub overview_html: &'static str,
+}
+
+impl FmuSpec {
+    /// The modelIdentifier, which is also the archive's stem (GearMesh → GearMesh.fmu).
+    pub fn identifier(&self) -> &'static str {
+        self.table.info.model_identifier
+    }
+}
+
+/// GearMesh.fmu.
+pub const GEARMESH: FmuSpec = FmuSpec {
+    table: model_description::gearmesh::TABLE,
+    cargo_package: "gearmesh-fmu",
+    lib_name: "gearmesh_fmu",
+    overview_html: include_str!("../../../fmu/doc/overview.html"),
+};
+
+/// Drivetrain.fmu: the motor, shafts and load that drive GearMesh.fmu in a multi-FMU system.
+pub const DRIVETRAIN: FmuSpec = FmuSpec {
+    table: model_description::drivetrain::TABLE,
+    cargo_package: "drivetrain-fmu",
+    lib_name: "drivetrain_fmu",
+    overview_html: include_str!("../../../fmu/drivetrain/doc/overview.html"),
+};
+
+/// Every FMU this workspace builds.
+pub const ALL: [&FmuSpec; 2] = [&GEARMESH, &DRIVETRAIN];
+
+/// The FMU spec whose model identifier is `name` (case-insensitive).
+pub fn by_name(name: &str) -> Option<&'static FmuSpec> {
+    ALL.into_iter()
+        .find(|s| s.identifier().eq_ignore_ascii_case(name))
+}
