@@ -5,8 +5,8 @@ pub mod case;
 pub mod cli;
 pub mod kv;
 pub mod master;
-pub mod modal;
 pub mod package;
+pub mod plan;
 pub mod plot;
 pub mod spectrum;
 pub mod standards;
@@ -36,6 +36,8 @@ pub enum Error {
     Case(#[from] case::CaseError),
     #[error("co-simulation: {0}")]
     Coupling(String),
+    #[error(transparent)]
+    Engine(#[from] cosim_engine::Error),
     #[error("{0}")]
     Usage(String),
     #[error("gear engineering: {0}")]

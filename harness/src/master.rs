@@ -1,33 +1,30 @@
-//! The co-simulation master: GearMesh.fmu (or any FMU with its variable names) stepped
-//! against the drivetrain at a fixed communication step.
-//!
-//! Coupling scheme (sequential, FMU first): at t_n the drivetrain gives the shaft torques τ1,
-//! τ2 and their rates from the motions at t_n; the FMU steps over [t_n, t_n + h] with the
-//! torques ramped by those rates (fmi2SetRealInputDerivatives, when the FMU can interpolate
-//! inputs); then the drivetrain integrates over the same interval with the pinion and gear
-//! motions interpolated linearly between the FMU's outputs at t_n and t_n + h. The scheme is
-//! stable while every shaft's coupling frequency ω_c satisfies ω_c·h ≤ [`MAX_COUPLING_PRODUCT`];
-//! [`Cosim::new`] refuses a step that is too long.
+//! Running a resolved case on the engine (`cosim-engine`): its plan, the system, and the
+//! single-pair view of a run (one [`Sample`] per communication step) that `gearkv run` writes.
 
-use fmi2_import::{Fmu, Instance};
-use gear_drivetrain::{Drivetrain, GearSide, State};
+use cosim_engine::observe::Recorder;
+use cosim_engine::{Plan, System};
+use fmi2_import::Fmu;
 
-use crate::case::{Resolved, Start};
+use crate::case::{LoadedCase, Resolved};
+use crate::plan::pair_plan;
 use crate::Error;
 
-/// Largest ω_c·h accepted for an explicit shaft coupling.
-pub const MAX_COUPLING_PRODUCT: f64 = 0.3;
-
-/// Value references of the variables the master uses, looked up by name.
-#[derive(Debug, Clone)]
-struct Vars {
-    tau: [u32; 2],
-    reals: Vec<u32>,
-    ints: Vec<u32>,
+/// The plan of the pair `resolved` with `fmu` as its mesh, at communication step `h` s.
+pub fn plan_for(fmu: &Fmu, resolved: &Resolved, h: f64) -> Plan {
+    pair_plan(
+        resolved,
+        h,
+        &fmu.model_description().co_simulation.model_identifier,
+    )
 }
 
-/// Outputs read each step, in this order.
-const REAL_OUTPUTS: [&str; 14] = [
+/// The running system of `plan` with `fmu` as every mesh.
+pub fn start(fmu: &Fmu, plan: Plan) -> Result<System, Error> {
+    Ok(System::new(plan, std::slice::from_ref(fmu))?)
+}
+
+/// The mesh outputs a [`Sample`] holds, in its field order after `t`.
+const SAMPLED: [&str; 15] = [
     "phi1",
     "w1",
     "phi2",
@@ -42,9 +39,10 @@ const REAL_OUTPUTS: [&str; 14] = [
     "time_separated",
     "time_back_contact",
     "mesh_stiffness",
+    "contact_state",
 ];
 
-/// One communication step's outputs.
+/// One communication point of a single-mesh run.
 #[derive(Debug, Clone, Copy, Default, serde::Serialize)]
 pub struct Sample {
     /// s (end of the step)
@@ -69,205 +67,84 @@ pub struct Sample {
     pub stiffness: f64,
     /// 1 drive, 0 separated, −1 back
     pub contact_state: i32,
-    /// Torques applied over the step, N·m (at its start).
+    /// Torques on the pinion and the gear at the point, N·m.
     pub tau1: f64,
     pub tau2: f64,
 }
 
-/// A running co-simulation.
-pub struct Cosim {
-    inst: Instance,
-    vars: Vars,
-    interpolate: bool,
-    pub drivetrain: Drivetrain,
-    pub state: State,
-    gear: GearSide,
-    accel: (f64, f64),
-    /// Current time, s.
-    pub t: f64,
-    /// Communication step, s.
-    pub h: f64,
-    buf: Vec<f64>,
+/// The output that feeds input `to` in `plan`.
+fn source_of<'a>(plan: &'a Plan, to: &str) -> Option<&'a str> {
+    plan.connections
+        .iter()
+        .find(|c| c.to == to)
+        .map(|c| c.from.as_str())
 }
 
-fn find(fmu: &Fmu, name: &str) -> Result<u32, Error> {
-    Ok(fmu.model_description().vr(name)?)
+/// Records a single mesh's [`Sample`]s.
+pub struct SampleRecorder {
+    rec: Recorder,
 }
 
-impl Cosim {
-    /// Instantiates the FMU, sets the case's parameters, and initializes the pair and the
-    /// drivetrain in the case's start condition.
-    pub fn new(fmu: &Fmu, resolved: &Resolved, h: f64, instance_name: &str) -> Result<Self, Error> {
-        let n = &resolved.nominal;
-        for (name, rate) in resolved.drivetrain.shaft_rates(n.j1_kg_m2, n.j2_kg_m2) {
-            if rate * h > MAX_COUPLING_PRODUCT {
-                return Err(Error::Coupling(format!(
-                    "simulation.communication_step_s = {h} s is too long for the {name} (coupling frequency {:.0} rad/s): the explicit coupling needs a step <= {:.3e} s",
-                    rate,
-                    MAX_COUPLING_PRODUCT / rate
-                )));
-            }
+impl SampleRecorder {
+    pub fn new(sys: &mut System, mesh: &str) -> Result<Self, Error> {
+        let mut paths: Vec<String> = SAMPLED.iter().map(|v| format!("{mesh}.{v}")).collect();
+        for input in ["tau1", "tau2"] {
+            let to = format!("{mesh}.{input}");
+            let from = source_of(&sys.plan, &to)
+                .ok_or_else(|| Error::Coupling(format!("{to} is not connected")))?
+                .to_string();
+            paths.push(from);
         }
-        let vars = Vars {
-            tau: [find(fmu, "tau1")?, find(fmu, "tau2")?],
-            reals: REAL_OUTPUTS
-                .iter()
-                .map(|v| find(fmu, v))
-                .collect::<Result<_, _>>()?,
-            ints: vec![find(fmu, "contact_state")?],
-        };
-        let interpolate = fmu.model_description().co_simulation.can_interpolate_inputs;
-        let mut inst = fmu.instantiate(instance_name, false)?;
-        inst.setup_experiment(None, 0.0, None)?;
-        inst.enter_initialization_mode()?;
-        let p = &resolved.params;
-        let (mut vr, mut val) = (Vec::new(), Vec::new());
-        for (name, v) in &p.reals {
-            vr.push(find(fmu, name)?);
-            val.push(*v);
-        }
-        inst.set_real(&vr, &val)?;
-        for (name, v) in &p.integers {
-            inst.set_integer(&[find(fmu, name)?], &[*v])?;
-        }
-        for (name, v) in &p.booleans {
-            inst.set_boolean(&[find(fmu, name)?], &[*v])?;
-        }
-        let ratio = f64::from(n.z2) / f64::from(n.z1);
-        let mut drivetrain = resolved.drivetrain;
-        let (state, w1, tau1, tau2) = match resolved.start {
-            Start::AtSpeed => {
-                let (mut s, _) = drivetrain.steady_start(
-                    n.w1_rad_s,
-                    ratio,
-                    n.pinion_torque_nm,
-                    n.gear_torque_nm,
-                );
-                let twist = s.motor_angle;
-                drivetrain.set_motor_angle(0.0, &mut s, twist);
-                (s, n.w1_rad_s, n.pinion_torque_nm, n.gear_torque_nm)
-            }
-            Start::Ramp => (State::default(), 0.0, 0.0, 0.0),
-        };
-        inst.set_real(
-            &[find(fmu, "phi1_start")?, find(fmu, "w1_start")?],
-            &[0.0, w1],
-        )?;
-        inst.set_boolean(&[find(fmu, "start_in_equilibrium")?], &[true])?;
-        inst.set_real(&vars.tau, &[tau1, tau2])?;
-        inst.exit_initialization_mode()?;
-        let mut cosim = Self {
-            inst,
-            vars,
-            interpolate,
-            drivetrain,
-            state,
-            gear: GearSide::default(),
-            accel: (0.0, 0.0),
-            t: 0.0,
-            h,
-            buf: vec![0.0; REAL_OUTPUTS.len()],
-        };
-        cosim.gear = cosim.read()?.0;
-        Ok(cosim)
+        Ok(Self {
+            rec: Recorder::new(sys, &paths)?,
+        })
     }
-
-    fn read(&mut self) -> Result<(GearSide, Sample), Error> {
-        self.inst.get_real(&self.vars.reals, &mut self.buf)?;
-        let mut state = [0];
-        self.inst.get_integer(&self.vars.ints, &mut state)?;
-        let b = &self.buf;
-        let g = GearSide {
-            phi1: b[0],
-            w1: b[1],
-            phi2: b[2],
-            w2: b[3],
-        };
-        let s = Sample {
-            t: self.t,
-            phi1: b[0],
-            w1: b[1],
-            phi2: b[2],
-            w2: b[3],
-            force: b[4],
-            force_max: b[5],
-            force_min: b[6],
-            force_mean: b[7],
-            dte: b[8],
-            dte_max: b[9],
-            dte_min: b[10],
-            separated_s: b[11],
-            back_contact_s: b[12],
-            stiffness: b[13],
-            contact_state: state[0],
-            tau1: 0.0,
-            tau2: 0.0,
-        };
-        Ok((g, s))
+    pub fn record(&mut self, sys: &System) {
+        self.rec.record(sys);
     }
-
-    /// One communication step.
-    pub fn step(&mut self) -> Result<Sample, Error> {
-        let (t, h) = (self.t, self.h);
-        let dt = self.drivetrain;
-        let (tau1, tau2) = dt.torques(t, &self.state, &self.gear);
-        self.inst.set_real(&self.vars.tau, &[tau1, tau2])?;
-        if self.interpolate {
-            let (r1, r2) = dt.torque_rates(t, &self.state, &self.gear, self.accel.0, self.accel.1);
-            self.inst
-                .set_real_input_derivatives(&self.vars.tau, &[1, 1], &[r1, r2])?;
-        }
-        self.inst.do_step(t, h, true)?;
-        self.t = t + h;
-        let (g1, mut sample) = self.read()?;
-        let g0 = self.gear;
-        let lerp = |a: f64, b: f64, tt: f64| a + (b - a) * (tt - t) / h;
-        dt.advance(
-            t,
-            h,
-            &mut self.state,
-            |tt| GearSide {
-                phi1: lerp(g0.phi1, g1.phi1, tt),
-                w1: lerp(g0.w1, g1.w1, tt),
-                phi2: lerp(g0.phi2, g1.phi2, tt),
-                w2: lerp(g0.w2, g1.w2, tt),
-            },
-            1,
-        );
-        self.accel = ((g1.w1 - g0.w1) / h, (g1.w2 - g0.w2) / h);
-        self.gear = g1;
-        sample.tau1 = tau1;
-        sample.tau2 = tau2;
-        Ok(sample)
-    }
-
-    /// Changes the drive's target pinion speed to `w1` (rad/s) with a STEP ramp over
-    /// `ramp_s` from now.
-    pub fn retarget(&mut self, w1: f64, ramp_s: f64) {
-        self.drivetrain.retarget(self.t, w1, ramp_s);
-    }
-
-    /// Terminates the FMU instance.
-    pub fn finish(mut self) -> Result<(), Error> {
-        self.inst.terminate()?;
-        Ok(())
+    pub fn samples(&self) -> Vec<Sample> {
+        self.rec
+            .rows
+            .iter()
+            .map(|r| Sample {
+                t: r[0],
+                phi1: r[1],
+                w1: r[2],
+                phi2: r[3],
+                w2: r[4],
+                force: r[5],
+                force_max: r[6],
+                force_min: r[7],
+                force_mean: r[8],
+                dte: r[9],
+                dte_max: r[10],
+                dte_min: r[11],
+                separated_s: r[12],
+                back_contact_s: r[13],
+                stiffness: r[14],
+                contact_state: r[15] as i32,
+                tau1: r[16],
+                tau2: r[17],
+            })
+            .collect()
     }
 }
 
-/// The samples of a run from 0 to `stop` s.
-pub fn simulate(
-    fmu: &fmi2_import::Fmu,
-    case: &crate::case::LoadedCase,
-    stop: f64,
-) -> Result<(Vec<Sample>, f64), Error> {
+/// The samples of a run of `case` from 0 to `stop` s (the first at t = 0 left out), and the
+/// communication step.
+pub fn simulate(fmu: &Fmu, case: &LoadedCase, stop: f64) -> Result<(Vec<Sample>, f64), Error> {
     let resolved = case.resolve()?;
     let h = case.case.simulation.communication_step_s;
-    let mut cosim = Cosim::new(fmu, &resolved, h, "gearkv-run")?;
+    let mut sys = start(fmu, plan_for(fmu, &resolved, h))?;
+    let mesh = sys.plan.meshes[0].component.clone();
+    let mut rec = SampleRecorder::new(&mut sys, &mesh)?;
     let steps = (stop / h).round().max(1.0) as usize;
-    let mut samples = Vec::with_capacity(steps);
     for _ in 0..steps {
-        samples.push(cosim.step()?);
+        sys.step()?;
+        rec.record(&sys);
     }
-    cosim.finish()?;
+    sys.finish()?;
+    let mut samples = rec.samples();
+    samples.remove(0);
     Ok((samples, h))
 }

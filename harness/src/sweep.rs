@@ -9,8 +9,11 @@ use indicatif::ProgressBar;
 use rayon::prelude::*;
 
 use crate::case::{DriveKind, LoadedCase};
-use crate::kv::{kv_at, measure, KvResult};
-use crate::master::Cosim;
+use cosim_engine::elements::{PiMotor, SpeedSource};
+use cosim_engine::observe::{run_to_steady, KvMeter};
+
+use crate::kv::{kv_at, steady_rule, KvResult};
+use crate::master::{plan_for, start};
 use crate::Error;
 
 /// The speeds of a sweep, r/min, ascending.
@@ -79,23 +82,42 @@ pub fn directed(
     }
     let first = case.resolve_at(speeds[0])?;
     let sim = &case.case.simulation;
-    let mut cosim = Cosim::new(fmu, &first, sim.communication_step_s, "gearkv-sweep")?;
+    let mut sys = start(fmu, plan_for(fmu, &first, sim.communication_step_s))?;
+    let motor = match sys.plan.components.first() {
+        Some(c) if c.name == "motor" => c.name.clone(),
+        _ => {
+            return Err(Error::Coupling(
+                "a directed sweep needs a motor component".into(),
+            ))
+        }
+    };
     let mut out = Vec::with_capacity(speeds.len());
     for (i, rpm) in speeds.iter().enumerate() {
         let nominal = first.nominal.at_speed(*rpm);
-        let mut settle = sim.clone();
+        let mut rule = steady_rule(sim);
         if i > 0 {
             let ramp_s = ramp_revolutions * 2.0 * std::f64::consts::PI / nominal.w1_rad_s;
-            cosim.retarget(nominal.w1_rad_s, ramp_s);
-            settle.min_time_s += ramp_s;
-            settle.max_time_s += ramp_s;
+            let m = sys
+                .component_mut(&motor)
+                .expect("the plan's motor")
+                .as_any_mut();
+            if let Some(s) = m.downcast_mut::<SpeedSource>() {
+                s.retarget(nominal.w1_rad_s, ramp_s);
+            } else if let Some(p) = m.downcast_mut::<PiMotor>() {
+                p.retarget(nominal.w1_rad_s, ramp_s);
+            }
+            rule.min_time_s += ramp_s;
+            rule.max_time_s += ramp_s;
         }
-        out.push(
-            measure(&mut cosim, &settle, &nominal, |_| {})
-                .map_err(|e| Error::Usage(format!("at {rpm} r/min: {e}")))?,
-        );
+        let mut mesh = sys.plan.meshes[0].clone();
+        mesh.w1_rad_s = nominal.w1_rad_s;
+        mesh.mesh_frequency_hz = nominal.mesh_frequency_hz;
+        let mut meters = [KvMeter::new(&mut sys, &mesh, &rule)?];
+        let r = run_to_steady(&mut sys, &mut meters, &rule, |_| {})
+            .map_err(|e| Error::Usage(format!("at {rpm} r/min: {e}")))?;
+        out.extend(r);
         bar.inc(1);
     }
-    cosim.finish()?;
+    sys.finish()?;
     Ok(out)
 }

@@ -42,13 +42,14 @@ fn pi_motor_with_speed_proportional_load() {
         r.kv,
         reference.kv
     );
-    // The linearised drivetrain has the motor's rigid-body mode at 0 Hz and the mesh mode.
-    let modes = gearkv::modal::natural_frequencies_hz(&resolved.nominal, &resolved.drivetrain);
-    assert_eq!(modes.len(), 4);
-    assert!(
-        modes[0].abs() < 1e-3 && (modes[3] - 9144.0).abs() < 20.0,
-        "{modes:?}"
-    );
+    // The linearised drivetrain: the PI motor's rigid-body mode (left out) and three elastic
+    // modes, the highest the mesh mode.
+    let plan = gearkv::master::plan_for(&fmu, &resolved, pi.case.simulation.communication_step_s);
+    let modes = cosim_engine::modal::LinearTrain::of(&plan)
+        .unwrap()
+        .natural_frequencies_hz();
+    assert_eq!(modes.len(), 3, "{modes:?}");
+    assert!((modes[2] - 9144.0).abs() < 20.0, "{modes:?}");
 }
 
 /// Kahraman & Singh: with contact loss the response is multivalued near resonance. Sweeping

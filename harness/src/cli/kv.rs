@@ -4,7 +4,6 @@ use clap::Args;
 
 use super::CaseArgs;
 use crate::kv::kv_at;
-use crate::modal::natural_frequencies_hz;
 use crate::Error;
 
 #[derive(Args)]
@@ -29,7 +28,8 @@ pub fn run(a: KvArgs) -> Result<(), Error> {
     }
     let fmu = a.case.fmu()?;
     let (r, resolved) = kv_at(&fmu, &case, rpm)?;
-    let modes = natural_frequencies_hz(&resolved.nominal, &resolved.drivetrain);
+    let plan = crate::master::plan_for(&fmu, &resolved, case.case.simulation.communication_step_s);
+    let modes = cosim_engine::modal::LinearTrain::of(&plan)?.natural_frequencies_hz();
     if a.json {
         let mut v = serde_json::to_value(&r).expect("serializable");
         v["case"] = resolved.name.clone().into();

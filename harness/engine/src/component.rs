@@ -1,0 +1,73 @@
+//! What the master sees of a component: named variables, inputs with rates, a step.
+
+use std::any::Any;
+
+/// The role of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Input,
+    Output,
+    Parameter,
+}
+
+/// The FMI base type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VarKind {
+    Real,
+    Integer,
+    Boolean,
+}
+
+/// A variable of a component.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Variable {
+    pub name: String,
+    pub causality: Causality,
+    pub kind: VarKind,
+    /// Index of the output whose value is this output's time derivative (φ → ω), used as its
+    /// rate when a later component extrapolates it.
+    pub derivative: Option<usize>,
+}
+
+impl Variable {
+    pub fn real(name: &str, causality: Causality) -> Self {
+        Self {
+            name: name.into(),
+            causality,
+            kind: VarKind::Real,
+            derivative: None,
+        }
+    }
+}
+
+/// A co-simulation component. Indices are positions in [`Component::variables`]. Every value is
+/// exchanged as f64 (Integer and Boolean outputs converted); parameters take a [`crate::Value`].
+///
+/// The master calls, per communication step of `h` s from `t`: `set_inputs` (each input's value
+/// at `t` and its rate, so that the component can ramp it over the step), `do_step(t, h)`, then
+/// `get_outputs` (values at `t + h`). An [`Component::is_algebraic`] component (no state: a
+/// shaft, a prescribed motion) is also read right after `set_inputs`, which gives its outputs
+/// at `t` from the inputs at `t`.
+pub trait Component: Send {
+    fn variables(&self) -> &[Variable];
+    /// Whether the component ramps its inputs by the rates it is given.
+    fn can_interpolate_inputs(&self) -> bool {
+        true
+    }
+    /// Outputs are functions of the inputs and time only.
+    fn is_algebraic(&self) -> bool {
+        false
+    }
+    /// Sets a parameter or an input's start value, before [`Component::initialize`].
+    fn set_start(&mut self, index: usize, value: crate::Value) -> Result<(), String>;
+    /// Ends initialization at `t0` s.
+    fn initialize(&mut self, t0: f64) -> Result<(), String>;
+    fn set_inputs(&mut self, index: &[usize], value: &[f64], rate: &[f64]) -> Result<(), String>;
+    fn get_outputs(&mut self, index: &[usize], out: &mut [f64]) -> Result<(), String>;
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String>;
+    fn terminate(&mut self) -> Result<(), String> {
+        Ok(())
+    }
+    /// For callers that know the concrete type (e.g. retargeting a motor during a sweep).
+    fn as_any_mut(&mut self) -> &mut dyn Any;
+}

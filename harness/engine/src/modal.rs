@@ -1,0 +1,155 @@
+//! The plan's torsional train linearised: inertias on the angle outputs, shaft stiffnesses
+//! between the angles that feed them, the mean mesh stiffness along each mesh's line of
+//! action. Gives the natural frequencies (nalgebra) and the explicit-coupling stability check.
+
+use std::collections::HashMap;
+
+use nalgebra::{DMatrix, SymmetricEigen};
+
+use crate::plan::{Kind, Plan, Value};
+use crate::Error;
+
+/// Largest ω_c·h accepted for a shaft coupled explicitly between two components, where ω_c is
+/// the shaft's natural angular frequency between its two end inertias.
+pub const MAX_COUPLING_PRODUCT: f64 = 0.3;
+
+/// The linearised train: one degree of freedom per angle output ("component.variable").
+#[derive(Debug, Clone)]
+pub struct LinearTrain {
+    pub dofs: Vec<String>,
+    /// kg·m² (infinite for a prescribed motion).
+    pub inertia_kg_m2: Vec<f64>,
+    /// N·m/rad
+    pub stiffness: DMatrix<f64>,
+    /// (shaft component, its ω_c in rad/s)
+    pub shaft_rates: Vec<(String, f64)>,
+}
+
+fn real(
+    start: &std::collections::BTreeMap<String, Value>,
+    name: &str,
+    component: &str,
+) -> Result<f64, Error> {
+    match start.get(name) {
+        Some(Value::Real(x)) => Ok(*x),
+        Some(Value::Integer(x)) => Ok(*x as f64),
+        _ => Err(Error::Plan(vec![format!(
+            "{component}.{name}: a GearMesh component needs this start value for the linearised train"
+        )])),
+    }
+}
+
+impl LinearTrain {
+    /// Builds the train of `plan`. FMU components with GearMesh's parameters contribute J1 at `phi1`, J2 at
+    /// `phi2` and k_mean along δ = rb1·φ1 − rb2·φ2, from their start values.
+    pub fn of(plan: &Plan) -> Result<Self, Error> {
+        let mut dofs: Vec<String> = Vec::new();
+        let mut inertia = Vec::new();
+        let mut at: HashMap<String, usize> = HashMap::new();
+        let mut add = |path: String, j: f64, dofs: &mut Vec<String>, inertia: &mut Vec<f64>| {
+            at.insert(path.clone(), dofs.len());
+            dofs.push(path);
+            inertia.push(j);
+        };
+        let mut meshes = Vec::new();
+        for c in &plan.components {
+            let p = |v: &str| format!("{}.{v}", c.name);
+            match &c.kind {
+                // A GearMesh (or any FMU with its parameters): two inertias and a mesh spring.
+                Kind::Fmu { .. } if c.start.contains_key("k_mean") => {
+                    let r = |n: &str| real(&c.start, n, &c.name);
+                    add(p("phi1"), r("J1")?, &mut dofs, &mut inertia);
+                    add(p("phi2"), r("J2")?, &mut dofs, &mut inertia);
+                    meshes.push((p("phi1"), p("phi2"), r("rb1")?, r("rb2")?, r("k_mean")?));
+                }
+                Kind::Fmu { .. } | Kind::Torque { .. } | Kind::Shaft { .. } => {}
+                Kind::SpeedSource { .. } => add(p("phi"), f64::INFINITY, &mut dofs, &mut inertia),
+                Kind::PiMotor { inertia_kg_m2, .. } | Kind::Inertia { inertia_kg_m2, .. } => {
+                    add(p("phi"), *inertia_kg_m2, &mut dofs, &mut inertia)
+                }
+            }
+        }
+        let n = dofs.len();
+        let mut k = DMatrix::<f64>::zeros(n, n);
+        let couple = |a: usize, b: usize, ca: f64, cb: f64, stiff: f64, k: &mut DMatrix<f64>| {
+            k[(a, a)] += stiff * ca * ca;
+            k[(b, b)] += stiff * cb * cb;
+            k[(a, b)] -= stiff * ca * cb;
+            k[(b, a)] -= stiff * ca * cb;
+        };
+        for (a, b, rb1, rb2, km) in meshes {
+            couple(at[&a], at[&b], rb1, rb2, km, &mut k);
+        }
+        let feeding = |to: String| -> Option<usize> {
+            let from = &plan.connections.iter().find(|c| c.to == to)?.from;
+            at.get(from).copied()
+        };
+        let mut shaft_rates = Vec::new();
+        for c in &plan.components {
+            if let Kind::Shaft { shaft } = &c.kind {
+                let ends = (
+                    feeding(format!("{}.phi_a", c.name)),
+                    feeding(format!("{}.phi_b", c.name)),
+                );
+                let (Some(a), Some(b)) = ends else {
+                    return Err(Error::Plan(vec![format!(
+                        "shaft {}: phi_a and phi_b must both be fed by angle outputs of inertias",
+                        c.name
+                    )]));
+                };
+                couple(a, b, 1.0, 1.0, shaft.stiffness_nm_per_rad, &mut k);
+                let rate =
+                    (shaft.stiffness_nm_per_rad * (1.0 / inertia[a] + 1.0 / inertia[b])).sqrt();
+                shaft_rates.push((c.name.clone(), rate));
+            }
+        }
+        Ok(Self {
+            dofs,
+            inertia_kg_m2: inertia,
+            stiffness: k,
+            shaft_rates,
+        })
+    }
+
+    /// Natural frequencies of the free (undamped) train with prescribed motions held, Hz,
+    /// ascending; rigid-body modes (0 Hz) left out.
+    pub fn natural_frequencies_hz(&self) -> Vec<f64> {
+        let free: Vec<usize> = (0..self.dofs.len())
+            .filter(|&i| self.inertia_kg_m2[i].is_finite())
+            .collect();
+        let m = free.len();
+        if m == 0 {
+            return Vec::new();
+        }
+        let a = DMatrix::from_fn(m, m, |i, j| {
+            let (p, q) = (free[i], free[j]);
+            self.stiffness[(p, q)] / (self.inertia_kg_m2[p] * self.inertia_kg_m2[q]).sqrt()
+        });
+        let eig = SymmetricEigen::new(a);
+        let largest = eig.eigenvalues.iter().cloned().fold(0.0, f64::max);
+        let mut f: Vec<f64> = eig
+            .eigenvalues
+            .iter()
+            .filter(|&&l| l > 1e-9 * largest)
+            .map(|&l| l.sqrt() / (2.0 * std::f64::consts::PI))
+            .collect();
+        f.sort_by(f64::total_cmp);
+        f
+    }
+}
+
+/// Refuses a plan whose step is too long for an explicit shaft coupling (ω_c·h >
+/// [`MAX_COUPLING_PRODUCT`]), naming the shaft and the largest step allowed.
+pub fn check_coupling(plan: &Plan) -> Result<(), Error> {
+    let train = LinearTrain::of(plan)?;
+    for (name, rate) in &train.shaft_rates {
+        if rate * plan.step_s > MAX_COUPLING_PRODUCT {
+            return Err(Error::Coupling(format!(
+                "the communication step {} s is too long for shaft {name} (coupling frequency {rate:.0} rad/s): the explicit coupling needs a step <= {:.3e} s",
+                plan.step_s,
+                MAX_COUPLING_PRODUCT / rate
+            )));
+        }
+    }
+    Ok(())
+}

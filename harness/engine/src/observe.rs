@@ -1,0 +1,339 @@
+//! Observers of a running system: a recorder of chosen outputs, and a Kv meter per mesh with
+//! steady-state detection.
+//!
+//! Kv = maximum mesh force / static mesh force over a steady window of whole pinion
+//! revolutions (the multibody-gearbox seed takes the maximum over one input-shaft
+//! revolution). The mesh's per-step `mesh_force_max`/`mesh_force_min` give the peaks between
+//! communication points. A window is a whole number of hunting-tooth periods
+//! ([`window_revolutions`]), so that both runouts and every tooth pair repeat in each window.
+//! Steady when two consecutive windows agree in peak, minimum and mean force (relative to the
+//! static force) and in pinion speed within the tolerance.
+
+use serde::Serialize;
+
+use crate::plan::MeshMeterPlan;
+use crate::system::{Handle, System};
+use crate::Error;
+
+/// Records outputs at every communication point.
+#[derive(Debug, Clone)]
+pub struct Recorder {
+    pub names: Vec<String>,
+    handles: Vec<Handle>,
+    /// Per row: time (s), then the values in the order of `names`.
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl Recorder {
+    /// A recorder of `paths` ("component.variable") of `sys`; records the current point.
+    pub fn new(sys: &mut System, paths: &[String]) -> Result<Self, Error> {
+        let handles = sys.handles(paths)?;
+        let mut r = Self {
+            names: paths.to_vec(),
+            handles,
+            rows: Vec::new(),
+        };
+        r.record(sys);
+        Ok(r)
+    }
+    pub fn record(&mut self, sys: &System) {
+        let mut row = Vec::with_capacity(self.handles.len() + 1);
+        row.push(sys.time());
+        row.extend(self.handles.iter().map(|&h| sys.value(h)));
+        self.rows.push(row);
+    }
+}
+
+/// Statistics of one window.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Window {
+    /// s
+    pub start_s: f64,
+    pub end_s: f64,
+    /// N
+    pub max_force_n: f64,
+    pub min_force_n: f64,
+    pub mean_force_n: f64,
+    /// m
+    pub dte_max_m: f64,
+    pub dte_min_m: f64,
+    /// Fraction of the window out of drive-flank contact (separated or on the back flank).
+    pub contact_loss_fraction: f64,
+    /// Fraction of the window on the back flank.
+    pub back_contact_fraction: f64,
+    /// Mean pinion speed, rad/s.
+    pub mean_w1_rad_s: f64,
+}
+
+/// The Kv of one mesh at one operating point.
+#[derive(Debug, Clone, Serialize)]
+pub struct KvResult {
+    /// The mesh component.
+    pub mesh: String,
+    pub kv: f64,
+    pub speed_rpm: f64,
+    pub static_force_n: f64,
+    pub max_force_n: f64,
+    pub min_force_n: f64,
+    pub mean_force_n: f64,
+    pub contact_loss_fraction: f64,
+    pub back_contact_fraction: f64,
+    /// Half the peak-to-peak dynamic transmission error, m.
+    pub dte_amplitude_m: f64,
+    pub mesh_frequency_hz: f64,
+    pub natural_frequency_hz: f64,
+    pub speed_ratio_n: f64,
+    /// Whether consecutive windows agreed within the tolerance.
+    pub steady: bool,
+    /// Time at which the reported window starts, s.
+    pub window_start_s: f64,
+    /// s
+    pub window_s: f64,
+    /// Simulated time, s.
+    pub simulated_s: f64,
+}
+
+/// The pinion revolutions after which the same pinion tooth meets the same gear tooth again
+/// (the hunting-tooth period), z2/gcd(z1, z2).
+pub fn hunting_revolutions(z1: u32, z2: u32) -> u32 {
+    let gcd = |mut a: u32, mut b: u32| {
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    };
+    z2 / gcd(z1, z2).max(1)
+}
+
+/// At least `requested` pinion revolutions, rounded up to whole hunting-tooth periods.
+pub fn window_revolutions(requested: u32, z1: u32, z2: u32) -> u32 {
+    let period = hunting_revolutions(z1, z2).max(1);
+    requested.div_ceil(period).max(1) * period
+}
+
+/// When a run is steady, and how long it may take.
+#[derive(Debug, Clone, Copy)]
+pub struct SteadyRule {
+    /// No steady-state check before this time after the start, s.
+    pub min_time_s: f64,
+    /// Give up after this time, s.
+    pub max_time_s: f64,
+    /// Requested window length, pinion revolutions (rounded up to hunting-tooth periods).
+    pub window_revolutions: u32,
+    /// Relative agreement of consecutive windows.
+    pub tolerance: f64,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Acc {
+    start: f64,
+    n: usize,
+    max: f64,
+    min: f64,
+    force_sum: f64,
+    dte_max: f64,
+    dte_min: f64,
+    out: f64,
+    back: f64,
+    w_sum: f64,
+}
+
+impl Acc {
+    fn new(start: f64) -> Self {
+        Self {
+            start,
+            n: 0,
+            max: f64::NEG_INFINITY,
+            min: f64::INFINITY,
+            force_sum: 0.0,
+            dte_max: f64::NEG_INFINITY,
+            dte_min: f64::INFINITY,
+            out: 0.0,
+            back: 0.0,
+            w_sum: 0.0,
+        }
+    }
+    fn finish(&self, end: f64) -> Window {
+        let span = end - self.start;
+        let n = self.n.max(1) as f64;
+        Window {
+            start_s: self.start,
+            end_s: end,
+            max_force_n: self.max,
+            min_force_n: self.min,
+            mean_force_n: self.force_sum / n,
+            dte_max_m: self.dte_max,
+            dte_min_m: self.dte_min,
+            contact_loss_fraction: self.out / span,
+            back_contact_fraction: self.back / span,
+            mean_w1_rad_s: self.w_sum / n,
+        }
+    }
+}
+
+/// The outputs of a GearMesh component that a Kv meter reads.
+pub const METERED: [&str; 8] = [
+    "mesh_force_max",
+    "mesh_force_min",
+    "mesh_force_mean",
+    "dte_max",
+    "dte_min",
+    "time_separated",
+    "time_back_contact",
+    "w1",
+];
+
+/// The Kv meter of one mesh.
+#[derive(Debug, Clone)]
+pub struct KvMeter {
+    pub mesh: MeshMeterPlan,
+    handles: Vec<Handle>,
+    steps_per_window: usize,
+    acc: Acc,
+    last: Option<Window>,
+    current: Option<Window>,
+    steady: bool,
+    tolerance: f64,
+}
+
+impl KvMeter {
+    /// A meter of `mesh` in `sys`, with windows per `rule`.
+    pub fn new(sys: &mut System, mesh: &MeshMeterPlan, rule: &SteadyRule) -> Result<Self, Error> {
+        let paths: Vec<String> = METERED
+            .iter()
+            .map(|v| format!("{}.{v}", mesh.component))
+            .collect();
+        let handles = sys.handles(&paths)?;
+        let revolution = 2.0 * std::f64::consts::PI / mesh.w1_rad_s.abs();
+        let revs = window_revolutions(rule.window_revolutions, mesh.z1, mesh.z2);
+        let steps_per_window = ((f64::from(revs) * revolution) / sys.step_size())
+            .round()
+            .max(1.0) as usize;
+        Ok(Self {
+            mesh: mesh.clone(),
+            handles,
+            steps_per_window,
+            acc: Acc::new(sys.time()),
+            last: None,
+            current: None,
+            steady: false,
+            tolerance: rule.tolerance,
+        })
+    }
+
+    /// Starts a fresh window now (after a transient).
+    pub fn restart(&mut self, t: f64) {
+        self.acc = Acc::new(t);
+        self.last = None;
+        self.current = None;
+        self.steady = false;
+    }
+
+    /// Takes the current communication point into the window.
+    pub fn observe(&mut self, sys: &System) {
+        let v: Vec<f64> = self.handles.iter().map(|&h| sys.value(h)).collect();
+        let a = &mut self.acc;
+        a.n += 1;
+        a.max = a.max.max(v[0]);
+        a.min = a.min.min(v[1]);
+        a.force_sum += v[2];
+        a.dte_max = a.dte_max.max(v[3]);
+        a.dte_min = a.dte_min.min(v[4]);
+        a.out += v[5] + v[6];
+        a.back += v[6];
+        a.w_sum += v[7];
+        if a.n >= self.steps_per_window {
+            let w = a.finish(sys.time());
+            self.last = self.current.replace(w);
+            self.steady = self.agrees();
+            self.acc = Acc::new(sys.time());
+        }
+    }
+
+    fn agrees(&self) -> bool {
+        let (Some(a), Some(b)) = (&self.last, &self.current) else {
+            return false;
+        };
+        let (f0, tol, w0) = (
+            self.mesh.static_force_n.abs(),
+            self.tolerance,
+            self.mesh.w1_rad_s,
+        );
+        (b.mean_w1_rad_s - w0).abs() <= tol * w0.abs()
+            && (a.max_force_n - b.max_force_n).abs() <= tol * f0
+            && (a.min_force_n - b.min_force_n).abs() <= tol * f0
+            && (a.mean_force_n - b.mean_force_n).abs() <= tol * f0
+            && (a.mean_w1_rad_s - b.mean_w1_rad_s).abs() <= tol * a.mean_w1_rad_s.abs().max(1e-9)
+    }
+
+    /// Whether the last two windows agreed.
+    pub fn is_steady(&self) -> bool {
+        self.steady
+    }
+
+    /// The result of the last complete window, if any.
+    pub fn result(&self, simulated_s: f64) -> Option<KvResult> {
+        let w = self.current?;
+        let m = &self.mesh;
+        let f0 = m.static_force_n;
+        let rpm = m.w1_rad_s * 60.0 / (2.0 * std::f64::consts::PI);
+        Some(KvResult {
+            mesh: m.component.clone(),
+            kv: w.max_force_n / f0,
+            speed_rpm: rpm,
+            static_force_n: f0,
+            max_force_n: w.max_force_n,
+            min_force_n: w.min_force_n,
+            mean_force_n: w.mean_force_n,
+            contact_loss_fraction: w.contact_loss_fraction,
+            back_contact_fraction: w.back_contact_fraction,
+            dte_amplitude_m: 0.5 * (w.dte_max_m - w.dte_min_m),
+            mesh_frequency_hz: m.mesh_frequency_hz,
+            natural_frequency_hz: m.natural_frequency_hz,
+            speed_ratio_n: m.mesh_frequency_hz / m.natural_frequency_hz,
+            steady: self.steady,
+            window_start_s: w.start_s,
+            window_s: w.end_s - w.start_s,
+            simulated_s,
+        })
+    }
+
+    /// The last complete window.
+    pub fn window(&self) -> Option<Window> {
+        self.current
+    }
+}
+
+/// Steps `sys` until every meter is steady (or `rule.max_time_s` after the current time) and
+/// returns each meter's Kv, in order. `on_step` sees every communication point.
+pub fn run_to_steady(
+    sys: &mut System,
+    meters: &mut [KvMeter],
+    rule: &SteadyRule,
+    mut on_step: impl FnMut(&System),
+) -> Result<Vec<KvResult>, Error> {
+    let t0 = sys.time();
+    while sys.time() < t0 + rule.min_time_s - 0.5 * sys.step_size() {
+        sys.step()?;
+        on_step(sys);
+    }
+    for m in meters.iter_mut() {
+        m.restart(sys.time());
+    }
+    loop {
+        sys.step()?;
+        on_step(sys);
+        for m in meters.iter_mut() {
+            m.observe(sys);
+        }
+        let all_steady = meters.iter().all(KvMeter::is_steady);
+        let have_all = meters.iter().all(|m| m.window().is_some());
+        if (all_steady || sys.time() - t0 >= rule.max_time_s) && have_all {
+            let simulated = sys.time() - t0;
+            return Ok(meters
+                .iter()
+                .map(|m| m.result(simulated).expect("a window"))
+                .collect());
+        }
+    }
+}

@@ -1,0 +1,245 @@
+//! A system as data: components, their start values, connections by name, the step, and the
+//! meshes whose Kv is metered. Serializable (JSON, TOML), so that every consumer runs the same
+//! plan.
+
+use std::collections::{BTreeMap, HashSet};
+
+use gear_drivetrain::{LoadTorque, Shaft, StepRamp};
+use serde::{Deserialize, Serialize};
+
+use crate::component::{Causality, Component, VarKind};
+
+/// A start value.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Value {
+    Boolean(bool),
+    Integer(i64),
+    Real(f64),
+}
+
+/// What a component is.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Kind {
+    /// An imported FMU, by model identifier (e.g. "GearMesh"); its parameters are start values.
+    Fmu {
+        model: String,
+        /// Outputs whose time derivative is another output, e.g. `[["phi1", "w1"]]`.
+        #[serde(default)]
+        rates: Vec<(String, String)>,
+    },
+    /// Prescribed motor speed (rad/s) with an angle offset (rad).
+    SpeedSource {
+        speed: StepRamp,
+        #[serde(default)]
+        angle_offset_rad: f64,
+    },
+    /// PI speed-controlled motor; `start` = [angle rad, speed rad/s, integral rad].
+    PiMotor {
+        speed: StepRamp,
+        inertia_kg_m2: f64,
+        kp_nm_s_per_rad: f64,
+        ki_nm_per_rad: f64,
+        torque_limit_nm: f64,
+        start: [f64; 3],
+    },
+    /// A torsional spring-damper between two angles.
+    Shaft { shaft: Shaft },
+    /// A rigid inertia with its own load torque; `start` = [angle rad, speed rad/s].
+    Inertia {
+        inertia_kg_m2: f64,
+        load: LoadTorque,
+        start: [f64; 2],
+    },
+    /// A torque from a law of time and speed.
+    Torque { law: LoadTorque },
+}
+
+/// One component of the plan.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ComponentPlan {
+    pub name: String,
+    pub kind: Kind,
+    /// Parameters and input start values by variable name (FMU components).
+    #[serde(default)]
+    pub start: BTreeMap<String, Value>,
+}
+
+/// `from` (an output, "component.variable") feeds `to` (an input).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Connection {
+    pub from: String,
+    pub to: String,
+}
+
+impl Connection {
+    pub fn new(from: impl Into<String>, to: impl Into<String>) -> Self {
+        Self {
+            from: from.into(),
+            to: to.into(),
+        }
+    }
+}
+
+/// A mesh component whose Kv is metered, with its nominal operating point.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MeshMeterPlan {
+    /// The GearMesh component.
+    pub component: String,
+    pub z1: u32,
+    pub z2: u32,
+    /// Nominal pinion speed, rad/s.
+    pub w1_rad_s: f64,
+    /// Static mesh force T/rb along the line of action, N.
+    pub static_force_n: f64,
+    /// Mesh frequency, Hz.
+    pub mesh_frequency_hz: f64,
+    /// Mesh natural frequency √(k_mean/m_e)/2π, Hz.
+    pub natural_frequency_hz: f64,
+}
+
+/// A complete system.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Plan {
+    pub name: String,
+    /// Communication step, s.
+    pub step_s: f64,
+    /// Components in stepping order.
+    pub components: Vec<ComponentPlan>,
+    pub connections: Vec<Connection>,
+    #[serde(default)]
+    pub meshes: Vec<MeshMeterPlan>,
+}
+
+/// `"component.variable"` split at the first dot.
+pub fn split(path: &str) -> Option<(&str, &str)> {
+    path.split_once('.')
+        .filter(|(c, v)| !c.is_empty() && !v.is_empty())
+}
+
+impl Plan {
+    /// The component named `name`.
+    pub fn component(&self, name: &str) -> Option<&ComponentPlan> {
+        self.components.iter().find(|c| c.name == name)
+    }
+
+    /// Checks the plan against its instantiated components (same order) and returns every
+    /// problem: unknown components or variables, wrong causality or type, inputs fed twice,
+    /// inputs neither connected nor given a start value, bad start values.
+    pub fn check(&self, comps: &[Box<dyn Component>]) -> Vec<String> {
+        let mut errors = Vec::new();
+        let mut names = HashSet::new();
+        for c in &self.components {
+            if !names.insert(c.name.as_str()) {
+                errors.push(format!("component {:?} is declared twice", c.name));
+            }
+        }
+        if !(self.step_s.is_finite() && self.step_s > 0.0) {
+            errors.push(format!(
+                "step_s = {}: must be a finite number > 0 (s)",
+                self.step_s
+            ));
+        }
+        let index = |name: &str| self.components.iter().position(|c| c.name == name);
+        let mut fed: HashSet<(usize, usize)> = HashSet::new();
+        let endpoint = |path: &str, want: Causality, errors: &mut Vec<String>| {
+            let Some((c, v)) = split(path) else {
+                errors.push(format!("{path:?} is not of the form component.variable"));
+                return None;
+            };
+            let Some(ci) = index(c) else {
+                errors.push(format!(
+                    "{path}: no component {c:?} (components: {})",
+                    self.names()
+                ));
+                return None;
+            };
+            let vars = comps[ci].variables();
+            let Some(vi) = vars.iter().position(|x| x.name == v) else {
+                errors.push(format!(
+                    "{path}: component {c} has no variable {v:?} ({}s: {})",
+                    if want == Causality::Input {
+                        "input"
+                    } else {
+                        "output"
+                    },
+                    vars.iter()
+                        .filter(|x| x.causality == want)
+                        .map(|x| x.name.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ));
+                return None;
+            };
+            if vars[vi].causality != want {
+                errors.push(format!(
+                    "{path} is an {:?}, not an {want:?}",
+                    vars[vi].causality
+                ));
+                return None;
+            }
+            if vars[vi].kind != VarKind::Real && want == Causality::Input {
+                errors.push(format!(
+                    "{path} is {:?}: only Real inputs can be connected",
+                    vars[vi].kind
+                ));
+                return None;
+            }
+            Some((ci, vi))
+        };
+        for conn in &self.connections {
+            endpoint(&conn.from, Causality::Output, &mut errors);
+            if let Some(to) = endpoint(&conn.to, Causality::Input, &mut errors) {
+                if !fed.insert(to) {
+                    errors.push(format!("{} is fed by more than one connection", conn.to));
+                }
+            }
+        }
+        for (ci, (c, comp)) in self.components.iter().zip(comps).enumerate() {
+            let vars = comp.variables();
+            for name in c.start.keys() {
+                match vars.iter().find(|v| &v.name == name) {
+                    None => errors.push(format!(
+                        "{}.{name}: no such variable for a start value",
+                        c.name
+                    )),
+                    Some(v) if v.causality == Causality::Output => errors.push(format!(
+                        "{}.{name} is an output: it cannot take a start value",
+                        c.name
+                    )),
+                    _ => {}
+                }
+            }
+            for (vi, v) in vars.iter().enumerate() {
+                if v.causality == Causality::Input
+                    && !fed.contains(&(ci, vi))
+                    && !c.start.contains_key(&v.name)
+                {
+                    errors.push(format!(
+                        "{}.{} is an input with no connection and no start value",
+                        c.name, v.name
+                    ));
+                }
+            }
+        }
+        for m in &self.meshes {
+            if index(&m.component).is_none() {
+                errors.push(format!("meshes: no component {:?} to meter", m.component));
+            }
+        }
+        errors
+    }
+
+    fn names(&self) -> String {
+        self.components
+            .iter()
+            .map(|c| c.name.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}

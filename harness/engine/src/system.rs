@@ -1,0 +1,379 @@
+//! The master algorithm.
+//!
+//! Components step one after another in plan order over each communication step [t, t + h].
+//! Each input gets a value at t and a rate: from a component that has already stepped, the
+//! value at t and the secant to its value at t + h (Gauss–Seidel); from one that has not, its
+//! value at t and, as rate, the output declared as its derivative (φ → ω) or else the backward
+//! difference over the last step. A receiver that can interpolate inputs ramps them by those
+//! rates (FMI's `fmi2SetRealInputDerivatives`). Algebraic components (shafts, prescribed
+//! motions) are read right after their inputs are set, so that their outputs at t come from
+//! the actual inputs at t.
+
+use std::collections::HashMap;
+
+use fmi2_import::Fmu;
+
+use crate::component::{Causality, Component};
+use crate::elements::{Inertia, PiMotor, ShaftElement, SpeedSource, TorqueSource};
+use crate::fmu::FmuComponent;
+use crate::plan::{split, Kind, Plan};
+use crate::Error;
+
+/// A variable read every step, for observers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Handle {
+    comp: usize,
+    pos: usize,
+}
+
+#[derive(Debug, Clone)]
+struct Link {
+    src: usize,
+    src_pos: usize,
+    rate_pos: Option<usize>,
+}
+
+/// Per component: which outputs are read, their values now and one step ago, its input links.
+#[derive(Debug, Default)]
+struct Slot {
+    read: Vec<usize>,
+    at: HashMap<usize, usize>,
+    cur: Vec<f64>,
+    prev: Vec<f64>,
+    links: Vec<Link>,
+    in_idx: Vec<usize>,
+    in_val: Vec<f64>,
+    in_rate: Vec<f64>,
+    algebraic: bool,
+}
+
+impl Slot {
+    fn read_pos(&mut self, var: usize) -> usize {
+        *self.at.entry(var).or_insert_with(|| {
+            self.read.push(var);
+            self.cur.push(0.0);
+            self.prev.push(0.0);
+            self.read.len() - 1
+        })
+    }
+}
+
+/// A running system.
+pub struct System {
+    pub plan: Plan,
+    comps: Vec<Box<dyn Component>>,
+    slots: Vec<Slot>,
+    /// Current time, s.
+    t: f64,
+    h: f64,
+    stepped: bool,
+}
+
+/// The FMU of `model` among `fmus` (by model identifier).
+fn fmu_for<'a>(fmus: &'a [Fmu], model: &str) -> Option<&'a Fmu> {
+    fmus.iter()
+        .find(|f| f.model_description().co_simulation.model_identifier == model)
+}
+
+fn instantiate(plan: &Plan, fmus: &[Fmu], t0: f64) -> Result<Vec<Box<dyn Component>>, Error> {
+    plan.components
+        .iter()
+        .map(|c| -> Result<Box<dyn Component>, Error> {
+            Ok(match &c.kind {
+                Kind::Fmu { model, rates } => {
+                    let fmu = fmu_for(fmus, model).ok_or_else(|| Error::MissingFmu {
+                        component: c.name.clone(),
+                        model: model.clone(),
+                        supplied: fmus
+                            .iter()
+                            .map(|f| f.model_description().co_simulation.model_identifier.clone())
+                            .collect::<Vec<_>>()
+                            .join(", "),
+                    })?;
+                    Box::new(
+                        FmuComponent::new(fmu, &c.name, t0, rates).map_err(|source| {
+                            Error::Fmi {
+                                component: c.name.clone(),
+                                source,
+                            }
+                        })?,
+                    )
+                }
+                Kind::SpeedSource {
+                    speed,
+                    angle_offset_rad,
+                } => Box::new(SpeedSource::new(*speed, *angle_offset_rad)),
+                Kind::PiMotor {
+                    speed,
+                    inertia_kg_m2,
+                    kp_nm_s_per_rad,
+                    ki_nm_per_rad,
+                    torque_limit_nm,
+                    start,
+                } => Box::new(PiMotor::new(
+                    *speed,
+                    *inertia_kg_m2,
+                    *kp_nm_s_per_rad,
+                    *ki_nm_per_rad,
+                    *torque_limit_nm,
+                    *start,
+                )),
+                Kind::Shaft { shaft } => Box::new(ShaftElement::new(*shaft)),
+                Kind::Inertia {
+                    inertia_kg_m2,
+                    load,
+                    start,
+                } => Box::new(Inertia::new(*inertia_kg_m2, *load, *start)),
+                Kind::Torque { law } => Box::new(TorqueSource::new(*law)),
+            })
+        })
+        .collect()
+}
+
+impl System {
+    /// Instantiates and initializes `plan` at t = 0 with the FMUs in `fmus` (matched to the
+    /// plan's components by model identifier). Every problem of the plan is reported at once.
+    pub fn new(plan: Plan, fmus: &[Fmu]) -> Result<Self, Error> {
+        let t0 = 0.0;
+        let mut comps = instantiate(&plan, fmus, t0)?;
+        let errors = plan.check(&comps);
+        if !errors.is_empty() {
+            return Err(Error::Plan(errors));
+        }
+        crate::modal::check_coupling(&plan)?;
+        let index = |name: &str| plan.components.iter().position(|c| c.name == name);
+        let mut slots: Vec<Slot> = comps
+            .iter()
+            .map(|c| Slot {
+                algebraic: c.is_algebraic(),
+                ..Slot::default()
+            })
+            .collect();
+        for conn in &plan.connections {
+            let (sc, sv) = split(&conn.from).expect("checked");
+            let (dc, dv) = split(&conn.to).expect("checked");
+            let (si, di) = (index(sc).expect("checked"), index(dc).expect("checked"));
+            let src_var = comps[si]
+                .variables()
+                .iter()
+                .position(|v| v.name == sv)
+                .expect("checked");
+            let dst_var = comps[di]
+                .variables()
+                .iter()
+                .position(|v| v.name == dv)
+                .expect("checked");
+            let derivative = comps[si].variables()[src_var].derivative;
+            let src_pos = slots[si].read_pos(src_var);
+            let rate_pos = derivative.map(|d| slots[si].read_pos(d));
+            let slot = &mut slots[di];
+            slot.links.push(Link {
+                src: si,
+                src_pos,
+                rate_pos,
+            });
+            slot.in_idx.push(dst_var);
+        }
+        for s in &mut slots {
+            let n = s.in_idx.len();
+            s.in_val = vec![0.0; n];
+            s.in_rate = vec![0.0; n];
+        }
+        for (ci, c) in plan.components.iter().enumerate() {
+            let vars = comps[ci].variables().to_vec();
+            for (name, value) in &c.start {
+                let vi = vars.iter().position(|v| &v.name == name).expect("checked");
+                comps[ci]
+                    .set_start(vi, *value)
+                    .map_err(|m| Error::Component {
+                        component: c.name.clone(),
+                        message: format!("{name}: {m}"),
+                    })?;
+            }
+        }
+        let step_s = plan.step_s;
+        let mut sys = Self {
+            plan,
+            comps,
+            slots,
+            t: t0,
+            h: step_s,
+            stepped: false,
+        };
+        // Stateful components start from their own start values; algebraic ones then follow
+        // from those, in plan order.
+        for pass_algebraic in [false, true] {
+            for ci in 0..sys.comps.len() {
+                if sys.slots[ci].algebraic != pass_algebraic {
+                    continue;
+                }
+                if pass_algebraic {
+                    sys.gather_inputs(ci, None);
+                    sys.push_inputs(ci)?;
+                }
+                sys.comps[ci]
+                    .initialize(t0)
+                    .map_err(|message| Error::Component {
+                        component: sys.plan.components[ci].name.clone(),
+                        message,
+                    })?;
+                sys.read(ci)?;
+            }
+        }
+        for s in &mut sys.slots {
+            s.prev.clone_from(&s.cur);
+        }
+        Ok(sys)
+    }
+
+    /// Current time, s.
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+
+    /// The communication step, s.
+    pub fn step_size(&self) -> f64 {
+        self.h
+    }
+
+    /// A handle to output `path` ("component.variable"), read every step from now on.
+    pub fn handle(&mut self, path: &str) -> Result<Handle, Error> {
+        let bad = |m: String| Error::Plan(vec![m]);
+        let (c, v) = split(path)
+            .ok_or_else(|| bad(format!("{path:?} is not of the form component.variable")))?;
+        let ci = self
+            .plan
+            .components
+            .iter()
+            .position(|x| x.name == c)
+            .ok_or_else(|| bad(format!("{path}: no component {c:?}")))?;
+        let vi = self.comps[ci]
+            .variables()
+            .iter()
+            .position(|x| x.name == v && x.causality == Causality::Output)
+            .ok_or_else(|| bad(format!("{path}: component {c} has no output {v:?}")))?;
+        let known = self.slots[ci].at.contains_key(&vi);
+        let pos = self.slots[ci].read_pos(vi);
+        if !known {
+            let mut one = [0.0];
+            self.comps[ci]
+                .get_outputs(&[vi], &mut one)
+                .map_err(|m| Error::Component {
+                    component: c.to_string(),
+                    message: m,
+                })?;
+            self.slots[ci].cur[pos] = one[0];
+            self.slots[ci].prev[pos] = one[0];
+        }
+        Ok(Handle { comp: ci, pos })
+    }
+
+    /// Handles of several outputs.
+    pub fn handles(&mut self, paths: &[String]) -> Result<Vec<Handle>, Error> {
+        paths.iter().map(|p| self.handle(p)).collect()
+    }
+
+    /// The value of `h` at the current time.
+    pub fn value(&self, h: Handle) -> f64 {
+        self.slots[h.comp].cur[h.pos]
+    }
+
+    /// The component named `name`, for type-specific calls.
+    pub fn component_mut(&mut self, name: &str) -> Option<&mut dyn Component> {
+        let i = self.plan.components.iter().position(|c| c.name == name)?;
+        Some(self.comps[i].as_mut())
+    }
+
+    /// Input values and rates of component `ci` for the step from the current time; `stepped`
+    /// is how many components have already stepped in this round (None at initialization).
+    fn gather_inputs(&mut self, ci: usize, stepped: Option<usize>) {
+        let h = self.h;
+        let have_prev = self.stepped;
+        let n = self.slots[ci].links.len();
+        for k in 0..n {
+            let link = self.slots[ci].links[k].clone();
+            let src = &self.slots[link.src];
+            let (v, r) = match stepped {
+                None => (src.cur[link.src_pos], 0.0),
+                Some(done) if link.src < done => {
+                    let v0 = src.prev[link.src_pos];
+                    (v0, (src.cur[link.src_pos] - v0) / h)
+                }
+                Some(_) => {
+                    let v = src.cur[link.src_pos];
+                    let r = match link.rate_pos {
+                        Some(rp) => src.cur[rp],
+                        None if have_prev => (v - src.prev[link.src_pos]) / h,
+                        None => 0.0,
+                    };
+                    (v, r)
+                }
+            };
+            let slot = &mut self.slots[ci];
+            slot.in_val[k] = v;
+            slot.in_rate[k] = r;
+        }
+    }
+
+    fn push_inputs(&mut self, ci: usize) -> Result<(), Error> {
+        if self.slots[ci].in_idx.is_empty() {
+            return Ok(());
+        }
+        let s = &self.slots[ci];
+        self.comps[ci]
+            .set_inputs(&s.in_idx, &s.in_val, &s.in_rate)
+            .map_err(|message| Error::Component {
+                component: self.plan.components[ci].name.clone(),
+                message,
+            })
+    }
+
+    fn read(&mut self, ci: usize) -> Result<(), Error> {
+        let s = &mut self.slots[ci];
+        if s.read.is_empty() {
+            return Ok(());
+        }
+        self.comps[ci]
+            .get_outputs(&s.read, &mut s.cur)
+            .map_err(|message| Error::Component {
+                component: self.plan.components[ci].name.clone(),
+                message,
+            })
+    }
+
+    /// One communication step.
+    pub fn step(&mut self) -> Result<(), Error> {
+        let (t, h) = (self.t, self.h);
+        for ci in 0..self.comps.len() {
+            self.gather_inputs(ci, Some(ci));
+            self.push_inputs(ci)?;
+            if self.slots[ci].algebraic {
+                // Outputs at t from the actual inputs at t.
+                self.read(ci)?;
+            }
+            let s = &mut self.slots[ci];
+            s.prev.clone_from(&s.cur);
+            self.comps[ci]
+                .do_step(t, h)
+                .map_err(|message| Error::Component {
+                    component: self.plan.components[ci].name.clone(),
+                    message,
+                })?;
+            self.read(ci)?;
+        }
+        self.t = t + h;
+        self.stepped = true;
+        Ok(())
+    }
+
+    /// Terminates every component.
+    pub fn finish(mut self) -> Result<(), Error> {
+        for (ci, c) in self.comps.iter_mut().enumerate() {
+            c.terminate().map_err(|message| Error::Component {
+                component: self.plan.components[ci].name.clone(),
+                message,
+            })?;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,309 @@
+//! A resolved case as one system plan for the engine (`cosim-engine`): the drive, the input
+//! shaft, one GearMesh component per stage with the shafts between stages, the output shaft
+//! and the load. The same plan is what gearkv's master runs and what `gearkv params --json`
+//! prints; the start conditions (meshes in static equilibrium, shafts pre-twisted by the
+//! torque they carry) exist only here.
+
+use std::collections::BTreeMap;
+
+use cosim_engine::{ComponentPlan, Connection, Kind, MeshMeterPlan, Plan, Value};
+use gear_drivetrain::{Drive, Drivetrain, Load, LoadTorque, Shaft};
+
+use crate::case::{Resolved, Start};
+
+/// The name of stage `i`'s mesh component (of `n`): "mesh" for a single pair, else "mesh1"….
+pub fn mesh_name(i: usize, n: usize) -> String {
+    if n == 1 {
+        "mesh".into()
+    } else {
+        format!("mesh{}", i + 1)
+    }
+}
+
+/// A chain of stages: the drive on the first pinion, `shafts[i]` from stage i's gear to stage
+/// i+1's pinion, the drivetrain's output side on the last gear (its load torque is at the last
+/// gear's speed).
+pub struct Chain<'a> {
+    pub name: &'a str,
+    pub stages: &'a [Resolved],
+    pub shafts: &'a [Shaft],
+    pub drivetrain: &'a Drivetrain,
+    pub start: Start,
+    /// Communication step, s.
+    pub step_s: f64,
+    /// Model identifier of the GearMesh FMU that the mesh components instantiate.
+    pub fmu_model: &'a str,
+}
+
+fn connect(c: &mut Vec<Connection>, from: &str, to: &str) {
+    c.push(Connection::new(from, to));
+}
+
+/// Connects the angle and speed outputs `a` (side a) and `b` (side b) to shaft `s`.
+fn shaft_ends(c: &mut Vec<Connection>, s: &str, a: (&str, &str), b: (&str, &str)) {
+    connect(c, a.0, &format!("{s}.phi_a"));
+    connect(c, a.1, &format!("{s}.w_a"));
+    connect(c, b.0, &format!("{s}.phi_b"));
+    connect(c, b.1, &format!("{s}.w_b"));
+}
+
+/// The plan of `chain`.
+pub fn chain_plan(chain: &Chain) -> Plan {
+    let n = chain.stages.len();
+    assert!(
+        n >= 1 && chain.shafts.len() + 1 == n,
+        "one shaft between consecutive stages"
+    );
+    let at_speed = chain.start == Start::AtSpeed;
+    let meshes: Vec<String> = (0..n).map(|i| mesh_name(i, n)).collect();
+    let m = |i: usize, v: &str| format!("{}.{v}", meshes[i]);
+    let mut components = Vec::new();
+    let mut conns = Vec::new();
+    let dt = chain.drivetrain;
+    let first = &chain.stages[0].nominal;
+    let last = &chain.stages[n - 1].nominal;
+    // Static torques and start angles along the chain (angles at t = 0 of each pinion; the
+    // gears follow rigidly, the mesh deflections are left to the meshes' own equilibrium start).
+    let mut phi1 = vec![0.0; n];
+    for i in 1..n {
+        let s = &chain.stages[i - 1].nominal;
+        let gear_angle = phi1[i - 1] * s.rb1_m / s.rb2_m;
+        let twist = if at_speed {
+            chain.stages[i].nominal.pinion_torque_nm / chain.shafts[i - 1].stiffness_nm_per_rad
+        } else {
+            0.0
+        };
+        phi1[i] = gear_angle - twist;
+    }
+    let last_gear_angle = phi1[n - 1] * last.rb1_m / last.rb2_m;
+
+    // Drive.
+    let w1 = if at_speed { first.w1_rad_s } else { 0.0 };
+    match dt.drive {
+        Drive::SpeedSource {
+            speed,
+            angle_offset_rad,
+        } => {
+            let twist = match (at_speed, dt.input_shaft) {
+                (true, Some(s)) => first.pinion_torque_nm / s.stiffness_nm_per_rad,
+                _ => 0.0,
+            };
+            components.push(ComponentPlan {
+                name: "motor".into(),
+                kind: Kind::SpeedSource {
+                    speed,
+                    angle_offset_rad: angle_offset_rad + twist,
+                },
+                start: BTreeMap::new(),
+            });
+        }
+        Drive::PiMotor {
+            speed,
+            inertia_kg_m2,
+            kp_nm_s_per_rad,
+            ki_nm_per_rad,
+            torque_limit_nm,
+        } => {
+            let twist = match (at_speed, dt.input_shaft) {
+                (true, Some(s)) => first.pinion_torque_nm / s.stiffness_nm_per_rad,
+                _ => 0.0,
+            };
+            let integral = if at_speed && ki_nm_per_rad > 0.0 {
+                first.pinion_torque_nm / ki_nm_per_rad
+            } else {
+                0.0
+            };
+            components.push(ComponentPlan {
+                name: "motor".into(),
+                kind: Kind::PiMotor {
+                    speed,
+                    inertia_kg_m2,
+                    kp_nm_s_per_rad,
+                    ki_nm_per_rad,
+                    torque_limit_nm,
+                    start: [twist, w1, integral],
+                },
+                start: BTreeMap::new(),
+            });
+        }
+        Drive::ConstantTorque {
+            pinion_torque_nm, ..
+        } => components.push(ComponentPlan {
+            name: "drive".into(),
+            kind: Kind::Torque {
+                law: LoadTorque::Constant {
+                    torque_nm: pinion_torque_nm,
+                },
+            },
+            start: BTreeMap::new(),
+        }),
+    }
+    let shaft = |name: &str, shaft: Shaft| ComponentPlan {
+        name: name.into(),
+        kind: Kind::Shaft { shaft },
+        start: BTreeMap::new(),
+    };
+    match (&dt.drive, dt.input_shaft) {
+        (Drive::ConstantTorque { .. }, _) | (_, None) => {
+            connect(&mut conns, &m(0, "w1"), "drive.w");
+            connect(&mut conns, "drive.tau", &m(0, "tau1"));
+        }
+        (drive, Some(s)) => {
+            components.push(shaft("input_shaft", s));
+            shaft_ends(
+                &mut conns,
+                "input_shaft",
+                ("motor.phi", "motor.w"),
+                (&m(0, "phi1"), &m(0, "w1")),
+            );
+            connect(&mut conns, "input_shaft.tau", &m(0, "tau1"));
+            if matches!(drive, Drive::PiMotor { .. }) {
+                connect(&mut conns, "input_shaft.tau", "motor.tau");
+            }
+        }
+    }
+    // Shafts between stages.
+    for (i, s) in chain.shafts.iter().enumerate() {
+        let name = format!("shaft{}", i + 1);
+        components.push(shaft(&name, *s));
+        shaft_ends(
+            &mut conns,
+            &name,
+            (&m(i, "phi2"), &m(i, "w2")),
+            (&m(i + 1, "phi1"), &m(i + 1, "w1")),
+        );
+        connect(&mut conns, &format!("{name}.tau"), &m(i, "tau2"));
+        connect(&mut conns, &format!("{name}.tau"), &m(i + 1, "tau1"));
+    }
+    // Output side.
+    let w_out = if at_speed {
+        last.w1_rad_s * f64::from(last.z1) / f64::from(last.z2)
+    } else {
+        0.0
+    };
+    let mut load_inertia = None;
+    match (&dt.drive, dt.output_shaft, dt.load) {
+        (Drive::ConstantTorque { .. }, ..) => {
+            components.push(ComponentPlan {
+                name: "load".into(),
+                kind: Kind::Torque {
+                    law: LoadTorque::Constant {
+                        torque_nm: last.gear_torque_nm,
+                    },
+                },
+                start: BTreeMap::new(),
+            });
+            connect(&mut conns, &m(n - 1, "w2"), "load.w");
+            connect(&mut conns, "load.tau", &m(n - 1, "tau2"));
+        }
+        (
+            _,
+            Some(s),
+            Some(Load {
+                inertia_kg_m2,
+                torque,
+            }),
+        ) => {
+            components.push(shaft("output_shaft", s));
+            shaft_ends(
+                &mut conns,
+                "output_shaft",
+                (&m(n - 1, "phi2"), &m(n - 1, "w2")),
+                ("load.phi", "load.w"),
+            );
+            connect(&mut conns, "output_shaft.tau", &m(n - 1, "tau2"));
+            connect(&mut conns, "output_shaft.tau", "load.tau");
+            let twist = if at_speed {
+                last.gear_torque_nm / s.stiffness_nm_per_rad
+            } else {
+                0.0
+            };
+            load_inertia = Some(ComponentPlan {
+                name: "load".into(),
+                kind: Kind::Inertia {
+                    inertia_kg_m2,
+                    load: torque,
+                    start: [last_gear_angle - twist, w_out],
+                },
+                start: BTreeMap::new(),
+            });
+        }
+        (_, None, load) => {
+            let law = load.map_or(LoadTorque::Constant { torque_nm: 0.0 }, |l| l.torque);
+            components.push(ComponentPlan {
+                name: "load".into(),
+                kind: Kind::Torque { law },
+                start: BTreeMap::new(),
+            });
+            connect(&mut conns, &m(n - 1, "w2"), "load.w");
+            connect(&mut conns, "load.tau", &m(n - 1, "tau2"));
+        }
+        (_, Some(_), None) => unreachable!("validated: an output shaft has a load"),
+    }
+    // The meshes, then the load inertia (it integrates with the gear's motion of the step).
+    let mut meters = Vec::new();
+    for (i, stage) in chain.stages.iter().enumerate() {
+        let nm = &stage.nominal;
+        let mut start = BTreeMap::new();
+        for (k, v) in &stage.params.reals {
+            start.insert(k.clone(), Value::Real(*v));
+        }
+        for (k, v) in &stage.params.integers {
+            start.insert(k.clone(), Value::Integer(i64::from(*v)));
+        }
+        for (k, v) in &stage.params.booleans {
+            start.insert(k.clone(), Value::Boolean(*v));
+        }
+        let (t1, t2) = if at_speed {
+            (nm.pinion_torque_nm, nm.gear_torque_nm)
+        } else {
+            (0.0, 0.0)
+        };
+        start.insert("phi1_start".into(), Value::Real(phi1[i]));
+        start.insert(
+            "w1_start".into(),
+            Value::Real(if at_speed { nm.w1_rad_s } else { 0.0 }),
+        );
+        start.insert("start_in_equilibrium".into(), Value::Boolean(true));
+        start.insert("tau1".into(), Value::Real(t1));
+        start.insert("tau2".into(), Value::Real(t2));
+        components.push(ComponentPlan {
+            name: meshes[i].clone(),
+            kind: Kind::Fmu {
+                model: chain.fmu_model.into(),
+                rates: vec![("phi1".into(), "w1".into()), ("phi2".into(), "w2".into())],
+            },
+            start,
+        });
+        meters.push(MeshMeterPlan {
+            component: meshes[i].clone(),
+            z1: nm.z1,
+            z2: nm.z2,
+            w1_rad_s: nm.w1_rad_s,
+            static_force_n: nm.static_force_n,
+            mesh_frequency_hz: nm.mesh_frequency_hz,
+            natural_frequency_hz: nm.natural_frequency_hz,
+        });
+    }
+    components.extend(load_inertia);
+    Plan {
+        name: chain.name.into(),
+        step_s: chain.step_s,
+        components,
+        connections: conns,
+        meshes: meters,
+    }
+}
+
+/// The plan of a single pair (`resolved`) with its drivetrain.
+pub fn pair_plan(resolved: &Resolved, step_s: f64, fmu_model: &str) -> Plan {
+    chain_plan(&Chain {
+        name: &resolved.name,
+        stages: std::slice::from_ref(resolved),
+        shafts: &[],
+        drivetrain: &resolved.drivetrain,
+        start: resolved.start,
+        step_s,
+        fmu_model,
+    })
+}
