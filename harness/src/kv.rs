@@ -6,7 +6,7 @@ use cosim_engine::observe::{run_to_steady, KvMeter, SteadyRule};
 use cosim_engine::{Plan, System};
 
 use crate::case::{LoadedCase, Resolved, Simulation};
-use crate::master::{plan_for, start};
+use crate::master::{case_plan, start};
 use crate::Error;
 
 /// The steady-state rule of a case's `[simulation]`.
@@ -41,17 +41,27 @@ pub fn kv_of_plan(
     Ok(r)
 }
 
-/// Kv of `case` (a single pair) at `rpm` with `fmu`.
+/// Kv of every mesh of `case` (a pair or a train) at stage 1's pinion speed `rpm`, with the
+/// plan that was run.
+pub fn kv_case(
+    fmu: &fmi2_import::Fmu,
+    case: &LoadedCase,
+    rpm: f64,
+) -> Result<(Vec<KvResult>, Plan), Error> {
+    let (plan, _) = case_plan(fmu, case, rpm)?;
+    let r = kv_of_plan(fmu, plan.clone(), &case.case.simulation)?;
+    Ok((r, plan))
+}
+
+/// Kv of `case`'s first mesh at `rpm` with `fmu`, and stage 1 resolved.
 pub fn kv_at(
     fmu: &fmi2_import::Fmu,
     case: &LoadedCase,
     rpm: f64,
 ) -> Result<(KvResult, Resolved), Error> {
-    let resolved = case.resolve_at(rpm)?;
-    let sim = &case.case.simulation;
-    let plan = plan_for(fmu, &resolved, sim.communication_step_s);
-    let r = kv_of_plan(fmu, plan, sim)?.remove(0);
-    Ok((r, resolved))
+    let (plan, train) = case_plan(fmu, case, rpm)?;
+    let r = kv_of_plan(fmu, plan, &case.case.simulation)?.remove(0);
+    Ok((r, train.stages.into_iter().next().expect("stage 1")))
 }
 
 #[cfg(test)]

@@ -18,6 +18,22 @@ pub fn plan_for(fmu: &Fmu, resolved: &Resolved, h: f64) -> Plan {
     )
 }
 
+/// The plan of `case` (a pair or a train) at stage 1's pinion speed `rpm`, with `fmu` as
+/// every mesh, and the resolved train.
+pub fn case_plan(
+    fmu: &Fmu,
+    case: &LoadedCase,
+    rpm: f64,
+) -> Result<(Plan, crate::case::Train), Error> {
+    let train = case.resolve_train_at(rpm)?;
+    let plan = crate::plan::train_plan(
+        &train,
+        case.case.simulation.communication_step_s,
+        &fmu.model_description().co_simulation.model_identifier,
+    );
+    Ok((plan, train))
+}
+
 /// The running system of `plan` with `fmu` as every mesh.
 pub fn start(fmu: &Fmu, plan: Plan) -> Result<System, Error> {
     Ok(System::new(plan, std::slice::from_ref(fmu))?)
@@ -133,9 +149,9 @@ impl SampleRecorder {
 /// The samples of a run of `case` from 0 to `stop` s (the first at t = 0 left out), and the
 /// communication step.
 pub fn simulate(fmu: &Fmu, case: &LoadedCase, stop: f64) -> Result<(Vec<Sample>, f64), Error> {
-    let resolved = case.resolve()?;
     let h = case.case.simulation.communication_step_s;
-    let mut sys = start(fmu, plan_for(fmu, &resolved, h))?;
+    let (plan, _) = case_plan(fmu, case, case.case.operating.pinion_speed_rpm)?;
+    let mut sys = start(fmu, plan)?;
     let mesh = sys.plan.meshes[0].component.clone();
     let mut rec = SampleRecorder::new(&mut sys, &mesh)?;
     let steps = (stop / h).round().max(1.0) as usize;

@@ -295,6 +295,19 @@ pub fn chain_plan(chain: &Chain) -> Plan {
     }
 }
 
+/// The plan of a train.
+pub fn train_plan(train: &crate::case::Train, step_s: f64, fmu_model: &str) -> Plan {
+    chain_plan(&Chain {
+        name: &train.name,
+        stages: &train.stages,
+        shafts: &train.shafts,
+        drivetrain: &train.drivetrain,
+        start: train.start,
+        step_s,
+        fmu_model,
+    })
+}
+
 /// The plan of a single pair (`resolved`) with its drivetrain.
 pub fn pair_plan(resolved: &Resolved, step_s: f64, fmu_model: &str) -> Plan {
     chain_plan(&Chain {

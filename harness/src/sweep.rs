@@ -13,7 +13,7 @@ use cosim_engine::elements::{PiMotor, SpeedSource};
 use cosim_engine::observe::{run_to_steady, KvMeter};
 
 use crate::kv::{kv_at, steady_rule, KvResult};
-use crate::master::{plan_for, start};
+use crate::master::{case_plan, start};
 use crate::Error;
 
 /// The speeds of a sweep, r/min, ascending.
@@ -80,9 +80,10 @@ pub fn directed(
             "--ramp-revolutions {ramp_revolutions}: must be > 0"
         )));
     }
-    let first = case.resolve_at(speeds[0])?;
     let sim = &case.case.simulation;
-    let mut sys = start(fmu, plan_for(fmu, &first, sim.communication_step_s))?;
+    let (plan, train) = case_plan(fmu, case, speeds[0])?;
+    let first = &train.stages[0];
+    let mut sys = start(fmu, plan)?;
     let motor = match sys.plan.components.first() {
         Some(c) if c.name == "motor" => c.name.clone(),
         _ => {

@@ -4,9 +4,11 @@
 mod locate;
 mod resolve;
 mod schema;
+mod train;
 
 pub use resolve::{design_relief, FmuParams, Nominal, Resolved};
 pub use schema::*;
+pub use train::Train;
 
 use std::path::{Path, PathBuf};
 

@@ -22,6 +22,25 @@ pub struct Case {
     pub drivetrain: DrivetrainSpec,
     pub operating: Operating,
     pub simulation: Simulation,
+    /// Further stages of a gear train after this case's own pair (stage 1), in power-flow
+    /// order; the drivetrain's output side and load act on the last stage's gear.
+    #[serde(default)]
+    pub stage: Vec<StageSpec>,
+}
+
+/// A further stage of a gear train.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StageSpec {
+    /// A pair case file (relative to this case file's folder) whose `[pair]`, `[material]`,
+    /// `[stiffness]`, `[te]`, `[mesh]` and `[inertia]` describe the stage; its drivetrain,
+    /// operating point and simulation are not used (the train's are).
+    pub case: std::path::PathBuf,
+    /// Overrides of that file, as `--set` takes them (`"mesh.damping_ratio=0.05"`).
+    #[serde(default)]
+    pub set: Vec<String>,
+    /// The shaft from the previous stage's gear to this stage's pinion.
+    pub shaft: Shaft,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -319,6 +338,16 @@ fn non_negative(key: &str, v: f64) -> Result<(), Invalid> {
 impl Case {
     /// Range checks beyond the schema; the error names the dotted key.
     pub fn validate(&self) -> Result<(), Invalid> {
+        for (k, st) in self.stage.iter().enumerate() {
+            positive(
+                &format!("stage[{k}].shaft.stiffness_nm_per_rad"),
+                st.shaft.stiffness_nm_per_rad,
+            )?;
+            non_negative(
+                &format!("stage[{k}].shaft.damping_nm_s_per_rad"),
+                st.shaft.damping_nm_s_per_rad,
+            )?;
+        }
         let m = &self.material;
         positive("material.youngs_modulus_mpa", m.youngs_modulus_mpa)?;
         require(

@@ -3,7 +3,6 @@
 use clap::Args;
 
 use super::CaseArgs;
-use crate::kv::kv_at;
 use crate::Error;
 
 #[derive(Args)]
@@ -27,58 +26,72 @@ pub fn run(a: KvArgs) -> Result<(), Error> {
         )));
     }
     let fmu = a.case.fmu()?;
-    let (r, resolved) = kv_at(&fmu, &case, rpm)?;
-    let plan = crate::master::plan_for(&fmu, &resolved, case.case.simulation.communication_step_s);
+    let (results, plan) = crate::kv::kv_case(&fmu, &case, rpm)?;
     let modes = cosim_engine::modal::LinearTrain::of(&plan)?.natural_frequencies_hz();
     if a.json {
-        let mut v = serde_json::to_value(&r).expect("serializable");
-        v["case"] = resolved.name.clone().into();
-        v["natural_frequencies_hz"] = modes.into();
+        let mut v = if results.len() == 1 {
+            serde_json::to_value(&results[0]).expect("serializable")
+        } else {
+            serde_json::json!({ "meshes": results })
+        };
+        v["case"] = plan.name.clone().into();
+        v["natural_frequencies_hz"] = modes.clone().into();
         println!(
             "{}",
             serde_json::to_string_pretty(&v).expect("serializable")
         );
     } else {
-        println!("case                      {}", resolved.name);
-        println!(
-            "pinion speed              {:.1} r/min   (N = fm/fe = {:.3})",
-            r.speed_rpm, r.speed_ratio_n
-        );
-        println!("mesh frequency fm         {:.1} Hz", r.mesh_frequency_hz);
-        println!("mesh natural frequency fe {:.1} Hz", r.natural_frequency_hz);
-        println!("static mesh force         {:.2} N", r.static_force_n);
-        println!(
-            "max / min mesh force      {:.2} N / {:.2} N   (mean {:.2} N)",
-            r.max_force_n, r.min_force_n, r.mean_force_n
-        );
-        println!("Kv                        {:.4}", r.kv);
-        println!(
-            "out of contact            {:.3} % of the time ({:.3} % on the back flank)",
-            100.0 * r.contact_loss_fraction,
-            100.0 * r.back_contact_fraction
-        );
-        println!(
-            "DTE amplitude             {:.3} µm",
-            r.dte_amplitude_m * 1e6
-        );
-        println!(
-            "steady state              {} (window {:.4} s from t = {:.4} s, {:.4} s simulated)",
-            if r.steady { "yes" } else { "NOT REACHED" },
-            r.window_s,
-            r.window_start_s,
-            r.simulated_s
-        );
+        println!("case                      {}", plan.name);
+        for r in &results {
+            if results.len() > 1 {
+                println!("-- {}", r.mesh);
+            }
+            print_result(r);
+        }
         let shown: Vec<String> = modes.iter().map(|f| format!("{f:.1}")).collect();
         println!(
             "natural frequencies       {} Hz (linearised drivetrain, mean mesh stiffness)",
             shown.join(", ")
         );
     }
-    if !r.steady {
-        return Err(Error::Usage(format!(
-            "no steady state within simulation.max_time_s = {} s: the last window's Kv {:.4} is not reliable (raise max_time_s, or the response is not periodic)",
-            case.case.simulation.max_time_s, r.kv
-        )));
+    for r in &results {
+        if !r.steady {
+            return Err(Error::Usage(format!(
+                "{}: no steady state within simulation.max_time_s = {} s: the last window's Kv {:.4} is not reliable (raise max_time_s, or the response is not periodic)",
+                r.mesh, case.case.simulation.max_time_s, r.kv
+            )));
+        }
     }
     Ok(())
+}
+
+fn print_result(r: &crate::kv::KvResult) {
+    println!(
+        "pinion speed              {:.1} r/min   (N = fm/fe = {:.3})",
+        r.speed_rpm, r.speed_ratio_n
+    );
+    println!("mesh frequency fm         {:.1} Hz", r.mesh_frequency_hz);
+    println!("mesh natural frequency fe {:.1} Hz", r.natural_frequency_hz);
+    println!("static mesh force         {:.2} N", r.static_force_n);
+    println!(
+        "max / min mesh force      {:.2} N / {:.2} N   (mean {:.2} N)",
+        r.max_force_n, r.min_force_n, r.mean_force_n
+    );
+    println!("Kv                        {:.4}", r.kv);
+    println!(
+        "out of contact            {:.3} % of the time ({:.3} % on the back flank)",
+        100.0 * r.contact_loss_fraction,
+        100.0 * r.back_contact_fraction
+    );
+    println!(
+        "DTE amplitude             {:.3} µm",
+        r.dte_amplitude_m * 1e6
+    );
+    println!(
+        "steady state              {} (window {:.4} s from t = {:.4} s, {:.4} s simulated)",
+        if r.steady { "yes" } else { "NOT REACHED" },
+        r.window_s,
+        r.window_start_s,
+        r.simulated_s
+    );
 }
