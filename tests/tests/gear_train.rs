@@ -7,6 +7,7 @@ use cosim_engine::{Kind, Value};
 use gearkv::case;
 use gearkv::master::{case_plan, start};
 use gearkv::spectrum::amplitude_spectrum;
+use gearmesh_tests::reference::{check, figure};
 use gearmesh_tests::{case_path, open_gearmesh};
 
 /// Base radius m·z·cos α / 2, m (module in mm).
@@ -45,6 +46,16 @@ fn each_mesh_carries_its_static_force_and_has_a_kv() {
         );
         assert!(r.kv > 1.0 && r.kv < 3.0, "{}: Kv {}", r.mesh, r.kv);
     }
+    check(
+        "two_stage_demo",
+        "gearkv kv on harness/cases/two_stage_demo.toml (3000 r/min, 100 N·m)",
+        &[
+            figure("mesh1_kv", results[0].kv, "1", 2e-4),
+            figure("mesh1_mean_force_n", results[0].mean_force_n, "N", 1e-4),
+            figure("mesh2_kv", results[1].kv, "1", 2e-4),
+            figure("mesh2_mean_force_n", results[1].mean_force_n, "N", 1e-4),
+        ],
+    );
 }
 
 /// With light damping (a tenth of the shafts', mesh ζ = 0.005), constant mesh stiffness and

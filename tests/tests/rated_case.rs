@@ -4,6 +4,7 @@
 use gearkv::case;
 use gearkv::kv::kv_at;
 use gearmesh_tests::open_gearmesh;
+use gearmesh_tests::reference::{check, figure};
 
 /// The seed's Kv lies between our two bounding excitations of the same pair: ideal involute
 /// teeth with the designed tip relief (stiffness excitation only, as in the seed's ADAMS
@@ -38,6 +39,31 @@ fn rated_kv_brackets_the_seed_value() {
     assert_eq!(
         grade5.contact_loss_fraction, 0.0,
         "no contact loss at the rated point"
+    );
+    let (plan, _) = gearkv::master::case_plan(&fmu, &rated, 54_600.0).unwrap();
+    let modes = cosim_engine::modal::LinearTrain::of(&plan)
+        .unwrap()
+        .natural_frequencies_hz();
+    assert_eq!(modes.len(), 3);
+    let r = &grade5;
+    check(
+        "rated",
+        "gearkv kv on the built-in rated case (aviation pair No.3, 54,600 r/min, 9 N·m)",
+        &[
+            figure("kv", r.kv, "1", 2e-4),
+            figure("kv_ideal_teeth", ideal.kv, "1", 2e-4),
+            figure("static_force_n", r.static_force_n, "N", 1e-9),
+            figure("max_force_n", r.max_force_n, "N", 2e-4),
+            figure("min_force_n", r.min_force_n, "N", 2e-4),
+            figure("mean_force_n", r.mean_force_n, "N", 2e-4),
+            figure("dte_amplitude_m", r.dte_amplitude_m, "m", 1e-3),
+            figure("mesh_frequency_hz", r.mesh_frequency_hz, "Hz", 1e-9),
+            figure("natural_frequency_hz", r.natural_frequency_hz, "Hz", 1e-6),
+            figure("speed_ratio_n", r.speed_ratio_n, "1", 1e-6),
+            figure("mode1_hz", modes[0], "Hz", 1e-6),
+            figure("mode2_hz", modes[1], "Hz", 1e-6),
+            figure("mode3_hz", modes[2], "Hz", 1e-6),
+        ],
     );
 }
 
@@ -92,5 +118,27 @@ fn kv_over_speed_peaks_near_resonance_and_levels_off_supercritical() {
     assert!(
         supercritical.iter().all(|k| (k - mean).abs() < 0.05 * mean),
         "supercritical Kv {supercritical:?}"
+    );
+    let fold = |f: fn(f64, f64) -> f64, init| supercritical.iter().copied().fold(init, f);
+    check(
+        "rated_sweep",
+        "Kv of the rated case at N = 0.6 … 2.6 (15 points, each started at its speed)",
+        &[
+            figure("peak_kv", peak.kv, "1", 1e-3),
+            figure("peak_n", ratios[i_peak], "1", 1e-9),
+            figure(
+                "peak_contact_loss_fraction",
+                peak.contact_loss_fraction,
+                "1",
+                5e-3,
+            ),
+            figure(
+                "supercritical_kv_min",
+                fold(f64::min, f64::INFINITY),
+                "1",
+                2e-4,
+            ),
+            figure("supercritical_kv_max", fold(f64::max, 0.0), "1", 2e-4),
+        ],
     );
 }

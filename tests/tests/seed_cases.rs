@@ -3,6 +3,7 @@
 use gearkv::case;
 use gearkv::master::simulate;
 use gearkv::spectrum::{amplitude_spectrum, peak_between};
+use gearmesh_tests::reference::{check, figure};
 use gearmesh_tests::{case_path, open_gearmesh};
 
 /// ADAMS run-up of the 30/70 pair (seed 001): STEP to 2450 deg/s and 450 N·m over 0.3 s.
@@ -50,6 +51,16 @@ fn adams_30_70_run_up_reaches_the_kinematic_speed_and_the_static_mean_force() {
         "mesh line at {} Hz",
         peak.frequency_hz
     );
+    check(
+        "adams_30_70_runup",
+        "gearkv run on harness/cases/adams_30_70_runup.toml, 0.8 s, means over t > 0.35 s",
+        &[
+            figure("gear_speed_deg_s", w2.to_degrees(), "deg/s", 1e-5),
+            figure("mean_force_n", force, "N", 1e-4),
+            figure("static_force_n", nominal.static_force_n, "N", 1e-9),
+            figure("mesh_line_hz", peak.frequency_hz, "Hz", 1e-6),
+        ],
+    );
     for k in [2.0, 3.0] {
         let harmonic =
             peak_between(&lines, k * fm - 3.0 * resolution, k * fm + 3.0 * resolution).unwrap();
@@ -93,5 +104,13 @@ fn multibody_55_75_mean_force_and_mesh_line() {
         (peak.frequency_hz - 733.33).abs() <= resolution,
         "mesh line at {} Hz",
         peak.frequency_hz
+    );
+    check(
+        "multibody_55_75",
+        "gearkv run on harness/cases/multibody_55_75.toml, 0.6 s, means over t > 0.2 s",
+        &[
+            figure("mean_force_n", force, "N", 1e-4),
+            figure("mesh_line_hz", peak.frequency_hz, "Hz", 1e-6),
+        ],
     );
 }
