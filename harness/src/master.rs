@@ -25,13 +25,11 @@ pub fn case_plan(
     case: &LoadedCase,
     rpm: f64,
 ) -> Result<(Plan, crate::case::Train), Error> {
-    let train = case.resolve_train_at(rpm)?;
-    let plan = crate::plan::train_plan(
-        &train,
-        case.case.simulation.communication_step_s,
+    crate::plan::case_plan(
+        case,
+        rpm,
         &fmu.model_description().co_simulation.model_identifier,
-    );
-    Ok((plan, train))
+    )
 }
 
 /// The running system of `plan` with `fmu` as every mesh.

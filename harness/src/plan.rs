@@ -308,6 +308,18 @@ pub fn train_plan(train: &crate::case::Train, step_s: f64, fmu_model: &str) -> P
     })
 }
 
+/// The plan of `case` (a pair or a train) at stage 1's pinion speed `rpm`, its meshes
+/// instances of the FMU with model identifier `fmu_model`, and the resolved train.
+pub fn case_plan(
+    case: &crate::case::LoadedCase,
+    rpm: f64,
+    fmu_model: &str,
+) -> Result<(Plan, crate::case::Train), crate::Error> {
+    let train = case.resolve_train_at(rpm)?;
+    let plan = train_plan(&train, case.case.simulation.communication_step_s, fmu_model);
+    Ok((plan, train))
+}
+
 /// The plan of a single pair (`resolved`) with its drivetrain.
 pub fn pair_plan(resolved: &Resolved, step_s: f64, fmu_model: &str) -> Plan {
     chain_plan(&Chain {

@@ -16,7 +16,8 @@ pub struct ParamsArgs {
     /// Pinion speed, r/min [default: the case's operating speed].
     #[arg(long)]
     pub speed: Option<f64>,
-    /// Print JSON: {"gearmesh": {name: value}, "drivetrain_fmu": {name: value}, "drivetrain",
+    /// Print JSON: {"plan": the system plan gearkv's master runs (components with their start
+    /// values, connections, step, metered meshes), "gearmesh": {name: value}, "drivetrain_fmu": {name: value}, "drivetrain",
     /// "nominal", "simulation", "start", "step_s" (the case's), "system_step_s" (the system
     /// files'), "stop_s"}; JSON numbers with a fraction are Reals, without one Integers,
     /// true/false Booleans.
@@ -44,8 +45,10 @@ fn to_map(p: &FmuParams) -> Map<String, Value> {
 pub fn params_json(case: &crate::case::LoadedCase, rpm: f64) -> Result<Value, Error> {
     let resolved = case.resolve_at(rpm)?;
     let sys = SystemParams::new(&resolved, &case.case.simulation);
+    let (plan, _) = crate::plan::case_plan(case, rpm, crate::package::GEARMESH.identifier())?;
     Ok(json!({
         "case": resolved.name,
+        "plan": plan,
         "step_s": case.case.simulation.communication_step_s,
         "system_step_s": sys.step_s,
         "stop_s": sys.stop_s,
