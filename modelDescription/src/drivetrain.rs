@@ -54,10 +54,10 @@ crate::variables! {
     // ---- outputs ----
     /// N·m
     TAU1 = VarDef::real("tau1", "Input shaft torque on the pinion, driving: positive accelerates the pinion (to GearMesh.fmu)")
-        .output().unit("N.m");
+        .output().unit("N.m").depends_on(&["phi1", "w1"]);
     /// N·m
     TAU2 = VarDef::real("tau2", "Output shaft torque on the gear, load: positive decelerates the gear (to GearMesh.fmu)")
-        .output().unit("N.m");
+        .output().unit("N.m").depends_on(&["phi2", "w2"]);
     /// rad
     MOTOR_ANGLE = VarDef::real("motor_angle", "Motor rotor angle").output().unit("rad");
     /// rad/s
@@ -66,13 +66,13 @@ crate::variables! {
     SPEED_REFERENCE = VarDef::real("speed_reference", "Motor speed demand: the STEP ramp of speed_from/speed_to").output().unit("rad/s");
     /// N·m
     MOTOR_TORQUE = VarDef::real("motor_torque", "Motor air-gap torque: the PI command (PI motor), the input shaft torque (speed source)")
-        .output().unit("N.m");
+        .output().unit("N.m").depends_on(&["phi1", "w1"]);
     /// rad
     LOAD_ANGLE = VarDef::real("load_angle", "Load angle, positive in the driven sense").output().unit("rad");
     /// rad/s
     LOAD_SPEED = VarDef::real("load_speed", "Load speed, positive in the driven sense").output().unit("rad/s");
     /// N·m
-    LOAD_TORQUE = VarDef::real("load_torque", "Resisting torque of the load on its inertia").output().unit("N.m");
+    LOAD_TORQUE = VarDef::real("load_torque", "Resisting torque of the load on its inertia").output().unit("N.m").depends_on(&["w2"]);
     /// count
     SUBSTEPS = VarDef::integer("substeps", "Number of internal RK4 steps taken in the last communication step").output();
 

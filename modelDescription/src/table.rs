@@ -61,6 +61,9 @@ pub struct VarDef {
     pub max: Option<f64>,
     pub description: &'static str,
     pub count: u32,
+    /// The inputs an output depends on directly (its `dependencies` in ModelStructure): empty
+    /// for an output computed from the state alone, `None` for "all of them" (undeclared).
+    pub depends_on: Option<&'static [&'static str]>,
 }
 
 impl VarDef {
@@ -81,6 +84,7 @@ impl VarDef {
             max: None,
             description,
             count: 1,
+            depends_on: None,
         }
     }
     /// A Real variable.
@@ -107,10 +111,17 @@ impl VarDef {
         self.causality = Causality::Input;
         self
     }
-    /// An output computed by the model (`initial="calculated"`, no start value).
+    /// An output computed by the model (`initial="calculated"`, no start value) from its state
+    /// alone: no direct dependency on any input (see [`VarDef::depends_on`]).
     pub const fn output(mut self) -> Self {
         self.causality = Causality::Output;
         self.initial = Some(Initial::Calculated);
+        self.depends_on = Some(&[]);
+        self
+    }
+    /// The inputs (by name) this output depends on directly (direct feedthrough).
+    pub const fn depends_on(mut self, inputs: &'static [&'static str]) -> Self {
+        self.depends_on = Some(inputs);
         self
     }
     pub const fn unit(mut self, unit: &'static str) -> Self {

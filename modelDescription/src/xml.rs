@@ -199,6 +199,9 @@ struct Unknown {
     /// 1-based position in ModelVariables.
     #[serde(rename = "@index")]
     index: usize,
+    /// The 1-based positions of the inputs it depends on directly, space separated.
+    #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
+    dependencies: Option<String>,
 }
 
 fn causality_str(c: Causality) -> &'static str {
@@ -302,6 +305,28 @@ fn type_element(def: &VarDef) -> TypeElement {
     }
 }
 
+/// The 1-based ModelVariables positions of the scalar inputs `names`, space separated.
+fn dependency_list(table: &VariableTable, names: &[&str]) -> Result<String, Error> {
+    let positions: Vec<(String, usize, Causality)> = table
+        .scalars()
+        .enumerate()
+        .map(|(i, (_, def, k))| (def.element_name(k), i + 1, def.causality))
+        .collect();
+    let mut out = Vec::new();
+    for name in names {
+        match positions.iter().find(|(n, ..)| n == name) {
+            Some((_, i, Causality::Input)) => out.push(i.to_string()),
+            _ => {
+                return Err(Error::Table {
+                    model: table.info.model_name.into(),
+                    reason: format!("an output depends on {name:?}, which is not an input"),
+                })
+            }
+        }
+    }
+    Ok(out.join(" "))
+}
+
 /// Writes the complete modelDescription.xml of `table`.
 pub fn write_model_description(table: &VariableTable) -> Result<String, Error> {
     check(table)?;
@@ -322,7 +347,14 @@ pub fn write_model_description(table: &VariableTable) -> Result<String, Error> {
         });
         let index = variables.len();
         if def.causality == Causality::Output {
-            outputs.push(Unknown { index });
+            let dependencies = def
+                .depends_on
+                .map(|inputs| dependency_list(table, inputs))
+                .transpose()?;
+            outputs.push(Unknown {
+                index,
+                dependencies,
+            });
         }
         let initial_unknown = (def.causality == Causality::Output
             && matches!(
@@ -331,7 +363,10 @@ pub fn write_model_description(table: &VariableTable) -> Result<String, Error> {
             ))
             || def.causality == Causality::CalculatedParameter;
         if initial_unknown {
-            initial_unknowns.push(Unknown { index });
+            initial_unknowns.push(Unknown {
+                index,
+                dependencies: None,
+            });
         }
     }
     let doc = FmiModelDescription {
