@@ -1,14 +1,12 @@
-//! GearMesh: an FMI 2.0 co-simulation unit of nonlinear spur gear-mesh dynamics.
+//! GearMesh.fmu: the thin FMI 2.0 co-simulation binding of [`gearmesh_model`].
 //!
-//! - [`model`]: the physics (parameters, excitation, mesh force), free of FMI;
-//! - [`integrator`]: fixed-step RK4 with location of the backlash contact transitions;
-//! - [`GearMesh`]: the [`fmi2_slave::Model`] that ties them to the variable table in
-//!   `model_description::gearmesh`; the generic FMI layer (`fmi2-slave`) does the rest.
-
-pub mod integrator;
-pub mod model;
+//! - [`GearMesh`]: the [`fmi2_slave::Model`] that reads the variable table in
+//!   `model_description::gearmesh` into the model's plain inputs, steps the
+//!   [`gearmesh_model::GearPair`] and writes its outputs back; the generic FMI layer
+//!   (`fmi2-slave`) does the rest.
 
 mod fmu;
+pub mod params;
 
 pub use fmu::GearMesh;
 

@@ -9,11 +9,13 @@
 
 use crate::units;
 use crate::{Capabilities, DefaultExperiment, ModelInfo, Unit, VarDef, VariableTable};
+use gearmesh_model::limits::{
+    MAX_SUBSTEPS_DEFAULT, MIN_SUBSTEPS, MIN_TEETH, STEP_FRACTION_MAX, STEP_FRACTION_MESH_DEFAULT,
+    STEP_FRACTION_MIN, STEP_FRACTION_NATURAL_DEFAULT,
+};
 
-/// Most Fourier harmonics supported in the stiffness and the TE series.
-pub const MAX_HARMONICS: u32 = 32;
-/// Most pinion teeth whose pitch deviations can be given.
-pub const MAX_PITCH_TEETH: u32 = 128;
+/// The model's limits (defined in `gearmesh_model::limits`), re-exported for the table's users.
+pub use gearmesh_model::limits::{MAX_HARMONICS, MAX_PITCH_TEETH};
 
 const UNITS: &[Unit] = &[
     units::RAD,
@@ -95,9 +97,9 @@ crate::variables! {
     /// m
     RB2 = VarDef::real("rb2", "Gear base-circle radius").parameter().unit("m").min(0.0).start(0.0176730);
     /// teeth
-    Z1 = VarDef::integer("z1", "Pinion number of teeth (mesh phase psi = z1*phi1)").parameter().min(1.0).start_int(20);
+    Z1 = VarDef::integer("z1", "Pinion number of teeth (mesh phase psi = z1*phi1)").parameter().min(MIN_TEETH as f64).start_int(20);
     /// teeth
-    Z2 = VarDef::integer("z2", "Gear number of teeth").parameter().min(1.0).start_int(26);
+    Z2 = VarDef::integer("z2", "Gear number of teeth").parameter().min(MIN_TEETH as f64).start_int(26);
 
     // ---- parameters: mesh stiffness k(psi) = k_mean + sum k_cos[n] cos(n psi) + k_sin[n] sin(n psi) ----
     /// N/m
@@ -169,13 +171,13 @@ crate::variables! {
     // ---- parameters: internal integration ----
     /// 1
     STEP_FRACTION_MESH = VarDef::real("step_fraction_mesh", "Largest internal step as a fraction of the mesh period").parameter()
-        .min(1.0e-4).max(0.25).start(0.02);
+        .min(STEP_FRACTION_MIN).max(STEP_FRACTION_MAX).start(STEP_FRACTION_MESH_DEFAULT);
     /// 1
     STEP_FRACTION_NATURAL = VarDef::real("step_fraction_natural", "Largest internal step as a fraction of the mesh's natural period").parameter()
-        .min(1.0e-4).max(0.25).start(0.02);
+        .min(STEP_FRACTION_MIN).max(STEP_FRACTION_MAX).start(STEP_FRACTION_NATURAL_DEFAULT);
     /// count
     MAX_SUBSTEPS = VarDef::integer("max_substeps", "Most internal steps allowed in one communication step (guards against a hang)")
-        .parameter().min(1.0).start_int(2_000_000);
+        .parameter().min(MIN_SUBSTEPS as f64).start_int(MAX_SUBSTEPS_DEFAULT as i32);
 }
 
 /// The complete declaration of GearMesh.fmu.
@@ -212,6 +214,25 @@ mod tests {
             TABLE.lookup(PITCH_DEV.element(5)).map(|(d, i)| (d.name, i)),
             Some(("pitch_dev", 5))
         );
+    }
+
+    /// The descriptions that quote a limit quote the one in `gearmesh_model::limits`.
+    #[test]
+    fn descriptions_quote_the_limits() {
+        for var in [K_HARMONICS, TE_HARMONICS] {
+            let d = VARIABLES[var.index].description;
+            assert!(d.ends_with(&format!("(0..{MAX_HARMONICS})")), "{d}");
+        }
+        assert_eq!(K_COS.count, MAX_HARMONICS);
+        assert_eq!(PITCH_DEV.count, MAX_PITCH_TEETH);
+    }
+
+    /// Every name the model's parameter errors carry is a variable of this table.
+    #[test]
+    fn parameter_error_names_are_variables() {
+        for name in gearmesh_model::PARAMETER_NAMES {
+            assert!(VARIABLES.iter().any(|d| d.name == *name), "{name}");
+        }
     }
 
     #[test]

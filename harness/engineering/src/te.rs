@@ -32,10 +32,10 @@
 use crate::{Error, Result};
 use std::f64::consts::PI;
 
-/// Most harmonics GearMesh.fmu accepts.
-pub const MAX_HARMONICS: usize = 32;
-/// Most pinion teeth whose pitch deviations GearMesh.fmu accepts.
-pub const MAX_PITCH_TEETH: usize = 128;
+/// Most harmonics GearMesh.fmu accepts (`gearmesh_model::limits`).
+pub const MAX_HARMONICS: usize = gearmesh_model::limits::MAX_HARMONICS as usize;
+/// Most pinion teeth whose pitch deviations GearMesh.fmu accepts (`gearmesh_model::limits`).
+pub const MAX_PITCH_TEETH: usize = gearmesh_model::limits::MAX_PITCH_TEETH as usize;
 
 /// Quality-grade deviations or tolerances, µm.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]

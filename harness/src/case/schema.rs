@@ -5,7 +5,14 @@ use gear_engineering::geometry::GearPair;
 use gear_engineering::iso6336::Material;
 use gear_engineering::stiffness::TipRelief;
 use gear_engineering::te::GradeDeviations;
+use gearmesh_model::limits::{
+    MAX_HARMONICS, MAX_PITCH_TEETH, STEP_FRACTION_MAX, STEP_FRACTION_MESH_DEFAULT,
+    STEP_FRACTION_MIN, STEP_FRACTION_NATURAL_DEFAULT,
+};
 use serde::{Deserialize, Serialize};
+
+/// GearMesh.fmu's harmonics limit as a length.
+const MAX_N: usize = MAX_HARMONICS as usize;
 
 /// A complete case: the gear pair, its excitation, the drivetrain and the run.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -94,7 +101,7 @@ pub struct TeModel {
     /// `grade`: from ISO 1328 tolerances of the quality grade (rule in gear-engineering's `te`);
     /// `fourier`: the coefficients below; `none`.
     pub model: TeSource,
-    /// Harmonics of the grade-derived base-pitch sawtooth (1..=32).
+    /// Harmonics of the grade-derived base-pitch sawtooth (1..=[`MAX_HARMONICS`]).
     #[serde(default)]
     pub harmonics: usize,
     /// Include the once-per-revolution runout Fr/2 of each gear in a grade-derived TE.
@@ -270,14 +277,18 @@ pub struct Simulation {
     #[serde(default)]
     pub run_time_s: Option<f64>,
     /// Internal step of GearMesh.fmu as fractions of the mesh and natural periods.
-    #[serde(default = "fraction")]
+    #[serde(default = "fraction_mesh")]
     pub step_fraction_mesh: f64,
-    #[serde(default = "fraction")]
+    #[serde(default = "fraction_natural")]
     pub step_fraction_natural: f64,
 }
 
-fn fraction() -> f64 {
-    0.02
+fn fraction_mesh() -> f64 {
+    STEP_FRACTION_MESH_DEFAULT
+}
+
+fn fraction_natural() -> f64 {
+    STEP_FRACTION_NATURAL_DEFAULT
 }
 
 type Invalid = (String, String);
@@ -343,9 +354,9 @@ impl Case {
             } => {
                 require(
                     "stiffness.harmonics",
-                    (1..=32).contains(harmonics),
+                    (1..=MAX_N).contains(harmonics),
                     harmonics,
-                    "must be in 1..=32 (GearMesh.fmu's limit)",
+                    &format!("must be in 1..={MAX_N} (GearMesh.fmu's limit)"),
                 )?;
                 require(
                     "stiffness.tip_relief_design",
@@ -362,15 +373,15 @@ impl Case {
                 positive("stiffness.k_mean_n_per_m", *k_mean_n_per_m)?;
                 require(
                     "stiffness.k_cos_n_per_m",
-                    k_cos_n_per_m.len() <= 32,
+                    k_cos_n_per_m.len() <= MAX_N,
                     k_cos_n_per_m.len(),
-                    "at most 32 harmonics",
+                    &format!("at most {MAX_N} harmonics"),
                 )?;
                 require(
                     "stiffness.k_sin_n_per_m",
-                    k_sin_n_per_m.len() <= 32,
+                    k_sin_n_per_m.len() <= MAX_N,
                     k_sin_n_per_m.len(),
-                    "at most 32 harmonics",
+                    &format!("at most {MAX_N} harmonics"),
                 )?;
             }
         }
@@ -378,22 +389,22 @@ impl Case {
         if te.model == TeSource::Grade {
             require(
                 "te.harmonics",
-                (1..=32).contains(&te.harmonics),
+                (1..=MAX_N).contains(&te.harmonics),
                 te.harmonics,
-                "must be in 1..=32 for a grade-derived TE",
+                &format!("must be in 1..={MAX_N} for a grade-derived TE"),
             )?;
         }
         require(
             "te.te_cos_m",
-            te.te_cos_m.len() <= 32,
+            te.te_cos_m.len() <= MAX_N,
             te.te_cos_m.len(),
-            "at most 32 harmonics",
+            &format!("at most {MAX_N} harmonics"),
         )?;
         require(
             "te.te_sin_m",
-            te.te_sin_m.len() <= 32,
+            te.te_sin_m.len() <= MAX_N,
             te.te_sin_m.len(),
-            "at most 32 harmonics",
+            &format!("at most {MAX_N} harmonics"),
         )?;
         non_negative("te.runout1_amplitude_m", te.runout1_amplitude_m)?;
         non_negative("te.runout2_amplitude_m", te.runout2_amplitude_m)?;
@@ -402,6 +413,12 @@ impl Case {
             te.pitch_dev_m.is_empty() || te.pitch_dev_m.len() == self.pair.z1 as usize,
             te.pitch_dev_m.len(),
             "needs one value per pinion tooth (z1) or none",
+        )?;
+        require(
+            "te.pitch_dev_m",
+            te.pitch_dev_m.len() <= MAX_PITCH_TEETH as usize,
+            te.pitch_dev_m.len(),
+            &format!("at most {MAX_PITCH_TEETH} teeth (GearMesh.fmu's limit)"),
         )?;
         non_negative("mesh.backlash_half_m", self.mesh.backlash_half_m)?;
         require(
@@ -541,9 +558,9 @@ impl Case {
         ] {
             require(
                 key,
-                (1e-4..=0.25).contains(&v),
+                (STEP_FRACTION_MIN..=STEP_FRACTION_MAX).contains(&v),
                 v,
-                "must be in [1e-4, 0.25]",
+                &gearmesh_model::limits::step_fraction_allowed(),
             )?;
         }
         Ok(())

@@ -238,8 +238,8 @@ impl FourierStiffness {
 /// Samples per mesh cycle used by [`mesh_stiffness_fourier`].
 pub const FOURIER_SAMPLES: usize = 2048;
 
-/// Most harmonics GearMesh.fmu accepts.
-pub const MAX_HARMONICS: usize = 32;
+/// Most harmonics GearMesh.fmu accepts (`gearmesh_model::limits`).
+pub const MAX_HARMONICS: usize = gearmesh_model::limits::MAX_HARMONICS as usize;
 
 /// Single-pair stiffness at `points` (≥ 2) equally spaced positions from A to E.
 pub fn single_pair_curve(spec: &StiffnessSpec, points: usize) -> Result<SinglePairCurve> {

@@ -4,8 +4,10 @@
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-/// Most harmonics any series here holds (the variable table's arrays).
-pub const MAX_HARMONICS: usize = model_description::gearmesh::MAX_HARMONICS as usize;
+use crate::limits;
+
+/// Most harmonics any series here holds.
+const MAX_HARMONICS: usize = limits::MAX_HARMONICS as usize;
 
 /// `cos nψ` and `sin nψ` for n = 0..=N, by the angle-addition recurrence (one sincos per call).
 pub struct Harmonics {

@@ -3,7 +3,7 @@
 //! transitions located (Illinois regula falsi on the step fraction) so that each RK4 step
 //! sees a smooth right-hand side and the scheme keeps its fourth order across the kinks.
 
-use crate::model::{Contact, Mesh};
+use crate::{Contact, Mesh, State};
 use std::f64::consts::PI;
 
 /// Torques (N·m) at time t (s), for the step being taken.
@@ -113,37 +113,17 @@ impl StepStats {
     }
 }
 
-fn add(y: &[f64; 4], k: &[f64; 4], s: f64) -> [f64; 4] {
-    [
-        y[0] + s * k[0],
-        y[1] + s * k[1],
-        y[2] + s * k[2],
-        y[3] + s * k[3],
-    ]
-}
-
 /// One classical RK4 step of `h` s from (t, y) with the law of `region`.
-pub fn rk4(
-    mesh: &Mesh,
-    inputs: &impl Inputs,
-    t: f64,
-    y: &[f64; 4],
-    h: f64,
-    region: Contact,
-) -> [f64; 4] {
-    let f = |t: f64, y: &[f64; 4]| {
+pub fn rk4(mesh: &Mesh, inputs: &impl Inputs, t: f64, y: &State, h: f64, region: Contact) -> State {
+    let f = |t: f64, y: &State| {
         let (tau1, tau2) = inputs.torques(t);
         mesh.rhs(y, region, tau1, tau2)
     };
     let k1 = f(t, y);
-    let k2 = f(t + 0.5 * h, &add(y, &k1, 0.5 * h));
-    let k3 = f(t + 0.5 * h, &add(y, &k2, 0.5 * h));
-    let k4 = f(t + h, &add(y, &k3, h));
-    let mut out = *y;
-    for i in 0..4 {
-        out[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-    }
-    out
+    let k2 = f(t + 0.5 * h, &y.axpy(0.5 * h, &k1));
+    let k3 = f(t + 0.5 * h, &y.axpy(0.5 * h, &k2));
+    let k4 = f(t + h, &y.axpy(h, &k3));
+    y.rk4_update(h, [&k1, &k2, &k3, &k4])
 }
 
 /// The largest internal step at pinion speed `w1` (rad/s), s.
@@ -177,12 +157,12 @@ pub fn advance(
     inputs: &impl Inputs,
     t: f64,
     h: f64,
-    y: &mut [f64; 4],
+    y: &mut State,
     region: &mut Contact,
     stats: &mut StepStats,
 ) -> Result<(), String> {
     let p = mesh.p;
-    let estimate = (h / max_substep(mesh, y[1])).ceil();
+    let estimate = (h / max_substep(mesh, y.w1_rad_s)).ceil();
     if estimate > p.max_substeps as f64 {
         return Err(format!(
             "communication step {h} s needs about {estimate:.0} internal steps, more than max_substeps = {}: use a shorter communication step or raise max_substeps",
@@ -193,7 +173,7 @@ pub fn advance(
     let mut now = t;
     while now < t_end {
         let remaining = t_end - now;
-        let n = (remaining / max_substep(mesh, y[1])).ceil().max(1.0);
+        let n = (remaining / max_substep(mesh, y.w1_rad_s)).ceil().max(1.0);
         let dt = if n <= 1.0 { remaining } else { remaining / n };
         substep(mesh, inputs, now, dt, y, region, stats);
         now = if n <= 1.0 { t_end } else { now + dt };
@@ -204,10 +184,9 @@ pub fn advance(
                 p.max_substeps
             ));
         }
-        if !y.iter().all(|v| v.is_finite()) {
+        if !y.is_finite() {
             return Err(format!(
-                "the state became non-finite at t = {now} s (phi1 = {}, w1 = {}, q = {}, dq/dt = {}): a parameter or input is extreme or the internal step too coarse",
-                y[0], y[1], y[2], y[3]
+                "the state became non-finite at t = {now} s ({y}): a parameter or input is extreme or the internal step too coarse"
             ));
         }
     }
@@ -220,7 +199,7 @@ fn substep(
     inputs: &impl Inputs,
     t: f64,
     dt: f64,
-    y: &mut [f64; 4],
+    y: &mut State,
     region: &mut Contact,
     stats: &mut StepStats,
 ) {
@@ -283,7 +262,7 @@ fn account(stats: &mut StepStats, region: Contact, dt: f64) {
     }
 }
 
-fn record(mesh: &Mesh, stats: &mut StepStats, t: f64, y: &[f64; 4], region: Contact) {
+fn record(mesh: &Mesh, stats: &mut StepStats, t: f64, y: &State, region: Contact) {
     let m = mesh.state(y, region);
     stats.sample(t, m.force, m.x, region);
 }

@@ -1,4 +1,4 @@
-//! Physics checks of the GearMesh model against closed forms.
+//! Physics checks of the gear pair against closed forms.
 
 mod common;
 use common::*;
@@ -311,27 +311,6 @@ fn halving_the_internal_step_changes_peak_force_by_less_than_a_tenth_percent() {
         change * 100.0
     );
     assert!(change < 1e-3, "F_max changed by {:.4} %", change * 100.0);
-}
-
-/// A first-order input derivative ramps the torque across a single long step: the reduced
-/// angular momentum J1·ω1 + J2·ω2·rb1/rb2 = ∫(τ1 − τ2·rb1/rb2) dt, exactly, whatever the mesh.
-#[test]
-fn input_derivative_ramps_torque_across_a_step() {
-    let mut sim = Sim::new(&[("k_mean", K)], &[], &[]);
-    sim.set("tau1", 0.0);
-    sim.set("tau2", 0.0);
-    let slope = 1000.0; // N·m/s
-    sim.inst
-        .set_real_input_derivatives(&[vr("tau1")], &[1], &[slope])
-        .unwrap();
-    let h = 0.01;
-    sim.step(h);
-    let momentum = J1 * sim.get("w1") + J2 * sim.get("w2") * RB1 / RB2;
-    let expected = slope * h * h / 2.0;
-    assert!(
-        (momentum - expected).abs() < 1e-9 * expected,
-        "momentum {momentum}, expected {expected}"
-    );
 }
 
 /// Variable communication step sizes give the same trajectory as uniform ones.

@@ -2,8 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::excitation::TeValue;
-use super::Params;
+use crate::excitation::TeValue;
+use crate::{Params, State};
 
 /// Which flanks touch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -62,10 +62,10 @@ impl Mesh<'_> {
     }
 
     /// The mesh at state `y` evaluated with the law of region `region`.
-    pub fn state(&self, y: &[f64; 4], region: Contact) -> MeshState {
-        let (k, te) = self.p.excitation.at(y[0]);
-        let x = y[2] - te.e;
-        let x_rate = y[3] - te.de * y[1];
+    pub fn state(&self, y: &State, region: Contact) -> MeshState {
+        let (k, te) = self.p.excitation.at(y.phi1_rad);
+        let x = y.q_m - te.e;
+        let x_rate = y.q_rate_m_s - te.de * y.w1_rad_s;
         let b = self.p.backlash_half;
         let (elastic, damped) = match region {
             Contact::Drive => (k * (x - b), true),
@@ -83,12 +83,17 @@ impl Mesh<'_> {
     }
 
     /// dy/dt under torques `tau1` (driving) and `tau2` (load), N·m.
-    pub fn rhs(&self, y: &[f64; 4], region: Contact, tau1: f64, tau2: f64) -> [f64; 4] {
+    pub fn rhs(&self, y: &State, region: Contact, tau1: f64, tau2: f64) -> State {
         let p = self.p;
         let f = self.state(y, region).force;
         let a1 = (tau1 - p.rb1 * f) / p.j1;
         let a2 = (p.rb2 * f - tau2) / p.j2;
-        [y[1], a1, y[3], p.rb1 * a1 - p.rb2 * a2]
+        State {
+            phi1_rad: y.w1_rad_s,
+            w1_rad_s: a1,
+            q_m: y.q_rate_m_s,
+            q_rate_m_s: p.rb1 * a1 - p.rb2 * a2,
+        }
     }
 
     /// The function whose zero is the boundary crossed when leaving `from` towards `to`, and

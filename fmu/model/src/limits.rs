@@ -1,0 +1,52 @@
+//! Every physical or supported limit of the gear-mesh model, defined once: the parameter
+//! checks ([`crate::Params::new`]), the FMU's variable table and the harness's case schema all
+//! use these.
+
+/// Most Fourier harmonics in the stiffness series k(ψ) and in the TE series e(ψ), count (the
+/// length of the FMU's `k_cos`, `k_sin`, `te_cos`, `te_sin` arrays).
+pub const MAX_HARMONICS: u32 = 32;
+
+/// Most pinion teeth whose pitch deviations can be given, teeth (the length of the FMU's
+/// `pitch_dev` array).
+pub const MAX_PITCH_TEETH: u32 = 128;
+
+/// Fewest teeth on either gear, teeth.
+pub const MIN_TEETH: u32 = 1;
+
+/// Smallest allowed largest-internal-step fraction (of the mesh period or of the natural
+/// period), 1.
+pub const STEP_FRACTION_MIN: f64 = 1e-4;
+
+/// Largest allowed largest-internal-step fraction (of the mesh period or of the natural
+/// period), 1: coarser steps leave RK4's accuracy behind.
+pub const STEP_FRACTION_MAX: f64 = 0.25;
+
+/// Default largest internal step as a fraction of the mesh period, 1.
+pub const STEP_FRACTION_MESH_DEFAULT: f64 = 0.02;
+
+/// Default largest internal step as a fraction of the mesh's natural period, 1.
+pub const STEP_FRACTION_NATURAL_DEFAULT: f64 = 0.02;
+
+/// Fewest internal steps a communication step may be allowed, count.
+pub const MIN_SUBSTEPS: u32 = 1;
+
+/// Default most internal steps in one communication step (guards against a hang), count.
+pub const MAX_SUBSTEPS_DEFAULT: u32 = 2_000_000;
+
+/// `allowed` text of a step fraction out of range, "must be in [1e-4, 0.25]".
+pub fn step_fraction_allowed() -> String {
+    format!("must be in [{STEP_FRACTION_MIN:e}, {STEP_FRACTION_MAX}]")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn step_fraction_text_is_unchanged() {
+        assert_eq!(step_fraction_allowed(), "must be in [1e-4, 0.25]");
+        const { assert!(STEP_FRACTION_MIN <= STEP_FRACTION_MESH_DEFAULT) };
+        const { assert!(STEP_FRACTION_MESH_DEFAULT <= STEP_FRACTION_MAX) };
+        const { assert!(STEP_FRACTION_NATURAL_DEFAULT <= STEP_FRACTION_MAX) };
+    }
+}

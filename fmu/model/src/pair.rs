@@ -1,0 +1,172 @@
+//! Parameters, state and contact region together: the start state, one communication step,
+//! and the quantities an FMU reports.
+
+use serde::{Deserialize, Serialize};
+
+use crate::integrator::{advance, Inputs, StepStats};
+use crate::{Contact, Mesh, Params, State};
+
+/// How the run starts.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Start {
+    /// Pinion angle, rad.
+    pub phi1_rad: f64,
+    /// Pinion speed, rad/s.
+    pub w1_rad_s: f64,
+    /// Gear angle, rad (ignored when `in_equilibrium`).
+    pub phi2_rad: f64,
+    /// Gear speed, rad/s (ignored when `in_equilibrium`).
+    pub w2_rad_s: f64,
+    /// Start at the static deflection under the driving torque at the start phase, the pair
+    /// turning rigidly with the angular momentum of rotation at `w1_rad_s`.
+    pub in_equilibrium: bool,
+}
+
+impl Default for Start {
+    /// GearMesh.fmu's start values: at rest at angle 0, in equilibrium.
+    fn default() -> Self {
+        Self {
+            phi1_rad: 0.0,
+            w1_rad_s: 0.0,
+            phi2_rad: 0.0,
+            w2_rad_s: 0.0,
+            in_equilibrium: true,
+        }
+    }
+}
+
+/// The gear pair: parameters (fixed), state and the contact region whose law applies.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct GearPair {
+    pub params: Params,
+    pub state: State,
+    pub region: Contact,
+}
+
+/// The instantaneous quantities at the end of a step, and the step's statistics.
+#[derive(Debug, Clone, Copy)]
+pub struct Outputs {
+    /// rad
+    pub phi1: f64,
+    /// rad/s
+    pub w1: f64,
+    /// Gear angle in the driven sense, rad.
+    pub phi2: f64,
+    /// Gear speed in the driven sense, rad/s.
+    pub w2: f64,
+    /// Mesh force F, N.
+    pub mesh_force: f64,
+    /// Dynamic TE x, m.
+    pub dte: f64,
+    /// dx/dt, m/s.
+    pub dte_rate: f64,
+    /// k(ψ), N/m.
+    pub mesh_stiffness: f64,
+    /// Static TE e, m.
+    pub te: f64,
+    /// ψ = z1·φ1, rad.
+    pub mesh_phase: f64,
+    /// Time-averaged F over the step (F itself for a step of 0 s), N.
+    pub mesh_force_mean: f64,
+    pub region: Contact,
+    pub stats: StepStats,
+}
+
+impl GearPair {
+    /// The pair at the start, with `tau1_n_m` the driving torque then (N·m). Errors on a
+    /// non-finite start state.
+    pub fn start(params: Params, start: &Start, tau1_n_m: f64) -> Result<Self, String> {
+        let p = &params;
+        let phi1 = start.phi1_rad;
+        let w1 = start.w1_rad_s;
+        let (k, te) = p.excitation.at(phi1);
+        let (w1, q, q_rate) = if start.in_equilibrium {
+            // The static deflection under the driving torque at the start phase, with no
+            // relative motion other than following the TE: q̇ = de/dt. That relative speed is
+            // shared between the gears so that the pair's angular momentum is that of rigid
+            // rotation at w1_start (else a steep TE flank at the start phase would shift the
+            // free pair's mean speed).
+            let force = tau1_n_m / p.rb1;
+            let b = p.backlash_half;
+            let x = if force > 0.0 {
+                b + force / k
+            } else if force < 0.0 {
+                -b + force / k
+            } else {
+                0.0
+            };
+            // Solve rb1·ω1 − rb2·ω2 = de/dφ1·ω1 and J1·ω1 + J2·ω2·rb1/rb2 = (J1 + J2·(rb1/rb2)²)·w1_start.
+            let r = p.rb1 / p.rb2;
+            let momentum = (p.j1 + p.j2 * r * r) * w1;
+            let w1_split = momentum / (p.j1 + p.j2 * r * (r - te.de / p.rb2));
+            (w1_split, x + te.e, te.de * w1_split)
+        } else {
+            let (phi2, w2) = (start.phi2_rad, start.w2_rad_s);
+            (w1, p.rb1 * phi1 - p.rb2 * phi2, p.rb1 * w1 - p.rb2 * w2)
+        };
+        let state = State {
+            phi1_rad: phi1,
+            w1_rad_s: w1,
+            q_m: q,
+            q_rate_m_s: q_rate,
+        };
+        if !state.is_finite() {
+            return Err(format!("the initial state ({state}) is not finite"));
+        }
+        let mesh = Mesh { p };
+        let region = mesh.classify(mesh.state(&state, Contact::Drive).x);
+        Ok(Self {
+            params,
+            state,
+            region,
+        })
+    }
+
+    /// Statistics seeded with the current state at time `t` (s).
+    pub fn stats_now(&self, t: f64) -> StepStats {
+        let m = Mesh { p: &self.params }.state(&self.state, self.region);
+        StepStats::start(t, m.force, m.x, self.region)
+    }
+
+    /// Integrates from `t` over `h` s under `inputs`; the state is left unchanged on error.
+    pub fn step(&mut self, inputs: &impl Inputs, t: f64, h: f64) -> Result<StepStats, String> {
+        let mesh = Mesh { p: &self.params };
+        let mut stats = self.stats_now(t);
+        let (mut y, mut region) = (self.state, self.region);
+        advance(&mesh, inputs, t, h, &mut y, &mut region, &mut stats)?;
+        self.state = y;
+        self.region = region;
+        Ok(stats)
+    }
+
+    /// The outputs after a step of `h` s (0 at the start) with statistics `stats`.
+    pub fn outputs(&self, stats: &StepStats, h: f64) -> Outputs {
+        let p = &self.params;
+        let m = Mesh { p }.state(&self.state, self.region);
+        let State {
+            phi1_rad: phi1,
+            w1_rad_s: w1,
+            q_m: q,
+            q_rate_m_s: q_rate,
+        } = self.state;
+        Outputs {
+            phi1,
+            w1,
+            phi2: (p.rb1 * phi1 - q) / p.rb2,
+            w2: (p.rb1 * w1 - q_rate) / p.rb2,
+            mesh_force: m.force,
+            dte: m.x,
+            dte_rate: m.x_rate,
+            mesh_stiffness: m.k,
+            te: m.te.e,
+            mesh_phase: f64::from(p.excitation.z1) * phi1,
+            mesh_force_mean: if h > 0.0 {
+                stats.force_mean(h)
+            } else {
+                m.force
+            },
+            region: self.region,
+            stats: *stats,
+        }
+    }
+}

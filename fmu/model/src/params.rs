@@ -1,0 +1,518 @@
+//! The model's parameters, checked for physical sense.
+
+use serde::{Deserialize, Serialize};
+
+use crate::excitation::{Excitation, FourierSeries, Runout};
+use crate::limits;
+
+/// A parameter outside what is physical or supported; the message names the variable, its
+/// value and the allowed range.
+#[derive(Debug, Clone, thiserror::Error)]
+#[error("{name} = {value} {unit}: {allowed}")]
+pub struct ParamError {
+    pub name: String,
+    pub value: String,
+    pub unit: &'static str,
+    pub allowed: String,
+}
+
+fn err(
+    name: impl Into<String>,
+    value: impl ToString,
+    unit: &'static str,
+    allowed: impl Into<String>,
+) -> ParamError {
+    ParamError {
+        name: name.into(),
+        value: value.to_string(),
+        unit,
+        allowed: allowed.into(),
+    }
+}
+
+/// The names errors give the parameters: GearMesh.fmu's variable names.
+mod name {
+    pub const J1: &str = "J1";
+    pub const J2: &str = "J2";
+    pub const RB1: &str = "rb1";
+    pub const RB2: &str = "rb2";
+    pub const Z1: &str = "z1";
+    pub const Z2: &str = "z2";
+    pub const K_MEAN: &str = "k_mean";
+    pub const K_HARMONICS: &str = "k_harmonics";
+    pub const K_COS: &str = "k_cos";
+    pub const K_SIN: &str = "k_sin";
+    pub const TE_HARMONICS: &str = "te_harmonics";
+    pub const TE_COS: &str = "te_cos";
+    pub const TE_SIN: &str = "te_sin";
+    pub const RUNOUT1_AMPLITUDE: &str = "runout1_amplitude";
+    pub const RUNOUT1_PHASE: &str = "runout1_phase";
+    pub const RUNOUT2_AMPLITUDE: &str = "runout2_amplitude";
+    pub const RUNOUT2_PHASE: &str = "runout2_phase";
+    pub const PITCH_DEV: &str = "pitch_dev";
+    pub const BACKLASH_HALF: &str = "backlash_half";
+    pub const DAMPING_RATIO: &str = "damping_ratio";
+    pub const MESH_DAMPING: &str = "mesh_damping";
+    pub const STEP_FRACTION_MESH: &str = "step_fraction_mesh";
+    pub const STEP_FRACTION_NATURAL: &str = "step_fraction_natural";
+    pub const MAX_SUBSTEPS: &str = "max_substeps";
+}
+
+/// Every variable name a [`ParamError`] can carry (arrays without their `[i]`).
+pub const PARAMETER_NAMES: &[&str] = &[
+    name::J1,
+    name::J2,
+    name::RB1,
+    name::RB2,
+    name::Z1,
+    name::Z2,
+    name::K_MEAN,
+    name::K_HARMONICS,
+    name::K_COS,
+    name::K_SIN,
+    name::TE_HARMONICS,
+    name::TE_COS,
+    name::TE_SIN,
+    name::RUNOUT1_AMPLITUDE,
+    name::RUNOUT1_PHASE,
+    name::RUNOUT2_AMPLITUDE,
+    name::RUNOUT2_PHASE,
+    name::PITCH_DEV,
+    name::BACKLASH_HALF,
+    name::DAMPING_RATIO,
+    name::MESH_DAMPING,
+    name::STEP_FRACTION_MESH,
+    name::STEP_FRACTION_NATURAL,
+    name::MAX_SUBSTEPS,
+];
+
+/// The parameters as given, unchecked, in SI units; [`Params::new`] checks them. Integers stay
+/// signed so that a negative count is reported rather than wrapped. Array element `i` (from 0)
+/// is the FMU's `name[i+1]`; elements missing from a shorter `Vec` are 0.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ParamsInput {
+    /// Pinion polar moment of inertia, kg·m².
+    pub j1_kg_m2: f64,
+    /// Gear polar moment of inertia, kg·m².
+    pub j2_kg_m2: f64,
+    /// Pinion base-circle radius, m.
+    pub rb1_m: f64,
+    /// Gear base-circle radius, m.
+    pub rb2_m: f64,
+    /// Pinion teeth.
+    pub z1: i32,
+    /// Gear teeth.
+    pub z2: i32,
+    /// Mean mesh stiffness, N/m.
+    pub k_mean_n_per_m: f64,
+    /// Stiffness harmonics used, count (0..=[`limits::MAX_HARMONICS`]).
+    pub k_harmonics: i32,
+    /// Stiffness coefficients of cos nψ, N/m.
+    pub k_cos_n_per_m: Vec<f64>,
+    /// Stiffness coefficients of sin nψ, N/m.
+    pub k_sin_n_per_m: Vec<f64>,
+    /// TE harmonics used, count (0..=[`limits::MAX_HARMONICS`]).
+    pub te_harmonics: i32,
+    /// TE coefficients of cos nψ, m.
+    pub te_cos_m: Vec<f64>,
+    /// TE coefficients of sin nψ, m.
+    pub te_sin_m: Vec<f64>,
+    /// Pinion once-per-revolution TE amplitude, m.
+    pub runout1_amplitude_m: f64,
+    /// Pinion runout phase, rad.
+    pub runout1_phase_rad: f64,
+    /// Gear once-per-revolution TE amplitude, m.
+    pub runout2_amplitude_m: f64,
+    /// Gear runout phase, rad.
+    pub runout2_phase_rad: f64,
+    /// Position deviation of each pinion tooth along the line of action, m (all 0: none).
+    pub pitch_dev_m: Vec<f64>,
+    /// Half backlash b, m.
+    pub backlash_half_m: f64,
+    /// Mesh damping ratio ζ, 1 (used when `use_damping_ratio`).
+    pub damping_ratio: f64,
+    /// Mesh damping coefficient c, N·s/m (used when not `use_damping_ratio`).
+    pub mesh_damping_n_s_per_m: f64,
+    /// c = 2ζ·√(k_mean·m_e) (true) or c = `mesh_damping_n_s_per_m` (false).
+    pub use_damping_ratio: bool,
+    /// Whether c·ẋ acts inside the backlash gap too.
+    pub damping_in_backlash: bool,
+    /// Largest internal step as a fraction of the mesh period, 1.
+    pub step_fraction_mesh: f64,
+    /// Largest internal step as a fraction of the mesh's natural period, 1.
+    pub step_fraction_natural: f64,
+    /// Most internal steps in one communication step, count.
+    pub max_substeps: i32,
+}
+
+impl Default for ParamsInput {
+    /// GearMesh.fmu's start values: an aviation pair No. 3-like (z 20/26, m 1.5 mm, 25°), no
+    /// stiffness variation, no TE, ζ = 0.07 (fmu/tests check that the variable table agrees).
+    fn default() -> Self {
+        let n = limits::MAX_HARMONICS as usize;
+        Self {
+            j1_kg_m2: 2.5e-6,
+            j2_kg_m2: 5.35e-6,
+            rb1_m: 0.0135946,
+            rb2_m: 0.0176730,
+            z1: 20,
+            z2: 26,
+            k_mean_n_per_m: 5.0e7,
+            k_harmonics: 0,
+            k_cos_n_per_m: vec![0.0; n],
+            k_sin_n_per_m: vec![0.0; n],
+            te_harmonics: 0,
+            te_cos_m: vec![0.0; n],
+            te_sin_m: vec![0.0; n],
+            runout1_amplitude_m: 0.0,
+            runout1_phase_rad: 0.0,
+            runout2_amplitude_m: 0.0,
+            runout2_phase_rad: 0.0,
+            pitch_dev_m: vec![0.0; limits::MAX_PITCH_TEETH as usize],
+            backlash_half_m: 2.5e-5,
+            damping_ratio: 0.07,
+            mesh_damping_n_s_per_m: 0.0,
+            use_damping_ratio: true,
+            damping_in_backlash: true,
+            step_fraction_mesh: limits::STEP_FRACTION_MESH_DEFAULT,
+            step_fraction_natural: limits::STEP_FRACTION_NATURAL_DEFAULT,
+            max_substeps: limits::MAX_SUBSTEPS_DEFAULT as i32,
+        }
+    }
+}
+
+/// Everything the equations need, in SI units.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Params {
+    /// kg·m²
+    pub j1: f64,
+    /// kg·m²
+    pub j2: f64,
+    /// m
+    pub rb1: f64,
+    /// m
+    pub rb2: f64,
+    pub excitation: Excitation,
+    /// Half backlash b, m.
+    pub backlash_half: f64,
+    /// Mesh damping coefficient c, N·s/m.
+    pub damping: f64,
+    /// Whether c·ẋ acts inside the backlash gap (seed eq. 9) or only in contact.
+    pub damping_in_backlash: bool,
+    /// Equivalent mass along the line of action, m_e = J1·J2/(J1·rb2² + J2·rb1²), kg.
+    pub equivalent_mass: f64,
+    /// Smallest and largest k(ψ) over a mesh cycle, N/m.
+    pub stiffness_range: (f64, f64),
+    /// 1
+    pub step_fraction_mesh: f64,
+    /// 1
+    pub step_fraction_natural: f64,
+    /// count
+    pub max_substeps: u64,
+}
+
+/// `name[i+1]`, the FMU's name of array element `i`.
+fn element(name: &str, i: usize) -> String {
+    format!("{name}[{}]", i + 1)
+}
+
+fn positive(name: &str, x: f64, unit: &'static str) -> Result<f64, ParamError> {
+    if x.is_finite() && x > 0.0 {
+        Ok(x)
+    } else {
+        Err(err(name, x, unit, "must be a finite number > 0"))
+    }
+}
+
+fn non_negative(name: &str, x: f64, unit: &'static str) -> Result<f64, ParamError> {
+    if x.is_finite() && x >= 0.0 {
+        Ok(x)
+    } else {
+        Err(err(name, x, unit, "must be a finite number >= 0"))
+    }
+}
+
+fn finite(name: &str, x: f64, unit: &'static str) -> Result<f64, ParamError> {
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(err(name, x, unit, "must be a finite number"))
+    }
+}
+
+fn harmonics(name: &str, n: i32) -> Result<usize, ParamError> {
+    let max = limits::MAX_HARMONICS;
+    if (0..=max as i32).contains(&n) {
+        Ok(n as usize)
+    } else {
+        Err(err(
+            name,
+            n,
+            "",
+            format!("must be in 0..={max} (harmonics supported)"),
+        ))
+    }
+}
+
+/// The first `n` elements of a coefficient array; a non-zero element beyond `n` is refused
+/// rather than silently ignored.
+fn coefficients(
+    name: &str,
+    array: &[f64],
+    n: usize,
+    count_name: &str,
+    unit: &'static str,
+) -> Result<Vec<f64>, ParamError> {
+    let mut out = Vec::with_capacity(n);
+    for (i, &x) in array.iter().enumerate() {
+        if !x.is_finite() {
+            return Err(err(element(name, i), x, unit, "must be a finite number"));
+        }
+        if i < n {
+            out.push(x);
+        } else if x != 0.0 {
+            return Err(err(element(name, i), x, unit, format!("is set but {count_name} = {n}: raise {count_name} to at least {} or set it to 0", i + 1)));
+        }
+    }
+    out.resize(n, 0.0);
+    Ok(out)
+}
+
+fn teeth(name: &str, z: i32) -> Result<u32, ParamError> {
+    let min = limits::MIN_TEETH;
+    if z >= min as i32 {
+        Ok(z as u32)
+    } else {
+        Err(err(name, z, "teeth", format!("must be >= {min}")))
+    }
+}
+
+fn fraction(name: &str, x: f64) -> Result<f64, ParamError> {
+    if x.is_finite() && (limits::STEP_FRACTION_MIN..=limits::STEP_FRACTION_MAX).contains(&x) {
+        Ok(x)
+    } else {
+        Err(err(name, x, "1", limits::step_fraction_allowed()))
+    }
+}
+
+/// The pinion's pitch deviations: empty when all are 0, else one per pinion tooth.
+fn pitch(array: &[f64], z1: u32) -> Result<Vec<f64>, ParamError> {
+    for (i, &x) in array.iter().enumerate() {
+        let name = || element(name::PITCH_DEV, i);
+        if !x.is_finite() {
+            return Err(err(name(), x, "m", "must be a finite number"));
+        }
+        if i >= z1 as usize && x != 0.0 {
+            return Err(err(
+                name(),
+                x,
+                "m",
+                format!("is set but the pinion has only z1 = {z1} teeth"),
+            ));
+        }
+    }
+    let given = &array[..array.len().min(z1 as usize)];
+    if given.iter().all(|&x| x == 0.0) {
+        return Ok(Vec::new());
+    }
+    let max = limits::MAX_PITCH_TEETH;
+    if z1 > max {
+        return Err(err(
+            name::Z1,
+            z1,
+            "teeth",
+            format!("pitch deviations are supported for at most {max} teeth"),
+        ));
+    }
+    Ok((0..z1 as usize)
+        .map(|i| array.get(i).copied().unwrap_or(0.0))
+        .collect())
+}
+
+impl Params {
+    /// Checks every parameter (in a fixed order: the first problem found is reported).
+    pub fn new(raw: &ParamsInput) -> Result<Self, ParamError> {
+        let j1 = positive(name::J1, raw.j1_kg_m2, "kg.m2")?;
+        let j2 = positive(name::J2, raw.j2_kg_m2, "kg.m2")?;
+        let rb1 = positive(name::RB1, raw.rb1_m, "m")?;
+        let rb2 = positive(name::RB2, raw.rb2_m, "m")?;
+        let z1 = teeth(name::Z1, raw.z1)?;
+        let z2 = teeth(name::Z2, raw.z2)?;
+
+        let nk = harmonics(name::K_HARMONICS, raw.k_harmonics)?;
+        let stiffness = FourierSeries {
+            mean: positive(name::K_MEAN, raw.k_mean_n_per_m, "N/m")?,
+            cos: coefficients(
+                name::K_COS,
+                &raw.k_cos_n_per_m,
+                nk,
+                name::K_HARMONICS,
+                "N/m",
+            )?,
+            sin: coefficients(
+                name::K_SIN,
+                &raw.k_sin_n_per_m,
+                nk,
+                name::K_HARMONICS,
+                "N/m",
+            )?,
+        };
+        let (k_min, k_max) = stiffness.extrema();
+        if k_min <= 0.0 {
+            return Err(err(
+                "k_mean, k_cos, k_sin",
+                format!("min k(psi) = {k_min:.6e}"),
+                "N/m",
+                "the mesh stiffness must stay > 0 over the whole mesh cycle: the harmonics' amplitudes exceed k_mean",
+            ));
+        }
+        let ne = harmonics(name::TE_HARMONICS, raw.te_harmonics)?;
+        let te = FourierSeries {
+            mean: 0.0,
+            cos: coefficients(name::TE_COS, &raw.te_cos_m, ne, name::TE_HARMONICS, "m")?,
+            sin: coefficients(name::TE_SIN, &raw.te_sin_m, ne, name::TE_HARMONICS, "m")?,
+        };
+        let runout = [
+            Runout {
+                amplitude: non_negative(name::RUNOUT1_AMPLITUDE, raw.runout1_amplitude_m, "m")?,
+                phase: finite(name::RUNOUT1_PHASE, raw.runout1_phase_rad, "rad")?,
+            },
+            Runout {
+                amplitude: non_negative(name::RUNOUT2_AMPLITUDE, raw.runout2_amplitude_m, "m")?,
+                phase: finite(name::RUNOUT2_PHASE, raw.runout2_phase_rad, "rad")?,
+            },
+        ];
+        let pitch = pitch(&raw.pitch_dev_m, z1)?;
+
+        let backlash_half = non_negative(name::BACKLASH_HALF, raw.backlash_half_m, "m")?;
+        let equivalent_mass = j1 * j2 / (j1 * rb2 * rb2 + j2 * rb1 * rb1);
+        let damping = if raw.use_damping_ratio {
+            2.0 * non_negative(name::DAMPING_RATIO, raw.damping_ratio, "1")?
+                * (stiffness.mean * equivalent_mass).sqrt()
+        } else {
+            non_negative(name::MESH_DAMPING, raw.mesh_damping_n_s_per_m, "N.s/m")?
+        };
+        let min_substeps = limits::MIN_SUBSTEPS;
+        if raw.max_substeps < min_substeps as i32 {
+            return Err(err(
+                name::MAX_SUBSTEPS,
+                raw.max_substeps,
+                "",
+                format!("must be >= {min_substeps}"),
+            ));
+        }
+        Ok(Self {
+            j1,
+            j2,
+            rb1,
+            rb2,
+            excitation: Excitation {
+                z1,
+                z2,
+                stiffness,
+                te,
+                runout,
+                pitch,
+            },
+            backlash_half,
+            damping,
+            damping_in_backlash: raw.damping_in_backlash,
+            equivalent_mass,
+            stiffness_range: (k_min, k_max),
+            step_fraction_mesh: fraction(name::STEP_FRACTION_MESH, raw.step_fraction_mesh)?,
+            step_fraction_natural: fraction(
+                name::STEP_FRACTION_NATURAL,
+                raw.step_fraction_natural,
+            )?,
+            max_substeps: raw.max_substeps as u64,
+        })
+    }
+
+    /// Natural angular frequency of the mesh at its stiffest, rad/s.
+    pub fn natural_rate_max(&self) -> f64 {
+        (self.stiffness_range.1 / self.equivalent_mass).sqrt()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn message(raw: &ParamsInput) -> String {
+        Params::new(raw).expect_err("refused").to_string()
+    }
+
+    #[test]
+    fn defaults_are_valid() {
+        let p = Params::new(&ParamsInput::default()).unwrap();
+        assert_eq!(p.excitation.z1, 20);
+        assert!(p.excitation.pitch.is_empty() && p.excitation.stiffness.cos.is_empty());
+        assert_eq!(p.max_substeps, u64::from(limits::MAX_SUBSTEPS_DEFAULT));
+    }
+
+    #[test]
+    fn messages_name_the_fmu_variable_value_unit_and_range() {
+        let mut raw = ParamsInput::default();
+        raw.k_cos_n_per_m[2] = 1e6;
+        assert_eq!(
+            message(&raw),
+            "k_cos[3] = 1000000 N/m: is set but k_harmonics = 0: raise k_harmonics to at least 3 or set it to 0"
+        );
+        let raw = ParamsInput {
+            j1_kg_m2: -1.0,
+            ..ParamsInput::default()
+        };
+        assert_eq!(message(&raw), "J1 = -1 kg.m2: must be a finite number > 0");
+        let raw = ParamsInput {
+            te_harmonics: 33,
+            ..ParamsInput::default()
+        };
+        assert_eq!(
+            message(&raw),
+            "te_harmonics = 33 : must be in 0..=32 (harmonics supported)"
+        );
+        let raw = ParamsInput {
+            step_fraction_natural: 0.3,
+            ..ParamsInput::default()
+        };
+        assert_eq!(
+            message(&raw),
+            "step_fraction_natural = 0.3 1: must be in [1e-4, 0.25]"
+        );
+        let raw = ParamsInput {
+            max_substeps: 0,
+            ..ParamsInput::default()
+        };
+        assert_eq!(message(&raw), "max_substeps = 0 : must be >= 1");
+        let mut raw = ParamsInput {
+            z1: 130,
+            ..ParamsInput::default()
+        };
+        raw.pitch_dev_m[0] = 1e-6;
+        assert_eq!(
+            message(&raw),
+            "z1 = 130 teeth: pitch deviations are supported for at most 128 teeth"
+        );
+        let mut raw = ParamsInput::default();
+        raw.pitch_dev_m[25] = 1e-6;
+        assert_eq!(
+            message(&raw),
+            "pitch_dev[26] = 0.000001 m: is set but the pinion has only z1 = 20 teeth"
+        );
+    }
+
+    #[test]
+    fn short_arrays_are_padded_with_zeros() {
+        let raw = ParamsInput {
+            k_harmonics: 3,
+            k_cos_n_per_m: vec![1e6],
+            k_sin_n_per_m: Vec::new(),
+            pitch_dev_m: vec![1e-6],
+            ..ParamsInput::default()
+        };
+        let p = Params::new(&raw).unwrap();
+        assert_eq!(p.excitation.stiffness.cos, [1e6, 0.0, 0.0]);
+        assert_eq!(p.excitation.stiffness.sin, [0.0; 3]);
+        assert_eq!(p.excitation.pitch.len(), 20);
+    }
+}

@@ -1,0 +1,74 @@
+//! The binding adds nothing to the physics: the variable table's start values are the model's
+//! defaults, and a run through the FMI layer is bit for bit the run of the bare gear pair.
+
+mod common;
+use common::*;
+
+use fmi2_slave::{Model, Store};
+use gearmesh_fmu::params::{params_input, start};
+use gearmesh_fmu::GearMesh;
+use gearmesh_model::{GearPair, Params, ParamsInput, Start};
+
+#[test]
+fn table_start_values_are_the_model_defaults() {
+    let store = Store::from_table(&GearMesh::TABLE);
+    assert_eq!(params_input(&store), ParamsInput::default());
+    assert_eq!(start(&store), Start::default());
+}
+
+#[test]
+fn fmu_run_is_the_bare_pair_run() {
+    let w1 = 5717.7;
+    let mut raw = ParamsInput {
+        k_harmonics: 2,
+        te_harmonics: 2,
+        backlash_half_m: 1e-6,
+        runout1_amplitude_m: 2e-6,
+        ..ParamsInput::default()
+    };
+    raw.k_cos_n_per_m[0] = 0.15 * 5e7;
+    raw.k_sin_n_per_m[1] = -0.03 * 5e7;
+    raw.te_cos_m[0] = 3e-6;
+    raw.te_sin_m[1] = 1e-6;
+    raw.pitch_dev_m[4] = 1e-6;
+    let start = Start {
+        w1_rad_s: w1,
+        ..Start::default()
+    };
+    let mut sim = Sim::new(
+        &[
+            ("k_cos[1]", raw.k_cos_n_per_m[0]),
+            ("k_sin[2]", raw.k_sin_n_per_m[1]),
+            ("te_cos[1]", raw.te_cos_m[0]),
+            ("te_sin[2]", raw.te_sin_m[1]),
+            ("pitch_dev[5]", raw.pitch_dev_m[4]),
+            ("backlash_half", raw.backlash_half_m),
+            ("runout1_amplitude", raw.runout1_amplitude_m),
+            ("w1_start", w1),
+        ],
+        &[("k_harmonics", 2), ("te_harmonics", 2)],
+        &[],
+    );
+    let mut pair = GearPair::start(Params::new(&raw).unwrap(), &start, 0.0).unwrap();
+    let (tau1, tau2) = (9.0, 9.0 * RB2 / RB1);
+    sim.set("tau1", tau1);
+    sim.set("tau2", tau2);
+    let h = 2e-5;
+    for k in 0..200 {
+        let t = sim.t;
+        sim.step(h);
+        let stats = pair.step(&|_t: f64| (tau1, tau2), t, h).unwrap();
+        let o = pair.outputs(&stats, h);
+        for (name, x) in [
+            ("phi1", o.phi1),
+            ("w2", o.w2),
+            ("mesh_force", o.mesh_force),
+            ("dte", o.dte),
+            ("mesh_force_max", o.stats.force_max),
+            ("mesh_force_mean", o.mesh_force_mean),
+        ] {
+            assert_eq!(sim.get(name).to_bits(), x.to_bits(), "{name} at step {k}");
+        }
+        assert_eq!(sim.get_int("substeps"), o.stats.substeps as i32);
+    }
+}
