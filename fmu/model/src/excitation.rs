@@ -16,6 +16,7 @@ pub struct Harmonics {
 }
 
 impl Harmonics {
+    #[inline]
     pub fn new(psi: f64, n: usize) -> Self {
         let mut h = Self {
             cos: [0.0; MAX_HARMONICS + 1],
@@ -40,11 +41,13 @@ pub struct FourierSeries {
 }
 
 impl FourierSeries {
+    #[inline]
     pub fn harmonics(&self) -> usize {
         self.cos.len()
     }
 
     /// The value at the phase whose harmonics are `h`.
+    #[inline]
     pub fn value(&self, h: &Harmonics) -> f64 {
         let mut v = self.mean;
         for n in 1..=self.harmonics() {
@@ -54,6 +57,7 @@ impl FourierSeries {
     }
 
     /// Value, first and second derivative with respect to ψ.
+    #[inline]
     pub fn value_d1_d2(&self, h: &Harmonics) -> (f64, f64, f64) {
         let (mut v, mut d1, mut d2) = (self.mean, 0.0, 0.0);
         for n in 1..=self.harmonics() {
@@ -120,11 +124,13 @@ pub struct TeValue {
 }
 
 impl Excitation {
+    #[inline]
     fn order(&self) -> usize {
         self.stiffness.harmonics().max(self.te.harmonics())
     }
 
     /// Stiffness k (N/m) and TE at pinion angle `phi1` (rad).
+    #[inline]
     pub fn at(&self, phi1: f64) -> (f64, TeValue) {
         let z1 = f64::from(self.z1);
         let psi = z1 * phi1;
@@ -165,6 +171,7 @@ impl Excitation {
 
     /// Time derivatives of e for a pinion turning at `w1` (rad/s) with acceleration `a1`
     /// (rad/s²): (de/dt in m/s, d²e/dt² in m/s²).
+    #[inline]
     pub fn time_derivatives(te: &TeValue, w1: f64, a1: f64) -> (f64, f64) {
         (te.de * w1, te.d2e * w1 * w1 + te.de * a1)
     }

@@ -44,6 +44,7 @@ pub struct StepStats {
 
 impl StepStats {
     /// Statistics seeded with the state at the start of the step.
+    #[inline]
     pub fn start(t: f64, force: f64, dte: f64, region: Contact) -> Self {
         Self {
             force_max: force,
@@ -61,6 +62,7 @@ impl StepStats {
         }
     }
 
+    #[inline]
     fn sample(&mut self, t: f64, force: f64, dte: f64, region: Contact) {
         let (t_prev, f_prev, _) = self.window[2];
         self.force_integral += 0.5 * (force + f_prev) * (t - t_prev);
@@ -77,6 +79,7 @@ impl StepStats {
 
     /// A peak between samples: the vertex of the parabola through the last three samples
     /// when the middle one is a local extremum and all three share a smooth region.
+    #[inline]
     fn refine_peak(&mut self) {
         let [(t0, f0, r0), (t1, f1, r1), (t2, f2, r2)] = self.window;
         if r0 != r1 || r1 != r2 || t1 <= t0 || t2 <= t1 {
@@ -108,6 +111,7 @@ impl StepStats {
     }
 
     /// Time-averaged force over a step of `h` s, N.
+    #[inline]
     pub fn force_mean(&self, h: f64) -> f64 {
         self.force_integral / h
     }
@@ -127,6 +131,7 @@ pub fn rk4(mesh: &Mesh, inputs: &impl Inputs, t: f64, y: &State, h: f64, region:
 }
 
 /// The largest internal step at pinion speed `w1` (rad/s), s.
+#[inline]
 pub fn max_substep(mesh: &Mesh, w1: f64) -> f64 {
     let p = mesh.p;
     let natural = p.step_fraction_natural * 2.0 * PI / p.natural_rate_max();
@@ -254,6 +259,7 @@ fn substep(
     record(mesh, stats, now + left, y, *region);
 }
 
+#[inline]
 fn account(stats: &mut StepStats, region: Contact, dt: f64) {
     match region {
         Contact::Separated => stats.time_separated += dt,
@@ -262,6 +268,7 @@ fn account(stats: &mut StepStats, region: Contact, dt: f64) {
     }
 }
 
+#[inline]
 fn record(mesh: &Mesh, stats: &mut StepStats, t: f64, y: &State, region: Contact) {
     let m = mesh.state(y, region);
     stats.sample(t, m.force, m.x, region);
@@ -270,6 +277,7 @@ fn record(mesh: &Mesh, stats: &mut StepStats, t: f64, y: &State, region: Contact
 /// The root in (0, 1] of a function with `g(0) = g0`, `g(1) = g1` of opposite signs, by the
 /// Illinois variant of regula falsi; returns the end of the bracket on the old side's far
 /// edge, so that the state at the returned fraction has crossed (or sits on) the boundary.
+#[inline]
 fn illinois(g0: f64, g1: f64, g: impl Fn(f64) -> f64) -> f64 {
     let (mut a, mut ga, mut b, mut gb) = (0.0, g0, 1.0, g1);
     if ga == 0.0 {

@@ -18,6 +18,7 @@ pub enum Contact {
 
 impl Contact {
     /// The FMU's `contact_state` code.
+    #[inline]
     pub fn code(self) -> i32 {
         match self {
             Contact::Drive => 1,
@@ -50,6 +51,7 @@ pub struct Mesh<'a> {
 
 impl Mesh<'_> {
     /// The region the state lies in.
+    #[inline]
     pub fn classify(&self, x: f64) -> Contact {
         let b = self.p.backlash_half;
         if x > b {
@@ -62,6 +64,7 @@ impl Mesh<'_> {
     }
 
     /// The mesh at state `y` evaluated with the law of region `region`.
+    #[inline]
     pub fn state(&self, y: &State, region: Contact) -> MeshState {
         let (k, te) = self.p.excitation.at(y.phi1_rad);
         let x = y.q_m - te.e;
@@ -83,6 +86,7 @@ impl Mesh<'_> {
     }
 
     /// dy/dt under torques `tau1` (driving) and `tau2` (load), N·m.
+    #[inline]
     pub fn rhs(&self, y: &State, region: Contact, tau1: f64, tau2: f64) -> State {
         let p = self.p;
         let f = self.state(y, region).force;
@@ -98,6 +102,7 @@ impl Mesh<'_> {
 
     /// The function whose zero is the boundary crossed when leaving `from` towards `to`, and
     /// the region entered there.
+    #[inline]
     pub fn boundary(&self, from: Contact, to: Contact) -> (f64, Contact) {
         let b = self.p.backlash_half;
         match (from, to) {

@@ -26,11 +26,13 @@ impl State {
     pub const DIM: usize = 4;
 
     /// The components in declaration order.
+    #[inline]
     pub fn to_array(&self) -> [f64; Self::DIM] {
         [self.phi1_rad, self.w1_rad_s, self.q_m, self.q_rate_m_s]
     }
 
     /// The state of components `a`, in declaration order.
+    #[inline]
     pub fn from_array(a: [f64; Self::DIM]) -> Self {
         let [phi1_rad, w1_rad_s, q_m, q_rate_m_s] = a;
         Self {
@@ -42,12 +44,14 @@ impl State {
     }
 
     /// `self + s·k`, component by component.
+    #[inline]
     pub fn axpy(&self, s: f64, k: &State) -> State {
         let (y, k) = (self.to_array(), k.to_array());
         Self::from_array(std::array::from_fn(|i| y[i] + s * k[i]))
     }
 
     /// The classical RK4 update `self + h/6·(k1 + 2·k2 + 2·k3 + k4)`.
+    #[inline]
     pub fn rk4_update(&self, h: f64, k: [&State; 4]) -> State {
         let mut out = self.to_array();
         let [k1, k2, k3, k4] = k.map(State::to_array);
@@ -58,6 +62,7 @@ impl State {
     }
 
     /// True when every component is finite.
+    #[inline]
     pub fn is_finite(&self) -> bool {
         self.to_array().iter().all(|v| v.is_finite())
     }
