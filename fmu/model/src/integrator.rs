@@ -3,7 +3,7 @@
 //! transitions located (Illinois regula falsi on the step fraction) so that each RK4 step
 //! sees a smooth right-hand side and the scheme keeps its fourth order across the kinks.
 
-use crate::model::{Contact, Mesh};
+use crate::{Contact, Mesh, State};
 use std::f64::consts::PI;
 
 /// Torques (N·m) at time t (s), for the step being taken.
@@ -44,6 +44,7 @@ pub struct StepStats {
 
 impl StepStats {
     /// Statistics seeded with the state at the start of the step.
+    #[inline]
     pub fn start(t: f64, force: f64, dte: f64, region: Contact) -> Self {
         Self {
             force_max: force,
@@ -61,6 +62,7 @@ impl StepStats {
         }
     }
 
+    #[inline]
     fn sample(&mut self, t: f64, force: f64, dte: f64, region: Contact) {
         let (t_prev, f_prev, _) = self.window[2];
         self.force_integral += 0.5 * (force + f_prev) * (t - t_prev);
@@ -77,6 +79,7 @@ impl StepStats {
 
     /// A peak between samples: the vertex of the parabola through the last three samples
     /// when the middle one is a local extremum and all three share a smooth region.
+    #[inline]
     fn refine_peak(&mut self) {
         let [(t0, f0, r0), (t1, f1, r1), (t2, f2, r2)] = self.window;
         if r0 != r1 || r1 != r2 || t1 <= t0 || t2 <= t1 {
@@ -108,45 +111,27 @@ impl StepStats {
     }
 
     /// Time-averaged force over a step of `h` s, N.
+    #[inline]
     pub fn force_mean(&self, h: f64) -> f64 {
         self.force_integral / h
     }
 }
 
-fn add(y: &[f64; 4], k: &[f64; 4], s: f64) -> [f64; 4] {
-    [
-        y[0] + s * k[0],
-        y[1] + s * k[1],
-        y[2] + s * k[2],
-        y[3] + s * k[3],
-    ]
-}
-
 /// One classical RK4 step of `h` s from (t, y) with the law of `region`.
-pub fn rk4(
-    mesh: &Mesh,
-    inputs: &impl Inputs,
-    t: f64,
-    y: &[f64; 4],
-    h: f64,
-    region: Contact,
-) -> [f64; 4] {
-    let f = |t: f64, y: &[f64; 4]| {
+pub fn rk4(mesh: &Mesh, inputs: &impl Inputs, t: f64, y: &State, h: f64, region: Contact) -> State {
+    let f = |t: f64, y: &State| {
         let (tau1, tau2) = inputs.torques(t);
         mesh.rhs(y, region, tau1, tau2)
     };
     let k1 = f(t, y);
-    let k2 = f(t + 0.5 * h, &add(y, &k1, 0.5 * h));
-    let k3 = f(t + 0.5 * h, &add(y, &k2, 0.5 * h));
-    let k4 = f(t + h, &add(y, &k3, h));
-    let mut out = *y;
-    for i in 0..4 {
-        out[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-    }
-    out
+    let k2 = f(t + 0.5 * h, &y.axpy(0.5 * h, &k1));
+    let k3 = f(t + 0.5 * h, &y.axpy(0.5 * h, &k2));
+    let k4 = f(t + h, &y.axpy(h, &k3));
+    y.rk4_update(h, [&k1, &k2, &k3, &k4])
 }
 
 /// The largest internal step at pinion speed `w1` (rad/s), s.
+#[inline]
 pub fn max_substep(mesh: &Mesh, w1: f64) -> f64 {
     let p = mesh.p;
     let natural = p.step_fraction_natural * 2.0 * PI / p.natural_rate_max();
@@ -177,12 +162,12 @@ pub fn advance(
     inputs: &impl Inputs,
     t: f64,
     h: f64,
-    y: &mut [f64; 4],
+    y: &mut State,
     region: &mut Contact,
     stats: &mut StepStats,
 ) -> Result<(), String> {
     let p = mesh.p;
-    let estimate = (h / max_substep(mesh, y[1])).ceil();
+    let estimate = (h / max_substep(mesh, y.w1_rad_s)).ceil();
     if estimate > p.max_substeps as f64 {
         return Err(format!(
             "communication step {h} s needs about {estimate:.0} internal steps, more than max_substeps = {}: use a shorter communication step or raise max_substeps",
@@ -193,7 +178,7 @@ pub fn advance(
     let mut now = t;
     while now < t_end {
         let remaining = t_end - now;
-        let n = (remaining / max_substep(mesh, y[1])).ceil().max(1.0);
+        let n = (remaining / max_substep(mesh, y.w1_rad_s)).ceil().max(1.0);
         let dt = if n <= 1.0 { remaining } else { remaining / n };
         substep(mesh, inputs, now, dt, y, region, stats);
         now = if n <= 1.0 { t_end } else { now + dt };
@@ -204,10 +189,9 @@ pub fn advance(
                 p.max_substeps
             ));
         }
-        if !y.iter().all(|v| v.is_finite()) {
+        if !y.is_finite() {
             return Err(format!(
-                "the state became non-finite at t = {now} s (phi1 = {}, w1 = {}, q = {}, dq/dt = {}): a parameter or input is extreme or the internal step too coarse",
-                y[0], y[1], y[2], y[3]
+                "the state became non-finite at t = {now} s ({y}): a parameter or input is extreme or the internal step too coarse"
             ));
         }
     }
@@ -220,7 +204,7 @@ fn substep(
     inputs: &impl Inputs,
     t: f64,
     dt: f64,
-    y: &mut [f64; 4],
+    y: &mut State,
     region: &mut Contact,
     stats: &mut StepStats,
 ) {
@@ -275,6 +259,7 @@ fn substep(
     record(mesh, stats, now + left, y, *region);
 }
 
+#[inline]
 fn account(stats: &mut StepStats, region: Contact, dt: f64) {
     match region {
         Contact::Separated => stats.time_separated += dt,
@@ -283,7 +268,8 @@ fn account(stats: &mut StepStats, region: Contact, dt: f64) {
     }
 }
 
-fn record(mesh: &Mesh, stats: &mut StepStats, t: f64, y: &[f64; 4], region: Contact) {
+#[inline]
+fn record(mesh: &Mesh, stats: &mut StepStats, t: f64, y: &State, region: Contact) {
     let m = mesh.state(y, region);
     stats.sample(t, m.force, m.x, region);
 }
@@ -291,6 +277,7 @@ fn record(mesh: &Mesh, stats: &mut StepStats, t: f64, y: &[f64; 4], region: Cont
 /// The root in (0, 1] of a function with `g(0) = g0`, `g(1) = g1` of opposite signs, by the
 /// Illinois variant of regula falsi; returns the end of the bracket on the old side's far
 /// edge, so that the state at the returned fraction has crossed (or sits on) the boundary.
+#[inline]
 fn illinois(g0: f64, g1: f64, g: impl Fn(f64) -> f64) -> f64 {
     let (mut a, mut ga, mut b, mut gb) = (0.0, g0, 1.0, g1);
     if ga == 0.0 {
