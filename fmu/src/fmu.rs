@@ -7,7 +7,9 @@ use model_description::gearmesh as v;
 use model_description::VariableTable;
 use serde::{Deserialize, Serialize};
 
-use crate::params::{params_input, start};
+use gearmesh_model::Inputs;
+
+use crate::params::{params_input, start, BoundaryInputs};
 
 /// The GearMesh model: the gear pair, once initialized.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -39,6 +41,8 @@ fn write_outputs(store: &mut Store, o: &Outputs) {
     store.set_integer(v::CONTACT_LOSSES, stats.contact_losses as i32);
     store.set_integer(v::BACK_IMPACTS, stats.back_impacts as i32);
     store.set_integer(v::SUBSTEPS, stats.substeps.min(i32::MAX as u64) as i32);
+    store.set_real(v::SHAFT1_TORQUE, o.shaft1_torque);
+    store.set_real(v::SHAFT2_TORQUE, o.shaft2_torque);
 }
 
 impl Model for GearMesh {
@@ -51,10 +55,10 @@ impl Model for GearMesh {
     fn initialize(&mut self, store: &mut Store, start_time: f64) -> Result<(), ModelError> {
         let p =
             Params::new(&params_input(store)).map_err(|e| ModelError::Invalid(e.to_string()))?;
-        let tau1 = store.input(v::TAU1, start_time);
-        let pair = GearPair::start(p, &start(store), tau1).map_err(ModelError::Invalid)?;
+        let b = BoundaryInputs::read(store, start_time).boundary(start_time);
+        let pair = GearPair::start(p, &start(store), &b).map_err(ModelError::Invalid)?;
         let stats = pair.stats_now(start_time);
-        write_outputs(store, &pair.outputs(&stats, 0.0));
+        write_outputs(store, &pair.outputs(&stats, 0.0, &b));
         self.pair = Some(pair);
         Ok(())
     }
@@ -64,9 +68,22 @@ impl Model for GearMesh {
             .pair
             .as_mut()
             .ok_or_else(|| ModelError::StepFailed("the model is not initialized".into()))?;
-        let inputs = |time: f64| (store.input(v::TAU1, time), store.input(v::TAU2, time));
+        let inputs = BoundaryInputs::read(store, t);
         let stats = pair.step(&inputs, t, h).map_err(ModelError::StepFailed)?;
-        write_outputs(store, &pair.outputs(&stats, h));
+        let end = inputs.boundary(t + h);
+        write_outputs(store, &pair.outputs(&stats, h, &end));
+        Ok(())
+    }
+
+    /// The port shafts' torques follow the far ends the importer sets between steps.
+    fn update_outputs(&mut self, store: &mut Store, t: f64) -> Result<(), ModelError> {
+        if let Some(pair) = &self.pair {
+            let b = BoundaryInputs::read(store, t).boundary(t);
+            let mesh = gearmesh_model::Mesh { p: &pair.params };
+            let (tau1, tau2) = mesh.torques(&pair.state, &b);
+            store.set_real(v::SHAFT1_TORQUE, tau1 - b.tau1_nm);
+            store.set_real(v::SHAFT2_TORQUE, tau2 - b.tau2_nm);
+        }
         Ok(())
     }
 }

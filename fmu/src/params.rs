@@ -1,7 +1,7 @@
 //! The FMU's variables read into the model's plain inputs (checked by `Params::new`).
 
 use fmi2_slave::Store;
-use gearmesh_model::{ParamsInput, Start};
+use gearmesh_model::{Boundary, ParamsInput, Port, Start};
 use model_description::gearmesh as v;
 use model_description::VarRef;
 
@@ -38,6 +38,64 @@ pub fn params_input(store: &Store) -> ParamsInput {
         step_fraction_mesh: store.real(v::STEP_FRACTION_MESH),
         step_fraction_natural: store.real(v::STEP_FRACTION_NATURAL),
         max_substeps: store.integer(v::MAX_SUBSTEPS),
+        shaft1: Port {
+            stiffness_nm_per_rad: store.real(v::SHAFT1_STIFFNESS),
+            damping_nm_s_per_rad: store.real(v::SHAFT1_DAMPING),
+        },
+        shaft2: Port {
+            stiffness_nm_per_rad: store.real(v::SHAFT2_STIFFNESS),
+            damping_nm_s_per_rad: store.real(v::SHAFT2_DAMPING),
+        },
+    }
+}
+
+/// The inputs at the start of a step at `t` (s) and their extrapolation over it: with the
+/// derivatives the importer set where it set them, else a far-end angle follows its speed and
+/// a speed is held.
+#[derive(Debug, Clone, Copy)]
+pub struct BoundaryInputs<'a> {
+    store: &'a Store,
+    t: f64,
+    /// [φ1_drive, ω1_drive, φ2_load, ω2_load] at `t`, and their rates where set.
+    at: [f64; 4],
+    rates: [Option<f64>; 4],
+}
+
+const FAR: [VarRef; 4] = [v::PHI1_DRIVE, v::W1_DRIVE, v::PHI2_LOAD, v::W2_LOAD];
+
+impl<'a> BoundaryInputs<'a> {
+    pub fn read(store: &'a Store, t: f64) -> Self {
+        Self {
+            store,
+            t,
+            at: FAR.map(|var| store.input(var, t)),
+            rates: FAR.map(|var| store.input_derivative(var)),
+        }
+    }
+}
+
+impl gearmesh_model::Inputs for BoundaryInputs<'_> {
+    fn boundary(&self, t: f64) -> Boundary {
+        let d = t - self.t;
+        let far = |i: usize| {
+            let (phi, w) = (self.at[i], self.at[i + 1]);
+            let a = self.rates[i + 1].unwrap_or(0.0);
+            let phi_t = match self.rates[i] {
+                Some(r) => phi + r * d,
+                None => phi + w * d + 0.5 * a * d * d,
+            };
+            (phi_t, w + a * d)
+        };
+        let (phi1_drive_rad, w1_drive_rad_s) = far(0);
+        let (phi2_load_rad, w2_load_rad_s) = far(2);
+        Boundary {
+            tau1_nm: self.store.input(v::TAU1, t),
+            tau2_nm: self.store.input(v::TAU2, t),
+            phi1_drive_rad,
+            w1_drive_rad_s,
+            phi2_load_rad,
+            w2_load_rad_s,
+        }
     }
 }
 

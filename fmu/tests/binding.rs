@@ -7,7 +7,7 @@ use common::*;
 use fmi2_slave::{Model, Store};
 use gearmesh_fmu::params::{params_input, start};
 use gearmesh_fmu::GearMesh;
-use gearmesh_model::{GearPair, Params, ParamsInput, Start};
+use gearmesh_model::{Boundary, GearPair, Params, ParamsInput, Start};
 
 #[test]
 fn table_start_values_are_the_model_defaults() {
@@ -49,7 +49,8 @@ fn fmu_run_is_the_bare_pair_run() {
         &[("k_harmonics", 2), ("te_harmonics", 2)],
         &[],
     );
-    let mut pair = GearPair::start(Params::new(&raw).unwrap(), &start, 0.0).unwrap();
+    let mut pair =
+        GearPair::start(Params::new(&raw).unwrap(), &start, &Boundary::default()).unwrap();
     let (tau1, tau2) = (9.0, 9.0 * RB2 / RB1);
     sim.set("tau1", tau1);
     sim.set("tau2", tau2);
@@ -58,7 +59,7 @@ fn fmu_run_is_the_bare_pair_run() {
         let t = sim.t;
         sim.step(h);
         let stats = pair.step(&|_t: f64| (tau1, tau2), t, h).unwrap();
-        let o = pair.outputs(&stats, h);
+        let o = pair.outputs(&stats, h, &Boundary::torques(tau1, tau2));
         for (name, x) in [
             ("phi1", o.phi1),
             ("w2", o.w2),

@@ -102,11 +102,12 @@ pub struct SampleRecorder {
 impl SampleRecorder {
     pub fn new(sys: &mut System, mesh: &str) -> Result<Self, Error> {
         let mut paths: Vec<String> = SAMPLED.iter().map(|v| format!("{mesh}.{v}")).collect();
-        for input in ["tau1", "tau2"] {
+        // The torque on each gear: its torque input's source, else its port shaft's torque.
+        for (input, shaft) in [("tau1", "shaft1_torque"), ("tau2", "shaft2_torque")] {
             let to = format!("{mesh}.{input}");
             let from = source_of(&sys.plan, &to)
-                .ok_or_else(|| Error::Coupling(format!("{to} is not connected")))?
-                .to_string();
+                .map(str::to_string)
+                .unwrap_or_else(|| format!("{mesh}.{shaft}"));
             paths.push(from);
         }
         Ok(Self {

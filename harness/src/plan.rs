@@ -39,14 +39,6 @@ fn connect(c: &mut Vec<Connection>, from: &str, to: &str) {
     c.push(Connection::new(from, to));
 }
 
-/// Connects the angle and speed outputs `a` (side a) and `b` (side b) to shaft `s`.
-fn shaft_ends(c: &mut Vec<Connection>, s: &str, a: (&str, &str), b: (&str, &str)) {
-    connect(c, a.0, &format!("{s}.phi_a"));
-    connect(c, a.1, &format!("{s}.w_a"));
-    connect(c, b.0, &format!("{s}.phi_b"));
-    connect(c, b.1, &format!("{s}.w_b"));
-}
-
 /// The plan of `chain`.
 pub fn chain_plan(chain: &Chain) -> Plan {
     let n = chain.stages.len();
@@ -138,42 +130,81 @@ pub fn chain_plan(chain: &Chain) -> Plan {
             start: BTreeMap::new(),
         }),
     }
-    let shaft = |name: &str, shaft: Shaft| ComponentPlan {
-        name: name.into(),
-        kind: Kind::Shaft { shaft },
-        start: BTreeMap::new(),
+    // Shafts on a mesh's gear are the mesh's port shafts (integrated with the pair, the far
+    // end from the master): start values of the mesh components, collected here.
+    let mut extra: Vec<BTreeMap<String, Value>> = vec![BTreeMap::new(); n];
+    let mut port = |i: usize, which: u8, s: Shaft, far: (f64, f64)| {
+        let (k, c, phi, w) = if which == 1 {
+            (
+                "shaft1_stiffness",
+                "shaft1_damping",
+                "phi1_drive",
+                "w1_drive",
+            )
+        } else {
+            ("shaft2_stiffness", "shaft2_damping", "phi2_load", "w2_load")
+        };
+        extra[i].insert(k.into(), Value::Real(s.stiffness_nm_per_rad));
+        extra[i].insert(c.into(), Value::Real(s.damping_nm_s_per_rad));
+        extra[i].insert(phi.into(), Value::Real(far.0));
+        extra[i].insert(w.into(), Value::Real(far.1));
     };
+    // The torque inputs' start values (the equilibrium start deflects each mesh by its
+    // driving torque); a port shaft supplies its torque itself.
+    let torques_at_start = |nm: &crate::case::Nominal| {
+        if at_speed {
+            (nm.pinion_torque_nm, nm.gear_torque_nm)
+        } else {
+            (0.0, 0.0)
+        }
+    };
+    let mut tau_start: Vec<(f64, f64)> = chain
+        .stages
+        .iter()
+        .map(|s| torques_at_start(&s.nominal))
+        .collect();
     match (&dt.drive, dt.input_shaft) {
         (Drive::ConstantTorque { .. }, _) | (_, None) => {
             connect(&mut conns, &m(0, "w1"), "drive.w");
             connect(&mut conns, "drive.tau", &m(0, "tau1"));
         }
         (drive, Some(s)) => {
-            components.push(shaft("input_shaft", s));
-            shaft_ends(
-                &mut conns,
-                "input_shaft",
-                ("motor.phi", "motor.w"),
-                (&m(0, "phi1"), &m(0, "w1")),
-            );
-            connect(&mut conns, "input_shaft.tau", &m(0, "tau1"));
+            let (angle0, _) = match &components[0].kind {
+                Kind::SpeedSource {
+                    angle_offset_rad, ..
+                } => (*angle_offset_rad, 0.0),
+                Kind::PiMotor { start, .. } => (start[0], 0.0),
+                _ => (0.0, 0.0),
+            };
+            port(0, 1, s, (angle0, w1));
+            tau_start[0].0 = 0.0;
+            connect(&mut conns, "motor.phi", &m(0, "phi1_drive"));
+            connect(&mut conns, "motor.w", &m(0, "w1_drive"));
             if matches!(drive, Drive::PiMotor { .. }) {
-                connect(&mut conns, "input_shaft.tau", "motor.tau");
+                connect(&mut conns, &m(0, "shaft1_torque"), "motor.tau");
             }
         }
     }
-    // Shafts between stages.
+    // Shafts between stages: a port of the lighter of the two gears it joins (its fast motion
+    // is then integrated with the shaft; the heavier gear, whose motion the master
+    // extrapolates, takes the shaft's torque), the far end the other gear.
     for (i, s) in chain.shafts.iter().enumerate() {
-        let name = format!("shaft{}", i + 1);
-        components.push(shaft(&name, *s));
-        shaft_ends(
-            &mut conns,
-            &name,
-            (&m(i, "phi2"), &m(i, "w2")),
-            (&m(i + 1, "phi1"), &m(i + 1, "w1")),
-        );
-        connect(&mut conns, &format!("{name}.tau"), &m(i, "tau2"));
-        connect(&mut conns, &format!("{name}.tau"), &m(i + 1, "tau1"));
+        let (a, b) = (&chain.stages[i].nominal, &chain.stages[i + 1].nominal);
+        let w_next = if at_speed { b.w1_rad_s } else { 0.0 };
+        if a.j2_kg_m2 <= b.j1_kg_m2 {
+            port(i, 2, *s, (phi1[i + 1], w_next));
+            tau_start[i].1 = 0.0;
+            connect(&mut conns, &m(i + 1, "phi1"), &m(i, "phi2_load"));
+            connect(&mut conns, &m(i + 1, "w1"), &m(i, "w2_load"));
+            connect(&mut conns, &m(i, "shaft2_torque"), &m(i + 1, "tau1"));
+        } else {
+            let gear_angle = phi1[i] * a.rb1_m / a.rb2_m;
+            port(i + 1, 1, *s, (gear_angle, w_next));
+            tau_start[i + 1].0 = 0.0;
+            connect(&mut conns, &m(i, "phi2"), &m(i + 1, "phi1_drive"));
+            connect(&mut conns, &m(i, "w2"), &m(i + 1, "w1_drive"));
+            connect(&mut conns, &m(i + 1, "shaft1_torque"), &m(i, "tau2"));
+        }
     }
     // Output side.
     let w_out = if at_speed {
@@ -182,17 +213,16 @@ pub fn chain_plan(chain: &Chain) -> Plan {
         0.0
     };
     let mut load_inertia = None;
+    let torque_load = |law: LoadTorque| ComponentPlan {
+        name: "load".into(),
+        kind: Kind::Torque { law },
+        start: BTreeMap::new(),
+    };
     match (&dt.drive, dt.output_shaft, dt.load) {
         (Drive::ConstantTorque { .. }, ..) => {
-            components.push(ComponentPlan {
-                name: "load".into(),
-                kind: Kind::Torque {
-                    law: LoadTorque::Constant {
-                        torque_nm: last.gear_torque_nm,
-                    },
-                },
-                start: BTreeMap::new(),
-            });
+            components.push(torque_load(LoadTorque::Constant {
+                torque_nm: last.gear_torque_nm,
+            }));
             connect(&mut conns, &m(n - 1, "w2"), "load.w");
             connect(&mut conns, "load.tau", &m(n - 1, "tau2"));
         }
@@ -204,37 +234,30 @@ pub fn chain_plan(chain: &Chain) -> Plan {
                 torque,
             }),
         ) => {
-            components.push(shaft("output_shaft", s));
-            shaft_ends(
-                &mut conns,
-                "output_shaft",
-                (&m(n - 1, "phi2"), &m(n - 1, "w2")),
-                ("load.phi", "load.w"),
-            );
-            connect(&mut conns, "output_shaft.tau", &m(n - 1, "tau2"));
-            connect(&mut conns, "output_shaft.tau", "load.tau");
             let twist = if at_speed {
                 last.gear_torque_nm / s.stiffness_nm_per_rad
             } else {
                 0.0
             };
+            let angle0 = last_gear_angle - twist;
+            port(n - 1, 2, s, (angle0, w_out));
+            tau_start[n - 1].1 = 0.0;
+            connect(&mut conns, "load.phi", &m(n - 1, "phi2_load"));
+            connect(&mut conns, "load.w", &m(n - 1, "w2_load"));
+            connect(&mut conns, &m(n - 1, "shaft2_torque"), "load.tau");
             load_inertia = Some(ComponentPlan {
                 name: "load".into(),
                 kind: Kind::Inertia {
                     inertia_kg_m2,
                     load: torque,
-                    start: [last_gear_angle - twist, w_out],
+                    start: [angle0, w_out],
                 },
                 start: BTreeMap::new(),
             });
         }
         (_, None, load) => {
             let law = load.map_or(LoadTorque::Constant { torque_nm: 0.0 }, |l| l.torque);
-            components.push(ComponentPlan {
-                name: "load".into(),
-                kind: Kind::Torque { law },
-                start: BTreeMap::new(),
-            });
+            components.push(torque_load(law));
             connect(&mut conns, &m(n - 1, "w2"), "load.w");
             connect(&mut conns, "load.tau", &m(n - 1, "tau2"));
         }
@@ -254,11 +277,8 @@ pub fn chain_plan(chain: &Chain) -> Plan {
         for (k, v) in &stage.params.booleans {
             start.insert(k.clone(), Value::Boolean(*v));
         }
-        let (t1, t2) = if at_speed {
-            (nm.pinion_torque_nm, nm.gear_torque_nm)
-        } else {
-            (0.0, 0.0)
-        };
+        let (t1, t2) = tau_start[i];
+        start.append(&mut extra[i]);
         start.insert("phi1_start".into(), Value::Real(phi1[i]));
         start.insert(
             "w1_start".into(),

@@ -28,6 +28,8 @@ const UNITS: &[Unit] = &[
     units::N_PER_M,
     units::N_S_PER_M,
     units::KG_M2,
+    units::N_M_PER_RAD,
+    units::N_M_S_PER_RAD,
 ];
 
 crate::variables! {
@@ -178,6 +180,34 @@ crate::variables! {
     /// count
     MAX_SUBSTEPS = VarDef::integer("max_substeps", "Most internal steps allowed in one communication step (guards against a hang)")
         .parameter().min(MIN_SUBSTEPS as f64).start_int(MAX_SUBSTEPS_DEFAULT as i32);
+
+    // ---- port shafts (optional), integrated with the pair ----
+    /// N·m/rad
+    SHAFT1_STIFFNESS = VarDef::real("shaft1_stiffness", "Stiffness of a shaft from the pinion to its drive side (phi1_drive, w1_drive), integrated with the pair: it adds k*(phi1_drive - phi1) + c*(w1_drive - w1) to tau1; 0: no shaft")
+        .parameter().unit("N.m/rad").min(0.0).start(0.0);
+    /// N·m·s/rad
+    SHAFT1_DAMPING = VarDef::real("shaft1_damping", "Damping of the pinion's shaft").parameter().unit("N.m.s/rad").min(0.0).start(0.0);
+    /// N·m/rad
+    SHAFT2_STIFFNESS = VarDef::real("shaft2_stiffness", "Stiffness of a shaft from the gear to its load side (phi2_load, w2_load), integrated with the pair: it adds k*(phi2 - phi2_load) + c*(w2 - w2_load) to tau2; 0: no shaft")
+        .parameter().unit("N.m/rad").min(0.0).start(0.0);
+    /// N·m·s/rad
+    SHAFT2_DAMPING = VarDef::real("shaft2_damping", "Damping of the gear's shaft").parameter().unit("N.m.s/rad").min(0.0).start(0.0);
+    /// rad
+    PHI1_DRIVE = VarDef::real("phi1_drive", "Angle of the drive end of the pinion's shaft (a motor), positive in the driven sense")
+        .input().unit("rad").start(0.0);
+    /// rad/s
+    W1_DRIVE = VarDef::real("w1_drive", "Speed of the drive end of the pinion's shaft").input().unit("rad/s").start(0.0);
+    /// rad
+    PHI2_LOAD = VarDef::real("phi2_load", "Angle of the load end of the gear's shaft (a load, the next stage's pinion), positive in the driven sense")
+        .input().unit("rad").start(0.0);
+    /// rad/s
+    W2_LOAD = VarDef::real("w2_load", "Speed of the load end of the gear's shaft").input().unit("rad/s").start(0.0);
+    /// N·m
+    SHAFT1_TORQUE = VarDef::real("shaft1_torque", "Torque the pinion's shaft delivers to the pinion (its reaction on the drive); 0 without a shaft")
+        .output().unit("N.m").depends_on(&["phi1_drive", "w1_drive"]);
+    /// N·m
+    SHAFT2_TORQUE = VarDef::real("shaft2_torque", "Torque the gear delivers into its shaft (to the load or the next stage); 0 without a shaft")
+        .output().unit("N.m").depends_on(&["phi2_load", "w2_load"]);
 }
 
 /// The complete declaration of GearMesh.fmu.

@@ -71,15 +71,25 @@ fn up_and_down_sweeps_show_the_jump() {
         assert_eq!(u.speed_rpm, d.speed_rpm);
         assert!(u.steady && d.steady);
     }
-    // At 25,000 r/min (N ≈ 0.93) the branches differ.
-    let (u, d) = (&up[2], &down[2]);
-    assert_eq!(u.speed_rpm, 25_000.0);
-    assert_eq!(u.contact_loss_fraction, 0.0);
-    assert!(
-        d.contact_loss_fraction > 0.2 && d.kv > u.kv + 0.5,
-        "up {:.3}, down {:.3}",
-        u.kv,
-        d.kv
+    // Somewhere in the window the branches differ: the up-sweep still without contact loss,
+    // the down-sweep impacting with a much higher Kv.
+    let split = up
+        .iter()
+        .zip(down.iter().rev())
+        .find(|(u, d)| {
+            u.contact_loss_fraction == 0.0 && d.contact_loss_fraction > 0.2 && d.kv > u.kv + 0.5
+        })
+        .expect("a speed where the up and down branches differ");
+    let (u, d) = split;
+    gearmesh_tests::reference::check(
+        "rated_jump",
+        "directed sweeps of the rated case over 23,000 … 27,000 r/min (5 points, 50-revolution ramps)",
+        &[
+            gearmesh_tests::reference::figure("split_speed_rpm", u.speed_rpm, "r/min", 1e-9),
+            gearmesh_tests::reference::figure("up_kv", u.kv, "1", 1e-3),
+            gearmesh_tests::reference::figure("down_kv", d.kv, "1", 1e-3),
+            gearmesh_tests::reference::figure("down_contact_loss_fraction", d.contact_loss_fraction, "1", 5e-3),
+        ],
     );
     // Away from the jump both directions agree.
     assert!((up[0].kv - down[4].kv).abs() < 0.01 && (up[4].kv - down[0].kv).abs() < 0.01);

@@ -58,10 +58,8 @@ fn each_mesh_carries_its_static_force_and_has_a_kv() {
     );
 }
 
-/// With light damping (a tenth of the shafts', mesh ζ = 0.005), constant mesh stiffness and
-/// no TE, the train is linear: a start off equilibrium rings in its natural modes, which must
-/// be the linearised train's. (Undamped, the explicit coupling of the two meshes through the
-/// intermediate shaft is unstable at the case's step.)
+/// Undamped, with constant mesh stiffness and no TE, the train is linear: a start off
+/// equilibrium rings in its natural modes, which must be the linearised train's.
 #[test]
 fn free_response_rings_at_the_linearised_natural_frequencies() {
     let fmu = open_gearmesh();
@@ -69,14 +67,22 @@ fn free_response_rings_at_the_linearised_natural_frequencies() {
     let (mut plan, _) = case_plan(&fmu, &c, 3000.0).unwrap();
     for comp in &mut plan.components {
         match &mut comp.kind {
-            Kind::Shaft { shaft } => shaft.damping_nm_s_per_rad *= 0.1,
-            Kind::Inertia { start, .. } => start[0] += 2e-3, // the vehicle twisted off equilibrium
+            // Every shaft twisted off equilibrium: the vehicle, the motor, the second pinion.
+            Kind::Inertia { start, .. } => start[0] += 5e-4,
+            Kind::SpeedSource {
+                angle_offset_rad, ..
+            } => *angle_offset_rad += 2e-4,
             Kind::Fmu { .. } => {
-                comp.start
-                    .insert("damping_ratio".into(), Value::Real(0.005));
+                if comp.name == "mesh2" {
+                    if let Some(Value::Real(phi)) = comp.start.get_mut("phi1_start") {
+                        *phi += 2e-5;
+                    }
+                }
+                comp.start.insert("damping_ratio".into(), Value::Real(0.0));
                 comp.start.insert("k_harmonics".into(), Value::Integer(0));
                 for (k, v) in comp.start.iter_mut() {
-                    if k.starts_with("k_cos[") || k.starts_with("k_sin[") {
+                    let shaft_damping = k == "shaft1_damping" || k == "shaft2_damping";
+                    if k.starts_with("k_cos[") || k.starts_with("k_sin[") || shaft_damping {
                         *v = Value::Real(0.0);
                     }
                 }
@@ -91,9 +97,9 @@ fn free_response_rings_at_the_linearised_natural_frequencies() {
     let h = plan.step_s;
     let mut sys = start(&fmu, plan).unwrap();
     let signals: Vec<String> = [
-        "input_shaft.tau",
-        "shaft1.tau",
-        "output_shaft.tau",
+        "mesh1.shaft1_torque",
+        "mesh2.shaft1_torque",
+        "mesh2.shaft2_torque",
         "mesh1.mesh_force",
         "mesh2.mesh_force",
     ]
@@ -106,6 +112,22 @@ fn free_response_rings_at_the_linearised_natural_frequencies() {
         sys.step().unwrap();
         rec.record(&sys);
     }
+    // Undamped, the coupling neither adds nor takes energy: the response neither grows nor
+    // decays (the pinion shaft's torque swing over the last quarter of the run within 5 % of
+    // the second quarter's).
+    let x: Vec<f64> = rec.rows.iter().map(|r| r[1]).collect();
+    let q = x.len() / 4;
+    let swing = |c: &[f64]| {
+        c.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+            - c.iter().cloned().fold(f64::INFINITY, f64::min)
+    };
+    let (early, late) = (swing(&x[q..2 * q]), swing(&x[3 * q..]));
+    println!("pinion shaft torque swing: {early:.3} N·m, later {late:.3} N·m");
+    assert!(
+        (late / early - 1.0).abs() < 0.05,
+        "swing {early} -> {late} N·m"
+    );
+
     // The normalised spectra of all signals, summed: every mode shows in some of them.
     let mut total: Vec<(f64, f64)> = Vec::new();
     for k in 0..signals.len() {

@@ -55,10 +55,19 @@ fn dependencies_of(md: &ModelDescription, output: &str) -> Option<Vec<String>> {
 #[test]
 fn outputs_declare_their_direct_dependencies() {
     let gm = round_trip(&model_description::gearmesh::TABLE);
+    // The port shafts' torques follow their far ends; everything else is the pair's state.
+    assert_eq!(
+        dependencies_of(&gm, "shaft1_torque").unwrap(),
+        ["phi1_drive", "w1_drive"]
+    );
+    assert_eq!(
+        dependencies_of(&gm, "shaft2_torque").unwrap(),
+        ["phi2_load", "w2_load"]
+    );
     for v in gm
         .variables
         .iter()
-        .filter(|v| v.causality == Causality::Output)
+        .filter(|v| v.causality == Causality::Output && !v.name.starts_with("shaft"))
     {
         assert_eq!(
             dependencies_of(&gm, &v.name),

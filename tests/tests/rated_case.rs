@@ -142,3 +142,35 @@ fn kv_over_speed_peaks_near_resonance_and_levels_off_supercritical() {
         ],
     );
 }
+
+/// The coupling converges: at the case's communication step Kv is within 0.1 % of its value
+/// at a step eight times shorter (the pinion's and gear's shafts are integrated with the
+/// mesh as its port shafts, so the master's step only carries the motor's and the load's slow
+/// motions).
+#[test]
+fn rated_kv_converges_in_the_communication_step() {
+    let fmu = open_gearmesh();
+    let base = case::load(None, &[]).unwrap();
+    let h0 = base.case.simulation.communication_step_s;
+    let kv: Vec<f64> = [1.0, 0.5, 0.25, 0.125]
+        .iter()
+        .map(|f| {
+            let c = case::load(
+                None,
+                &[format!("simulation.communication_step_s={}", h0 * f)],
+            )
+            .unwrap();
+            let (r, _) = kv_at(&fmu, &c, 54_600.0).unwrap();
+            assert!(r.steady);
+            r.kv
+        })
+        .collect();
+    println!("Kv at h = {h0:e} s × 1, 1/2, 1/4, 1/8: {kv:?}");
+    let limit = kv[3];
+    for (k, f) in kv.iter().zip(["1", "1/2", "1/4"]) {
+        assert!(
+            (k - limit).abs() <= 1e-3 * limit,
+            "Kv {k} at h × {f} differs from {limit} at h/8 by more than 0.1 %"
+        );
+    }
+}

@@ -4,7 +4,7 @@
 //! (inputs, outputs into the store) is not included.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use gearmesh_model::{GearPair, Params, ParamsInput, Start};
+use gearmesh_model::{Boundary, GearPair, Params, ParamsInput, Start};
 
 const TAU1: f64 = 9.0;
 const TAU2: f64 = 9.0 * 0.017673 / 0.0135946;
@@ -30,7 +30,12 @@ fn rated() -> GearPair {
         w1_rad_s: 5717.7,
         ..Start::default()
     };
-    GearPair::start(Params::new(&raw).unwrap(), &start, TAU1).unwrap()
+    GearPair::start(
+        Params::new(&raw).unwrap(),
+        &start,
+        &Boundary::torques(TAU1, 0.0),
+    )
+    .unwrap()
 }
 
 fn bench(c: &mut Criterion) {

@@ -3,17 +3,20 @@
 //! transitions located (Illinois regula falsi on the step fraction) so that each RK4 step
 //! sees a smooth right-hand side and the scheme keeps its fourth order across the kinks.
 
-use crate::{Contact, Mesh, State};
+use crate::{Boundary, Contact, Mesh, State};
 use std::f64::consts::PI;
 
-/// Torques (N·m) at time t (s), for the step being taken.
+/// What acts on the pair from outside, as a function of time within the step being taken.
 pub trait Inputs {
-    fn torques(&self, t: f64) -> (f64, f64);
+    /// The boundary (torque inputs, port shafts' far ends) at time `t`, s.
+    fn boundary(&self, t: f64) -> Boundary;
 }
 
+/// Torques alone, as a function of time: `|t| (tau1, tau2)`.
 impl<F: Fn(f64) -> (f64, f64)> Inputs for F {
-    fn torques(&self, t: f64) -> (f64, f64) {
-        self(t)
+    fn boundary(&self, t: f64) -> Boundary {
+        let (tau1, tau2) = self(t);
+        Boundary::torques(tau1, tau2)
     }
 }
 
@@ -120,8 +123,8 @@ impl StepStats {
 /// One classical RK4 step of `h` s from (t, y) with the law of `region`.
 pub fn rk4(mesh: &Mesh, inputs: &impl Inputs, t: f64, y: &State, h: f64, region: Contact) -> State {
     let f = |t: f64, y: &State| {
-        let (tau1, tau2) = inputs.torques(t);
-        mesh.rhs(y, region, tau1, tau2)
+        let b = inputs.boundary(t);
+        mesh.rhs(y, region, &b)
     };
     let k1 = f(t, y);
     let k2 = f(t + 0.5 * h, &y.axpy(0.5 * h, &k1));
@@ -137,9 +140,14 @@ pub fn max_substep(mesh: &Mesh, w1: f64) -> f64 {
     let natural = p.step_fraction_natural * 2.0 * PI / p.natural_rate_max();
     // Heavy damping is a faster rate than the natural frequency: keep RK4 well inside its
     // stability region for it too.
-    let damping_rate = p.damping / p.equivalent_mass;
+    let damping_rate = (p.damping / p.equivalent_mass).max(p.port_damping_rate);
     let damped = if damping_rate > 0.0 {
         0.5 / damping_rate
+    } else {
+        f64::INFINITY
+    };
+    let port = if p.port_natural_rate > 0.0 {
+        p.step_fraction_natural * 2.0 * PI / p.port_natural_rate
     } else {
         f64::INFINITY
     };
@@ -149,7 +157,7 @@ pub fn max_substep(mesh: &Mesh, w1: f64) -> f64 {
     } else {
         f64::INFINITY
     };
-    natural.min(damped).min(mesh_period)
+    natural.min(damped).min(port).min(mesh_period)
 }
 
 /// Most transitions located within one internal step before it is accepted as it is.

@@ -6,7 +6,8 @@
 //!
 //! Equations (seed thesis, eqs. 9–10, in two-DOF form):
 //! `J1·ω̇1 = τ1 − rb1·F`, `J2·ω̇2 = rb2·F − τ2`, `F = k(ψ)·g(x) + c·ẋ`, `x = q − e(φ1)`,
-//! `ψ = z1·φ1`, g the dead zone of half width b.
+//! `ψ = z1·φ1`, g the dead zone of half width b. τ1 and τ2 are the torque inputs plus, where a
+//! port shaft is given ([`Port`]), the torque of that shaft to its far end ([`Boundary`]).
 //!
 //! - [`limits`]: every supported limit, defined once;
 //! - [`Params`]: the parameters, checked from a plain [`ParamsInput`];
@@ -20,6 +21,7 @@ pub mod limits;
 mod mesh;
 mod pair;
 mod params;
+mod ports;
 mod state;
 
 pub use excitation::{Excitation, FourierSeries, Harmonics, Runout, TeValue};
@@ -27,4 +29,5 @@ pub use integrator::{Inputs, StepStats};
 pub use mesh::{Contact, Mesh, MeshState};
 pub use pair::{GearPair, Outputs, Start};
 pub use params::{ParamError, Params, ParamsInput, PARAMETER_NAMES};
+pub use ports::{Boundary, Port};
 pub use state::State;

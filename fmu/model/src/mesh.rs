@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::excitation::TeValue;
-use crate::{Params, State};
+use crate::{Boundary, Params, State};
 
 /// Which flanks touch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -85,10 +85,11 @@ impl Mesh<'_> {
         }
     }
 
-    /// dy/dt under torques `tau1` (driving) and `tau2` (load), N·m.
+    /// dy/dt under the boundary `b` (torque inputs and port shafts' far ends).
     #[inline]
-    pub fn rhs(&self, y: &State, region: Contact, tau1: f64, tau2: f64) -> State {
+    pub fn rhs(&self, y: &State, region: Contact, b: &Boundary) -> State {
         let p = self.p;
+        let (tau1, tau2) = self.torques(y, b);
         let f = self.state(y, region).force;
         let a1 = (tau1 - p.rb1 * f) / p.j1;
         let a2 = (p.rb2 * f - tau2) / p.j2;
@@ -98,6 +99,28 @@ impl Mesh<'_> {
             q_m: y.q_rate_m_s,
             q_rate_m_s: p.rb1 * a1 - p.rb2 * a2,
         }
+    }
+
+    /// The torques on pinion (driving) and gear (loading) at state `y`, N·m: the torque
+    /// inputs plus the port shafts' torques to their far ends.
+    #[inline]
+    pub fn torques(&self, y: &State, b: &Boundary) -> (f64, f64) {
+        let p = self.p;
+        let mut tau1 = b.tau1_nm;
+        let mut tau2 = b.tau2_nm;
+        if p.shaft1.stiffness_nm_per_rad > 0.0 || p.shaft1.damping_nm_s_per_rad > 0.0 {
+            tau1 += p
+                .shaft1
+                .torque(b.phi1_drive_rad - y.phi1_rad, b.w1_drive_rad_s - y.w1_rad_s);
+        }
+        if p.shaft2.stiffness_nm_per_rad > 0.0 || p.shaft2.damping_nm_s_per_rad > 0.0 {
+            let phi2 = (p.rb1 * y.phi1_rad - y.q_m) / p.rb2;
+            let w2 = (p.rb1 * y.w1_rad_s - y.q_rate_m_s) / p.rb2;
+            tau2 += p
+                .shaft2
+                .torque(phi2 - b.phi2_load_rad, w2 - b.w2_load_rad_s);
+        }
+        (tau1, tau2)
     }
 
     /// The function whose zero is the boundary crossed when leaving `from` towards `to`, and

@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::integrator::{advance, Inputs, StepStats};
-use crate::{Contact, Mesh, Params, State};
+use crate::{Boundary, Contact, Mesh, Params, State};
 
 /// How the run starts.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -68,17 +68,25 @@ pub struct Outputs {
     pub mesh_phase: f64,
     /// Time-averaged F over the step (F itself for a step of 0 s), N.
     pub mesh_force_mean: f64,
+    /// Torque the pinion's port shaft delivers to the pinion, N·m (0 without one).
+    pub shaft1_torque: f64,
+    /// Torque the gear delivers into its port shaft, N·m (0 without one).
+    pub shaft2_torque: f64,
     pub region: Contact,
     pub stats: StepStats,
 }
 
 impl GearPair {
-    /// The pair at the start, with `tau1_n_m` the driving torque then (N·m). Errors on a
+    /// The pair at the start under the boundary `b` then (the equilibrium start deflects the
+    /// mesh by the driving torque: the torque input plus the pinion shaft's). Errors on a
     /// non-finite start state.
-    pub fn start(params: Params, start: &Start, tau1_n_m: f64) -> Result<Self, String> {
+    pub fn start(params: Params, start: &Start, b: &Boundary) -> Result<Self, String> {
         let p = &params;
         let phi1 = start.phi1_rad;
         let w1 = start.w1_rad_s;
+        let tau1_n_m = b.tau1_nm
+            + p.shaft1
+                .torque(b.phi1_drive_rad - phi1, b.w1_drive_rad_s - w1);
         let (k, te) = p.excitation.at(phi1);
         let (w1, q, q_rate) = if start.in_equilibrium {
             // The static deflection under the driving torque at the start phase, with no
@@ -139,10 +147,13 @@ impl GearPair {
         Ok(stats)
     }
 
-    /// The outputs after a step of `h` s (0 at the start) with statistics `stats`.
-    pub fn outputs(&self, stats: &StepStats, h: f64) -> Outputs {
+    /// The outputs after a step of `h` s (0 at the start) with statistics `stats`, the
+    /// boundary being `b` at the step's end.
+    pub fn outputs(&self, stats: &StepStats, h: f64, b: &Boundary) -> Outputs {
         let p = &self.params;
-        let m = Mesh { p }.state(&self.state, self.region);
+        let mesh = Mesh { p };
+        let m = mesh.state(&self.state, self.region);
+        let (tau1, tau2) = mesh.torques(&self.state, b);
         let State {
             phi1_rad: phi1,
             w1_rad_s: w1,
@@ -165,6 +176,8 @@ impl GearPair {
             } else {
                 m.force
             },
+            shaft1_torque: tau1 - b.tau1_nm,
+            shaft2_torque: tau2 - b.tau2_nm,
             region: self.region,
             stats: *stats,
         }

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::excitation::{Excitation, FourierSeries, Runout};
 use crate::limits;
+use crate::ports::Port;
 
 /// A parameter outside what is physical or supported; the message names the variable, its
 /// value and the allowed range.
@@ -56,6 +57,10 @@ mod name {
     pub const STEP_FRACTION_MESH: &str = "step_fraction_mesh";
     pub const STEP_FRACTION_NATURAL: &str = "step_fraction_natural";
     pub const MAX_SUBSTEPS: &str = "max_substeps";
+    pub const SHAFT1_STIFFNESS: &str = "shaft1_stiffness";
+    pub const SHAFT1_DAMPING: &str = "shaft1_damping";
+    pub const SHAFT2_STIFFNESS: &str = "shaft2_stiffness";
+    pub const SHAFT2_DAMPING: &str = "shaft2_damping";
 }
 
 /// Every variable name a [`ParamError`] can carry (arrays without their `[i]`).
@@ -78,6 +83,10 @@ pub const PARAMETER_NAMES: &[&str] = &[
     name::RUNOUT2_AMPLITUDE,
     name::RUNOUT2_PHASE,
     name::PITCH_DEV,
+    name::SHAFT1_STIFFNESS,
+    name::SHAFT1_DAMPING,
+    name::SHAFT2_STIFFNESS,
+    name::SHAFT2_DAMPING,
     name::BACKLASH_HALF,
     name::DAMPING_RATIO,
     name::MESH_DAMPING,
@@ -143,6 +152,10 @@ pub struct ParamsInput {
     pub step_fraction_natural: f64,
     /// Most internal steps in one communication step, count.
     pub max_substeps: i32,
+    /// The pinion's shaft to its drive side (stiffness 0: none; τ1 is the torque input only).
+    pub shaft1: Port,
+    /// The gear's shaft to its load side (stiffness 0: none).
+    pub shaft2: Port,
 }
 
 impl Default for ParamsInput {
@@ -177,6 +190,8 @@ impl Default for ParamsInput {
             step_fraction_mesh: limits::STEP_FRACTION_MESH_DEFAULT,
             step_fraction_natural: limits::STEP_FRACTION_NATURAL_DEFAULT,
             max_substeps: limits::MAX_SUBSTEPS_DEFAULT as i32,
+            shaft1: Port::default(),
+            shaft2: Port::default(),
         }
     }
 }
@@ -209,6 +224,13 @@ pub struct Params {
     pub step_fraction_natural: f64,
     /// count
     pub max_substeps: u64,
+    /// The port shafts of pinion and gear.
+    pub shaft1: Port,
+    pub shaft2: Port,
+    /// Fastest natural rate of a port shaft on its gear, √(k/J), rad/s (0 without shafts).
+    pub port_natural_rate: f64,
+    /// Fastest damping rate of a port shaft on its gear, c/J, 1/s.
+    pub port_damping_rate: f64,
 }
 
 /// `name[i+1]`, the FMU's name of array element `i`.
@@ -401,6 +423,35 @@ impl Params {
                 format!("must be >= {min_substeps}"),
             ));
         }
+        let shaft1 = Port {
+            stiffness_nm_per_rad: non_negative(
+                name::SHAFT1_STIFFNESS,
+                raw.shaft1.stiffness_nm_per_rad,
+                "N.m/rad",
+            )?,
+            damping_nm_s_per_rad: non_negative(
+                name::SHAFT1_DAMPING,
+                raw.shaft1.damping_nm_s_per_rad,
+                "N.m.s/rad",
+            )?,
+        };
+        let shaft2 = Port {
+            stiffness_nm_per_rad: non_negative(
+                name::SHAFT2_STIFFNESS,
+                raw.shaft2.stiffness_nm_per_rad,
+                "N.m/rad",
+            )?,
+            damping_nm_s_per_rad: non_negative(
+                name::SHAFT2_DAMPING,
+                raw.shaft2.damping_nm_s_per_rad,
+                "N.m.s/rad",
+            )?,
+        };
+        let port_natural_rate = (shaft1.stiffness_nm_per_rad / j1)
+            .max(shaft2.stiffness_nm_per_rad / j2)
+            .sqrt();
+        let port_damping_rate =
+            (shaft1.damping_nm_s_per_rad / j1).max(shaft2.damping_nm_s_per_rad / j2);
         Ok(Self {
             j1,
             j2,
@@ -425,6 +476,10 @@ impl Params {
                 raw.step_fraction_natural,
             )?,
             max_substeps: raw.max_substeps as u64,
+            shaft1,
+            shaft2,
+            port_natural_rate,
+            port_damping_rate,
         })
     }
 

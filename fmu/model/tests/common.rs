@@ -1,7 +1,7 @@
 //! A small driver of the gear pair with constant torques, named like GearMesh.fmu's variables.
 #![allow(dead_code)]
 
-use gearmesh_model::{GearPair, Outputs, Params, ParamsInput, Start};
+use gearmesh_model::{Boundary, GearPair, Outputs, Params, ParamsInput, Start};
 
 pub struct Sim {
     pub pair: GearPair,
@@ -77,8 +77,8 @@ impl Sim {
             } = *x;
         }
         let params = Params::new(&p).unwrap_or_else(|e| panic!("{e}"));
-        let pair = GearPair::start(params, &s, 0.0).unwrap();
-        let out = pair.outputs(&pair.stats_now(0.0), 0.0);
+        let pair = GearPair::start(params, &s, &Boundary::default()).unwrap();
+        let out = pair.outputs(&pair.stats_now(0.0), 0.0, &Boundary::default());
         Self {
             pair,
             t: 0.0,
@@ -132,7 +132,9 @@ impl Sim {
     pub fn step(&mut self, h: f64) {
         let tau = self.tau;
         let stats = self.pair.step(&|_t: f64| tau, self.t, h).unwrap();
-        self.out = self.pair.outputs(&stats, h);
+        self.out = self
+            .pair
+            .outputs(&stats, h, &Boundary::torques(tau.0, tau.1));
         self.t += h;
     }
 }

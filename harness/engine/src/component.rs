@@ -27,6 +27,9 @@ pub struct Variable {
     /// Index of the output whose value is this output's time derivative (φ → ω), used as its
     /// rate when a later component extrapolates it.
     pub derivative: Option<usize>,
+    /// Whether the component has its own start value for it (an FMU's modelDescription), so
+    /// that an input may stay unconnected.
+    pub has_start: bool,
 }
 
 impl Variable {
@@ -36,6 +39,7 @@ impl Variable {
             causality,
             kind: VarKind::Real,
             derivative: None,
+            has_start: false,
         }
     }
 }

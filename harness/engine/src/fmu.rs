@@ -47,10 +47,12 @@ impl FmuComponent {
                 FmiCausality::Parameter => Causality::Parameter,
                 _ => continue,
             };
-            let kind = match v.kind {
-                VariableKind::Real(_) => VarKind::Real,
-                VariableKind::Integer(_) | VariableKind::Enumeration(_) => VarKind::Integer,
-                VariableKind::Boolean(_) => VarKind::Boolean,
+            let (kind, has_start) = match &v.kind {
+                VariableKind::Real(a) => (VarKind::Real, a.start.is_some()),
+                VariableKind::Integer(a) | VariableKind::Enumeration(a) => {
+                    (VarKind::Integer, a.start.is_some())
+                }
+                VariableKind::Boolean(a) => (VarKind::Boolean, a.start.is_some()),
                 VariableKind::String(_) => continue,
             };
             vars.push(Variable {
@@ -58,6 +60,7 @@ impl FmuComponent {
                 causality,
                 kind,
                 derivative: None,
+                has_start,
             });
             vr.push(v.value_reference);
         }

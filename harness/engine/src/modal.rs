@@ -85,6 +85,35 @@ impl LinearTrain {
             at.get(from).copied()
         };
         let mut shaft_rates = Vec::new();
+        // Port shafts of FMU components: `<port>_stiffness` between an angle output and the
+        // angle that feeds the port's far-end input.
+        const PORTS: [(&str, &str, &str); 2] = [
+            ("shaft1_stiffness", "phi1", "phi1_drive"),
+            ("shaft2_stiffness", "phi2", "phi2_load"),
+        ];
+        for c in &plan.components {
+            if !matches!(c.kind, Kind::Fmu { .. }) {
+                continue;
+            }
+            for (stiffness, own, far) in PORTS {
+                let k_port = match c.start.get(stiffness) {
+                    Some(Value::Real(k)) if *k > 0.0 => *k,
+                    _ => continue,
+                };
+                let (Some(&a), Some(b)) = (
+                    at.get(&format!("{}.{own}", c.name)),
+                    feeding(format!("{}.{far}", c.name)),
+                ) else {
+                    return Err(Error::Plan(vec![format!(
+                        "{}: {stiffness} is set but {}.{far} is not fed by an angle output of an inertia",
+                        c.name, c.name
+                    )]));
+                };
+                couple(a, b, 1.0, 1.0, k_port, &mut k);
+                let rate = (k_port * (1.0 / inertia[a] + 1.0 / inertia[b])).sqrt();
+                shaft_rates.push((format!("{}.{}", c.name, &stiffness[..6]), rate));
+            }
+        }
         for c in &plan.components {
             if let Kind::Shaft { shaft } = &c.kind {
                 let ends = (

@@ -219,6 +219,7 @@ impl Plan {
                 if v.causality == Causality::Input
                     && !fed.contains(&(ci, vi))
                     && !c.start.contains_key(&v.name)
+                    && !v.has_start
                 {
                     errors.push(format!(
                         "{}.{} is an input with no connection and no start value",
