@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-pub use fmu_packaging::{by_name, FmuSpec, ALL, DRIVETRAIN, GEARMESH};
+pub use fmu_packaging::{by_name, FmuSpec, ALL, DRIVETRAIN, ELEMENT, GEARMESH};
 
 use crate::Error;
 
@@ -12,14 +12,15 @@ use crate::Error;
 mod embedded {
     pub const GEARMESH: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/GearMesh.fmu"));
     pub const DRIVETRAIN: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/Drivetrain.fmu"));
+    pub const ELEMENT: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/Element.fmu"));
 }
 
 /// The archive of `spec` embedded in this binary.
 pub fn embedded_fmu(spec: &FmuSpec) -> &'static [u8] {
-    if spec.identifier() == DRIVETRAIN.identifier() {
-        embedded::DRIVETRAIN
-    } else {
-        embedded::GEARMESH
+    match spec.identifier() {
+        "Drivetrain" => embedded::DRIVETRAIN,
+        "Element" => embedded::ELEMENT,
+        _ => embedded::GEARMESH,
     }
 }
 

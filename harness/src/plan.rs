@@ -165,8 +165,8 @@ pub fn chain_plan(chain: &Chain) -> Plan {
         .collect();
     match (&dt.drive, dt.input_shaft) {
         (Drive::ConstantTorque { .. }, _) | (_, None) => {
-            connect(&mut conns, &m(0, "w1"), "drive.w");
-            connect(&mut conns, "drive.tau", &m(0, "tau1"));
+            connect(&mut conns, &m(0, "w1"), "drive.speed_in");
+            connect(&mut conns, "drive.torque", &m(0, "tau1"));
         }
         (drive, Some(s)) => {
             let (angle0, _) = match &components[0].kind {
@@ -181,7 +181,7 @@ pub fn chain_plan(chain: &Chain) -> Plan {
             connect(&mut conns, "motor.phi", &m(0, "phi1_drive"));
             connect(&mut conns, "motor.w", &m(0, "w1_drive"));
             if matches!(drive, Drive::PiMotor { .. }) {
-                connect(&mut conns, &m(0, "shaft1_torque"), "motor.tau");
+                connect(&mut conns, &m(0, "shaft1_torque"), "motor.torque_in");
             }
         }
     }
@@ -223,8 +223,8 @@ pub fn chain_plan(chain: &Chain) -> Plan {
             components.push(torque_load(LoadTorque::Constant {
                 torque_nm: last.gear_torque_nm,
             }));
-            connect(&mut conns, &m(n - 1, "w2"), "load.w");
-            connect(&mut conns, "load.tau", &m(n - 1, "tau2"));
+            connect(&mut conns, &m(n - 1, "w2"), "load.speed_in");
+            connect(&mut conns, "load.torque", &m(n - 1, "tau2"));
         }
         (
             _,
@@ -244,7 +244,7 @@ pub fn chain_plan(chain: &Chain) -> Plan {
             tau_start[n - 1].1 = 0.0;
             connect(&mut conns, "load.phi", &m(n - 1, "phi2_load"));
             connect(&mut conns, "load.w", &m(n - 1, "w2_load"));
-            connect(&mut conns, &m(n - 1, "shaft2_torque"), "load.tau");
+            connect(&mut conns, &m(n - 1, "shaft2_torque"), "load.torque_in");
             load_inertia = Some(ComponentPlan {
                 name: "load".into(),
                 kind: Kind::Inertia {
@@ -258,8 +258,8 @@ pub fn chain_plan(chain: &Chain) -> Plan {
         (_, None, load) => {
             let law = load.map_or(LoadTorque::Constant { torque_nm: 0.0 }, |l| l.torque);
             components.push(torque_load(law));
-            connect(&mut conns, &m(n - 1, "w2"), "load.w");
-            connect(&mut conns, "load.tau", &m(n - 1, "tau2"));
+            connect(&mut conns, &m(n - 1, "w2"), "load.speed_in");
+            connect(&mut conns, "load.torque", &m(n - 1, "tau2"));
         }
         (_, Some(_), None) => unreachable!("validated: an output shaft has a load"),
     }

@@ -13,6 +13,7 @@ mod xml;
 pub mod units;
 
 pub mod drivetrain;
+pub mod element;
 pub mod gearmesh;
 
 pub use guid::guid_of;

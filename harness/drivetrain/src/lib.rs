@@ -6,6 +6,7 @@
 //! and gear only through their angles and speeds ([`GearSide`]) and returns the shaft torques
 //! that act on them.
 
+pub mod elements;
 mod ramp;
 
 pub use ramp::StepRamp;

@@ -6,7 +6,7 @@ use std::collections::HashMap;
 
 use nalgebra::{DMatrix, SymmetricEigen};
 
-use crate::plan::{Kind, Plan, Value};
+use crate::plan::{Kind, Plan, Value, ELEMENT_FMU};
 use crate::Error;
 
 /// Largest ω_c·h accepted for a shaft coupled explicitly between two components, where ω_c is
@@ -43,6 +43,27 @@ impl LinearTrain {
     /// Builds the train of `plan`. FMU components with GearMesh's parameters contribute J1 at `phi1`, J2 at
     /// `phi2` and k_mean along δ = rb1·φ1 − rb2·φ2, from their start values.
     pub fn of(plan: &Plan) -> Result<Self, Error> {
+        // Element.fmu components are their in-process elements here.
+        let normalised;
+        let plan = if plan
+            .components
+            .iter()
+            .any(|c| matches!(&c.kind, Kind::Fmu { model, .. } if model == ELEMENT_FMU))
+        {
+            let mut p = plan.clone();
+            for c in &mut p.components {
+                if matches!(&c.kind, Kind::Fmu { model, .. } if model == ELEMENT_FMU) {
+                    if let Some(k) = Kind::from_element_fmu_start(&c.start) {
+                        c.kind = k;
+                        c.start.clear();
+                    }
+                }
+            }
+            normalised = p;
+            &normalised
+        } else {
+            plan
+        };
         let mut dofs: Vec<String> = Vec::new();
         let mut inertia = Vec::new();
         let mut at: HashMap<String, usize> = HashMap::new();

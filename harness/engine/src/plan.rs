@@ -116,6 +116,179 @@ pub struct Plan {
     pub meshes: Vec<MeshMeterPlan>,
 }
 
+/// The model identifier of the FMU that exports the in-process elements.
+pub const ELEMENT_FMU: &str = "Element";
+
+fn ramp_start(m: &mut BTreeMap<String, Value>, prefix: &str, r: &StepRamp, names: [&str; 4]) {
+    let _ = prefix;
+    for (n, x) in names.iter().zip([r.start_s, r.from, r.end_s, r.to]) {
+        m.insert((*n).into(), Value::Real(x));
+    }
+}
+
+fn load_start(m: &mut BTreeMap<String, Value>, law: &LoadTorque) {
+    use model_description::element as e;
+    let kind = match law {
+        LoadTorque::Constant { torque_nm } => {
+            m.insert("load_torque".into(), Value::Real(*torque_nm));
+            e::LOAD_CONSTANT
+        }
+        LoadTorque::Step { torque } => {
+            ramp_start(
+                m,
+                "load",
+                torque,
+                ["load_ramp_start", "load_from", "load_ramp_end", "load_to"],
+            );
+            e::LOAD_STEP
+        }
+        LoadTorque::SpeedProportional {
+            coefficient_nm_s_per_rad,
+        } => {
+            m.insert(
+                "load_coefficient".into(),
+                Value::Real(*coefficient_nm_s_per_rad),
+            );
+            e::LOAD_SPEED_PROPORTIONAL
+        }
+    };
+    m.insert("load_kind".into(), Value::Integer(kind.into()));
+}
+
+impl Kind {
+    /// The in-process element an Element.fmu component with these start values is (the
+    /// inverse of [`Kind::element_fmu_start`]); None if they do not describe one.
+    pub fn from_element_fmu_start(m: &BTreeMap<String, Value>) -> Option<Kind> {
+        use model_description::element as e;
+        let real = |n: &str| match m.get(n) {
+            Some(Value::Real(x)) => Some(*x),
+            Some(Value::Integer(x)) => Some(*x as f64),
+            _ => None,
+        };
+        let r = |n: &str| real(n).unwrap_or(0.0);
+        let int = |n: &str| match m.get(n) {
+            Some(Value::Integer(x)) => i32::try_from(*x).ok(),
+            _ => None,
+        };
+        let speed = || StepRamp {
+            start_s: r("speed_ramp_start"),
+            from: r("speed_from"),
+            end_s: r("speed_ramp_end"),
+            to: r("speed_to"),
+        };
+        let load = || match int("load_kind").unwrap_or(e::LOAD_CONSTANT) {
+            e::LOAD_STEP => LoadTorque::Step {
+                torque: StepRamp {
+                    start_s: r("load_ramp_start"),
+                    from: r("load_from"),
+                    end_s: r("load_ramp_end"),
+                    to: r("load_to"),
+                },
+            },
+            e::LOAD_SPEED_PROPORTIONAL => LoadTorque::SpeedProportional {
+                coefficient_nm_s_per_rad: r("load_coefficient"),
+            },
+            _ => LoadTorque::Constant {
+                torque_nm: r("load_torque"),
+            },
+        };
+        Some(match int("element")? {
+            e::SPEED_SOURCE => Kind::SpeedSource {
+                speed: speed(),
+                angle_offset_rad: r("angle_offset"),
+            },
+            e::PI_MOTOR => Kind::PiMotor {
+                speed: speed(),
+                inertia_kg_m2: real("inertia")?,
+                kp_nm_s_per_rad: r("kp"),
+                ki_nm_per_rad: r("ki"),
+                torque_limit_nm: r("torque_limit"),
+                start: [r("phi_start"), r("w_start"), r("integral_start")],
+            },
+            e::SHAFT => Kind::Shaft {
+                shaft: Shaft {
+                    stiffness_nm_per_rad: real("stiffness")?,
+                    damping_nm_s_per_rad: r("damping"),
+                },
+            },
+            e::INERTIA => Kind::Inertia {
+                inertia_kg_m2: real("inertia")?,
+                load: load(),
+                start: [r("phi_start"), r("w_start")],
+            },
+            e::TORQUE_SOURCE => Kind::Torque { law: load() },
+            _ => return None,
+        })
+    }
+
+    /// The start values of Element.fmu that make it this in-process element (None for an FMU).
+    pub fn element_fmu_start(&self) -> Option<BTreeMap<String, Value>> {
+        use model_description::element as e;
+        let mut m = BTreeMap::new();
+        let speed = [
+            "speed_ramp_start",
+            "speed_from",
+            "speed_ramp_end",
+            "speed_to",
+        ];
+        let code = match self {
+            Kind::Fmu { .. } => return None,
+            Kind::SpeedSource {
+                speed: r,
+                angle_offset_rad,
+            } => {
+                ramp_start(&mut m, "speed", r, speed);
+                m.insert("angle_offset".into(), Value::Real(*angle_offset_rad));
+                e::SPEED_SOURCE
+            }
+            Kind::PiMotor {
+                speed: r,
+                inertia_kg_m2,
+                kp_nm_s_per_rad,
+                ki_nm_per_rad,
+                torque_limit_nm,
+                start,
+            } => {
+                ramp_start(&mut m, "speed", r, speed);
+                for (n, x) in [
+                    ("inertia", *inertia_kg_m2),
+                    ("kp", *kp_nm_s_per_rad),
+                    ("ki", *ki_nm_per_rad),
+                    ("torque_limit", *torque_limit_nm),
+                    ("phi_start", start[0]),
+                    ("w_start", start[1]),
+                    ("integral_start", start[2]),
+                ] {
+                    m.insert(n.into(), Value::Real(x));
+                }
+                e::PI_MOTOR
+            }
+            Kind::Shaft { shaft } => {
+                m.insert("stiffness".into(), Value::Real(shaft.stiffness_nm_per_rad));
+                m.insert("damping".into(), Value::Real(shaft.damping_nm_s_per_rad));
+                e::SHAFT
+            }
+            Kind::Inertia {
+                inertia_kg_m2,
+                load,
+                start,
+            } => {
+                m.insert("inertia".into(), Value::Real(*inertia_kg_m2));
+                m.insert("phi_start".into(), Value::Real(start[0]));
+                m.insert("w_start".into(), Value::Real(start[1]));
+                load_start(&mut m, load);
+                e::INERTIA
+            }
+            Kind::Torque { law } => {
+                load_start(&mut m, law);
+                e::TORQUE_SOURCE
+            }
+        };
+        m.insert("element".into(), Value::Integer(code.into()));
+        Some(m)
+    }
+}
+
 /// `"component.variable"` split at the first dot.
 pub fn split(path: &str) -> Option<(&str, &str)> {
     path.split_once('.')
@@ -234,6 +407,23 @@ impl Plan {
             }
         }
         errors
+    }
+
+    /// The same system with every in-process element replaced by an Element.fmu instance
+    /// carrying its parameters as start values: a plan of FMUs only, for other tools (the
+    /// .ssp/OSP files, fmpy). It runs the same equations.
+    pub fn with_element_fmus(&self) -> Plan {
+        let mut p = self.clone();
+        for c in &mut p.components {
+            if let Some(start) = c.kind.element_fmu_start() {
+                c.kind = Kind::Fmu {
+                    model: ELEMENT_FMU.into(),
+                    rates: vec![("phi".into(), "w".into())],
+                };
+                c.start = start;
+            }
+        }
+        p
     }
 
     fn names(&self) -> String {

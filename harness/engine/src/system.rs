@@ -14,7 +14,7 @@ use std::collections::HashMap;
 use fmi2_import::Fmu;
 
 use crate::component::{Causality, Component};
-use crate::elements::{Inertia, PiMotor, ShaftElement, SpeedSource, TorqueSource};
+use crate::elements::{InProcess, Inertia, PiMotor, ShaftElement, SpeedSource, TorqueSource};
 use crate::fmu::FmuComponent;
 use crate::plan::{split, Kind, Plan};
 use crate::Error;
@@ -102,7 +102,10 @@ fn instantiate(plan: &Plan, fmus: &[Fmu], t0: f64) -> Result<Vec<Box<dyn Compone
                 Kind::SpeedSource {
                     speed,
                     angle_offset_rad,
-                } => Box::new(SpeedSource::new(*speed, *angle_offset_rad)),
+                } => Box::new(InProcess::new(Box::new(SpeedSource::new(
+                    *speed,
+                    *angle_offset_rad,
+                )))),
                 Kind::PiMotor {
                     speed,
                     inertia_kg_m2,
@@ -110,21 +113,27 @@ fn instantiate(plan: &Plan, fmus: &[Fmu], t0: f64) -> Result<Vec<Box<dyn Compone
                     ki_nm_per_rad,
                     torque_limit_nm,
                     start,
-                } => Box::new(PiMotor::new(
+                } => Box::new(InProcess::new(Box::new(PiMotor::new(
                     *speed,
                     *inertia_kg_m2,
                     *kp_nm_s_per_rad,
                     *ki_nm_per_rad,
                     *torque_limit_nm,
                     *start,
-                )),
-                Kind::Shaft { shaft } => Box::new(ShaftElement::new(*shaft)),
+                )))),
+                Kind::Shaft { shaft } => {
+                    Box::new(InProcess::new(Box::new(ShaftElement::new(*shaft))))
+                }
                 Kind::Inertia {
                     inertia_kg_m2,
                     load,
                     start,
-                } => Box::new(Inertia::new(*inertia_kg_m2, *load, *start)),
-                Kind::Torque { law } => Box::new(TorqueSource::new(*law)),
+                } => Box::new(InProcess::new(Box::new(Inertia::new(
+                    *inertia_kg_m2,
+                    *load,
+                    *start,
+                )))),
+                Kind::Torque { law } => Box::new(InProcess::new(Box::new(TorqueSource::new(*law)))),
             })
         })
         .collect()

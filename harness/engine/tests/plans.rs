@@ -27,7 +27,7 @@ fn shaft_ends(c: &mut Vec<Connection>, s: &str, a: &str, b: &str) {
 fn motor_shaft_inertia(k: f64, c: f64, j: f64, w: f64, twist: f64, h: f64) -> Plan {
     let mut conns = Vec::new();
     shaft_ends(&mut conns, "shaft", "motor", "disc");
-    conns.push(Connection::new("shaft.tau", "disc.tau"));
+    conns.push(Connection::new("shaft.torque", "disc.torque_in"));
     Plan {
         name: "test".into(),
         step_s: h,

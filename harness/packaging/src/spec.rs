@@ -34,8 +34,17 @@ pub const DRIVETRAIN: FmuSpec = FmuSpec {
     overview_html: include_str!("../../../fmu/drivetrain/doc/overview.html"),
 };
 
+/// Element.fmu: one drivetrain element (motor, PI motor, shaft, inertia, torque source), so
+/// that a system plan's in-process elements run as FMUs in other tools.
+pub const ELEMENT: FmuSpec = FmuSpec {
+    table: model_description::element::TABLE,
+    cargo_package: "element-fmu",
+    lib_name: "element_fmu",
+    overview_html: include_str!("../../../fmu/element/doc/overview.html"),
+};
+
 /// Every FMU this workspace builds.
-pub const ALL: [&FmuSpec; 2] = [&GEARMESH, &DRIVETRAIN];
+pub const ALL: [&FmuSpec; 3] = [&GEARMESH, &DRIVETRAIN, &ELEMENT];
 
 /// The FMU spec whose model identifier is `name` (case-insensitive).
 pub fn by_name(name: &str) -> Option<&'static FmuSpec> {

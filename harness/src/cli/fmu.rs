@@ -9,8 +9,8 @@ use crate::Error;
 
 #[derive(Args)]
 pub struct FmuArgs {
-    /// Which FMU to build: gearmesh or drivetrain.
-    #[arg(long, default_value = "gearmesh", value_parser = ["gearmesh", "drivetrain"])]
+    /// Which FMU to write: gearmesh, drivetrain or element.
+    #[arg(long, default_value = "gearmesh", value_parser = ["gearmesh", "drivetrain", "element"])]
     pub model: String,
     /// Output path of the FMU [default: target/fmu/<GearMesh|Drivetrain>.fmu under the current folder].
     #[arg(long)]
@@ -23,7 +23,7 @@ pub struct FmuArgs {
 pub fn run(a: FmuArgs) -> Result<(), Error> {
     let spec = package::by_name(&a.model).ok_or_else(|| {
         Error::Usage(format!(
-            "--model {}: expected gearmesh or drivetrain",
+            "--model {}: expected gearmesh, drivetrain or element",
             a.model
         ))
     })?;

@@ -1,0 +1,222 @@
+//! Element.fmu: one drivetrain element of `gear-drivetrain` on the generic FMI layer, so that
+//! a system plan's in-process elements run as FMUs with the same equations.
+
+use fmi2_slave::{Model, ModelError, Store};
+use gear_drivetrain::elements::{
+    AnyElement, Element, Inertia, PiMotor, ShaftElement, SpeedSource, TorqueSource,
+};
+use gear_drivetrain::{LoadTorque, Shaft, StepRamp};
+use model_description::element as v;
+use model_description::{VarRef, VariableTable};
+use serde::{Deserialize, Serialize};
+
+/// Inputs in the order of `gear_drivetrain::elements::INPUTS`.
+const INPUTS: [VarRef; 6] = [
+    v::TORQUE_IN,
+    v::SPEED_IN,
+    v::PHI_A,
+    v::W_A,
+    v::PHI_B,
+    v::W_B,
+];
+/// Outputs in the order of `gear_drivetrain::elements::OUTPUTS`.
+const OUTPUTS: [VarRef; 4] = [v::PHI, v::W, v::TORQUE, v::COMMAND];
+
+/// The model: the element, once initialized.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ElementModel {
+    element: Option<AnyElement>,
+}
+
+fn invalid(name: &str, value: f64, unit: &str, allowed: &str) -> ModelError {
+    ModelError::Invalid(format!("{name} = {value} {unit}: {allowed}"))
+}
+
+fn positive(store: &Store, var: VarRef, name: &str, unit: &str) -> Result<f64, ModelError> {
+    let x = store.real(var);
+    if x.is_finite() && x > 0.0 {
+        Ok(x)
+    } else {
+        Err(invalid(name, x, unit, "must be a finite number > 0"))
+    }
+}
+
+fn finite(store: &Store, var: VarRef, name: &str, unit: &str) -> Result<f64, ModelError> {
+    let x = store.real(var);
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(invalid(name, x, unit, "must be a finite number"))
+    }
+}
+
+fn speed_ramp(store: &Store) -> Result<StepRamp, ModelError> {
+    let ramp = StepRamp {
+        start_s: finite(store, v::SPEED_RAMP_START, "speed_ramp_start", "s")?,
+        from: finite(store, v::SPEED_FROM, "speed_from", "rad/s")?,
+        end_s: finite(store, v::SPEED_RAMP_END, "speed_ramp_end", "s")?,
+        to: finite(store, v::SPEED_TO, "speed_to", "rad/s")?,
+    };
+    if ramp.end_s < ramp.start_s {
+        return Err(invalid(
+            "speed_ramp_end",
+            ramp.end_s,
+            "s",
+            "must not be before speed_ramp_start",
+        ));
+    }
+    Ok(ramp)
+}
+
+fn load_law(store: &Store) -> Result<LoadTorque, ModelError> {
+    Ok(match store.integer(v::LOAD_KIND) {
+        v::LOAD_CONSTANT => LoadTorque::Constant {
+            torque_nm: finite(store, v::LOAD_TORQUE, "load_torque", "N.m")?,
+        },
+        v::LOAD_STEP => {
+            let torque = StepRamp {
+                start_s: finite(store, v::LOAD_RAMP_START, "load_ramp_start", "s")?,
+                from: finite(store, v::LOAD_FROM, "load_from", "N.m")?,
+                end_s: finite(store, v::LOAD_RAMP_END, "load_ramp_end", "s")?,
+                to: finite(store, v::LOAD_TO, "load_to", "N.m")?,
+            };
+            if torque.end_s < torque.start_s {
+                return Err(invalid(
+                    "load_ramp_end",
+                    torque.end_s,
+                    "s",
+                    "must not be before load_ramp_start",
+                ));
+            }
+            LoadTorque::Step { torque }
+        }
+        v::LOAD_SPEED_PROPORTIONAL => LoadTorque::SpeedProportional {
+            coefficient_nm_s_per_rad: finite(
+                store,
+                v::LOAD_COEFFICIENT,
+                "load_coefficient",
+                "N.m.s/rad",
+            )?,
+        },
+        k => {
+            return Err(invalid(
+                "load_kind",
+                f64::from(k),
+                "",
+                "must be 0 (constant), 1 (STEP ramp) or 2 (speed-proportional)",
+            ))
+        }
+    })
+}
+
+/// The element the parameters describe, checked.
+fn element(store: &Store) -> Result<AnyElement, ModelError> {
+    Ok(match store.integer(v::ELEMENT) {
+        v::SPEED_SOURCE => AnyElement::SpeedSource(SpeedSource::new(
+            speed_ramp(store)?,
+            finite(store, v::ANGLE_OFFSET, "angle_offset", "rad")?,
+        )),
+        v::PI_MOTOR => AnyElement::PiMotor(PiMotor::new(
+            speed_ramp(store)?,
+            positive(store, v::INERTIA_PARAM, "inertia", "kg.m2")?,
+            finite(store, v::KP, "kp", "N.m.s/rad")?,
+            finite(store, v::KI, "ki", "N.m/rad")?,
+            positive(store, v::TORQUE_LIMIT, "torque_limit", "N.m")?,
+            [
+                finite(store, v::PHI_START, "phi_start", "rad")?,
+                finite(store, v::W_START, "w_start", "rad/s")?,
+                finite(store, v::INTEGRAL_START, "integral_start", "rad")?,
+            ],
+        )),
+        v::SHAFT => AnyElement::Shaft(ShaftElement::new(Shaft {
+            stiffness_nm_per_rad: positive(store, v::STIFFNESS, "stiffness", "N.m/rad")?,
+            damping_nm_s_per_rad: finite(store, v::DAMPING, "damping", "N.m.s/rad")?,
+        })),
+        v::INERTIA => AnyElement::Inertia(Inertia::new(
+            positive(store, v::INERTIA_PARAM, "inertia", "kg.m2")?,
+            load_law(store)?,
+            [
+                finite(store, v::PHI_START, "phi_start", "rad")?,
+                finite(store, v::W_START, "w_start", "rad/s")?,
+            ],
+        )),
+        v::TORQUE_SOURCE => AnyElement::Torque(TorqueSource::new(load_law(store)?)),
+        k => return Err(invalid(
+            "element",
+            f64::from(k),
+            "",
+            "must be 0 (speed source), 1 (PI motor), 2 (shaft), 3 (inertia) or 4 (torque source)",
+        )),
+    })
+}
+
+/// The inputs at `t` and their rates: the derivatives the importer set, else an angle follows
+/// its speed input and the others are held.
+fn inputs(store: &Store, t: f64) -> ([f64; 6], [f64; 6]) {
+    let value = INPUTS.map(|var| store.input(var, t));
+    let mut rate = INPUTS.map(|var| store.input_derivative(var).unwrap_or(0.0));
+    for (phi, w) in [(2, 3), (4, 5)] {
+        if store.input_derivative(INPUTS[phi]).is_none() {
+            rate[phi] = value[w];
+        }
+    }
+    (value, rate)
+}
+
+fn write(store: &mut Store, e: &AnyElement) -> Result<(), ModelError> {
+    let out = e.outputs();
+    if let Some(bad) = out.iter().position(|x| !x.is_finite()) {
+        return Err(ModelError::StepFailed(format!(
+            "output {} = {} is not finite",
+            model_description::element::TABLE.vars[OUTPUTS[bad].index].name,
+            out[bad]
+        )));
+    }
+    for (var, x) in OUTPUTS.iter().zip(out) {
+        store.set_real(*var, x);
+    }
+    Ok(())
+}
+
+impl Model for ElementModel {
+    const TABLE: VariableTable = v::TABLE;
+
+    fn new() -> Self {
+        Self { element: None }
+    }
+
+    fn initialize(&mut self, store: &mut Store, start_time: f64) -> Result<(), ModelError> {
+        let mut e = element(store)?;
+        e.initialize(start_time);
+        let (value, rate) = inputs(store, start_time);
+        e.set_inputs(&value, &rate);
+        write(store, &e)?;
+        self.element = Some(e);
+        Ok(())
+    }
+
+    fn do_step(&mut self, store: &mut Store, t: f64, h: f64) -> Result<(), ModelError> {
+        let e = self
+            .element
+            .as_mut()
+            .ok_or_else(|| ModelError::StepFailed("the model is not initialized".into()))?;
+        let (value, rate) = inputs(store, t);
+        e.set_inputs(&value, &rate);
+        e.step(t, h);
+        write(store, e)
+    }
+
+    /// A shaft's and a torque source's outputs follow their inputs directly.
+    fn update_outputs(&mut self, store: &mut Store, t: f64) -> Result<(), ModelError> {
+        if let Some(e) = self.element.as_mut() {
+            if e.is_algebraic() {
+                let (value, rate) = inputs(store, t);
+                e.set_inputs(&value, &rate);
+                write(store, e)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+fmi2_slave::export_fmi2!(crate::ElementModel);
