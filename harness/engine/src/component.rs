@@ -49,17 +49,17 @@ impl Variable {
 ///
 /// The master calls, per communication step of `h` s from `t`: `set_inputs` (each input's value
 /// at `t` and its rate, so that the component can ramp it over the step), `do_step(t, h)`, then
-/// `get_outputs` (values at `t + h`). An [`Component::is_algebraic`] component (no state: a
-/// shaft, a prescribed motion) is also read right after `set_inputs`, which gives its outputs
-/// at `t` from the inputs at `t`.
+/// `get_outputs` (values at `t + h`). A component with [`Component::has_direct_feedthrough`] (a
+/// shaft, a torque law) is also read right after `set_inputs`, which gives its outputs at `t`
+/// from the inputs at `t`.
 pub trait Component: Send {
     fn variables(&self) -> &[Variable];
     /// Whether the component ramps its inputs by the rates it is given.
     fn can_interpolate_inputs(&self) -> bool {
         true
     }
-    /// Outputs are functions of the inputs and time only.
-    fn is_algebraic(&self) -> bool {
+    /// Some outputs depend directly on the inputs at the same instant.
+    fn has_direct_feedthrough(&self) -> bool {
         false
     }
     /// Sets a parameter or an input's start value, before [`Component::initialize`].

@@ -61,7 +61,7 @@ impl Component for InProcess {
     fn variables(&self) -> &[Variable] {
         &self.vars
     }
-    fn is_algebraic(&self) -> bool {
+    fn has_direct_feedthrough(&self) -> bool {
         self.element.is_algebraic()
     }
     fn set_start(&mut self, _: usize, _: Value) -> Result<(), String> {

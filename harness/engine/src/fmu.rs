@@ -14,6 +14,8 @@ pub struct FmuComponent {
     vars: Vec<Variable>,
     vr: Vec<u32>,
     interpolate: bool,
+    /// An output depends directly on an input (ModelStructure dependencies not empty).
+    feedthrough: bool,
     // Scratch buffers for batched get/set calls.
     real_vr: Vec<u32>,
     real_at: Vec<usize>,
@@ -71,6 +73,11 @@ impl FmuComponent {
             }
         }
         let interpolate = md.co_simulation.can_interpolate_inputs;
+        let feedthrough = md
+            .model_structure
+            .outputs
+            .iter()
+            .any(|u| u.dependencies.as_ref().is_none_or(|d| !d.is_empty()));
         let mut inst = fmu.instantiate(name, false)?;
         inst.setup_experiment(None, t0, None)?;
         inst.enter_initialization_mode()?;
@@ -79,6 +86,7 @@ impl FmuComponent {
             vars,
             vr,
             interpolate,
+            feedthrough,
             real_vr: Vec::new(),
             real_at: Vec::new(),
             real_buf: Vec::new(),
@@ -131,6 +139,9 @@ impl Component for FmuComponent {
     }
     fn can_interpolate_inputs(&self) -> bool {
         self.interpolate
+    }
+    fn has_direct_feedthrough(&self) -> bool {
+        self.feedthrough
     }
     fn set_start(&mut self, index: usize, value: Value) -> Result<(), String> {
         let v = self

@@ -5,9 +5,9 @@
 //! value at t and the secant to its value at t + h (Gauss–Seidel); from one that has not, its
 //! value at t and, as rate, the output declared as its derivative (φ → ω) or else the backward
 //! difference over the last step. A receiver that can interpolate inputs ramps them by those
-//! rates (FMI's `fmi2SetRealInputDerivatives`). Algebraic components (shafts, prescribed
-//! motions) are read right after their inputs are set, so that their outputs at t come from
-//! the actual inputs at t.
+//! rates (FMI's `fmi2SetRealInputDerivatives`). Components with direct feedthrough (a shaft,
+//! a torque law, GearMesh's port-shaft torques) are read right after their inputs are set, so
+//! that their outputs at t come from the actual inputs at t.
 
 use std::collections::HashMap;
 
@@ -44,7 +44,7 @@ struct Slot {
     in_idx: Vec<usize>,
     in_val: Vec<f64>,
     in_rate: Vec<f64>,
-    algebraic: bool,
+    feedthrough: bool,
 }
 
 impl Slot {
@@ -154,7 +154,7 @@ impl System {
         let mut slots: Vec<Slot> = comps
             .iter()
             .map(|c| Slot {
-                algebraic: c.is_algebraic(),
+                feedthrough: c.has_direct_feedthrough(),
                 ..Slot::default()
             })
             .collect();
@@ -209,16 +209,34 @@ impl System {
             h: step_s,
             stepped: false,
         };
-        // Stateful components start from their own start values; algebraic ones then follow
-        // from those, in plan order.
-        for pass_algebraic in [false, true] {
+        // Components without direct feedthrough start from their own start values; the others
+        // then follow from those, in plan order.
+        let mut initialized = vec![false; sys.comps.len()];
+        for pass_feedthrough in [false, true] {
             for ci in 0..sys.comps.len() {
-                if sys.slots[ci].algebraic != pass_algebraic {
+                if sys.slots[ci].feedthrough != pass_feedthrough {
                     continue;
                 }
-                if pass_algebraic {
-                    sys.gather_inputs(ci, None);
-                    sys.push_inputs(ci)?;
+                if pass_feedthrough {
+                    // Inputs from components already initialized; the others keep their
+                    // start values.
+                    let s = &sys.slots[ci];
+                    let (idx, val): (Vec<usize>, Vec<f64>) = s
+                        .links
+                        .iter()
+                        .zip(&s.in_idx)
+                        .filter(|(l, _)| initialized[l.src])
+                        .map(|(l, &i)| (i, sys.slots[l.src].cur[l.src_pos]))
+                        .unzip();
+                    if !idx.is_empty() {
+                        let zeros = vec![0.0; idx.len()];
+                        sys.comps[ci]
+                            .set_inputs(&idx, &val, &zeros)
+                            .map_err(|message| Error::Component {
+                                component: sys.plan.components[ci].name.clone(),
+                                message,
+                            })?;
+                    }
                 }
                 sys.comps[ci]
                     .initialize(t0)
@@ -227,6 +245,7 @@ impl System {
                         message,
                     })?;
                 sys.read(ci)?;
+                initialized[ci] = true;
             }
         }
         for s in &mut sys.slots {
@@ -356,7 +375,7 @@ impl System {
         for ci in 0..self.comps.len() {
             self.gather_inputs(ci, Some(ci));
             self.push_inputs(ci)?;
-            if self.slots[ci].algebraic {
+            if self.slots[ci].feedthrough {
                 // Outputs at t from the actual inputs at t.
                 self.read(ci)?;
             }

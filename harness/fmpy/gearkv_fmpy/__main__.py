@@ -116,7 +116,7 @@ def main(argv=None):
                    help="STEP-ramp both torques from 0 to nominal between these times [default: constant]")
     p.add_argument("--out-dir", default=".", help="folder for the CSV and the PNG [default: .]")
     p.set_defaults(func=cmd_simulate)
-    p = sub.add_parser("kv", help="Kv with the Python drivetrain stepping GearMesh.fmu (gearkv's definition)")
+    p = sub.add_parser("kv", help="Kv of the case's plan of FMUs (GearMesh.fmu, Element.fmu) stepped by gearkv's master algorithm")
     _case_args(p)
     p.add_argument("--speed", type=float, help="pinion speed, r/min [default: the case's]")
     p.add_argument("--json", action="store_true", help="print the result as JSON (the keys of gearkv kv --json)")

@@ -84,9 +84,9 @@ class Case:
         return self.resolved["drivetrain_fmu"]
 
     @property
-    def drivetrain(self):
-        """The drivetrain (gear-drivetrain's serde form) for the Python master."""
-        return self.resolved["drivetrain"]
+    def fmu_plan(self):
+        """The system plan with every component an FMU (gearkv's engine runs the same)."""
+        return self.resolved["fmu_plan"]
 
     @property
     def nominal(self):

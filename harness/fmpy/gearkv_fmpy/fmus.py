@@ -17,6 +17,12 @@ def drivetrain_fmu(explicit=None):
     return _fmu(explicit, "DRIVETRAIN_FMU", "Drivetrain", "drivetrain")
 
 
+def element_fmu(explicit=None):
+    """`explicit`, else $ELEMENT_FMU, else the FMU built into gearkv, written to
+    target/fmu/Element.fmu."""
+    return _fmu(explicit, "ELEMENT_FMU", "Element", "element")
+
+
 def _fmu(explicit, env, identifier, model):
     for candidate in (explicit, os.environ.get(env)):
         if candidate:

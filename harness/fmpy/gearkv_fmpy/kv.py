@@ -1,4 +1,5 @@
-"""The dynamic factor Kv, defined as gearkv defines it (harness/src/kv.rs):
+"""Kv of a finished run's series (a co-simulation tool's output), defined as gearkv defines it
+(harness/engine/src/observe.rs); a running plan is metered by gearkv_fmpy.plan.KvMeter:
 
 Kv = maximum mesh force / static mesh force (T1/rb1) over a steady-state window of whole pinion
 revolutions (rounded up to whole hunting-tooth periods, z2/gcd(z1, z2) revolutions), the peaks between communication points taken from the FMU's per-step
@@ -7,21 +8,11 @@ and mean force (relative to the static force) and in pinion speed within the cas
 """
 import math
 
+from .plan import _Acc, hunting_revolutions, window_revolutions  # noqa: F401
 
-class Acc:
-    """Statistics of one window."""
 
-    def __init__(self, start):
-        self.start = start
-        self.n = 0
-        self.max = -math.inf
-        self.min = math.inf
-        self.force_sum = 0.0
-        self.dte_max = -math.inf
-        self.dte_min = math.inf
-        self.out = 0.0
-        self.back = 0.0
-        self.w_sum = 0.0
+class Acc(_Acc):
+    """Statistics of one window, from sample dicts (a finished run's series)."""
 
     def add(self, s):
         self.n += 1
@@ -33,14 +24,6 @@ class Acc:
         self.out += s["time_separated"] + s["time_back_contact"]
         self.back += s["time_back_contact"]
         self.w_sum += s["w1"]
-
-    def finish(self, end):
-        span = end - self.start
-        n = max(self.n, 1)
-        return {"start_s": self.start, "end_s": end, "max_force_n": self.max, "min_force_n": self.min,
-                "mean_force_n": self.force_sum / n, "dte_max_m": self.dte_max, "dte_min_m": self.dte_min,
-                "contact_loss_fraction": self.out / span, "back_contact_fraction": self.back / span,
-                "mean_w1_rad_s": self.w_sum / n}
 
 
 def agree(a, b, f0, tol):
@@ -66,47 +49,10 @@ def result(window, nominal, steady, simulated):
             "simulated_s": simulated}
 
 
-def hunting_revolutions(z1, z2):
-    """Pinion revolutions until the same teeth meet again, z2/gcd(z1, z2)."""
-    return z2 // max(math.gcd(z1, z2), 1)
-
-
-def window_revolutions(requested, z1, z2):
-    """At least `requested` revolutions, rounded up to whole hunting-tooth periods (as gearkv),
-    so that consecutive windows of a periodic response see the same excitation."""
-    period = max(hunting_revolutions(z1, z2), 1)
-    return max(-(-requested // period), 1) * period
-
-
 def window_steps(nominal, simulation, h):
     revolution = 2 * math.pi / nominal["w1_rad_s"]
     revolutions = window_revolutions(simulation["window_revolutions"], nominal["z1"], nominal["z2"])
     return max(1, round(revolutions * revolution / h))
-
-
-def measure(step, t0, h, simulation, nominal, on_window=None):
-    """Calls `step()` (returning a sample dict) until steady or max_time_s and returns the Kv of
-    the last window, as gearkv's kv::measure."""
-    steps = window_steps(nominal, simulation, h)
-    tol = simulation["steady_tolerance"]
-    t = t0
-    while t < t0 + simulation.get("min_time_s", 0.0):
-        t = step()["t"]
-    previous = None
-    while True:
-        acc = Acc(t)
-        for _ in range(steps):
-            s = step()
-            acc.add(s)
-            t = s["t"]
-        w = acc.finish(t)
-        if on_window:
-            on_window(w)
-        speed_ok = abs(w["mean_w1_rad_s"] - nominal["w1_rad_s"]) <= tol * nominal["w1_rad_s"]
-        steady = speed_ok and previous is not None and agree(previous, w, nominal["static_force_n"], tol)
-        if steady or t - t0 >= simulation["max_time_s"]:
-            return result(w, nominal, steady, t - t0)
-        previous = w
 
 
 def kv_of_series(samples, nominal, simulation, h):

@@ -5,7 +5,15 @@ import numpy as np
 from fmpy import simulate_fmu
 from fmpy.util import write_csv
 
-from .drivetrain import StepRamp
+
+
+def step(t, start_s, from_, end_s, to):
+    """The ADAMS STEP function of an input signal: a cubic blend from `from_` to `to` between
+    `start_s` and `end_s` with zero slope at both ends (gear-drivetrain's StepRamp)."""
+    if end_s > start_s and start_s < t < end_s:
+        u = (t - start_s) / (end_s - start_s)
+        return from_ + (to - from_) * u * u * (3.0 - 2.0 * u)
+    return from_ if t <= start_s else to
 
 OUTPUTS = ["phi1", "w1", "phi2", "w2", "mesh_force", "mesh_force_max", "mesh_force_min", "dte",
            "mesh_stiffness", "te", "contact_state", "tau1", "tau2"]
@@ -24,13 +32,13 @@ def torque_signals(case, stop_s, ramp_s=None, samples_per_ramp=200):
         a, b = ramp_s
         if not (0.0 <= a <= b):
             raise ValueError(f"ramp = [{a}, {b}] s: must satisfy 0 <= start <= end")
-        r1, r2 = StepRamp(a, 0.0, b, t1), StepRamp(a, 0.0, b, t2)
+        r1, r2 = (a, 0.0, b, t1), (a, 0.0, b, t2)
         times = np.unique(np.concatenate([[0.0, stop_s], np.linspace(a, b, samples_per_ramp)]))
         times = times[times <= stop_s]
     sig = np.zeros(len(times), dtype=[("time", np.float64), ("tau1", np.float64), ("tau2", np.float64)])
     sig["time"] = times
-    sig["tau1"] = [t1 if r1 is None else r1.value(t) for t in times]
-    sig["tau2"] = [t2 if r2 is None else r2.value(t) for t in times]
+    sig["tau1"] = [t1 if r1 is None else step(t, *r1) for t in times]
+    sig["tau2"] = [t2 if r2 is None else step(t, *r2) for t in times]
     return sig
 
 

@@ -1,22 +1,29 @@
-"""`kv` and `sweep`: Kv at one speed, and Kv against pinion speed, with the Python drivetrain
-stepping GearMesh.fmu (gearkv_fmpy.master) and gearkv's Kv definition (gearkv_fmpy.kv)."""
+"""`kv` and `sweep`: Kv at one speed, and Kv against pinion speed: the case's plan of FMUs
+(GearMesh.fmu and Element.fmu, from ``gearkv params``) run by gearkv_fmpy.plan, gearkv's
+master algorithm and Kv meter."""
 import csv
 import sys
 import time
 
 from . import case as cases
-from .kv import measure
-from .master import Cosim
+from .fmus import element_fmu
+from .plan import System, run_to_steady
 
 CSV_COLUMNS = ("speed_rpm", "kv", "max_force_n", "min_force_n", "mean_force_n", "static_force_n",
                "contact_loss_fraction", "back_contact_fraction", "dte_amplitude_m", "speed_ratio_n",
                "steady", "simulated_s")
 
 
-def kv_at(fmu_path, case):
-    """The Kv result dict of a resolved case."""
-    with Cosim(fmu_path, case) as cs:
-        return measure(cs.step, cs.t, cs.h, case.simulation, case.nominal)
+def kv_all(fmu_path, case, element_path=None):
+    """The Kv result dict of every mesh of a resolved case (`fmu_path` runs every GearMesh)."""
+    fmus = {"GearMesh": fmu_path, "Element": element_path or element_fmu()}
+    with System(case.resolved["fmu_plan"], fmus) as sys:
+        return run_to_steady(sys, case.simulation)
+
+
+def kv_at(fmu_path, case, element_path=None):
+    """The Kv result dict of a resolved case's first mesh."""
+    return kv_all(fmu_path, case, element_path)[0]
 
 
 def parse_speeds(text):

@@ -1,15 +1,14 @@
-"""The Python drivetrain + fmpy master gives gearkv's Kv (Rust) to within 1 %, on the rated case
-and on one with contact loss; and its parts behave as gear-drivetrain's."""
+"""The case's plan of FMUs stepped from Python (fmpy) gives gearkv's Kv (Rust, in-process
+elements) to 1e-9, on the rated case and on one with contact loss: both run the same plan,
+the same equations and the same master algorithm."""
 import math
 
 import pytest
 from conftest import CONTACT_LOSS, run_module
 
 from gearkv_fmpy import case as cases
-from gearkv_fmpy.drivetrain import Drivetrain, GearSide, StepRamp
 from gearkv_fmpy.kv import Acc, agree, kv_of_series
-from gearkv_fmpy.master import CouplingError, Cosim
-from gearkv_fmpy.sweep import kv_at
+from gearkv_fmpy.sweep import kv_all, kv_at
 
 
 @pytest.mark.parametrize("overrides", [[], CONTACT_LOSS], ids=["rated", "contact_loss"])
@@ -20,8 +19,9 @@ def test_python_kv_agrees_with_gearkv(overrides, gearmesh_fmu, gearkv_kv):
     print(f"{c.name} {overrides}: Kv Python {py['kv']:.6f}, Rust {rust['kv']:.6f}, "
           f"contact loss {py['contact_loss_fraction']:.3f} / {rust['contact_loss_fraction']:.3f}")
     assert py["steady"] and rust["steady"]
-    assert py["kv"] == pytest.approx(rust["kv"], rel=0.01)
-    assert py["contact_loss_fraction"] == pytest.approx(rust["contact_loss_fraction"], abs=0.01)
+    for key in ("kv", "max_force_n", "min_force_n", "mean_force_n", "dte_amplitude_m", "simulated_s"):
+        assert py[key] == pytest.approx(rust[key], rel=1e-9), key
+    assert py["contact_loss_fraction"] == pytest.approx(rust["contact_loss_fraction"], rel=1e-9, abs=1e-12)
     if overrides:
         assert py["contact_loss_fraction"] > 0.05, "this case is meant to lose contact"
     else:
@@ -51,38 +51,20 @@ def test_a_bad_case_is_refused_by_name(workdir):
         cases.load(speed_rpm=-5.0)
 
 
-def test_too_long_a_step_is_refused(gearmesh_fmu, rated):
-    with pytest.raises(CouplingError, match="input_shaft"):
-        Cosim(gearmesh_fmu, rated, h=1e-3)
+def test_too_long_a_step_is_refused_naming_the_shaft():
+    with pytest.raises(cases.CaseError, match="shaft1"):
+        cases.load(overrides=["simulation.communication_step_s=1e-3"])
 
 
-def test_step_ramp_matches_its_closed_forms():
-    r = StepRamp(0.1, 1.0, 0.4, 7.0)
-    assert r.value(0.0) == 1.0 and r.value(0.5) == 7.0
-    assert r.value(0.25) == pytest.approx(4.0, abs=1e-12)
-    n, t_end = 20000, 0.55
-    dt = t_end / n
-    numeric = sum(r.value((i + 0.5) * dt) * dt for i in range(n))
-    assert numeric == pytest.approx(r.integral(t_end), abs=1e-7)
-    for t in (0.15, 0.25, 0.35):
-        fd = (r.value(t + 1e-6) - r.value(t - 1e-6)) / 2e-6
-        assert fd == pytest.approx(r.derivative(t), abs=1e-5)
-    assert StepRamp.constant(3.0).integral(2.0) == 6.0
-
-
-def test_drivetrain_steady_start_holds_the_torques(rated):
-    n = rated.nominal
-    dt = Drivetrain(rated.drivetrain)
-    ratio = n["z2"] / n["z1"]
-    w = n["w1_rad_s"]
-    s = dt.steady_start(w, ratio, n["pinion_torque_nm"], n["gear_torque_nm"])
-    h = 2e-5
-    for i in range(200):
-        t = i * h
-        g = lambda tt: GearSide(w * tt, w, w * tt / ratio, w / ratio)
-        s = dt.advance(t, h, s, g)
-    tau2 = dt.torques(200 * h, s, GearSide(w * 200 * h, w, w * 200 * h / ratio, w / ratio))[1]
-    assert tau2 == pytest.approx(n["gear_torque_nm"], rel=1e-6)
+def test_a_two_stage_train_runs_from_python_with_a_kv_per_mesh(gearmesh_fmu, workdir):
+    import json
+    c = cases.load(cases.REPO / "harness" / "cases" / "two_stage_demo.toml")
+    py = kv_all(gearmesh_fmu, c)
+    rust = json.loads(cases.run_gearkv(["kv", "--json", "--fmu", gearmesh_fmu, "--case",
+                                        cases.REPO / "harness" / "cases" / "two_stage_demo.toml"]))["meshes"]
+    assert [r["mesh"] for r in py] == ["mesh1", "mesh2"]
+    for p, r in zip(py, rust):
+        assert p["kv"] == pytest.approx(r["kv"], rel=1e-9)
 
 
 def test_kv_windows_and_agreement():

@@ -6,8 +6,7 @@ import numpy as np
 import pytest
 from conftest import run_module
 
-from gearkv_fmpy.drivetrain import StepRamp
-from gearkv_fmpy.simulate import simulate
+from gearkv_fmpy.simulate import simulate, step
 
 
 def _read_csv(path):
@@ -43,9 +42,8 @@ def test_simulate_step_ramps_follow_the_step_function(gearmesh_fmu, rated):
     n = rated.nominal
     ramp = (0.001, 0.004)
     result = simulate(gearmesh_fmu, rated, 0.008, ramp_s=ramp)
-    r1 = StepRamp(ramp[0], 0.0, ramp[1], n["pinion_torque_nm"])
     t = result["time"]
-    expected = np.array([r1.value(x) for x in t])
+    expected = np.array([step(x, ramp[0], 0.0, ramp[1], n["pinion_torque_nm"]) for x in t])
     # fmpy interpolates the finely sampled signal linearly and sets it at each communication
     # point; a recorded sample may be the value of the step before: at most one step's change
     h = rated.simulation["communication_step_s"]

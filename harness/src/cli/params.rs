@@ -17,7 +17,8 @@ pub struct ParamsArgs {
     #[arg(long)]
     pub speed: Option<f64>,
     /// Print JSON: {"plan": the system plan gearkv's master runs (components with their start
-    /// values, connections, step, metered meshes), "gearmesh": {name: value}, "drivetrain_fmu": {name: value}, "drivetrain",
+    /// values, connections, step, metered meshes), "fmu_plan": the same with every in-process
+    /// element as an Element.fmu instance, "gearmesh": {name: value}, "drivetrain_fmu": {name: value}, "drivetrain",
     /// "nominal", "simulation", "start", "step_s" (the case's), "system_step_s" (the system
     /// files'), "stop_s"}; JSON numbers with a fraction are Reals, without one Integers,
     /// true/false Booleans.
@@ -46,9 +47,11 @@ pub fn params_json(case: &crate::case::LoadedCase, rpm: f64) -> Result<Value, Er
     let resolved = case.resolve_at(rpm)?;
     let sys = SystemParams::new(&resolved, &case.case.simulation);
     let (plan, _) = crate::plan::case_plan(case, rpm, crate::package::GEARMESH.identifier())?;
+    cosim_engine::modal::check_coupling(&plan)?;
     Ok(json!({
         "case": resolved.name,
         "plan": plan,
+        "fmu_plan": plan.with_element_fmus(),
         "step_s": case.case.simulation.communication_step_s,
         "system_step_s": sys.step_s,
         "stop_s": sys.stop_s,
