@@ -1,4 +1,4 @@
-//! Builds GearMesh.fmu and Drivetrain.fmu when gearkv is built, so that the gearkv binary
+//! Builds GearMesh.fmu and Element.fmu when gearkv is built, so that the gearkv binary
 //! carries both archives (`gearkv::package::embedded`) and never runs cargo itself.
 //!
 //! The cdylibs are compiled in release mode into `<target>/fmu-build`, a cargo target folder of

@@ -1,24 +1,22 @@
-//! The FMUs gearkv carries: GearMesh.fmu and Drivetrain.fmu, compiled and packaged by the
+//! The FMUs gearkv carries: GearMesh.fmu and Element.fmu, compiled and packaged by the
 //! build script (harness/build.rs, with `fmu-packaging`) and embedded in the binary, so that
 //! gearkv runs from any folder, never calls cargo, and concurrent runs share nothing on disk.
 
 use std::path::{Path, PathBuf};
 
-pub use fmu_packaging::{by_name, FmuSpec, ALL, DRIVETRAIN, ELEMENT, GEARMESH};
+pub use fmu_packaging::{by_name, FmuSpec, ALL, ELEMENT, GEARMESH};
 
 use crate::Error;
 
 /// The packaged archives, as built with this binary.
 mod embedded {
     pub const GEARMESH: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/GearMesh.fmu"));
-    pub const DRIVETRAIN: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/Drivetrain.fmu"));
     pub const ELEMENT: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/Element.fmu"));
 }
 
 /// The archive of `spec` embedded in this binary.
 pub fn embedded_fmu(spec: &FmuSpec) -> &'static [u8] {
     match spec.identifier() {
-        "Drivetrain" => embedded::DRIVETRAIN,
         "Element" => embedded::ELEMENT,
         _ => embedded::GEARMESH,
     }

@@ -12,7 +12,6 @@ mod xml;
 
 pub mod units;
 
-pub mod drivetrain;
 pub mod element;
 pub mod gearmesh;
 

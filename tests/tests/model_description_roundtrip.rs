@@ -14,7 +14,7 @@ fn round_trip(table: &model_description::VariableTable) -> ModelDescription {
 fn every_variable_reads_back_as_declared() {
     for table in [
         &model_description::gearmesh::TABLE,
-        &model_description::drivetrain::TABLE,
+        &model_description::element::TABLE,
     ] {
         let md = round_trip(table);
         assert_eq!(md.guid, model_description::guid_of(table));
@@ -76,11 +76,10 @@ fn outputs_declare_their_direct_dependencies() {
             v.name
         );
     }
-    let dt = round_trip(&model_description::drivetrain::TABLE);
-    assert_eq!(dependencies_of(&dt, "tau1").unwrap(), ["phi1", "w1"]);
-    assert_eq!(dependencies_of(&dt, "tau2").unwrap(), ["phi2", "w2"]);
+    let el = round_trip(&model_description::element::TABLE);
     assert_eq!(
-        dependencies_of(&dt, "load_speed").unwrap(),
-        Vec::<String>::new()
+        dependencies_of(&el, "torque").unwrap(),
+        ["speed_in", "phi_a", "w_a", "phi_b", "w_b"]
     );
+    assert_eq!(dependencies_of(&el, "phi").unwrap(), Vec::<String>::new());
 }

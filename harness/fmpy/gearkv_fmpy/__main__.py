@@ -8,7 +8,7 @@ import tempfile
 from pathlib import Path
 
 from . import case as cases
-from .fmus import drivetrain_fmu, gearmesh_fmu
+from .fmus import element_fmu, gearmesh_fmu
 
 
 def _case_args(p):
@@ -81,7 +81,7 @@ def cmd_system(a):
     from .cosim import samples_of
     c = cases.load(a.case, overrides=a.set)
     out = _out_dir(a.out_dir)
-    args = ["system", "--out-dir", out, "--fmu", gearmesh_fmu(a.fmu), "--drivetrain-fmu", drivetrain_fmu(a.drivetrain_fmu)]
+    args = ["system", "--out-dir", out, "--fmu", gearmesh_fmu(a.fmu), "--element-fmu", element_fmu(a.element_fmu)]
     if a.case:
         args += ["--case", a.case]
     for o in a.set:
@@ -126,9 +126,9 @@ def main(argv=None):
     p.add_argument("--speeds", required=True, help="START:END:COUNT or a comma-separated list, r/min")
     p.add_argument("--out-dir", default=".", help="folder for the CSV and the PNG [default: .]")
     p.set_defaults(func=cmd_sweep)
-    p = sub.add_parser("system", help="write the Drivetrain.fmu + GearMesh.fmu system (gearkv system) and run it in libcosim")
+    p = sub.add_parser("system", help="write the case's system plan of FMUs (gearkv system) and run it in libcosim")
     _case_args(p)
-    p.add_argument("--drivetrain-fmu", type=Path, help="Drivetrain.fmu [default: $DRIVETRAIN_FMU or target/fmu/Drivetrain.fmu]")
+    p.add_argument("--element-fmu", type=Path, help="Element.fmu [default: $ELEMENT_FMU or the one built into gearkv]")
     p.add_argument("--format", choices=["ssp", "osp"], default="ssp")
     p.add_argument("--stop", type=float, help="stop time, s [default: the case's simulation.max_time_s]")
     p.add_argument("--out-dir", default="target/system", help="folder for the system files [default: target/system]")

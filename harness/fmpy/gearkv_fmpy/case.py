@@ -79,11 +79,6 @@ class Case:
         return self.resolved["gearmesh"]
 
     @property
-    def drivetrain_fmu(self):
-        """Drivetrain.fmu start values {name: value}."""
-        return self.resolved["drivetrain_fmu"]
-
-    @property
     def fmu_plan(self):
         """The system plan with every component an FMU (gearkv's engine runs the same)."""
         return self.resolved["fmu_plan"]

@@ -1,5 +1,6 @@
-"""The Drivetrain.fmu + GearMesh.fmu system (written by ``gearkv system``) in libcosim, the Open
-Simulation Platform's co-simulation master, through libcosimpy; and its Kv.
+"""A case's system plan of FMUs (written by ``gearkv system``: GearMesh.fmu per mesh,
+Element.fmu per motor, shaft, inertia) in libcosim, the Open Simulation Platform's
+co-simulation master, through libcosimpy; and its Kv.
 
 libcosimpy crashes the interpreter when an FMU fails to load: run this module as a subprocess
 (``python -m gearkv_fmpy.cosim ssp|osp PATH ...``), which prints one line ``COSIM_JSON {...}``.
@@ -9,17 +10,17 @@ import json
 import math
 import sys
 
-#: GearMesh outputs observed every step (what the Kv needs, and the motion).
+#: Outputs of the mesh component observed every step (what the Kv needs, the motion, and the
+#: torques of its port shafts).
 GEARMESH_SERIES = ("phi1", "w1", "phi2", "w2", "mesh_force", "mesh_force_max", "mesh_force_min",
-                   "mesh_force_mean", "dte_max", "dte_min", "time_separated", "time_back_contact")
-#: Drivetrain outputs observed every step.
-DRIVETRAIN_SERIES = ("tau1", "tau2", "motor_speed", "load_speed")
+                   "mesh_force_mean", "dte_max", "dte_min", "time_separated", "time_back_contact",
+                   "shaft1_torque", "shaft2_torque")
 
 
-def run_libcosim(kind, path, stop_s, step_s=None, gearmesh="gearmesh", drivetrain="drivetrain"):
+def run_libcosim(kind, path, stop_s, step_s=None, mesh="mesh"):
     """Runs the system file `path` (kind "ssp": a .ssp archive or its folder; "osp": an
-    OspSystemStructure.xml) to `stop_s` and returns {"t": [...], "gearmesh.<var>": [...],
-    "drivetrain.<var>": [...], "step_s": h}. `step_s` overrides an SSP's step (s)."""
+    OspSystemStructure.xml) to `stop_s` and returns {"t": [...], "<mesh>.<var>": [...],
+    "step_s": h}. `step_s` overrides an SSP's step (s)."""
     from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
@@ -35,7 +36,7 @@ def run_libcosim(kind, path, stop_s, step_s=None, gearmesh="gearmesh", drivetrai
         raise ValueError(f"kind = {kind!r}: expected ssp or osp")
     if step_s is None:
         step_s = _step_of(kind, path)
-    idx = {name: ex.slave_index_from_instance_name(name) for name in (gearmesh, drivetrain)}
+    idx = {name: ex.slave_index_from_instance_name(name) for name in (mesh,)}
     for name, i in idx.items():
         if i < 0:
             raise RuntimeError(f"the system has no component {name!r}")
@@ -43,7 +44,7 @@ def run_libcosim(kind, path, stop_s, step_s=None, gearmesh="gearmesh", drivetrai
     n = int(round(stop_s / step_s))
     series = CosimObserver.create_time_series(buffer_size=n + 16)
     ex.add_observer(series)
-    observed = [(gearmesh, v) for v in GEARMESH_SERIES] + [(drivetrain, v) for v in DRIVETRAIN_SERIES]
+    observed = [(mesh, v) for v in GEARMESH_SERIES]
     for comp, v in observed:
         series.start_time_series(idx[comp], refs[comp][v], CosimVariableType.REAL)
     if not ex.simulate_until(target_time=round(n * step_s * 1e9)):
@@ -73,8 +74,8 @@ def _step_of(kind, path):
     return float(re.search(r'baseStepSize="([^"]+)"', text).group(1))
 
 
-def samples_of(run, component="gearmesh"):
-    """Per-step sample dicts (as gearkv_fmpy.master's) of a run, skipping the initial sample."""
+def samples_of(run, component="mesh"):
+    """Per-step sample dicts of a run's mesh outputs, skipping the initial sample."""
     keys = [k for k in run if k.startswith(component + ".")]
     n = min(len(run["t"]), *(len(run[k]) for k in keys))
     out = []

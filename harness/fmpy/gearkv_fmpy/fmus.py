@@ -11,12 +11,6 @@ def gearmesh_fmu(explicit=None):
     return _fmu(explicit, "GEARMESH_FMU", "GearMesh", "gearmesh")
 
 
-def drivetrain_fmu(explicit=None):
-    """`explicit`, else $DRIVETRAIN_FMU, else the FMU built into gearkv, written to
-    target/fmu/Drivetrain.fmu."""
-    return _fmu(explicit, "DRIVETRAIN_FMU", "Drivetrain", "drivetrain")
-
-
 def element_fmu(explicit=None):
     """`explicit`, else $ELEMENT_FMU, else the FMU built into gearkv, written to
     target/fmu/Element.fmu."""

@@ -1,7 +1,7 @@
 """Fixtures of the gearkv_fmpy and system tests: the FMUs, gearkv, the rated case.
 
-GearMesh.fmu comes from $GEARMESH_FMU (tests/run sets it); Drivetrain.fmu is packaged into a
-scratch folder by `gearkv fmu --model drivetrain` (or taken from $DRIVETRAIN_FMU). Scratch
+GearMesh.fmu comes from $GEARMESH_FMU (tests/run sets it); Element.fmu is written into a
+scratch folder by `gearkv fmu --model element` (or taken from $ELEMENT_FMU). Scratch
 folders are removed after the session.
 """
 import json
@@ -44,12 +44,12 @@ def gearmesh_fmu(scratch):
 
 
 @pytest.fixture(scope="session")
-def drivetrain_fmu(scratch):
-    env = os.environ.get("DRIVETRAIN_FMU")
+def element_fmu(scratch):
+    env = os.environ.get("ELEMENT_FMU")
     if env:
         return Path(env)
-    out = scratch / "Drivetrain.fmu"
-    cases.run_gearkv(["fmu", "--model", "drivetrain", "--out", out])
+    out = scratch / "Element.fmu"
+    cases.run_gearkv(["fmu", "--model", "element", "--out", out])
     return out
 
 
@@ -76,11 +76,11 @@ def gearkv_kv(gearmesh_fmu):
 
 
 @pytest.fixture(scope="session")
-def system_files(scratch, gearmesh_fmu, drivetrain_fmu):
+def system_files(scratch, gearmesh_fmu, element_fmu):
     """(ssp, osp) of the rated case, written by gearkv system."""
     out = scratch / "system"
     ssp, osp = cases.run_gearkv(["system", "--out-dir", out, "--fmu", gearmesh_fmu,
-                                 "--drivetrain-fmu", drivetrain_fmu]).split()
+                                 "--element-fmu", element_fmu]).split()
     return Path(ssp), Path(osp)
 
 

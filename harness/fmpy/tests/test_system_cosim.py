@@ -1,5 +1,6 @@
-"""Drivetrain.fmu + GearMesh.fmu as SSP 1.0 and OSP system structures, run by libcosim (and by
-fmpy's SSP support): they load, give finite outputs, and their Kv agrees with gearkv kv."""
+"""The rated case's system plan of FMUs (motor and load as Element.fmu, the mesh as
+GearMesh.fmu) as SSP 1.0 and OSP system structures, run by libcosim (and by fmpy's SSP
+support): they load, give finite outputs, and their Kv agrees with gearkv kv."""
 import math
 import zipfile
 
@@ -19,13 +20,14 @@ def test_the_ssd_is_valid_ssp_1_0_and_connects_both_ways(system_files, rated):
     ssp, _ = system_files
     ssd = read_ssd(str(ssp), validate=True)  # against the SSP 1.0 schema fmpy ships
     names = sorted(e.name for e in ssd.system.elements)
-    assert names == ["drivetrain", "gearmesh"]
+    plan = rated.resolved["fmu_plan"]
+    assert names == sorted(c["name"] for c in plan["components"]) == ["load", "mesh", "motor"]
     pairs = {(c.startElement, c.startConnector, c.endElement, c.endConnector) for c in ssd.system.connections}
-    assert ("drivetrain", "tau1", "gearmesh", "tau1") in pairs
-    assert ("gearmesh", "w2", "drivetrain", "w2") in pairs and len(pairs) == 6
+    assert pairs == {tuple(c["from"].split(".") + c["to"].split(".")) for c in plan["connections"]}
+    assert ("motor", "phi", "mesh", "phi1_drive") in pairs and ("mesh", "shaft2_torque", "load", "torque_in") in pairs
     with zipfile.ZipFile(ssp) as z:
-        assert {"resources/GearMesh.fmu", "resources/Drivetrain.fmu", "SystemStructure.ssd"} <= set(z.namelist())
-    gm = next(e for e in ssd.system.elements if e.name == "gearmesh")
+        assert {"resources/GearMesh.fmu", "resources/Element.fmu", "SystemStructure.ssd"} <= set(z.namelist())
+    gm = next(e for e in ssd.system.elements if e.name == "mesh")
     params = {p.name: p.value for b in gm.parameterBindings for s in b.parameterValues for p in s.parameters}
     assert float(params["k_mean"]) == rated.gearmesh["k_mean"]
 
@@ -43,14 +45,14 @@ def test_libcosim_runs_the_system_and_its_kv_agrees_with_gearkv(kind, system_fil
     force = np.array([s["mesh_force_mean"] for s in samples[len(samples) // 2:]])
     static = rated.nominal["static_force_n"]
     assert force.mean() == pytest.approx(static, rel=0.01), "the mesh carries the pinion torque"
-    tau1 = np.array(run["drivetrain.tau1"][len(samples) // 2:])
+    tau1 = np.array(run["mesh.shaft1_torque"][len(samples) // 2:])
     assert tau1.mean() == pytest.approx(rated.nominal["pinion_torque_nm"], rel=0.01)
     r = kv_of_series(samples, rated.nominal, rated.simulation, run["step_s"])
     ref = gearkv_kv()
     print(f"{kind}: Kv {r['kv']:.5f} (libcosim, h = {run['step_s']} s) vs gearkv {ref['kv']:.5f}")
     assert r["steady"], "the system's last two windows should agree"
     assert 1.0 < r["kv"] < 3.0
-    assert r["kv"] == pytest.approx(ref["kv"], rel=0.02)
+    assert r["kv"] == pytest.approx(ref["kv"], rel=2e-3)
 
 
 def test_libcosim_refuses_a_system_whose_fmu_is_broken(system_files, workdir):
@@ -60,7 +62,7 @@ def test_libcosim_refuses_a_system_whose_fmu_is_broken(system_files, workdir):
     with zipfile.ZipFile(ssp) as zin, zipfile.ZipFile(bad, "w", zipfile.ZIP_DEFLATED) as zout:
         for item in zin.infolist():
             data = zin.read(item.filename)
-            if item.filename == "resources/Drivetrain.fmu":
+            if item.filename == "resources/Element.fmu":
                 data = _patch_guid(data, workdir)
             zout.writestr(item, data)
     p, run = run_module(["gearkv_fmpy.cosim", "ssp", bad, "--stop", 0.001], workdir)
@@ -102,10 +104,10 @@ def test_fmpy_ssp_runs_the_system(system_files, rated, gearkv_kv, workdir):
     result = simulate_ssp(str(ssp), stop_time=STOP_S, step_size=h, parameter_set=SimpleNamespace(parameters=params))
     names = result.dtype.names
     assert all(np.all(np.isfinite(result[n])) for n in names)
-    samples = [{k.split(".", 1)[1]: row[k] for k in names if k.startswith("gearmesh.")} | {"t": row["time"] + h}
+    samples = [{k.split(".", 1)[1]: row[k] for k in names if k.startswith("mesh.")} | {"t": row["time"] + h}
                for row in result]
     r = kv_of_series(samples, rated.nominal, rated.simulation, h)
     ref = gearkv_kv()
     print(f"fmpy simulate_ssp: Kv {r['kv']:.5f} (h = {h} s) vs gearkv {ref['kv']:.5f}")
-    assert r["kv"] == pytest.approx(ref["kv"], rel=0.02)
+    assert r["kv"] == pytest.approx(ref["kv"], rel=2e-3)
 

@@ -12,7 +12,7 @@ pub mod cargo_build;
 pub mod spec;
 
 pub use archive::{documentation_html, fmu_bytes, write_atomically, PLATFORM};
-pub use spec::{by_name, FmuSpec, ALL, DRIVETRAIN, ELEMENT, GEARMESH};
+pub use spec::{by_name, FmuSpec, ALL, ELEMENT, GEARMESH};
 
 /// Errors of packaging.
 #[derive(Debug, thiserror::Error)]

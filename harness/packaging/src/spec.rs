@@ -26,14 +26,6 @@ pub const GEARMESH: FmuSpec = FmuSpec {
     overview_html: include_str!("../../../fmu/doc/overview.html"),
 };
 
-/// Drivetrain.fmu: the motor, shafts and load that drive GearMesh.fmu in a multi-FMU system.
-pub const DRIVETRAIN: FmuSpec = FmuSpec {
-    table: model_description::drivetrain::TABLE,
-    cargo_package: "drivetrain-fmu",
-    lib_name: "drivetrain_fmu",
-    overview_html: include_str!("../../../fmu/drivetrain/doc/overview.html"),
-};
-
 /// Element.fmu: one drivetrain element (motor, PI motor, shaft, inertia, torque source), so
 /// that a system plan's in-process elements run as FMUs in other tools.
 pub const ELEMENT: FmuSpec = FmuSpec {
@@ -44,7 +36,7 @@ pub const ELEMENT: FmuSpec = FmuSpec {
 };
 
 /// Every FMU this workspace builds.
-pub const ALL: [&FmuSpec; 3] = [&GEARMESH, &DRIVETRAIN, &ELEMENT];
+pub const ALL: [&FmuSpec; 2] = [&GEARMESH, &ELEMENT];
 
 /// The FMU spec whose model identifier is `name` (case-insensitive).
 pub fn by_name(name: &str) -> Option<&'static FmuSpec> {

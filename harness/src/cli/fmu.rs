@@ -9,10 +9,10 @@ use crate::Error;
 
 #[derive(Args)]
 pub struct FmuArgs {
-    /// Which FMU to write: gearmesh, drivetrain or element.
-    #[arg(long, default_value = "gearmesh", value_parser = ["gearmesh", "drivetrain", "element"])]
+    /// Which FMU to write: gearmesh or element.
+    #[arg(long, default_value = "gearmesh", value_parser = ["gearmesh", "element"])]
     pub model: String,
-    /// Output path of the FMU [default: target/fmu/<GearMesh|Drivetrain>.fmu under the current folder].
+    /// Output path of the FMU [default: target/fmu/<GearMesh|Element>.fmu under the current folder].
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Package this prebuilt shared library instead of the binary built into gearkv.
@@ -22,10 +22,7 @@ pub struct FmuArgs {
 
 pub fn run(a: FmuArgs) -> Result<(), Error> {
     let spec = package::by_name(&a.model).ok_or_else(|| {
-        Error::Usage(format!(
-            "--model {}: expected gearmesh, drivetrain or element",
-            a.model
-        ))
+        Error::Usage(format!("--model {}: expected gearmesh or element", a.model))
     })?;
     let out = a.out.unwrap_or_else(|| package::default_fmu_path(spec));
     package::write_fmu(spec, a.lib.as_deref(), &out)?;

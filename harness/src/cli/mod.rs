@@ -59,11 +59,11 @@ pub enum Command {
     Run(run::RunArgs),
     /// Time one rated Kv point and a sweep (benchmark figures).
     Bench(bench::BenchArgs),
-    /// Build the GearMesh (or Drivetrain) cdylib and package GearMesh.fmu (Drivetrain.fmu).
+    /// Write GearMesh.fmu (or Element.fmu), built with gearkv, to a file.
     Fmu(fmu::FmuArgs),
     /// The FMU start values a case resolves to (for other tools; --json).
     Params(params::ParamsArgs),
-    /// Write the case's Drivetrain.fmu + GearMesh.fmu system as .ssp and OspSystemStructure.xml.
+    /// Write the case's system plan of FMUs (GearMesh.fmu, Element.fmu) as .ssp and OspSystemStructure.xml.
     System(system::SystemArgs),
     /// Rate the pair by the standards: geometry, ISO 6336-1 stiffness, Kv by Methods B, C, AGMA.
     Rate(rate::RateArgs),

@@ -6,7 +6,7 @@ use serde_json::{json, Map, Value};
 
 use super::CaseArgs;
 use crate::case::FmuParams;
-use crate::system::SystemParams;
+use crate::system::SystemFile;
 use crate::Error;
 
 #[derive(Args)]
@@ -18,7 +18,7 @@ pub struct ParamsArgs {
     pub speed: Option<f64>,
     /// Print JSON: {"plan": the system plan gearkv's master runs (components with their start
     /// values, connections, step, metered meshes), "fmu_plan": the same with every in-process
-    /// element as an Element.fmu instance, "gearmesh": {name: value}, "drivetrain_fmu": {name: value}, "drivetrain",
+    /// element as an Element.fmu instance, "gearmesh": GearMesh.fmu's start values for the pair alone {name: value}, "drivetrain",
     /// "nominal", "simulation", "start", "step_s" (the case's), "system_step_s" (the system
     /// files'), "stop_s"}; JSON numbers with a fraction are Reals, without one Integers,
     /// true/false Booleans.
@@ -42,12 +42,32 @@ fn to_map(p: &FmuParams) -> Map<String, Value> {
     m
 }
 
+/// GearMesh.fmu's start values for the pair alone, driven by its torque inputs (no port
+/// shafts): the case's parameters, the pinion at angle 0 and the operating speed (at rest for
+/// a ramped start), in static equilibrium under the nominal torques as the inputs' start values.
+fn standalone_gearmesh(r: &crate::case::Resolved) -> FmuParams {
+    let mut p = r.params.clone();
+    let n = &r.nominal;
+    let (w1, tau1, tau2) = match r.start {
+        crate::case::Start::AtSpeed => (n.w1_rad_s, n.pinion_torque_nm, n.gear_torque_nm),
+        crate::case::Start::Ramp => (0.0, 0.0, 0.0),
+    };
+    p.reals.extend([
+        ("phi1_start".into(), 0.0),
+        ("w1_start".into(), w1),
+        ("tau1".into(), tau1),
+        ("tau2".into(), tau2),
+    ]);
+    p.booleans.push(("start_in_equilibrium".into(), true));
+    p
+}
+
 /// The JSON document `gearkv params --json` prints.
 pub fn params_json(case: &crate::case::LoadedCase, rpm: f64) -> Result<Value, Error> {
     let resolved = case.resolve_at(rpm)?;
-    let sys = SystemParams::new(&resolved, &case.case.simulation);
     let (plan, _) = crate::plan::case_plan(case, rpm, crate::package::GEARMESH.identifier())?;
     cosim_engine::modal::check_coupling(&plan)?;
+    let sys = SystemFile::new(&plan, case.case.simulation.max_time_s)?;
     Ok(json!({
         "case": resolved.name,
         "plan": plan,
@@ -56,8 +76,7 @@ pub fn params_json(case: &crate::case::LoadedCase, rpm: f64) -> Result<Value, Er
         "system_step_s": sys.step_s,
         "stop_s": sys.stop_s,
         "start": resolved.start,
-        "gearmesh": to_map(&sys.gearmesh),
-        "drivetrain_fmu": to_map(&sys.drivetrain),
+        "gearmesh": to_map(&standalone_gearmesh(&resolved)),
         "drivetrain": resolved.drivetrain,
         "nominal": resolved.nominal,
         "simulation": case.case.simulation,
@@ -84,10 +103,7 @@ pub fn run(a: ParamsArgs) -> Result<(), Error> {
         "case {} at {rpm} r/min",
         v["case"].as_str().unwrap_or_default()
     );
-    for (fmu, key) in [
-        ("GearMesh.fmu", "gearmesh"),
-        ("Drivetrain.fmu", "drivetrain_fmu"),
-    ] {
+    for (fmu, key) in [("GearMesh.fmu (the pair alone)", "gearmesh")] {
         println!("\n{fmu} start values:");
         for (n, x) in v[key].as_object().into_iter().flatten() {
             println!("  {n:<24} {x}");
