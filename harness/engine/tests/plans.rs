@@ -69,7 +69,7 @@ fn every_bad_connection_is_named() {
     plan.connections
         .push(Connection::new("disc.omega", "shaft.phi_a")); // mistyped, and phi_a fed twice
     plan.connections
-        .push(Connection::new("shaft.tau", "nowhere.tau"));
+        .push(Connection::new("shaft.torque", "nowhere.tau"));
     let err = match System::new(plan, &[]) {
         Err(Error::Plan(errors)) => errors,
         Err(e) => panic!("unexpected error {e}"),

@@ -34,8 +34,8 @@ pub struct CaseArgs {
     /// Override a case value, e.g. --set mesh.damping_ratio=0.05 (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
-    /// Any FMI 2.0 co-simulation FMU with GearMesh's variable names [default: package and use
-    /// this project's GearMesh.fmu; the GEARMESH_FMU environment variable also names one].
+    /// Any FMI 2.0 co-simulation FMU with GearMesh's variable names [default: the GearMesh.fmu
+    /// built into gearkv; the GEARMESH_FMU environment variable also names one].
     #[arg(long)]
     pub fmu: Option<PathBuf>,
 }
