@@ -12,10 +12,10 @@ from .fmus import element_fmu, gearmesh_fmu
 
 
 def _case_args(p):
-    p.add_argument("--case", type=Path, help="case TOML [default: harness/cases/aviation_no3_rated.toml]")
+    p.add_argument("--case", type=Path, help="case TOML [default: the rated aviation case, gearkv's built-in copy]")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override a case value, as gearkv --set (repeatable)")
-    p.add_argument("--fmu", type=Path, help="GearMesh.fmu [default: $GEARMESH_FMU or target/fmu/GearMesh.fmu]")
+    p.add_argument("--fmu", type=Path, help="GearMesh.fmu [default: $GEARMESH_FMU or the one built into gearkv]")
 
 
 def _out_dir(path):
@@ -77,8 +77,8 @@ def cmd_sweep(a):
 
 def cmd_system(a):
     """Writes the case's system with gearkv and runs it in libcosim (in a subprocess)."""
-    from .kv import kv_of_series
     from .cosim import samples_of
+    from .kv import kv_of_series
     c = cases.load(a.case, overrides=a.set)
     out = _out_dir(a.out_dir)
     args = ["system", "--out-dir", out, "--fmu", gearmesh_fmu(a.fmu), "--element-fmu", element_fmu(a.element_fmu)]

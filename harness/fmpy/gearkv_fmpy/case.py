@@ -13,25 +13,39 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[3]
-DEFAULT_CASE = REPO / "harness" / "cases" / "aviation_no3_rated.toml"
+
+def _checkout() -> Path | None:
+    """The GearMesh checkout this package sits in, if it runs from one (not when installed)."""
+    root = Path(__file__).resolve().parents[3]
+    return root if (root / "Cargo.toml").is_file() and (root / "harness" / "cases").is_dir() else None
+
+
+#: The checkout (None for an installed package).
+REPO = _checkout()
+#: The rated case file in the checkout; without one, gearkv's built-in copy of it is used.
+DEFAULT_CASE = REPO / "harness" / "cases" / "aviation_no3_rated.toml" if REPO else None
 
 
 class CaseError(Exception):
     """A case that cannot be read or resolved; the message names the file and the key."""
 
 
-def gearkv_command():
-    """The command that runs gearkv: $GEARKV, target/release/gearkv, gearkv on PATH, or cargo."""
+def gearkv_command() -> list[str]:
+    """The command that runs gearkv: $GEARKV, the checkout's target/release/gearkv, gearkv on
+    PATH, or cargo in the checkout."""
     env = os.environ.get("GEARKV")
     if env:
         return [env]
-    built = REPO / "target" / "release" / "gearkv"
-    if built.is_file() and os.access(built, os.X_OK):
-        return [str(built)]
+    if REPO is not None:
+        built = REPO / "target" / "release" / "gearkv"
+        if built.is_file() and os.access(built, os.X_OK):
+            return [str(built)]
     on_path = shutil.which("gearkv")
     if on_path:
         return [on_path]
+    if REPO is None:
+        raise CaseError("gearkv is not on PATH: install it (cargo install --path harness in a "
+                        "GearMesh checkout) or set GEARKV to its path")
     return ["cargo", "run", "--quiet", "--release", "-p", "gearkv", "--manifest-path",
             str(REPO / "Cargo.toml"), "--"]
 
@@ -64,7 +78,7 @@ def read_toml(path):
 @dataclass
 class Case:
     """A case resolved at one pinion speed."""
-    path: Path
+    path: Path | None
     toml: dict
     resolved: dict
     overrides: list = field(default_factory=list)
@@ -101,11 +115,18 @@ class Case:
 
 
 def load(path=None, speed_rpm=None, overrides=()):
-    """Reads the case TOML at `path` (default: the rated aviation case) and resolves it at
-    `speed_rpm` (default: its operating speed) through ``gearkv params``."""
-    path = Path(path) if path is not None else DEFAULT_CASE
-    toml = read_toml(path)
-    args = ["params", "--case", path, "--json"]
+    """Reads the case TOML at `path` (default: the rated aviation case, gearkv's built-in copy
+    when no checkout is at hand) and resolves it at `speed_rpm` (default: its operating speed)
+    through ``gearkv params``."""
+    if path is None and DEFAULT_CASE is not None:
+        path = DEFAULT_CASE
+    args = ["params", "--json"]
+    if path is not None:
+        path = Path(path)
+        toml = read_toml(path)
+        args += ["--case", path]
+    else:
+        toml = {}
     if speed_rpm is not None:
         if not (isinstance(speed_rpm, (int, float)) and math.isfinite(speed_rpm) and speed_rpm > 0):
             raise CaseError(f"speed = {speed_rpm!r} r/min: must be a number > 0")
@@ -121,6 +142,8 @@ def load(path=None, speed_rpm=None, overrides=()):
 def check_consistent(case):
     """The TOML as tomllib reads it and gearkv's resolution must describe the same case."""
     t, r = case.toml, case.resolved
+    if not t:
+        return  # gearkv's built-in case: nothing else to compare with
     problems = []
     if t.get("case", {}).get("name") != r["case"]:
         problems.append(f"case.name {t.get('case', {}).get('name')!r} vs {r['case']!r}")

@@ -65,13 +65,18 @@ def _step_of(kind, path):
     p = Path(path)
     if kind == "osp":
         text = p.read_text()
-        return float(re.search(r"<BaseStepSize>\s*([^<\s]+)\s*</BaseStepSize>", text).group(1))
-    if p.is_dir():
-        text = (p / "SystemStructure.ssd").read_text()
+        pattern = r"<BaseStepSize>\s*([^<\s]+)\s*</BaseStepSize>"
     else:
-        with zipfile.ZipFile(p) as z:
-            text = z.read("SystemStructure.ssd").decode()
-    return float(re.search(r'baseStepSize="([^"]+)"', text).group(1))
+        if p.is_dir():
+            text = (p / "SystemStructure.ssd").read_text()
+        else:
+            with zipfile.ZipFile(p) as z:
+                text = z.read("SystemStructure.ssd").decode()
+        pattern = r'baseStepSize="([^"]+)"'
+    m = re.search(pattern, text)
+    if m is None:
+        raise ValueError(f"{path}: no fixed step in the system file")
+    return float(m.group(1))
 
 
 def samples_of(run, component="mesh"):

@@ -1,5 +1,6 @@
 """Finding (or packaging) the FMUs the scripts run."""
 import os
+import tempfile
 from pathlib import Path
 
 from .case import REPO, CaseError, run_gearkv
@@ -24,7 +25,10 @@ def _fmu(explicit, env, identifier, model):
             if not p.is_file():
                 raise CaseError(f"{p}: no such FMU file")
             return p
-    default = REPO / "target" / "fmu" / f"{identifier}.fmu"
+    if REPO is not None:
+        default = REPO / "target" / "fmu" / f"{identifier}.fmu"
+    else:
+        default = Path(tempfile.gettempdir()) / f"gearkv_fmpy-{os.getuid()}" / f"{identifier}.fmu"
     # Always the gearkv binary's own FMU (written atomically), never a stale file.
     run_gearkv(["fmu", "--model", model, "--out", default])
     return default

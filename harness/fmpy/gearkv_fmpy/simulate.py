@@ -6,7 +6,6 @@ from fmpy import simulate_fmu
 from fmpy.util import write_csv
 
 
-
 def step(t, start_s, from_, end_s, to):
     """The ADAMS STEP function of an input signal: a cubic blend from `from_` to `to` between
     `start_s` and `end_s` with zero slope at both ends (gear-drivetrain's StepRamp)."""

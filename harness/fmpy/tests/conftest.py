@@ -15,11 +15,11 @@ from pathlib import Path
 import pytest
 
 PKG = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(PKG))
+#: The checkout the tests sit in (the package under test is the installed one).
+REPO = PKG.parents[1]
 
 from gearkv_fmpy import case as cases  # noqa: E402
 
-REPO = cases.REPO
 #: The rated case at light load: the mesh separates ~20 % of the time (contact loss).
 CONTACT_LOSS = ["operating.pinion_torque_nm=2.0"]
 
@@ -85,11 +85,12 @@ def system_files(scratch, gearmesh_fmu, element_fmu):
 
 
 def run_module(args, tmp, timeout=900):
-    """Runs `python -m <args>` from the package folder with TMPDIR in `tmp`; returns the
-    process and the parsed COSIM_JSON line (or None)."""
-    env = dict(os.environ, TMPDIR=str(tmp), PYTHONPATH=str(PKG))
+    """Runs `python -m <args>` of the installed package from `tmp` (also its TMPDIR); returns
+    the process and the parsed COSIM_JSON line (or None)."""
+    env = dict(os.environ, TMPDIR=str(tmp))
+    env.pop("PYTHONPATH", None)
     p = subprocess.run([sys.executable, "-m", *map(str, args)], capture_output=True, text=True,
-                       env=env, cwd=PKG, timeout=timeout)
+                       env=env, cwd=tmp, timeout=timeout)
     line = next((l for l in p.stdout.splitlines() if l.startswith("COSIM_JSON ")), None)
     return p, (json.loads(line[len("COSIM_JSON "):]) if line else None)
 

@@ -4,7 +4,7 @@ the same equations and the same master algorithm."""
 import math
 
 import pytest
-from conftest import CONTACT_LOSS, run_module
+from conftest import CONTACT_LOSS, REPO, run_module
 
 from gearkv_fmpy import case as cases
 from gearkv_fmpy.kv import Acc, agree, kv_of_series
@@ -28,6 +28,16 @@ def test_python_kv_agrees_with_gearkv(overrides, gearmesh_fmu, gearkv_kv):
         assert py["contact_loss_fraction"] == 0.0
 
 
+def test_the_installed_package_runs_from_any_folder(workdir):
+    """Installed (tests/run installs it into the venv), the package needs no checkout: the
+    default case is gearkv's built-in one and the FMUs come from gearkv."""
+    import gearkv_fmpy
+    assert "site-packages" in gearkv_fmpy.__file__, gearkv_fmpy.__file__
+    assert cases.REPO is None and cases.DEFAULT_CASE is None
+    c = cases.load()
+    assert c.name == "aviation_no3_rated" and c.path is None
+
+
 def test_kv_command_prints_gearkv_keys(gearmesh_fmu, workdir):
     import json
     import os
@@ -42,7 +52,7 @@ def test_kv_command_prints_gearkv_keys(gearmesh_fmu, workdir):
 
 def test_a_bad_case_is_refused_by_name(workdir):
     bad = workdir / "bad.toml"
-    bad.write_text(cases.DEFAULT_CASE.read_text().replace("damping_ratio =", "damping_ratio = -1.0 #", 1))
+    bad.write_text((REPO / "harness" / "cases" / "aviation_no3_rated.toml").read_text().replace("damping_ratio =", "damping_ratio = -1.0 #", 1))
     with pytest.raises(cases.CaseError, match="mesh.damping_ratio"):
         cases.load(bad)
     with pytest.raises(cases.CaseError, match="no such case file"):
@@ -58,10 +68,10 @@ def test_too_long_a_step_is_refused_naming_the_shaft():
 
 def test_a_two_stage_train_runs_from_python_with_a_kv_per_mesh(gearmesh_fmu, workdir):
     import json
-    c = cases.load(cases.REPO / "harness" / "cases" / "two_stage_demo.toml")
+    c = cases.load(REPO / "harness" / "cases" / "two_stage_demo.toml")
     py = kv_all(gearmesh_fmu, c)
     rust = json.loads(cases.run_gearkv(["kv", "--json", "--fmu", gearmesh_fmu, "--case",
-                                        cases.REPO / "harness" / "cases" / "two_stage_demo.toml"]))["meshes"]
+                                        REPO / "harness" / "cases" / "two_stage_demo.toml"]))["meshes"]
     assert [r["mesh"] for r in py] == ["mesh1", "mesh2"]
     for p, r in zip(py, rust):
         assert p["kv"] == pytest.approx(r["kv"], rel=1e-9)

@@ -1,7 +1,6 @@
 """The rated case's system plan of FMUs (motor and load as Element.fmu, the mesh as
 GearMesh.fmu) as SSP 1.0 and OSP system structures, run by libcosim (and by fmpy's SSP
 support): they load, give finite outputs, and their Kv agrees with gearkv kv."""
-import math
 import zipfile
 
 import numpy as np
