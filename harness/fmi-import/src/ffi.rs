@@ -1,42 +1,25 @@
-//! The FMI 2.0 C interface (fmi2FunctionTypes.h, fmi2TypesPlatform.h for the "default" platform),
-//! declared by hand, and the table of function pointers resolved once per loaded binary.
+//! The FMI 2.0 C interface, with the C types of `fmi2-types` (shared with the exporter), and the
+//! table of function pointers resolved once per loaded binary.
 
 use std::ffi::{c_char, c_int, c_void};
 use std::path::Path;
 
+pub use fmi2_types::{
+    Fmi2Boolean, Fmi2Byte, Fmi2Integer, Fmi2Real, Fmi2Status, Fmi2String, FMI2_FALSE,
+    FMI2_LAST_SUCCESSFUL_TIME, FMI2_TERMINATED,
+};
+
 use crate::Error;
 
-pub type Component = *mut c_void;
-pub type ComponentEnvironment = *mut c_void;
-pub type FmuStatePtr = *mut c_void;
-pub type ValueReference = u32;
-pub type Fmi2Real = f64;
-pub type Fmi2Integer = c_int;
-pub type Fmi2Boolean = c_int;
-pub type Fmi2String = *const c_char;
-pub type Fmi2Status = c_int;
-pub type Fmi2Byte = c_char;
-
-pub const FMI2_FALSE: Fmi2Boolean = 0;
+pub type Component = fmi2_types::Fmi2Component;
+pub type ComponentEnvironment = fmi2_types::Fmi2ComponentEnvironment;
+pub type FmuStatePtr = fmi2_types::Fmi2FmuState;
+pub type ValueReference = fmi2_types::Fmi2ValueReference;
 /// fmi2Type::fmi2CoSimulation.
-pub const FMI2_COSIMULATION: c_int = 1;
-/// fmi2StatusKind values.
-pub const FMI2_LAST_SUCCESSFUL_TIME: c_int = 2;
-pub const FMI2_TERMINATED: c_int = 3;
-
-/// `fmi2CallbackLogger`. Stable Rust can name a C-variadic function type but not define one,
-/// hence the definition in csrc/logger.c.
-pub type Logger =
-    unsafe extern "C" fn(ComponentEnvironment, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, ...);
-
-#[repr(C)]
-pub struct CallbackFunctions {
-    pub logger: Option<Logger>,
-    pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
-    pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
-    pub step_finished: Option<unsafe extern "C" fn(ComponentEnvironment, Fmi2Status)>,
-    pub component_environment: ComponentEnvironment,
-}
+pub const FMI2_COSIMULATION: c_int = fmi2_types::FMI2_CO_SIMULATION;
+/// `fmi2CallbackFunctions`; its logger is defined in csrc/logger.c (stable Rust can name a
+/// C-variadic function type but not define one).
+pub type CallbackFunctions = fmi2_types::Fmi2CallbackFunctions;
 
 unsafe extern "C" {
     /// The logger of csrc/logger.c.

@@ -20,29 +20,32 @@ pub enum Status {
 
 impl Status {
     pub(crate) fn from_raw(raw: c_int) -> Status {
-        match raw {
-            0 => Status::Ok,
-            1 => Status::Warning,
-            2 => Status::Discard,
-            3 => Status::Error,
-            4 => Status::Fatal,
-            5 => Status::Pending,
-            other => Status::Invalid(other),
+        use fmi2_types::Status as S;
+        match S::from_raw(raw) {
+            Some(S::Ok) => Status::Ok,
+            Some(S::Warning) => Status::Warning,
+            Some(S::Discard) => Status::Discard,
+            Some(S::Error) => Status::Error,
+            Some(S::Fatal) => Status::Fatal,
+            Some(S::Pending) => Status::Pending,
+            None => Status::Invalid(raw),
         }
     }
 }
 
 impl fmt::Display for Status {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Status::Ok => f.write_str("fmi2OK"),
-            Status::Warning => f.write_str("fmi2Warning"),
-            Status::Discard => f.write_str("fmi2Discard"),
-            Status::Error => f.write_str("fmi2Error"),
-            Status::Fatal => f.write_str("fmi2Fatal"),
-            Status::Pending => f.write_str("fmi2Pending"),
-            Status::Invalid(v) => write!(f, "invalid fmi2Status {v}"),
-        }
+        use fmi2_types::Status as S;
+        let s = match self {
+            Status::Ok => S::Ok,
+            Status::Warning => S::Warning,
+            Status::Discard => S::Discard,
+            Status::Error => S::Error,
+            Status::Fatal => S::Fatal,
+            Status::Pending => S::Pending,
+            Status::Invalid(v) => return write!(f, "invalid fmi2Status {v}"),
+        };
+        f.write_str(s.name())
     }
 }
 
