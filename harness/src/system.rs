@@ -119,6 +119,17 @@ fn typed(table: &VariableTable, name: &str, v: &Value) -> Result<(VarType, Strin
     Ok((ty, text))
 }
 
+/// A component's start values as (name, FMU type, value text).
+fn typed_starts(
+    c: &cosim_engine::ComponentPlan,
+    table: &VariableTable,
+) -> Result<Vec<(String, VarType, String)>, Error> {
+    c.start
+        .iter()
+        .map(|(name, v)| typed(table, name, v).map(|(ty, text)| (name.clone(), ty, text)))
+        .collect()
+}
+
 /// (component name, model, table) of every component.
 fn components(sys: &SystemFile) -> Result<Vec<(&str, &str, &'static VariableTable)>, Error> {
     sys.plan
@@ -377,18 +388,17 @@ pub fn ssd_xml(sys: &SystemFile) -> Result<String, Error> {
                 })
             })
             .collect();
-        let mut parameters = Vec::new();
-        for (pname, v) in &c.start {
-            let (ty, value) = typed(table, pname, v)?;
-            parameters.push(Parameter {
-                name: pname.clone(),
+        let parameters = typed_starts(c, table)?
+            .into_iter()
+            .map(|(name, ty, value)| Parameter {
+                name,
                 value: match ty {
                     VarType::Real => ParameterValue::Real { value },
                     VarType::Integer => ParameterValue::Integer { value },
                     VarType::Boolean => ParameterValue::Boolean { value },
                 },
-            });
-        }
+            })
+            .collect();
         elements.push(Component {
             name: name.to_string(),
             ty: "application/x-fmu-sharedlibrary",
@@ -546,18 +556,17 @@ struct OspVariable {
 pub fn osp_xml(sys: &SystemFile) -> Result<String, Error> {
     let mut simulators = Vec::new();
     for (c, (name, model, table)) in sys.plan.components.iter().zip(components(sys)?) {
-        let mut values = Vec::new();
-        for (pname, v) in &c.start {
-            let (ty, value) = typed(table, pname, v)?;
-            values.push(InitialValue {
-                variable: pname.clone(),
+        let values = typed_starts(c, table)?
+            .into_iter()
+            .map(|(variable, ty, value)| InitialValue {
+                variable,
                 value: match ty {
                     VarType::Real => OspValue::Real { value },
                     VarType::Integer => OspValue::Integer { value },
                     VarType::Boolean => OspValue::Boolean { value },
                 },
-            });
-        }
+            })
+            .collect();
         simulators.push(Simulator {
             name: name.to_string(),
             source: format!("{model}.fmu"),
