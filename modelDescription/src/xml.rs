@@ -1,235 +1,39 @@
-//! modelDescription.xml written from the variable table with quick-xml + serde.
+//! modelDescription.xml written from the variable table with quick-xml + serde, as the
+//! `fmi2-schema` types the importer reads.
 
+use fmi2_schema as x;
 use serde::Serialize;
 
 use crate::{
     guid_of, Causality, Error, Initial, Start, VarDef, VarType, Variability, VariableTable,
 };
 
-#[derive(Serialize)]
-#[serde(rename = "fmiModelDescription")]
-struct FmiModelDescription {
-    #[serde(rename = "@fmiVersion")]
-    fmi_version: &'static str,
-    #[serde(rename = "@modelName")]
-    model_name: &'static str,
-    #[serde(rename = "@guid")]
-    guid: String,
-    #[serde(rename = "@description")]
-    description: &'static str,
-    #[serde(rename = "@author")]
-    author: &'static str,
-    #[serde(rename = "@version")]
-    version: &'static str,
-    #[serde(rename = "@generationTool")]
-    generation_tool: &'static str,
-    #[serde(rename = "@variableNamingConvention")]
-    variable_naming_convention: &'static str,
-    #[serde(rename = "@numberOfEventIndicators")]
-    number_of_event_indicators: u32,
-    #[serde(rename = "CoSimulation")]
-    co_simulation: CoSimulation,
-    #[serde(rename = "UnitDefinitions")]
-    unit_definitions: UnitDefinitions,
-    #[serde(rename = "LogCategories")]
-    log_categories: LogCategories,
-    #[serde(rename = "DefaultExperiment")]
-    default_experiment: DefaultExperiment,
-    #[serde(rename = "ModelVariables")]
-    model_variables: ModelVariables,
-    #[serde(rename = "ModelStructure")]
-    model_structure: ModelStructure,
-}
-
-#[derive(Serialize)]
-struct CoSimulation {
-    #[serde(rename = "@modelIdentifier")]
-    model_identifier: &'static str,
-    #[serde(rename = "@needsExecutionTool")]
-    needs_execution_tool: bool,
-    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
-    can_handle_variable_communication_step_size: bool,
-    #[serde(rename = "@canInterpolateInputs")]
-    can_interpolate_inputs: bool,
-    #[serde(rename = "@maxOutputDerivativeOrder")]
-    max_output_derivative_order: u32,
-    #[serde(rename = "@canRunAsynchronuously")]
-    can_run_asynchronuously: bool,
-    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
-    can_be_instantiated_only_once_per_process: bool,
-    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
-    can_not_use_memory_management_functions: bool,
-    #[serde(rename = "@canGetAndSetFMUstate")]
-    can_get_and_set_fmu_state: bool,
-    #[serde(rename = "@canSerializeFMUstate")]
-    can_serialize_fmu_state: bool,
-    #[serde(rename = "@providesDirectionalDerivative")]
-    provides_directional_derivative: bool,
-}
-
-#[derive(Serialize)]
-struct UnitDefinitions {
-    #[serde(rename = "Unit")]
-    units: Vec<UnitXml>,
-}
-
-#[derive(Serialize)]
-struct UnitXml {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "BaseUnit")]
-    base: BaseUnit,
-}
-
-#[derive(Serialize)]
-struct BaseUnit {
-    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
-    kg: i32,
-    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
-    m: i32,
-    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
-    s: i32,
-    #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
-    rad: i32,
-}
-
-fn is_zero(v: &i32) -> bool {
-    *v == 0
-}
-
-#[derive(Serialize)]
-struct LogCategories {
-    #[serde(rename = "Category")]
-    categories: Vec<Category>,
-}
-
-#[derive(Serialize)]
-struct Category {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@description")]
-    description: &'static str,
-}
-
-#[derive(Serialize)]
-struct DefaultExperiment {
-    #[serde(rename = "@startTime")]
-    start_time: f64,
-    #[serde(rename = "@stopTime")]
-    stop_time: f64,
-    #[serde(rename = "@stepSize")]
-    step_size: f64,
-}
-
-#[derive(Serialize)]
-struct ModelVariables {
-    #[serde(rename = "ScalarVariable")]
-    variables: Vec<ScalarVariable>,
-}
-
-#[derive(Serialize)]
-struct ScalarVariable {
-    #[serde(rename = "@name")]
-    name: String,
-    #[serde(rename = "@valueReference")]
-    value_reference: u32,
-    #[serde(rename = "@description")]
-    description: &'static str,
-    #[serde(rename = "@causality")]
-    causality: &'static str,
-    #[serde(rename = "@variability")]
-    variability: &'static str,
-    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
-    initial: Option<&'static str>,
-    #[serde(rename = "$value")]
-    ty: TypeElement,
-}
-
-#[derive(Serialize)]
-enum TypeElement {
-    Real(RealAttrs),
-    Integer(IntegerAttrs),
-    Boolean(BooleanAttrs),
-}
-
-#[derive(Serialize)]
-struct RealAttrs {
-    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
-    unit: Option<&'static str>,
-    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
-    min: Option<f64>,
-    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
-    max: Option<f64>,
-    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
-    start: Option<f64>,
-}
-
-#[derive(Serialize)]
-struct IntegerAttrs {
-    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
-    min: Option<i32>,
-    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
-    max: Option<i32>,
-    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
-    start: Option<i32>,
-}
-
-#[derive(Serialize)]
-struct BooleanAttrs {
-    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
-    start: Option<bool>,
-}
-
-#[derive(Serialize)]
-struct ModelStructure {
-    #[serde(rename = "Outputs")]
-    outputs: Unknowns,
-    #[serde(rename = "InitialUnknowns")]
-    initial_unknowns: Unknowns,
-}
-
-#[derive(Serialize)]
-struct Unknowns {
-    #[serde(rename = "Unknown")]
-    unknowns: Vec<Unknown>,
-}
-
-#[derive(Serialize)]
-struct Unknown {
-    /// 1-based position in ModelVariables.
-    #[serde(rename = "@index")]
-    index: usize,
-    /// The 1-based positions of the inputs it depends on directly, space separated.
-    #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
-    dependencies: Option<String>,
-}
-
-fn causality_str(c: Causality) -> &'static str {
+fn causality(c: Causality) -> x::Causality {
     match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::Independent => "independent",
+        Causality::Parameter => x::Causality::Parameter,
+        Causality::CalculatedParameter => x::Causality::CalculatedParameter,
+        Causality::Input => x::Causality::Input,
+        Causality::Output => x::Causality::Output,
+        Causality::Local => x::Causality::Local,
+        Causality::Independent => x::Causality::Independent,
     }
 }
 
-fn variability_str(v: Variability) -> &'static str {
+fn variability(v: Variability) -> x::Variability {
     match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
+        Variability::Constant => x::Variability::Constant,
+        Variability::Fixed => x::Variability::Fixed,
+        Variability::Tunable => x::Variability::Tunable,
+        Variability::Discrete => x::Variability::Discrete,
+        Variability::Continuous => x::Variability::Continuous,
     }
 }
 
-fn initial_str(i: Initial) -> &'static str {
+fn initial(i: Initial) -> x::Initial {
     match i {
-        Initial::Exact => "exact",
-        Initial::Approx => "approx",
-        Initial::Calculated => "calculated",
+        Initial::Exact => x::Initial::Exact,
+        Initial::Approx => x::Initial::Approx,
+        Initial::Calculated => x::Initial::Calculated,
     }
 }
 
@@ -277,32 +81,57 @@ fn check(table: &VariableTable) -> Result<(), Error> {
     Ok(())
 }
 
-fn type_element(def: &VarDef) -> TypeElement {
+/// The variable's `<ScalarVariable>` element.
+fn scalar_variable(def: &VarDef, vr: u32, i: u32) -> x::ScalarVariable {
+    let mut v = x::ScalarVariable {
+        name: def.element_name(i),
+        value_reference: vr,
+        description: Some(def.description.to_string()),
+        causality: Some(causality(def.causality)),
+        variability: Some(variability(def.variability)),
+        initial: def.initial.map(initial),
+        can_handle_multiple_set_per_time_instant: None,
+        real: None,
+        integer: None,
+        boolean: None,
+        string: None,
+        enumeration: None,
+    };
     match def.ty {
-        VarType::Real => TypeElement::Real(RealAttrs {
-            unit: def.unit,
-            min: def.min,
-            max: def.max,
-            start: match def.start {
-                Start::Real(v) => Some(v),
-                _ => None,
-            },
-        }),
-        VarType::Integer => TypeElement::Integer(IntegerAttrs {
-            min: def.min.map(|v| v as i32),
-            max: def.max.map(|v| v as i32),
-            start: match def.start {
-                Start::Integer(v) => Some(v),
-                _ => None,
-            },
-        }),
-        VarType::Boolean => TypeElement::Boolean(BooleanAttrs {
-            start: match def.start {
-                Start::Boolean(v) => Some(v),
-                _ => None,
-            },
-        }),
+        VarType::Real => {
+            v.real = Some(x::RealAttributes {
+                unit: def.unit.map(str::to_string),
+                min: def.min,
+                max: def.max,
+                start: match def.start {
+                    Start::Real(s) => Some(s),
+                    _ => None,
+                },
+                ..Default::default()
+            })
+        }
+        VarType::Integer => {
+            v.integer = Some(x::IntegerAttributes {
+                min: def.min.map(|m| m as i32),
+                max: def.max.map(|m| m as i32),
+                start: match def.start {
+                    Start::Integer(s) => Some(s),
+                    _ => None,
+                },
+                ..Default::default()
+            })
+        }
+        VarType::Boolean => {
+            v.boolean = Some(x::BooleanAttributes {
+                start: match def.start {
+                    Start::Boolean(s) => Some(s),
+                    _ => None,
+                },
+                ..Default::default()
+            })
+        }
     }
+    v
 }
 
 /// The 1-based ModelVariables positions of the scalar inputs `names`, space separated.
@@ -336,24 +165,17 @@ pub fn write_model_description(table: &VariableTable) -> Result<String, Error> {
     let mut outputs = Vec::new();
     let mut initial_unknowns = Vec::new();
     for (vr, def, i) in table.scalars() {
-        variables.push(ScalarVariable {
-            name: def.element_name(i),
-            value_reference: vr,
-            description: def.description,
-            causality: causality_str(def.causality),
-            variability: variability_str(def.variability),
-            initial: def.initial.map(initial_str),
-            ty: type_element(def),
-        });
-        let index = variables.len();
+        variables.push(scalar_variable(def, vr, i));
+        let index = variables.len() as u32;
         if def.causality == Causality::Output {
             let dependencies = def
                 .depends_on
                 .map(|inputs| dependency_list(table, inputs))
                 .transpose()?;
-            outputs.push(Unknown {
+            outputs.push(x::Unknown {
                 index,
                 dependencies,
+                dependencies_kind: None,
             });
         }
         let initial_unknown = (def.causality == Causality::Output
@@ -363,24 +185,33 @@ pub fn write_model_description(table: &VariableTable) -> Result<String, Error> {
             ))
             || def.causality == Causality::CalculatedParameter;
         if initial_unknown {
-            initial_unknowns.push(Unknown {
+            initial_unknowns.push(x::Unknown {
                 index,
                 dependencies: None,
+                dependencies_kind: None,
             });
         }
     }
-    let doc = FmiModelDescription {
-        fmi_version: "2.0",
-        model_name: info.model_name,
+    let owned = |s: &str| Some(s.to_string());
+    let doc = x::ModelDescription {
+        fmi_version: "2.0".into(),
+        model_name: info.model_name.into(),
         guid: guid_of(table),
-        description: info.description,
-        author: info.author,
-        version: info.version,
-        generation_tool: concat!("GearMesh modelDescription ", env!("CARGO_PKG_VERSION")),
-        variable_naming_convention: "structured",
-        number_of_event_indicators: 0,
-        co_simulation: CoSimulation {
-            model_identifier: info.model_identifier,
+        description: owned(info.description),
+        author: owned(info.author),
+        version: owned(info.version),
+        copyright: None,
+        license: None,
+        generation_tool: owned(concat!(
+            "GearMesh modelDescription ",
+            env!("CARGO_PKG_VERSION")
+        )),
+        generation_date_and_time: None,
+        variable_naming_convention: owned("structured"),
+        number_of_event_indicators: Some(0),
+        model_exchange: None,
+        co_simulation: Some(x::CoSimulation {
+            model_identifier: info.model_identifier.into(),
             needs_execution_tool: false,
             can_handle_variable_communication_step_size: caps
                 .can_handle_variable_communication_step_size,
@@ -392,41 +223,56 @@ pub fn write_model_description(table: &VariableTable) -> Result<String, Error> {
             can_get_and_set_fmu_state: caps.can_get_and_set_fmu_state,
             can_serialize_fmu_state: caps.can_serialize_fmu_state,
             provides_directional_derivative: caps.provides_directional_derivative,
-        },
-        unit_definitions: UnitDefinitions {
+            source_files: None,
+        }),
+        unit_definitions: Some(x::UnitDefinitions {
             units: info
                 .units
                 .iter()
-                .map(|u| UnitXml {
-                    name: u.name,
-                    base: BaseUnit {
+                .map(|u| x::Unit {
+                    name: u.name.into(),
+                    base_unit: Some(x::BaseUnit {
                         kg: u.kg,
                         m: u.m,
                         s: u.s,
+                        a: 0,
+                        k: 0,
+                        mol: 0,
+                        cd: 0,
                         rad: u.rad,
-                    },
+                        factor: 1.0,
+                        offset: 0.0,
+                    }),
+                    display_units: Vec::new(),
                 })
                 .collect(),
-        },
-        log_categories: LogCategories {
+        }),
+        type_definitions: None,
+        log_categories: Some(x::LogCategories {
             categories: info
                 .log_categories
                 .iter()
-                .map(|(name, description)| Category { name, description })
+                .map(|(name, description)| x::LogCategory {
+                    name: name.to_string(),
+                    description: Some(description.to_string()),
+                })
                 .collect(),
-        },
-        default_experiment: DefaultExperiment {
-            start_time: info.default_experiment.start_time,
-            stop_time: info.default_experiment.stop_time,
-            step_size: info.default_experiment.step_size,
-        },
-        model_variables: ModelVariables { variables },
-        model_structure: ModelStructure {
-            outputs: Unknowns { unknowns: outputs },
-            initial_unknowns: Unknowns {
+        }),
+        default_experiment: Some(x::DefaultExperiment {
+            start_time: Some(info.default_experiment.start_time),
+            stop_time: Some(info.default_experiment.stop_time),
+            tolerance: None,
+            step_size: Some(info.default_experiment.step_size),
+        }),
+        vendor_annotations: None,
+        model_variables: x::ModelVariables { variables },
+        model_structure: Some(x::ModelStructure {
+            outputs: Some(x::Unknowns { unknowns: outputs }),
+            derivatives: None,
+            initial_unknowns: Some(x::Unknowns {
                 unknowns: initial_unknowns,
-            },
-        },
+            }),
+        }),
     };
     let mut body = String::new();
     let mut ser = quick_xml::se::Serializer::new(&mut body);

@@ -1,14 +1,18 @@
 //! modelDescription.xml of an FMI 2.0 FMU, parsed with quick-xml + serde.
 //!
-//! The serde structs (module `raw`) mirror the FMI 2.0 schema loosely: every attribute is
-//! optional where the schema allows it, unknown attributes and elements (Annotations,
-//! VendorAnnotations' tool-specific content, ...) are skipped. They are then turned into the
-//! public types below, which is where the FMI rules this importer relies on are checked.
+//! The serde structs are the `fmi2-schema` crate's (`raw` here), which the writer of this
+//! workspace's FMUs serializes too: every attribute is optional where the schema allows it,
+//! unknown attributes and elements (Annotations, VendorAnnotations' tool-specific content, ...)
+//! are skipped. They are then turned into the public types below, which is where the FMI rules
+//! this importer relies on are checked.
 
 use std::collections::HashMap;
 use std::path::Path;
 
-use serde::Deserialize;
+pub use fmi2_schema::{
+    BaseUnit, BooleanAttributes, Causality, DisplayUnit, EnumerationItem, Initial,
+    IntegerAttributes, LogCategory, RealAttributes, StringAttributes, Variability,
+};
 
 use crate::Error;
 
@@ -75,45 +79,6 @@ pub struct UnitDefinition {
     pub display_units: Vec<DisplayUnit>,
 }
 
-/// Exponents of the SI base units plus `factor` and `offset`: value_SI = factor*value + offset.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
-pub struct BaseUnit {
-    #[serde(rename = "@kg", default)]
-    pub kg: i32,
-    #[serde(rename = "@m", default)]
-    pub m: i32,
-    #[serde(rename = "@s", default)]
-    pub s: i32,
-    #[serde(rename = "@A", default)]
-    pub a: i32,
-    #[serde(rename = "@K", default)]
-    pub k: i32,
-    #[serde(rename = "@mol", default)]
-    pub mol: i32,
-    #[serde(rename = "@cd", default)]
-    pub cd: i32,
-    #[serde(rename = "@rad", default)]
-    pub rad: i32,
-    #[serde(rename = "@factor", default = "one")]
-    pub factor: f64,
-    #[serde(rename = "@offset", default)]
-    pub offset: f64,
-}
-
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-pub struct DisplayUnit {
-    #[serde(rename = "@name")]
-    pub name: String,
-    #[serde(rename = "@factor", default = "one")]
-    pub factor: f64,
-    #[serde(rename = "@offset", default)]
-    pub offset: f64,
-}
-
-fn one() -> f64 {
-    1.0
-}
-
 /// `<SimpleType>` of `<TypeDefinitions>`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimpleType {
@@ -147,55 +112,6 @@ pub enum SimpleTypeKind {
     },
 }
 
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-pub struct EnumerationItem {
-    #[serde(rename = "@name")]
-    pub name: String,
-    #[serde(rename = "@value")]
-    pub value: i32,
-    #[serde(rename = "@description")]
-    pub description: Option<String>,
-}
-
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-pub struct LogCategory {
-    #[serde(rename = "@name")]
-    pub name: String,
-    #[serde(rename = "@description")]
-    pub description: Option<String>,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize, Default)]
-#[serde(rename_all = "camelCase")]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    #[default]
-    Local,
-    Independent,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize, Default)]
-#[serde(rename_all = "camelCase")]
-pub enum Variability {
-    Constant,
-    Fixed,
-    Tunable,
-    Discrete,
-    #[default]
-    Continuous,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize)]
-#[serde(rename_all = "camelCase")]
-pub enum Initial {
-    Exact,
-    Approx,
-    Calculated,
-}
-
 /// A `<ScalarVariable>`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ScalarVariable {
@@ -217,66 +133,6 @@ pub enum VariableKind {
     Boolean(BooleanAttributes),
     String(StringAttributes),
     Enumeration(IntegerAttributes),
-}
-
-#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
-pub struct RealAttributes {
-    #[serde(rename = "@declaredType")]
-    pub declared_type: Option<String>,
-    #[serde(rename = "@quantity")]
-    pub quantity: Option<String>,
-    #[serde(rename = "@unit")]
-    pub unit: Option<String>,
-    #[serde(rename = "@displayUnit")]
-    pub display_unit: Option<String>,
-    #[serde(rename = "@relativeQuantity", default)]
-    pub relative_quantity: bool,
-    #[serde(rename = "@min")]
-    pub min: Option<f64>,
-    #[serde(rename = "@max")]
-    pub max: Option<f64>,
-    #[serde(rename = "@nominal")]
-    pub nominal: Option<f64>,
-    #[serde(rename = "@unbounded", default)]
-    pub unbounded: bool,
-    #[serde(rename = "@start")]
-    pub start: Option<f64>,
-    /// 1-based index of the variable this one is the derivative of.
-    #[serde(rename = "@derivative")]
-    pub derivative: Option<u32>,
-    #[serde(rename = "@reinit", default)]
-    pub reinit: bool,
-}
-
-/// Attributes of `<Integer>` and of `<Enumeration>` (whose `declaredType` is required).
-#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
-pub struct IntegerAttributes {
-    #[serde(rename = "@declaredType")]
-    pub declared_type: Option<String>,
-    #[serde(rename = "@quantity")]
-    pub quantity: Option<String>,
-    #[serde(rename = "@min")]
-    pub min: Option<i32>,
-    #[serde(rename = "@max")]
-    pub max: Option<i32>,
-    #[serde(rename = "@start")]
-    pub start: Option<i32>,
-}
-
-#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
-pub struct BooleanAttributes {
-    #[serde(rename = "@declaredType")]
-    pub declared_type: Option<String>,
-    #[serde(rename = "@start")]
-    pub start: Option<bool>,
-}
-
-#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
-pub struct StringAttributes {
-    #[serde(rename = "@declaredType")]
-    pub declared_type: Option<String>,
-    #[serde(rename = "@start")]
-    pub start: Option<String>,
 }
 
 impl ScalarVariable {
@@ -436,7 +292,7 @@ fn edit_distance(a: &str, b: &str) -> usize {
     prev[b.len()]
 }
 
-fn deserialize<'de, T: Deserialize<'de>>(xml: &'de str, file: &str) -> Result<T, Error> {
+fn deserialize<'de, T: serde::Deserialize<'de>>(xml: &'de str, file: &str) -> Result<T, Error> {
     let mut de = quick_xml::de::Deserializer::from_str(xml);
     T::deserialize(&mut de).map_err(|e| {
         let reader = de.get_ref().get_ref();
@@ -679,251 +535,4 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
 }
 
 /// Serde mirror of the XML. Fields not listed are ignored by the deserializer.
-mod raw {
-    use serde::Deserialize;
-
-    use super::{
-        BaseUnit, BooleanAttributes, Causality, DisplayUnit, EnumerationItem, Initial,
-        IntegerAttributes, LogCategory, RealAttributes, StringAttributes, Variability,
-    };
-
-    #[derive(Deserialize)]
-    pub struct Header {
-        #[serde(rename = "@fmiVersion", default)]
-        pub fmi_version: String,
-    }
-
-    #[derive(Deserialize)]
-    pub struct ModelDescription {
-        #[serde(rename = "@fmiVersion")]
-        pub fmi_version: String,
-        #[serde(rename = "@modelName")]
-        pub model_name: String,
-        #[serde(rename = "@guid")]
-        pub guid: String,
-        #[serde(rename = "@description")]
-        pub description: Option<String>,
-        #[serde(rename = "@author")]
-        pub author: Option<String>,
-        #[serde(rename = "@version")]
-        pub version: Option<String>,
-        #[serde(rename = "@copyright")]
-        pub copyright: Option<String>,
-        #[serde(rename = "@license")]
-        pub license: Option<String>,
-        #[serde(rename = "@generationTool")]
-        pub generation_tool: Option<String>,
-        #[serde(rename = "@generationDateAndTime")]
-        pub generation_date_and_time: Option<String>,
-        #[serde(rename = "@variableNamingConvention")]
-        pub variable_naming_convention: Option<String>,
-        #[serde(rename = "@numberOfEventIndicators")]
-        pub number_of_event_indicators: Option<u32>,
-        #[serde(rename = "ModelExchange")]
-        pub model_exchange: Option<ModelExchange>,
-        #[serde(rename = "CoSimulation")]
-        pub co_simulation: Option<CoSimulation>,
-        #[serde(rename = "UnitDefinitions")]
-        pub unit_definitions: Option<UnitDefinitions>,
-        #[serde(rename = "TypeDefinitions")]
-        pub type_definitions: Option<TypeDefinitions>,
-        #[serde(rename = "LogCategories")]
-        pub log_categories: Option<LogCategories>,
-        #[serde(rename = "DefaultExperiment")]
-        pub default_experiment: Option<DefaultExperiment>,
-        #[serde(rename = "VendorAnnotations")]
-        pub vendor_annotations: Option<VendorAnnotations>,
-        #[serde(rename = "ModelVariables", default)]
-        pub model_variables: ModelVariables,
-        #[serde(rename = "ModelStructure")]
-        pub model_structure: Option<ModelStructure>,
-    }
-
-    #[derive(Deserialize)]
-    pub struct ModelExchange {
-        #[serde(rename = "@modelIdentifier")]
-        pub model_identifier: String,
-    }
-
-    #[derive(Deserialize)]
-    pub struct CoSimulation {
-        #[serde(rename = "@modelIdentifier")]
-        pub model_identifier: String,
-        #[serde(rename = "@needsExecutionTool", default)]
-        pub needs_execution_tool: bool,
-        #[serde(rename = "@canHandleVariableCommunicationStepSize", default)]
-        pub can_handle_variable_communication_step_size: bool,
-        #[serde(rename = "@canInterpolateInputs", default)]
-        pub can_interpolate_inputs: bool,
-        #[serde(rename = "@maxOutputDerivativeOrder", default)]
-        pub max_output_derivative_order: u32,
-        #[serde(rename = "@canRunAsynchronuously", default)]
-        pub can_run_asynchronuously: bool,
-        #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess", default)]
-        pub can_be_instantiated_only_once_per_process: bool,
-        #[serde(rename = "@canNotUseMemoryManagementFunctions", default)]
-        pub can_not_use_memory_management_functions: bool,
-        #[serde(rename = "@canGetAndSetFMUstate", default)]
-        pub can_get_and_set_fmu_state: bool,
-        #[serde(rename = "@canSerializeFMUstate", default)]
-        pub can_serialize_fmu_state: bool,
-        #[serde(rename = "@providesDirectionalDerivative", default)]
-        pub provides_directional_derivative: bool,
-        #[serde(rename = "SourceFiles")]
-        pub source_files: Option<SourceFiles>,
-    }
-
-    #[derive(Deserialize)]
-    pub struct SourceFiles {
-        #[serde(rename = "File", default)]
-        pub files: Vec<File>,
-    }
-
-    #[derive(Deserialize)]
-    pub struct File {
-        #[serde(rename = "@name")]
-        pub name: String,
-    }
-
-    #[derive(Deserialize)]
-    pub struct UnitDefinitions {
-        #[serde(rename = "Unit", default)]
-        pub units: Vec<Unit>,
-    }
-
-    #[derive(Deserialize)]
-    pub struct Unit {
-        #[serde(rename = "@name")]
-        pub name: String,
-        #[serde(rename = "BaseUnit")]
-        pub base_unit: Option<BaseUnit>,
-        #[serde(rename = "DisplayUnit", default)]
-        pub display_units: Vec<DisplayUnit>,
-    }
-
-    #[derive(Deserialize)]
-    pub struct TypeDefinitions {
-        #[serde(rename = "SimpleType", default)]
-        pub types: Vec<SimpleType>,
-    }
-
-    #[derive(Deserialize)]
-    pub struct SimpleType {
-        #[serde(rename = "@name")]
-        pub name: String,
-        #[serde(rename = "@description")]
-        pub description: Option<String>,
-        #[serde(rename = "Real")]
-        pub real: Option<RealAttributes>,
-        #[serde(rename = "Integer")]
-        pub integer: Option<IntegerAttributes>,
-        #[serde(rename = "Boolean")]
-        pub boolean: Option<Empty>,
-        #[serde(rename = "String")]
-        pub string: Option<Empty>,
-        #[serde(rename = "Enumeration")]
-        pub enumeration: Option<EnumerationType>,
-    }
-
-    #[derive(Deserialize)]
-    pub struct Empty {}
-
-    #[derive(Deserialize)]
-    pub struct EnumerationType {
-        #[serde(rename = "@quantity")]
-        pub quantity: Option<String>,
-        #[serde(rename = "Item", default)]
-        pub items: Vec<EnumerationItem>,
-    }
-
-    #[derive(Deserialize)]
-    pub struct LogCategories {
-        #[serde(rename = "Category", default)]
-        pub categories: Vec<LogCategory>,
-    }
-
-    #[derive(Deserialize)]
-    pub struct DefaultExperiment {
-        #[serde(rename = "@startTime")]
-        pub start_time: Option<f64>,
-        #[serde(rename = "@stopTime")]
-        pub stop_time: Option<f64>,
-        #[serde(rename = "@tolerance")]
-        pub tolerance: Option<f64>,
-        #[serde(rename = "@stepSize")]
-        pub step_size: Option<f64>,
-    }
-
-    #[derive(Deserialize)]
-    pub struct VendorAnnotations {
-        #[serde(rename = "Tool", default)]
-        pub tools: Vec<Tool>,
-    }
-
-    /// Only the tool's name; its content is tool-specific and skipped.
-    #[derive(Deserialize)]
-    pub struct Tool {
-        #[serde(rename = "@name")]
-        pub name: String,
-    }
-
-    #[derive(Deserialize, Default)]
-    pub struct ModelVariables {
-        #[serde(rename = "ScalarVariable", default)]
-        pub variables: Vec<ScalarVariable>,
-    }
-
-    #[derive(Deserialize)]
-    pub struct ScalarVariable {
-        #[serde(rename = "@name")]
-        pub name: String,
-        #[serde(rename = "@valueReference")]
-        pub value_reference: u32,
-        #[serde(rename = "@description")]
-        pub description: Option<String>,
-        #[serde(rename = "@causality")]
-        pub causality: Option<Causality>,
-        #[serde(rename = "@variability")]
-        pub variability: Option<Variability>,
-        #[serde(rename = "@initial")]
-        pub initial: Option<Initial>,
-        #[serde(rename = "@canHandleMultipleSetPerTimeInstant")]
-        pub can_handle_multiple_set_per_time_instant: Option<bool>,
-        #[serde(rename = "Real")]
-        pub real: Option<RealAttributes>,
-        #[serde(rename = "Integer")]
-        pub integer: Option<IntegerAttributes>,
-        #[serde(rename = "Boolean")]
-        pub boolean: Option<BooleanAttributes>,
-        #[serde(rename = "String")]
-        pub string: Option<StringAttributes>,
-        #[serde(rename = "Enumeration")]
-        pub enumeration: Option<IntegerAttributes>,
-    }
-
-    #[derive(Deserialize, Default)]
-    pub struct ModelStructure {
-        #[serde(rename = "Outputs")]
-        pub outputs: Option<Unknowns>,
-        #[serde(rename = "Derivatives")]
-        pub derivatives: Option<Unknowns>,
-        #[serde(rename = "InitialUnknowns")]
-        pub initial_unknowns: Option<Unknowns>,
-    }
-
-    #[derive(Deserialize)]
-    pub struct Unknowns {
-        #[serde(rename = "Unknown", default)]
-        pub unknowns: Vec<Unknown>,
-    }
-
-    #[derive(Deserialize)]
-    pub struct Unknown {
-        #[serde(rename = "@index")]
-        pub index: u32,
-        #[serde(rename = "@dependencies")]
-        pub dependencies: Option<String>,
-        #[serde(rename = "@dependenciesKind")]
-        pub dependencies_kind: Option<String>,
-    }
-}
+use fmi2_schema as raw;
