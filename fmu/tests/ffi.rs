@@ -186,3 +186,33 @@ fn null_arrays_states_and_short_buffers_are_refused() {
         );
     }
 }
+
+/// A wild count is refused before anything is read or allocated (it used to abort the host
+/// with "memory allocation of 549755813888 bytes failed").
+#[test]
+fn huge_counts_are_refused_without_allocating() {
+    let cb = callbacks();
+    let g = guid();
+    let c = instantiate(c"x".as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), &cb);
+    assert!(!c.is_null());
+    let vr = [0u32];
+    let mut x = [0.0f64];
+    let mut i = [0i32];
+    let order = [1i32];
+    let huge = 1usize << 36;
+    // SAFETY: c is live; the arrays are shorter than `huge`, which the FMU must refuse before
+    // reading them.
+    unsafe {
+        assert_eq!(fmi2GetReal(c, vr.as_ptr(), huge, x.as_mut_ptr()), ERROR);
+        assert_eq!(fmi2SetReal(c, vr.as_ptr(), huge, x.as_ptr()), ERROR);
+        assert_eq!(fmi2GetInteger(c, vr.as_ptr(), huge, i.as_mut_ptr()), ERROR);
+        assert_eq!(fmi2GetBoolean(c, vr.as_ptr(), huge, i.as_mut_ptr()), ERROR);
+        assert_eq!(fmi2SetRealInputDerivatives(c, vr.as_ptr(), huge, order.as_ptr(), x.as_ptr()), ERROR);
+        let mut state: Fmi2FmuState = null_mut();
+        assert_eq!(fmi2DeSerializeFMUstate(c, c"x".as_ptr(), usize::MAX, &mut state), ERROR);
+        // The instance still works afterwards.
+        assert_eq!(fmi2EnterInitializationMode(c), OK);
+        assert_eq!(fmi2GetReal(c, vr.as_ptr(), 1, x.as_mut_ptr()), OK);
+        fmi2FreeInstance(c);
+    }
+}

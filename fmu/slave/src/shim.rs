@@ -70,6 +70,26 @@ unsafe fn slice<'a, T>(
     }
 }
 
+/// Most values one get or set call may exchange: 16 times the model's scalar variables (a
+/// caller may repeat references, but not without bound). A larger count is refused before
+/// anything is read or allocated, so that a wild `nvr` cannot exhaust memory.
+fn checked_count<M: Model>(n: usize, function: &'static str) -> Result<usize, FmiError> {
+    let scalars = M::TABLE.scalar_count() as usize;
+    let max = scalars.max(1).saturating_mul(16);
+    if n > max {
+        return Err(FmiError::InvalidArgument {
+            function,
+            reason: format!(
+                "nvr = {n} is more than the {max} values one call may exchange (16 × the FMU's {scalars} scalar variables)"
+            ),
+        });
+    }
+    Ok(n)
+}
+
+/// Largest serialized FMU state accepted, bytes.
+const MAX_SERIALIZED_STATE: usize = 64 << 20;
+
 /// # Safety
 /// As [`slice`], for writing.
 unsafe fn slice_mut<'a, T>(
@@ -214,7 +234,7 @@ pub unsafe fn set_debug_logging<M: Model>(
     // SAFETY: FMI contract.
     unsafe {
         with_instance::<M>(c, F, |inst| {
-            let names = slice(categories, n, F, "categories")?
+            let names = slice(categories, checked_count::<M>(n, F)?, F, "categories")?
                 .iter()
                 .map(|p| {
                     string(*p).ok_or(FmiError::NullPointer {
@@ -301,6 +321,7 @@ macro_rules! getter {
             // SAFETY: FMI contract: arrays of n elements.
             unsafe {
                 with_instance::<M>(c, $fmi, |inst| {
+                    let n = checked_count::<M>(n, $fmi)?;
                     let vrs = slice(vr, n, $fmi, "vr")?;
                     let out = slice_mut(value, n, $fmi, "value")?;
                     let mut tmp = vec![$default; n];
@@ -328,6 +349,7 @@ macro_rules! setter {
             // SAFETY: FMI contract: arrays of n elements.
             unsafe {
                 with_instance::<M>(c, $fmi, |inst| {
+                    let n = checked_count::<M>(n, $fmi)?;
                     let vrs = slice(vr, n, $fmi, "vr")?;
                     let values: Vec<_> =
                         slice(value, n, $fmi, "value")?.iter().map($conv).collect();
@@ -383,7 +405,11 @@ pub unsafe fn get_string<M: Model>(
 ) -> Fmi2Status {
     const F: &str = "fmi2GetString";
     // SAFETY: FMI contract.
-    unsafe { with_instance::<M>(c, F, |_| no_strings(F, slice(vr, n, F, "vr")?)) }
+    unsafe {
+        with_instance::<M>(c, F, |_| {
+            no_strings(F, slice(vr, checked_count::<M>(n, F)?, F, "vr")?)
+        })
+    }
 }
 
 /// # Safety
@@ -396,7 +422,11 @@ pub unsafe fn set_string<M: Model>(
 ) -> Fmi2Status {
     const F: &str = "fmi2SetString";
     // SAFETY: FMI contract.
-    unsafe { with_instance::<M>(c, F, |_| no_strings(F, slice(vr, n, F, "vr")?)) }
+    unsafe {
+        with_instance::<M>(c, F, |_| {
+            no_strings(F, slice(vr, checked_count::<M>(n, F)?, F, "vr")?)
+        })
+    }
 }
 
 fn no_strings(function: &'static str, vrs: &[u32]) -> Result<(), FmiError> {
@@ -552,6 +582,14 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     // SAFETY: FMI contract.
     unsafe {
         with_instance::<M>(c, F, |_| {
+            if size > MAX_SERIALIZED_STATE {
+                return Err(FmiError::InvalidArgument {
+                    function: F,
+                    reason: format!(
+                        "size = {size} bytes is more than a serialized state of this FMU can be ({MAX_SERIALIZED_STATE} bytes)"
+                    ),
+                });
+            }
             let bytes = slice(bytes as *const u8, size, F, "serializedState")?;
             let snapshot = Instance::<M>::deserialize(bytes)?;
             store_snapshot(state, snapshot, F)
@@ -572,6 +610,7 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
     // SAFETY: FMI contract: arrays of n elements.
     unsafe {
         with_instance::<M>(c, F, |inst| {
+            let n = checked_count::<M>(n, F)?;
             inst.set_real_input_derivatives(
                 slice(vr, n, F, "vr")?,
                 slice(order, n, F, "order")?,
