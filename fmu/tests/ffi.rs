@@ -207,9 +207,15 @@ fn huge_counts_are_refused_without_allocating() {
         assert_eq!(fmi2SetReal(c, vr.as_ptr(), huge, x.as_ptr()), ERROR);
         assert_eq!(fmi2GetInteger(c, vr.as_ptr(), huge, i.as_mut_ptr()), ERROR);
         assert_eq!(fmi2GetBoolean(c, vr.as_ptr(), huge, i.as_mut_ptr()), ERROR);
-        assert_eq!(fmi2SetRealInputDerivatives(c, vr.as_ptr(), huge, order.as_ptr(), x.as_ptr()), ERROR);
+        assert_eq!(
+            fmi2SetRealInputDerivatives(c, vr.as_ptr(), huge, order.as_ptr(), x.as_ptr()),
+            ERROR
+        );
         let mut state: Fmi2FmuState = null_mut();
-        assert_eq!(fmi2DeSerializeFMUstate(c, c"x".as_ptr(), usize::MAX, &mut state), ERROR);
+        assert_eq!(
+            fmi2DeSerializeFMUstate(c, c"x".as_ptr(), usize::MAX, &mut state),
+            ERROR
+        );
         // The instance still works afterwards.
         assert_eq!(fmi2EnterInitializationMode(c), OK);
         assert_eq!(fmi2GetReal(c, vr.as_ptr(), 1, x.as_mut_ptr()), OK);

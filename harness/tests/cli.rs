@@ -171,3 +171,36 @@ fn concurrent_runs_from_any_folder_need_no_cargo() {
         .collect();
     assert_eq!(names.len(), 4, "{names:?}");
 }
+
+/// A closed stdout ends gearkv quietly (SIGPIPE), not with a panic (exit 101).
+#[test]
+fn a_closed_pipe_ends_the_output_quietly() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_gearkv"))
+        .args(["params", "--json"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Closed before gearkv has resolved the case and written anything: its first write fails.
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_ne!(out.status.code(), Some(101), "panicked: {stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+}
+
+/// A negative number is read as a value and refused with what is allowed, not taken for an
+/// option; parameters are listed in their natural order.
+#[test]
+fn negative_speeds_are_values_and_parameters_list_in_order() {
+    let (ok, _, err) = gearkv(&["kv", "--speed", "-100"]);
+    assert!(!ok);
+    assert!(err.contains("--speed -100") && err.contains("> 0"), "{err}");
+    let (ok, out, err) = gearkv(&["params"]);
+    assert!(ok, "{err}");
+    let at = |k: &str| {
+        out.find(&format!("  {k} "))
+            .unwrap_or_else(|| panic!("{k} in {out}"))
+    };
+    assert!(at("k_cos[1]") < at("k_cos[2]") && at("k_cos[2]") < at("k_cos[10]"));
+}

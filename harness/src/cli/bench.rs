@@ -21,9 +21,9 @@ pub struct BenchArgs {
     #[arg(long, default_value_t = 200)]
     pub points: usize,
     /// Sweep range, r/min.
-    #[arg(long, default_value_t = 6000.0)]
+    #[arg(long, default_value_t = 6000.0, allow_negative_numbers = true)]
     pub from: f64,
-    #[arg(long, default_value_t = 70000.0)]
+    #[arg(long, default_value_t = 70000.0, allow_negative_numbers = true)]
     pub to: f64,
     /// Print the figures as JSON.
     #[arg(long)]

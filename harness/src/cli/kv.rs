@@ -10,7 +10,7 @@ pub struct KvArgs {
     #[command(flatten)]
     pub case: CaseArgs,
     /// Pinion speed, r/min [default: the case's operating speed].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub speed: Option<f64>,
     /// Print the result as JSON.
     #[arg(long)]

@@ -14,7 +14,7 @@ pub struct ParamsArgs {
     #[command(flatten)]
     pub case: CaseArgs,
     /// Pinion speed, r/min [default: the case's operating speed].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub speed: Option<f64>,
     /// Print JSON: {"plan": the system plan gearkv's master runs (components with their start
     /// values, connections, step, metered meshes), "fmu_plan": the same with every in-process
@@ -103,11 +103,17 @@ pub fn run(a: ParamsArgs) -> Result<(), Error> {
         "case {} at {rpm} r/min",
         v["case"].as_str().unwrap_or_default()
     );
-    for (fmu, key) in [("GearMesh.fmu (the pair alone)", "gearmesh")] {
-        println!("\n{fmu} start values:");
-        for (n, x) in v[key].as_object().into_iter().flatten() {
-            println!("  {n:<24} {x}");
-        }
+    // In the order the case resolves them (k_cos[1], k_cos[2], … k_cos[10]), not sorted.
+    let p = standalone_gearmesh(&case.resolve_at(rpm)?);
+    println!("\nGearMesh.fmu (the pair alone) start values:");
+    for (n, x) in &p.reals {
+        println!("  {n:<24} {x:e}");
+    }
+    for (n, x) in &p.integers {
+        println!("  {n:<24} {x}");
+    }
+    for (n, x) in &p.booleans {
+        println!("  {n:<24} {x}");
     }
     Ok(())
 }

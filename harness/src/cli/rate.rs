@@ -36,7 +36,7 @@ pub struct RateArgs {
     #[command(flatten)]
     pub case: CaseFileArgs,
     /// Pinion speed, r/min [default: the case's operating speed].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub speed: Option<f64>,
     /// Stiffness for Method B: ISO 6336-1's c′/cγα, or the case's mean mesh stiffness
     /// (potential-energy, what GearMesh.fmu gets) as cγα = k_mean/b.

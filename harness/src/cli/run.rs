@@ -16,10 +16,10 @@ pub struct RunArgs {
     #[command(flatten)]
     pub case: CaseArgs,
     /// Simulated time, s [default: the case's simulation.run_time_s].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub stop: Option<f64>,
     /// Start of the spectrum's window, s [default: the second half of the run].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub spectrum_from: Option<f64>,
     /// Write the time series as CSV.
     #[arg(long)]

@@ -21,10 +21,10 @@ pub struct SweepArgs {
     #[command(flatten)]
     pub case: CaseArgs,
     /// Lowest pinion speed, r/min.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub from: f64,
     /// Highest pinion speed, r/min.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub to: f64,
     /// Number of speeds, evenly spaced.
     #[arg(long, default_value_t = 20)]
@@ -33,7 +33,7 @@ pub struct SweepArgs {
     #[arg(long, value_enum)]
     pub direction: Option<Direction>,
     /// Length of the speed ramp between points of a directed sweep, in pinion revolutions.
-    #[arg(long, default_value_t = 50.0)]
+    #[arg(long, default_value_t = 50.0, allow_negative_numbers = true)]
     pub ramp_revolutions: f64,
     /// Write the results as CSV.
     #[arg(long)]

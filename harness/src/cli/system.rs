@@ -23,7 +23,7 @@ pub struct SystemArgs {
     #[arg(long)]
     pub element_fmu: Option<PathBuf>,
     /// Default stop time written into the files, s [default: the case's simulation.max_time_s].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub stop: Option<f64>,
 }
 
