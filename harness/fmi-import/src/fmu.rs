@@ -2,11 +2,11 @@
 
 use std::ffi::{c_char, CStr};
 use std::fs::File;
-use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicUsize;
 use std::sync::Arc;
 
+use crate::archive::{extract, read_entry, ArchiveLimits};
 use crate::ffi::Functions;
 use crate::{Error, Instance, ModelDescription};
 
@@ -55,6 +55,11 @@ impl Fmu {
     /// `binaries/<PLATFORM>/<modelIdentifier>.so` and resolves every FMI 2.0 co-simulation
     /// function.
     pub fn open(path: impl AsRef<Path>) -> Result<Fmu, Error> {
+        Self::open_with_limits(path, &ArchiveLimits::default())
+    }
+
+    /// [`Fmu::open`] with other bounds on unpacking the archive.
+    pub fn open_with_limits(path: impl AsRef<Path>, limits: &ArchiveLimits) -> Result<Fmu, Error> {
         let path = path.as_ref();
         let file = File::open(path).map_err(|source| Error::Io {
             path: path.to_path_buf(),
@@ -65,28 +70,11 @@ impl Fmu {
             source,
         })?;
 
-        let xml = {
-            let mut entry = match zip.by_name("modelDescription.xml") {
-                Ok(e) => e,
-                Err(zip::result::ZipError::FileNotFound) => {
-                    return Err(Error::NoModelDescription {
-                        path: path.to_path_buf(),
-                    })
-                }
-                Err(source) => {
-                    return Err(Error::NotZip {
-                        path: path.to_path_buf(),
-                        source,
-                    })
-                }
-            };
-            let mut bytes = Vec::with_capacity(entry.size() as usize);
-            entry.read_to_end(&mut bytes).map_err(|source| Error::Io {
-                path: path.join("modelDescription.xml"),
-                source,
-            })?;
-            bytes
-        };
+        let xml = read_entry(&mut zip, "modelDescription.xml", limits, path)?.ok_or_else(|| {
+            Error::NoModelDescription {
+                path: path.to_path_buf(),
+            }
+        })?;
         let label = format!("{}: modelDescription.xml", path.display());
         let xml = String::from_utf8(xml).map_err(|e| Error::Xml {
             file: label.clone(),
@@ -117,10 +105,7 @@ impl Fmu {
         }
 
         let dir = tempfile::Builder::new().prefix("fmi2-import-").tempdir()?;
-        zip.extract(dir.path()).map_err(|e| Error::Io {
-            path: path.to_path_buf(),
-            source: std::io::Error::other(format!("unpacking into {}: {e}", dir.path().display())),
-        })?;
+        extract(&mut zip, dir.path(), limits, path)?;
         let library_path = dir.path().join(&binary_entry);
         let resources = dir.path().join("resources");
         let resource_uri = file_uri(&resources);

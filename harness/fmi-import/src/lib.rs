@@ -28,6 +28,7 @@
 //! Threads: `Fmu` is `Clone + Send + Sync` (an `Arc` inside); `Instance` is `Send` but not
 //! `Sync`, which matches FMI 2.0's rule that one instance is driven by one thread at a time.
 
+mod archive;
 mod error;
 mod ffi;
 mod fmu;
@@ -35,6 +36,7 @@ mod instance;
 mod log;
 mod model_description;
 
+pub use archive::ArchiveLimits;
 pub use error::Error;
 pub use fmu::{Fmu, PLATFORM};
 pub use instance::{FmuState, Instance, StatusKind};

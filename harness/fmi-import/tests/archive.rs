@@ -223,3 +223,87 @@ fn open_unpacks_and_cleans_up() {
         unpacked.display()
     );
 }
+
+/// A dummy FMU with one more resource of `bytes` zeros (compresses about 1000:1).
+fn fmu_with_zeros(dir: &std::path::Path, bytes: usize) -> std::path::PathBuf {
+    let so = dir.join("Dummy.so");
+    compile_so(&common::dummy_source(), &so);
+    let binary = std::fs::read(&so).unwrap();
+    let zeros = vec![0u8; bytes];
+    zip_fmu(
+        dir,
+        "Bomb.fmu",
+        &[
+            ("modelDescription.xml", DUMMY_MD.as_bytes()),
+            ("binaries/linux64/Dummy.so", &binary),
+            ("resources/zeros.bin", &zeros),
+        ],
+    )
+}
+
+fn tmp_dirs() -> usize {
+    std::fs::read_dir(std::env::temp_dir())
+        .unwrap()
+        .filter(|e| {
+            e.as_ref()
+                .is_ok_and(|e| e.file_name().to_string_lossy().starts_with("fmi2-import-"))
+        })
+        .count()
+}
+
+/// Unpacking is bounded: an entry over the per-entry limit, an archive over the total, and an
+/// entry that expands beyond the ratio are refused, naming the entry and the limit, and leave
+/// nothing behind.
+#[test]
+fn archives_unpack_within_their_limits() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = fmu_with_zeros(dir.path(), 4 << 20);
+    let before = tmp_dirs();
+    let small = fmi2_import::ArchiveLimits {
+        max_entry_bytes: 1 << 20,
+        ..Default::default()
+    };
+    let err = Fmu::open_with_limits(&path, &small)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("resources/zeros.bin") && err.contains("more than 1048576 bytes"),
+        "{err}"
+    );
+    let total = fmi2_import::ArchiveLimits {
+        max_total_bytes: 2 << 20,
+        ..Default::default()
+    };
+    let err = Fmu::open_with_limits(&path, &total)
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("over 2097152 bytes"), "{err}");
+    let ratio = fmi2_import::ArchiveLimits {
+        max_ratio: 100,
+        ..Default::default()
+    };
+    let err = Fmu::open_with_limits(&path, &ratio)
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("expands") && err.contains("100×"), "{err}");
+    let md = fmi2_import::ArchiveLimits {
+        max_model_description_bytes: 100,
+        ..Default::default()
+    };
+    let err = Fmu::open_with_limits(&path, &md).unwrap_err().to_string();
+    assert!(
+        err.contains("modelDescription.xml") && err.contains("more than 100 bytes"),
+        "{err}"
+    );
+    assert_eq!(
+        tmp_dirs(),
+        before,
+        "a refused archive left its unpacked folder"
+    );
+    // Within its limits it opens (zeros expand beyond the default 1000×).
+    let lenient = fmi2_import::ArchiveLimits {
+        max_ratio: 100_000,
+        ..Default::default()
+    };
+    Fmu::open_with_limits(&path, &lenient).unwrap();
+}
