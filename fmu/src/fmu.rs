@@ -75,6 +75,22 @@ impl Model for GearMesh {
         Ok(())
     }
 
+    /// The restored pair's parameters are derived afresh from the restored variables, with
+    /// every check of initialization, and its state must be finite.
+    fn validate_restored(&mut self, store: &mut Store) -> Result<(), ModelError> {
+        if let Some(pair) = &mut self.pair {
+            pair.params = Params::new(&params_input(store))
+                .map_err(|e| ModelError::Invalid(e.to_string()))?;
+            if !pair.state.is_finite() {
+                return Err(ModelError::Invalid(format!(
+                    "the restored state ({}) is not finite",
+                    pair.state
+                )));
+            }
+        }
+        Ok(())
+    }
+
     /// The port shafts' torques follow the far ends the importer sets between steps.
     fn update_outputs(&mut self, store: &mut Store, t: f64) -> Result<(), ModelError> {
         if let Some(pair) = &self.pair {

@@ -222,3 +222,88 @@ fn huge_counts_are_refused_without_allocating() {
         fmi2FreeInstance(c);
     }
 }
+
+/// A live instance one step into a run, and its state serialized.
+fn stepped_instance_and_state() -> (Fmi2Component, Vec<u8>) {
+    let cb = callbacks();
+    let g = guid();
+    let c = instantiate(c"x".as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), &cb);
+    assert!(!c.is_null());
+    // SAFETY: c is live; the out-pointers are valid for the calls.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(fmi2EnterInitializationMode(c), OK);
+        assert_eq!(fmi2ExitInitializationMode(c), OK);
+        assert_eq!(fmi2DoStep(c, 0.0, 1e-5, 1), OK);
+        let mut state: Fmi2FmuState = null_mut();
+        assert_eq!(fmi2GetFMUstate(c, &mut state), OK);
+        let mut size = 0usize;
+        assert_eq!(fmi2SerializedFMUstateSize(c, state, &mut size), OK);
+        let mut bytes = vec![0 as c_char; size];
+        assert_eq!(
+            fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr(), size),
+            OK
+        );
+        assert_eq!(fmi2FreeFMUstate(c, &mut state), OK);
+        (c, bytes.into_iter().map(|b| b as u8).collect())
+    }
+}
+
+fn deserialize(c: Fmi2Component, bytes: &[u8]) -> (i32, Fmi2FmuState) {
+    let mut state: Fmi2FmuState = null_mut();
+    // SAFETY: c is live, bytes valid for its length.
+    let s = unsafe {
+        fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const c_char, bytes.len(), &mut state)
+    };
+    (s, state)
+}
+
+/// Every single-bit flip of a serialized state is detected (its checksum), not restored.
+#[test]
+fn corrupted_serialized_states_are_refused() {
+    let (c, bytes) = stepped_instance_and_state();
+    let (s, mut state) = deserialize(c, &bytes);
+    assert_eq!(s, OK, "the state as serialized");
+    // SAFETY: c and state are live.
+    unsafe {
+        assert_eq!(fmi2SetFMUstate(c, state), OK);
+        assert_eq!(fmi2FreeFMUstate(c, &mut state), OK);
+    }
+    let step = (bytes.len() / 97).max(1);
+    for i in (0..bytes.len()).step_by(step) {
+        for bit in [0u8, 3, 7] {
+            let mut b = bytes.clone();
+            b[i] ^= 1 << bit;
+            let (s, _) = deserialize(c, &b);
+            assert_eq!(s, ERROR, "a flip of bit {bit} of byte {i} was accepted");
+        }
+    }
+    // SAFETY: c is live, freed once.
+    unsafe { fmi2FreeInstance(c) };
+}
+
+/// A well-formed state whose parameters initialization would refuse is refused on restore.
+#[test]
+fn restored_parameters_are_checked_as_initialization_checks_them() {
+    let (c, bytes) = stepped_instance_and_state();
+    let header_len = bytes.iter().position(|&b| b == b'\n').unwrap() + 1;
+    let payload = &bytes[header_len + 8..];
+    let mut doc: serde_json::Value = serde_json::from_slice(payload).unwrap();
+    let j1 = model_description::gearmesh::J1.vr as usize;
+    doc["store"]["reals"][j1] = serde_json::json!(-1.0);
+    let payload = serde_json::to_vec(&doc).unwrap();
+    let fnv = payload.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    });
+    let mut edited = bytes[..header_len].to_vec();
+    edited.extend_from_slice(&fnv.to_le_bytes());
+    edited.extend_from_slice(&payload);
+    let (s, mut state) = deserialize(c, &edited);
+    assert_eq!(s, OK, "well-formed");
+    // SAFETY: c and state are live.
+    unsafe {
+        assert_eq!(fmi2SetFMUstate(c, state), ERROR, "J1 = -1 was restored");
+        assert_eq!(fmi2FreeFMUstate(c, &mut state), OK);
+        fmi2FreeInstance(c);
+    }
+}

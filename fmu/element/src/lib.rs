@@ -206,6 +206,25 @@ impl Model for ElementModel {
         write(store, e)
     }
 
+    /// The restored parameters pass initialization's checks and describe the restored element;
+    /// its outputs are finite.
+    fn validate_restored(&mut self, store: &mut Store) -> Result<(), ModelError> {
+        if let Some(e) = &self.element {
+            let fresh = element(store)?;
+            if std::mem::discriminant(&fresh) != std::mem::discriminant(e) {
+                return Err(ModelError::Invalid(
+                    "the restored element is not the kind its parameters describe".into(),
+                ));
+            }
+            if e.outputs().iter().any(|x| !x.is_finite()) {
+                return Err(ModelError::Invalid(
+                    "the restored element's outputs are not finite".into(),
+                ));
+            }
+        }
+        Ok(())
+    }
+
     /// A shaft's and a torque source's outputs follow their inputs directly.
     fn update_outputs(&mut self, store: &mut Store, t: f64) -> Result<(), ModelError> {
         if let Some(e) = self.element.as_mut() {

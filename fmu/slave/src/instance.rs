@@ -42,6 +42,16 @@ pub(crate) struct Snapshot<M: Model> {
     inputs_changed: bool,
 }
 
+/// Tag and format version at the start of a serialized FMU state.
+const STATE_HEADER: &[u8] = b"fmi2-slave state v1\n";
+
+/// 64-bit FNV-1a of `bytes`: detects a corrupted serialized state (not a forged one).
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
 fn snapshot_magic() -> u64 {
     SNAPSHOT_MAGIC
 }
@@ -554,8 +564,26 @@ impl<M: Model> Instance<M> {
                 reason: "the FMU state was saved by a different FMU (GUID mismatch)".into(),
             });
         }
-        self.model = snapshot.model.clone();
-        self.store = snapshot.store.clone();
+        // A restored state is checked as initialization checks one (an edited or corrupted
+        // state must not bring back parameters that initialization would refuse).
+        let mut model = snapshot.model.clone();
+        let mut store = snapshot.store.clone();
+        if !snapshot.time.is_finite() {
+            return Err(FmiError::InvalidArgument {
+                function: "fmi2SetFMUstate",
+                reason: format!("the FMU state's time {} is not finite", snapshot.time),
+            });
+        }
+        if matches!(snapshot.state, State::StepComplete | State::StepFailed) {
+            model
+                .validate_restored(&mut store)
+                .map_err(|source| FmiError::Model {
+                    function: "fmi2SetFMUstate",
+                    source,
+                })?;
+        }
+        self.model = model;
+        self.store = store;
         self.time = snapshot.time;
         self.state = snapshot.state;
         self.dirty = snapshot.dirty;
@@ -563,12 +591,35 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// The serialized form: a header (format tag and version), a 64-bit FNV-1a checksum of
+    /// the payload, then the payload (the snapshot as JSON, with the GUID).
     pub(crate) fn serialize(snapshot: &Snapshot<M>) -> Result<Vec<u8>, FmiError> {
-        Ok(serde_json::to_vec(snapshot)?)
+        let payload = serde_json::to_vec(snapshot)?;
+        let mut out = Vec::with_capacity(STATE_HEADER.len() + 8 + payload.len());
+        out.extend_from_slice(STATE_HEADER);
+        out.extend_from_slice(&fnv1a(&payload).to_le_bytes());
+        out.extend_from_slice(&payload);
+        Ok(out)
     }
 
     pub(crate) fn deserialize(bytes: &[u8]) -> Result<Snapshot<M>, FmiError> {
-        Ok(serde_json::from_slice(bytes)?)
+        let bad = |reason: String| FmiError::InvalidArgument {
+            function: "fmi2DeSerializeFMUstate",
+            reason,
+        };
+        let rest = bytes.strip_prefix(STATE_HEADER).ok_or_else(|| {
+            bad("not a serialized FMU state of this layer (or of another format version)".into())
+        })?;
+        if rest.len() < 8 {
+            return Err(bad("the serialized FMU state is truncated".into()));
+        }
+        let (sum, payload) = rest.split_at(8);
+        if u64::from_le_bytes(sum.try_into().expect("8 bytes")) != fnv1a(payload) {
+            return Err(bad(
+                "the serialized FMU state is corrupted (checksum mismatch)".into(),
+            ));
+        }
+        Ok(serde_json::from_slice(payload)?)
     }
 
     /// Marks the instance failed after an internal error (a caught panic).

@@ -45,6 +45,13 @@ pub trait Model: Clone + Serialize + DeserializeOwned {
         let _ = (store, t);
         Ok(())
     }
+
+    /// Checks a model restored from an FMU state (fmi2SetFMUstate) as initialization checks
+    /// one: its parameters in `store` and its state. The default accepts it.
+    fn validate_restored(&mut self, store: &mut Store) -> Result<(), ModelError> {
+        let _ = store;
+        Ok(())
+    }
 }
 
 /// Exports the complete FMI 2.0 API (common, co-simulation, and model-exchange entry points
