@@ -180,23 +180,35 @@ fn wrong_state_and_bad_calls() {
     inst.terminate().unwrap();
 }
 
-/// A step that would need more internal steps than allowed ends with fmi2Error and a
-/// message, promptly, instead of running for minutes.
+/// A step that would need more internal steps than allowed ends promptly with fmi2Discard
+/// and a message, instead of running for minutes; the master can go back to a saved state and
+/// retry with a shorter step, as the standard describes for fmi2Discard.
 #[test]
-fn an_overlong_step_is_refused_not_hung() {
+fn an_overlong_step_is_discarded_not_hung() {
     let fmu = open_gearmesh();
     let md = fmu.model_description().clone();
     let mut inst = in_init(&fmu);
     inst.set_integer(&[md.vr("max_substeps").unwrap()], &[1000])
         .unwrap();
     inst.exit_initialization_mode().unwrap();
+    let saved = inst.get_fmu_state().unwrap();
     let started = std::time::Instant::now();
     let e = inst.do_step(0.0, 10.0, true).expect_err("10 s in one step");
     assert!(message(&e).contains("max_substeps"), "{}", message(&e));
+    assert_eq!(e.status(), Some(fmi2_import::Status::Discard), "{e}");
     assert!(started.elapsed().as_secs() < 5);
-    // After fmi2Error the instance is in the error state: doStep is refused.
+    // StepFailed: the last successful time is still the start, and stepping on is refused
+    // until a state is restored.
+    let last = inst
+        .get_real_status(fmi2_import::StatusKind::LastSuccessfulTime)
+        .unwrap();
+    assert_eq!(last, 0.0);
     assert!(inst.do_step(0.0, 1e-4, true).is_err());
-    inst.reset().unwrap();
+    inst.set_fmu_state(&saved).unwrap();
+    inst.do_step(0.0, 1e-4, true)
+        .expect("a shorter step after restoring");
+    inst.free_fmu_state(saved).unwrap();
+    inst.terminate().unwrap();
 }
 
 /// Two instances in one process are independent.

@@ -75,8 +75,16 @@ pub enum FmiError {
 }
 
 impl FmiError {
-    /// The status an FMI function returns for this error.
+    /// The status an FMI function returns for this error: fmi2Discard for a step the model
+    /// could not complete (the master may restore a state and retry with a shorter step),
+    /// fmi2Error for everything else.
     pub fn status(&self) -> Status {
-        Status::Error
+        match self {
+            FmiError::Model {
+                function: "fmi2DoStep",
+                source: ModelError::StepFailed(_),
+            } => Status::Discard,
+            _ => Status::Error,
+        }
     }
 }

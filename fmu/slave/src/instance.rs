@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::ffi::{Fmi2CallbackFunctions, Status};
 use crate::log::{emit, Category};
+use crate::ModelError;
 use crate::{FmiError, Model, Store};
 
 /// The FMI 2.0 co-simulation states (standard, section 4.2.4).
@@ -123,10 +124,10 @@ impl<M: Model> Instance<M> {
         &self.store
     }
 
-    /// Logs `message`. Errors are logged even with debug logging off, so that a failed call
-    /// always explains itself.
+    /// Logs `message`. A discarded step and errors are logged even with debug logging off, so
+    /// that a call that did not succeed always explains itself.
     pub fn log(&self, status: Status, category: Category, message: &str) {
-        if status >= Status::Error || self.log_enabled[category.index()] {
+        if status >= Status::Discard || self.log_enabled[category.index()] {
             emit(&self.callbacks, &self.name, status, category, message);
         }
     }
@@ -507,7 +508,12 @@ impl<M: Model> Instance<M> {
                 Ok(())
             }
             Err(source) => {
-                self.state = State::Error;
+                // A step the model could not complete leaves it where it was (fmi2Discard,
+                // state StepFailed); an invalid model is an error.
+                self.state = match source {
+                    ModelError::StepFailed(_) => State::StepFailed,
+                    ModelError::Invalid(_) => State::Error,
+                };
                 Err(FmiError::Model {
                     function: F,
                     source,
