@@ -54,6 +54,14 @@ impl Mesh<'_> {
     #[inline]
     pub fn classify(&self, x: f64) -> Contact {
         let b = self.p.backlash_half;
+        if b == 0.0 {
+            // No gap: the teeth are always in contact, on the drive flank from x = 0 on.
+            return if x < 0.0 {
+                Contact::Back
+            } else {
+                Contact::Drive
+            };
+        }
         if x > b {
             Contact::Drive
         } else if x < -b {
@@ -61,6 +69,34 @@ impl Mesh<'_> {
         } else {
             Contact::Separated
         }
+    }
+
+    /// The region of a state at DTE `x` moving at `x_rate` (m/s): a state exactly on a region
+    /// boundary belongs to the region its velocity enters.
+    pub fn classify_moving(&self, x: f64, x_rate: f64) -> Contact {
+        let b = self.p.backlash_half;
+        if b == 0.0 && x == 0.0 {
+            return if x_rate < 0.0 {
+                Contact::Back
+            } else {
+                Contact::Drive
+            };
+        }
+        if x == b && b > 0.0 {
+            return if x_rate > 0.0 {
+                Contact::Drive
+            } else {
+                Contact::Separated
+            };
+        }
+        if x == -b && b > 0.0 {
+            return if x_rate < 0.0 {
+                Contact::Back
+            } else {
+                Contact::Separated
+            };
+        }
+        self.classify(x)
     }
 
     /// The mesh at state `y` evaluated with the law of region `region`.

@@ -122,7 +122,8 @@ impl GearPair {
             return Err(format!("the initial state ({state}) is not finite"));
         }
         let mesh = Mesh { p };
-        let region = mesh.classify(mesh.state(&state, Contact::Drive).x);
+        let m = mesh.state(&state, Contact::Drive);
+        let region = mesh.classify_moving(m.x, m.x_rate);
         Ok(Self {
             params,
             state,

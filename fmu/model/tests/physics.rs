@@ -353,3 +353,40 @@ fn variable_communication_steps_agree_with_uniform_ones() {
         );
     }
 }
+
+/// Without backlash there is no gap: a start exactly at x = 0 is in contact (it used to be
+/// classified "separated", so the first internal step ran without the spring), and with no
+/// damping the mesh's energy ½·m_e·ẋ² + ½·k·x² is kept through the first steps.
+#[test]
+fn a_start_on_the_contact_boundary_is_in_contact() {
+    let rb1 = 0.0135946;
+    let rb2 = 0.0176730;
+    let w1 = 100.0;
+    // x = q = rb1·φ1 − rb2·φ2 = 0 at the start, relative speed ẋ = rb1·ω1 − rb2·ω2 = 0.01 m/s.
+    let w2 = (rb1 * w1 - 0.01) / rb2;
+    let mut sim = Sim::new(
+        &[
+            ("backlash_half", 0.0),
+            ("damping_ratio", 0.0),
+            ("w1_start", w1),
+            ("w2_start", w2),
+        ],
+        &[],
+        &[("start_in_equilibrium", false)],
+    );
+    assert_eq!(
+        sim.get_int("contact_state"),
+        1,
+        "drive-flank contact at x = 0"
+    );
+    let (j1, j2, k) = (2.5e-6, 5.35e-6, 5.0e7);
+    let me = j1 * j2 / (j1 * rb2 * rb2 + j2 * rb1 * rb1);
+    let energy = |x: f64, v: f64| 0.5 * me * v * v + 0.5 * k * x * x;
+    let e0 = energy(sim.get("dte"), sim.get("dte_rate"));
+    for _ in 0..20 {
+        sim.step(1e-6);
+    }
+    let e1 = energy(sim.get("dte"), sim.get("dte_rate"));
+    assert!(sim.get("mesh_force").abs() > 0.0, "the spring acts");
+    assert!((e1 - e0).abs() < 1e-6 * e0, "energy {e0:e} -> {e1:e}");
+}
