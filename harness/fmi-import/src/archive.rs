@@ -122,6 +122,14 @@ pub(crate) fn extract(
             source,
         })?;
         let name = entry.name().to_string();
+        if entry.is_symlink() {
+            // A link could make the loader open a library outside the archive.
+            return Err(limit_error(
+                path,
+                &name,
+                "is a symbolic link, which an FMU may not contain".into(),
+            ));
+        }
         let Some(relative) = entry.enclosed_name() else {
             return Err(limit_error(
                 path,

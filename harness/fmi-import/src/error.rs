@@ -76,6 +76,12 @@ pub enum Error {
         name: String,
         suggestion: Option<String>,
     },
+    /// Several names the model description does not declare, each with its suggestion.
+    #[error("model {model} has no variables {}", names.iter().map(|(n, s)| match s { Some(s) => format!("\"{n}\" (did you mean \"{s}\"?)"), None => format!("\"{n}\"") }).collect::<Vec<_>>().join(", "))]
+    UnknownVariables {
+        model: String,
+        names: Vec<(String, Option<String>)>,
+    },
     /// `fmi2Instantiate` returned NULL (a GUID mismatch, a missing resource, ...).
     #[error(
         "fmi2Instantiate of {model} as \"{instance}\" (GUID {guid}) returned NULL{}",

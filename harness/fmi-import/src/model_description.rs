@@ -238,9 +238,31 @@ impl ModelDescription {
         self.variable(name).map(|v| v.value_reference)
     }
 
-    /// The value references of several variables, in order.
+    /// The value references of several variables, in order; an error names every unknown one.
     pub fn vrs(&self, names: &[&str]) -> Result<Vec<u32>, Error> {
-        names.iter().map(|n| self.vr(n)).collect()
+        let mut vrs = Vec::with_capacity(names.len());
+        let mut unknown = Vec::new();
+        for n in names {
+            match self.by_name.get(*n) {
+                Some(&i) => vrs.push(self.variables[i].value_reference),
+                None => unknown.push((n.to_string(), self.closest_name(n))),
+            }
+        }
+        match unknown.len() {
+            0 => Ok(vrs),
+            1 => {
+                let (name, suggestion) = unknown.remove(0);
+                Err(Error::UnknownVariable {
+                    model: self.model_name.clone(),
+                    name,
+                    suggestion,
+                })
+            }
+            _ => Err(Error::UnknownVariables {
+                model: self.model_name.clone(),
+                names: unknown,
+            }),
+        }
     }
 
     /// The variables listed in `<ModelStructure><Outputs>`, in order.

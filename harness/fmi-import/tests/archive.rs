@@ -307,3 +307,42 @@ fn archives_unpack_within_their_limits() {
     };
     Fmu::open_with_limits(&path, &lenient).unwrap();
 }
+
+/// A symbolic link inside an FMU (for example its binary pointing at a system library) is
+/// refused rather than followed.
+#[test]
+fn symlink_entries_are_refused() {
+    use std::io::Write;
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("Link.fmu");
+    let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
+    let opts = zip::write::SimpleFileOptions::default();
+    zip.start_file("modelDescription.xml", opts).unwrap();
+    zip.write_all(DUMMY_MD.as_bytes()).unwrap();
+    zip.add_symlink(
+        "binaries/linux64/Dummy.so",
+        "/usr/lib/x86_64-linux-gnu/libm.so.6",
+        opts,
+    )
+    .unwrap();
+    zip.finish().unwrap();
+    let err = Fmu::open(&path).unwrap_err().to_string();
+    assert!(
+        err.contains("binaries/linux64/Dummy.so") && err.contains("symbolic link"),
+        "{err}"
+    );
+}
+
+/// Looking up several names refuses with every unknown one listed, each with its suggestion.
+#[test]
+fn every_unknown_name_is_listed() {
+    let md = fmi2_import::ModelDescription::parse(DUMMY_MD).unwrap();
+    let err = md
+        .vrs(&["u", "yy", "nothing_like_it", "uu"])
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("\"yy\" (did you mean \"y\"?)"), "{err}");
+    assert!(err.contains("\"nothing_like_it\""), "{err}");
+    assert!(err.contains("\"uu\" (did you mean \"u\"?)"), "{err}");
+    assert_eq!(md.vrs(&["u", "y"]).unwrap(), vec![0, 1]);
+}
