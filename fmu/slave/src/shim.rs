@@ -11,11 +11,52 @@ use crate::log::{emit, Category};
 use crate::{FmiError, Instance, Model};
 
 fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    payload
+    let text = payload
         .downcast_ref::<&str>()
         .map(|s| s.to_string())
         .or_else(|| payload.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".into())
+        .unwrap_or_else(|| "unknown panic".into());
+    match CAUGHT.with(|c| c.borrow_mut().take()) {
+        Some(location) => format!("{text} (at {location})"),
+        None => text,
+    }
+}
+
+thread_local! {
+    /// Set while an FMI call runs on this thread: a panic then goes to the logger, not stderr.
+    static IN_CALL: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+    /// Where the last panic inside a call happened.
+    static CAUGHT: std::cell::RefCell<Option<String>> = const { std::cell::RefCell::new(None) };
+}
+
+/// Installs (once) a panic hook that, inside an FMI call, records the panic's location for the
+/// logged message instead of printing to the host's stderr; outside one it defers to the
+/// previous hook.
+fn install_panic_hook() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if IN_CALL.with(|c| c.get()) {
+                let location = info
+                    .location()
+                    .map(|l| format!("{}:{}", l.file(), l.line()))
+                    .unwrap_or_else(|| "an unknown place".into());
+                CAUGHT.with(|c| *c.borrow_mut() = Some(location));
+            } else {
+                previous(info);
+            }
+        }));
+    });
+}
+
+/// Runs `f` with panics caught (and kept off stderr, see [`install_panic_hook`]).
+fn guarded<T>(f: impl FnOnce() -> T) -> std::thread::Result<T> {
+    install_panic_hook();
+    let outer = IN_CALL.with(|c| c.replace(true));
+    let result = catch_unwind(AssertUnwindSafe(f));
+    IN_CALL.with(|c| c.set(outer));
+    result
 }
 
 /// Runs `f` on the instance behind `c`, turning errors into a logged status and a panic into
@@ -34,7 +75,7 @@ unsafe fn with_instance<M: Model>(
         return Status::Error as Fmi2Status;
     }
     // SAFETY: as above; the importer does not call one instance from two threads at once.
-    let result = catch_unwind(AssertUnwindSafe(|| f(unsafe { &mut *ptr })));
+    let result = guarded(|| f(unsafe { &mut *ptr }));
     // SAFETY: as above; the closure's borrow has ended.
     let instance = unsafe { &mut *ptr };
     match result {
@@ -161,7 +202,7 @@ pub unsafe fn instantiate<M: Model>(
     // SAFETY: non-null, and the importer passes a valid fmi2CallbackFunctions; copying it
     // means the FMU does not depend on the struct outliving this call.
     let callbacks = unsafe { *functions };
-    let result = catch_unwind(AssertUnwindSafe(|| {
+    let result = guarded(|| {
         // SAFETY: the importer passes NUL-terminated strings or null.
         let name = unsafe { string(instance_name) };
         let fail = |message: String| {
@@ -202,7 +243,7 @@ pub unsafe fn instantiate<M: Model>(
         }
         let instance = Instance::<M>::new(&name, callbacks, logging_on != FMI2_FALSE);
         Box::into_raw(Box::new(instance)) as Fmi2Component
-    }));
+    });
     result.unwrap_or(std::ptr::null_mut())
 }
 
