@@ -352,3 +352,60 @@ pub fn pair_plan(resolved: &Resolved, step_s: f64, fmu_model: &str) -> Plan {
         fmu_model,
     })
 }
+
+/// Checks that `fmu` can be every mesh component of `plan` (model `mesh_model`): every variable
+/// the plan sets or connects on a mesh exists in it, with the right causality. The error lists
+/// every missing one.
+pub fn check_mesh_fmu(
+    fmu: &fmi2_import::Fmu,
+    plan: &Plan,
+    mesh_model: &str,
+) -> Result<(), crate::Error> {
+    use fmi2_import::Causality as C;
+    let md = fmu.model_description();
+    let mut problems = Vec::new();
+    for c in &plan.components {
+        if !matches!(&c.kind, Kind::Fmu { model, .. } if model == mesh_model) {
+            continue;
+        }
+        let mut need: Vec<(String, &[C])> = c
+            .start
+            .keys()
+            .map(|k| (k.clone(), &[C::Parameter, C::Input][..]))
+            .collect();
+        for conn in &plan.connections {
+            if let Some(v) = conn.to.strip_prefix(&format!("{}.", c.name)) {
+                need.push((v.to_string(), &[C::Input]));
+            }
+            if let Some(v) = conn.from.strip_prefix(&format!("{}.", c.name)) {
+                need.push((v.to_string(), &[C::Output]));
+            }
+        }
+        for m in &plan.meshes {
+            if m.component == c.name {
+                for v in cosim_engine::observe::METERED {
+                    need.push((v.to_string(), &[C::Output]));
+                }
+            }
+        }
+        need.sort_by(|a, b| a.0.cmp(&b.0));
+        need.dedup_by(|a, b| a.0 == b.0);
+        for (name, causalities) in need {
+            match md.variable(&name) {
+                Ok(v) if causalities.contains(&v.causality) => {}
+                Ok(v) => problems.push(format!("{name} is {:?}, not {causalities:?}", v.causality)),
+                Err(_) => problems.push(format!("{name} is missing")),
+            }
+        }
+    }
+    if problems.is_empty() {
+        Ok(())
+    } else {
+        Err(crate::Error::Usage(format!(
+            "{} ({}) cannot be GearMesh in this system: {}",
+            fmu.path().display(),
+            md.co_simulation.model_identifier,
+            problems.join("; ")
+        )))
+    }
+}

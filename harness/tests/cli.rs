@@ -204,3 +204,34 @@ fn negative_speeds_are_values_and_parameters_list_in_order() {
     };
     assert!(at("k_cos[1]") < at("k_cos[2]") && at("k_cos[2]") < at("k_cos[10]"));
 }
+
+/// An FMU that cannot be GearMesh is refused before anything is written, naming what it lacks.
+#[test]
+fn system_and_params_check_the_fmu_they_are_given() {
+    let dir = tempfile::tempdir().unwrap();
+    let other = dir.path().join("Element.fmu");
+    let (ok, _, err) = gearkv(&[
+        "fmu",
+        "--model",
+        "element",
+        "--out",
+        other.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let out = dir.path().join("system");
+    let (ok, _, err) = gearkv(&[
+        "system",
+        "--fmu",
+        other.to_str().unwrap(),
+        "--out-dir",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!ok);
+    assert!(
+        err.contains("cannot be GearMesh") && err.contains("k_mean is missing"),
+        "{err}"
+    );
+    assert!(!out.exists(), "files were written");
+    let (ok, _, err) = gearkv(&["params", "--fmu", other.to_str().unwrap()]);
+    assert!(!ok && err.contains("cannot be GearMesh"), "{err}");
+}

@@ -92,6 +92,12 @@ pub fn run(a: ParamsArgs) -> Result<(), Error> {
         )));
     }
     let v = params_json(&case, rpm)?;
+    if a.case.fmu.is_some() {
+        // --fmu: check that it can run this case's meshes.
+        let fmu = a.case.fmu()?;
+        let (plan, _) = crate::plan::case_plan(&case, rpm, crate::package::GEARMESH.identifier())?;
+        crate::plan::check_mesh_fmu(&fmu, &plan, crate::package::GEARMESH.identifier())?;
+    }
     if a.json {
         println!(
             "{}",

@@ -56,6 +56,12 @@ pub fn run(a: SystemArgs) -> Result<(), Error> {
         .fmu
         .clone()
         .or_else(|| std::env::var_os("GEARMESH_FMU").map(PathBuf::from));
+    if let Some(path) = &gearmesh {
+        // Checked before anything is written: a system with another FMU would only fail later,
+        // in the tool that runs it.
+        let fmu = fmi2_import::Fmu::open(path)?;
+        crate::plan::check_mesh_fmu(&fmu, &sys.plan, package::GEARMESH.identifier())?;
+    }
     let fmus: FmuArchives = vec![
         archive(gearmesh, &package::GEARMESH)?,
         archive(a.element_fmu, &package::ELEMENT)?,
