@@ -29,12 +29,56 @@ pub fn measure_all(sys: &mut System, rule: &SteadyRule) -> Result<Vec<KvResult>,
     Ok(run_to_steady(sys, &mut meters, rule, |_| {})?)
 }
 
+/// Most internal mesh steps one Kv run may take (about 8 minutes at 1 µs a step): a case whose
+/// estimate exceeds it is refused up front instead of running for hours.
+pub const MAX_INTERNAL_STEPS_PER_RUN: f64 = 5e8;
+
+/// The internal steps a run of `plan` up to `sim.max_time_s` needs at most, estimated from each
+/// mesh's frequencies and internal step fractions.
+pub fn estimated_internal_steps(plan: &Plan, sim: &Simulation) -> f64 {
+    let fraction = |c: &cosim_engine::ComponentPlan, key: &str, default: f64| match c.start.get(key)
+    {
+        Some(cosim_engine::Value::Real(x)) if *x > 0.0 => *x,
+        _ => default,
+    };
+    plan.meshes
+        .iter()
+        .filter_map(|m| {
+            let c = plan.component(&m.component)?;
+            let per_s = (m.mesh_frequency_hz
+                / fraction(c, "step_fraction_mesh", sim.step_fraction_mesh))
+            .max(
+                m.natural_frequency_hz
+                    / fraction(c, "step_fraction_natural", sim.step_fraction_natural),
+            );
+            Some(per_s * sim.max_time_s)
+        })
+        .sum()
+}
+
+/// Refuses a run whose [`estimated_internal_steps`] exceed [`MAX_INTERNAL_STEPS_PER_RUN`].
+pub fn check_budget(plan: &Plan, sim: &Simulation) -> Result<(), Error> {
+    let steps = estimated_internal_steps(plan, sim);
+    if steps > MAX_INTERNAL_STEPS_PER_RUN {
+        let rpm = plan
+            .meshes
+            .first()
+            .map_or(0.0, |m| m.w1_rad_s * 30.0 / std::f64::consts::PI);
+        return Err(Error::Usage(format!(
+            "at {rpm:.0} r/min a run up to simulation.max_time_s = {} s needs about {steps:.2e} internal steps, more than the {MAX_INTERNAL_STEPS_PER_RUN:.0e} one run may take: lower the speed or max_time_s",
+            sim.max_time_s
+        )));
+    }
+    Ok(())
+}
+
 /// Kv of every mesh of `plan` with `fmu` as each mesh.
 pub fn kv_of_plan(
     fmu: &fmi2_import::Fmu,
     plan: Plan,
     sim: &Simulation,
 ) -> Result<Vec<KvResult>, Error> {
+    check_budget(&plan, sim)?;
     let mut sys = start(fmu, plan)?;
     let r = measure_all(&mut sys, &steady_rule(sim))?;
     sys.finish()?;

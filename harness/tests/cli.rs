@@ -235,3 +235,16 @@ fn system_and_params_check_the_fmu_they_are_given() {
     let (ok, _, err) = gearkv(&["params", "--fmu", other.to_str().unwrap()]);
     assert!(!ok && err.contains("cannot be GearMesh"), "{err}");
 }
+
+/// A speed that would need hours of internal steps is refused at once, with the estimate.
+#[test]
+fn an_absurd_speed_is_refused_not_run_for_hours() {
+    let started = std::time::Instant::now();
+    let (ok, _, err) = gearkv(&["kv", "--speed", "1e9"]);
+    assert!(!ok);
+    assert!(
+        err.contains("internal steps") && err.contains("max_time_s"),
+        "{err}"
+    );
+    assert!(started.elapsed().as_secs() < 10);
+}
