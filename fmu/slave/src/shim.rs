@@ -33,17 +33,21 @@ thread_local! {
 /// logged message instead of printing to the host's stderr; outside one it defers to the
 /// previous hook.
 fn install_panic_hook() {
+    type Hook = Box<dyn Fn(&std::panic::PanicHookInfo<'_>) + Sync + Send + 'static>;
+    // The previous hook lives in a static and the new one captures nothing, so installing it
+    // allocates nothing that would outlive this library when the importer unloads it.
+    static PREVIOUS: std::sync::OnceLock<Hook> = std::sync::OnceLock::new();
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
-        let previous = std::panic::take_hook();
-        std::panic::set_hook(Box::new(move |info| {
+        let _ = PREVIOUS.set(std::panic::take_hook());
+        std::panic::set_hook(Box::new(|info| {
             if IN_CALL.with(|c| c.get()) {
                 let location = info
                     .location()
                     .map(|l| format!("{}:{}", l.file(), l.line()))
                     .unwrap_or_else(|| "an unknown place".into());
                 CAUGHT.with(|c| *c.borrow_mut() = Some(location));
-            } else {
+            } else if let Some(previous) = PREVIOUS.get() {
                 previous(info);
             }
         }));
