@@ -45,6 +45,32 @@ fn write_outputs(store: &mut Store, o: &Outputs) {
     store.set_real(v::SHAFT2_TORQUE, o.shaft2_torque);
 }
 
+/// The first output that is not a finite number, by its FMU name.
+fn non_finite(o: &Outputs) -> Option<(&'static str, f64)> {
+    let s = &o.stats;
+    [
+        ("phi1", o.phi1),
+        ("w1", o.w1),
+        ("phi2", o.phi2),
+        ("w2", o.w2),
+        ("mesh_force", o.mesh_force),
+        ("dte", o.dte),
+        ("dte_rate", o.dte_rate),
+        ("mesh_stiffness", o.mesh_stiffness),
+        ("te", o.te),
+        ("mesh_phase", o.mesh_phase),
+        ("mesh_force_mean", o.mesh_force_mean),
+        ("mesh_force_max", s.force_max),
+        ("mesh_force_min", s.force_min),
+        ("dte_max", s.dte_max),
+        ("dte_min", s.dte_min),
+        ("shaft1_torque", o.shaft1_torque),
+        ("shaft2_torque", o.shaft2_torque),
+    ]
+    .into_iter()
+    .find(|(_, x)| !x.is_finite())
+}
+
 impl Model for GearMesh {
     const TABLE: VariableTable = v::TABLE;
 
@@ -69,9 +95,20 @@ impl Model for GearMesh {
             .as_mut()
             .ok_or_else(|| ModelError::StepFailed("the model is not initialized".into()))?;
         let inputs = BoundaryInputs::read(store, t);
+        let saved = (pair.state, pair.region);
         let stats = pair.step(&inputs, t, h).map_err(ModelError::StepFailed)?;
         let end = inputs.boundary(t + h);
-        write_outputs(store, &pair.outputs(&stats, h, &end));
+        let out = pair.outputs(&stats, h, &end);
+        // Every output is checked, not only the state (an extreme far-end input can make a
+        // port torque infinite); the step is then undone and discarded.
+        if let Some((name, x)) = non_finite(&out) {
+            (pair.state, pair.region) = saved;
+            return Err(ModelError::StepFailed(format!(
+                "output {name} = {x} at t = {} s is not finite: an input or parameter is extreme",
+                t + h
+            )));
+        }
+        write_outputs(store, &out);
         Ok(())
     }
 

@@ -240,3 +240,22 @@ fn two_instances_are_independent() {
     b.get_real(&[vr], &mut fb).unwrap();
     assert!((fb[0] / fa[0] - 2.0).abs() < 1e-6, "{} vs {}", fa[0], fb[0]);
 }
+
+/// Every output is checked, not only the state: a far-end input that makes a port torque
+/// infinite discards the step instead of returning fmi2OK with an infinite output.
+#[test]
+fn a_non_finite_output_discards_the_step() {
+    let fmu = open_gearmesh();
+    let md = fmu.model_description().clone();
+    let mut inst = in_init(&fmu);
+    inst.set_real(&[md.vr("shaft1_stiffness").unwrap()], &[500.0])
+        .unwrap();
+    inst.exit_initialization_mode().unwrap();
+    inst.set_real(&[md.vr("phi1_drive").unwrap()], &[1e308])
+        .unwrap();
+    let e = inst
+        .do_step(0.0, 1e-5, true)
+        .expect_err("an infinite shaft torque");
+    assert_eq!(e.status(), Some(fmi2_import::Status::Discard), "{e}");
+    assert!(message(&e).contains("finite"), "{}", message(&e));
+}
