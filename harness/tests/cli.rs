@@ -248,3 +248,45 @@ fn an_absurd_speed_is_refused_not_run_for_hours() {
     );
     assert!(started.elapsed().as_secs() < 10);
 }
+
+/// Case-file errors name the line and say what is allowed, without an empty key slot.
+#[test]
+fn case_errors_read_well() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/aviation_no3_rated.toml"),
+    )
+    .unwrap();
+    let unknown = dir.path().join("unknown.toml");
+    std::fs::write(
+        &unknown,
+        text.replacen("[mesh]\n", "[mesh]\nbacklash_typo = 1\n", 1),
+    )
+    .unwrap();
+    let (ok, _, err) = gearkv(&["kv", "--case", unknown.to_str().unwrap()]);
+    assert!(!ok);
+    assert!(
+        err.contains("unknown field `backlash_typo`") && !err.contains(": :"),
+        "{err}"
+    );
+    let width = dir.path().join("width.toml");
+    let bad = text
+        .lines()
+        .map(|l| {
+            if l.starts_with("face_width_mm") {
+                "face_width_mm = [4.0]"
+            } else {
+                l
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    std::fs::write(&width, bad).unwrap();
+    let (ok, _, err) = gearkv(&["kv", "--case", width.to_str().unwrap()]);
+    assert!(!ok);
+    assert!(
+        err.contains("one number for both gears, or [pinion, wheel]"),
+        "{err}"
+    );
+    assert!(!err.contains("untagged"), "{err}");
+}

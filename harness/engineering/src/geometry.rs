@@ -38,7 +38,10 @@ pub fn inverse_involute(inv: f64) -> Result<f64> {
 
 /// Face widths: one for both gears, or pinion/wheel separately (the aviation pairs have 4/3 mm).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
+#[serde(
+    untagged,
+    expecting = "a face width in mm: one number for both gears, or [pinion, wheel]"
+)]
 pub enum FaceWidth {
     /// Same width b (mm) on both gears.
     Same(f64),

@@ -5,10 +5,14 @@ import os
 import subprocess
 import sys
 import tempfile
+import zipfile
 from pathlib import Path
+
+from fmpy.fmi1 import FMICallException
 
 from . import case as cases
 from .fmus import element_fmu, gearmesh_fmu
+from .plan import PlanError
 
 
 def _case_args(p):
@@ -136,7 +140,8 @@ def main(argv=None):
     a = ap.parse_args(argv)
     try:
         return a.func(a) or 0
-    except (cases.CaseError, ValueError, KeyError) as e:
+    except (cases.CaseError, PlanError, FMICallException, ValueError, KeyError, OSError, zipfile.BadZipFile) as e:
+        # What a user can get wrong (a case, a path, a file that is not an FMU): one line.
         print(f"gearkv_fmpy: error: {e}", file=sys.stderr)
         return 2
 

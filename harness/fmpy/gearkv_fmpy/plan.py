@@ -100,6 +100,7 @@ class _Component:
         self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=self.unzipdir,
                              modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
         self.fmu.instantiate()
+        self.initialized = False
         self.fmu.setupExperiment(startTime=t0)
         self.fmu.enterInitializationMode()
         for key, value in start.items():
@@ -138,10 +139,18 @@ class _Component:
         return out
 
     def close(self) -> None:
+        """Terminates (if initialized) and frees the instance; a cleanup never masks the error
+        that led to it."""
         try:
-            self.fmu.terminate()
-            self.fmu.freeInstance()
+            if self.initialized:
+                self.fmu.terminate()
+        except Exception:  # noqa: BLE001 - the instance may be in its error state
+            pass
         finally:
+            try:
+                self.fmu.freeInstance()
+            except Exception:  # noqa: BLE001
+                pass
             shutil.rmtree(self.unzipdir, ignore_errors=True)
 
 
@@ -212,6 +221,7 @@ class System:
                     if pairs:
                         comp.set_inputs([i for i, _ in pairs], [v for _, v in pairs], [0.0] * len(pairs))
                 comp.fmu.exitInitializationMode()
+                comp.initialized = True
                 self._read(ci)
                 initialized[ci] = True
         for s in self.slots:

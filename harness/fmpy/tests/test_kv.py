@@ -100,3 +100,11 @@ def test_kv_windows_and_agreement():
     assert r["kv"] == pytest.approx(1.5) and r["steady"]
     with pytest.raises(ValueError, match="two windows"):
         kv_of_series(series[:60], nominal, sim, h)
+
+
+def test_a_file_that_is_not_an_fmu_gives_one_line_not_a_traceback(workdir):
+    fake = workdir / "Fake.fmu"
+    fake.write_text("this is a text file, not an FMU")
+    p, _ = run_module(["gearkv_fmpy", "kv", "--fmu", fake], workdir)
+    assert p.returncode == 2, p.stderr
+    assert "Traceback" not in p.stderr and p.stderr.startswith("gearkv_fmpy: error:"), p.stderr

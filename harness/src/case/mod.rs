@@ -34,7 +34,7 @@ impl std::fmt::Display for Source {
 
 /// A problem with a case, located in its file.
 #[derive(Debug, thiserror::Error)]
-#[error("{source_name}{}: {key}{}: {message}", line.map(|l| format!(":{l}")).unwrap_or_default(), if *overridden { " (set on the command line)" } else { "" })]
+#[error("{source_name}{}: {}{message}", line.map(|l| format!(":{l}")).unwrap_or_default(), if key.is_empty() { String::new() } else { format!("{key}{}: ", if *overridden { " (set on the command line)" } else { "" }) })]
 pub struct CaseError {
     pub source_name: String,
     pub key: String,
