@@ -56,8 +56,24 @@ pub fn estimated_internal_steps(plan: &Plan, sim: &Simulation) -> f64 {
         .sum()
 }
 
-/// Refuses a run whose [`estimated_internal_steps`] exceed [`MAX_INTERNAL_STEPS_PER_RUN`].
+/// Refuses a run that cannot reach a verdict: one whose steady state cannot be detected
+/// within `max_time_s` (two windows of whole hunting-tooth periods after `min_time_s`), or
+/// whose [`estimated_internal_steps`] exceed [`MAX_INTERNAL_STEPS_PER_RUN`].
 pub fn check_budget(plan: &Plan, sim: &Simulation) -> Result<(), Error> {
+    for m in &plan.meshes {
+        let revs = window_revolutions(sim.window_revolutions, m.z1, m.z2);
+        let window = f64::from(revs) * 2.0 * std::f64::consts::PI / m.w1_rad_s.abs();
+        let need = sim.min_time_s + 2.0 * window;
+        if need > sim.max_time_s {
+            return Err(Error::Usage(format!(
+                "{}: a steady state needs two windows of {revs} pinion revolutions ({window:.3} s each, whole hunting-tooth periods) after simulation.min_time_s = {} s, {need:.3} s in all, more than simulation.max_time_s = {} s: raise max_time_s (--set simulation.max_time_s={:.1}), or use gearkv run for a run-up",
+                m.component,
+                sim.min_time_s,
+                sim.max_time_s,
+                (need * 1.5).ceil()
+            )));
+        }
+    }
     let steps = estimated_internal_steps(plan, sim);
     if steps > MAX_INTERNAL_STEPS_PER_RUN {
         let rpm = plan

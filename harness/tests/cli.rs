@@ -290,3 +290,28 @@ fn case_errors_read_well() {
     );
     assert!(!err.contains("untagged"), "{err}");
 }
+
+/// The ADAMS run-up case's defaults reproduce what the README quotes, and `kv` on it either
+/// works or explains what it needs.
+#[test]
+fn the_run_up_case_defaults_give_the_quoted_figures() {
+    let case =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/adams_30_70_runup.toml");
+    let case = case.to_str().unwrap();
+    let (ok, out, err) = gearkv(&["run", "--case", case]);
+    assert!(ok, "{err}");
+    for quoted in ["1050.00", "4560.8", "204.4"] {
+        assert!(out.contains(quoted), "{quoted} not in\n{out}");
+    }
+    let (ok, _, err) = gearkv(&["kv", "--case", case, "--set", "simulation.max_time_s=1.0"]);
+    assert!(!ok);
+    assert!(
+        err.contains("two windows") && err.contains("max_time_s"),
+        "{err}"
+    );
+    let (ok, out, err) = gearkv(&["kv", "--case", case]);
+    assert!(
+        ok && out.contains("steady state              yes"),
+        "{out}\n{err}"
+    );
+}

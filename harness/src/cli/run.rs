@@ -18,7 +18,8 @@ pub struct RunArgs {
     /// Simulated time, s [default: the case's simulation.run_time_s].
     #[arg(long, allow_negative_numbers = true)]
     pub stop: Option<f64>,
-    /// Start of the spectrum's window, s [default: the second half of the run].
+    /// Start of the steady part (means and spectrum), s [default: 0.05 s after the
+    /// drivetrain's STEP ramps end (a run-up case), else the second half of the run].
     #[arg(long, allow_negative_numbers = true)]
     pub spectrum_from: Option<f64>,
     /// Write the time series as CSV.
@@ -169,7 +170,14 @@ pub fn run(a: RunArgs) -> Result<(), Error> {
             "--stop {stop}: the simulated time must be a number > 0 (s)"
         )));
     }
-    let from = a.spectrum_from.unwrap_or(0.5 * stop);
+    let d = &case.case.drivetrain;
+    // A run-up's steady part starts 0.05 s after its ramps end; otherwise the second half.
+    let steady_from = if d.start == crate::case::Start::Ramp {
+        d.speed_ramp_s[1].max(d.load_ramp_s[1]) + 0.05
+    } else {
+        0.5 * stop
+    };
+    let from = a.spectrum_from.unwrap_or(steady_from.min(0.9 * stop));
     if !(from.is_finite() && (0.0..stop).contains(&from)) {
         return Err(Error::Usage(format!(
             "--spectrum-from {from}: must be in [0, {stop}) s"
