@@ -174,3 +174,30 @@ fn rated_kv_converges_in_the_communication_step() {
         );
     }
 }
+
+/// On the rated case, halving the mesh's internal step (both step fractions 0.02 → 0.01)
+/// changes the peak mesh force by less than 0.02 %.
+#[test]
+fn rated_peak_force_converges_in_the_internal_step() {
+    let fmu = open_gearmesh();
+    let peak = |fraction: f64| {
+        let c = case::load(
+            None,
+            &[
+                format!("simulation.step_fraction_mesh={fraction}"),
+                format!("simulation.step_fraction_natural={fraction}"),
+            ],
+        )
+        .unwrap();
+        let (r, _) = kv_at(&fmu, &c, 54_600.0).unwrap();
+        assert!(r.steady);
+        r.max_force_n
+    };
+    let (coarse, fine) = (peak(0.02), peak(0.01));
+    let change = (coarse - fine).abs() / fine;
+    println!(
+        "F_max {coarse:.4} N at 0.02, {fine:.4} N at 0.01: {:.4} %",
+        change * 100.0
+    );
+    assert!(change < 2e-4, "F_max changed by {:.4} %", change * 100.0);
+}

@@ -87,8 +87,8 @@ fn linear_closed_form_over_speed_ratios() {
             / ((k_big - om2).powi(2) + (c_big * omega).powi(2)).sqrt();
         let err = (measured - expected).abs() / expected;
         assert!(
-            err < 0.005,
-            "ratio {ratio}: amplitude {measured:.6e} N vs closed form {expected:.6e} N ({:.3} %)",
+            err < 5e-5,
+            "ratio {ratio}: amplitude {measured:.6e} N vs closed form {expected:.6e} N ({:.4} %)",
             err * 100.0
         );
         println!(
