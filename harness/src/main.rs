@@ -10,6 +10,12 @@ fn main() -> ExitCode {
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
+    // Ctrl-C or SIGTERM: remove the folders the FMUs were unpacked into, then exit as an
+    // interrupted Unix tool does (128 + SIGINT).
+    let _ = ctrlc::set_handler(|| {
+        fmi2_import::remove_unpacked();
+        std::process::exit(130);
+    });
     match gearkv::cli::run(gearkv::cli::Cli::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

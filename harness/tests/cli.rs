@@ -315,3 +315,57 @@ fn the_run_up_case_defaults_give_the_quoted_figures() {
         "{out}\n{err}"
     );
 }
+
+fn unpacked_dirs(tmp: &std::path::Path) -> Vec<String> {
+    std::fs::read_dir(tmp)
+        .unwrap()
+        .filter_map(|e| {
+            let n = e.ok()?.file_name().to_string_lossy().into_owned();
+            n.starts_with("fmi2-import-").then_some(n)
+        })
+        .collect()
+}
+
+/// SIGTERM (or Ctrl-C) during a run removes the folders the FMUs were unpacked into, and a
+/// folder left by a process that died is removed by the next run.
+#[test]
+fn interrupted_runs_leave_no_unpacked_fmus_behind() {
+    let tmp = tempfile::tempdir().unwrap();
+    let stale = tmp.path().join("fmi2-import-stale");
+    std::fs::create_dir(&stale).unwrap();
+    // A pid above the kernel's limit: that process cannot be alive.
+    std::fs::write(stale.join(".fmi2-import-owner"), "4194304999").unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_gearkv"))
+        .args([
+            "sweep", "--from", "20000", "--to", "60000", "--points", "40",
+        ])
+        .env("TMPDIR", tmp.path())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let started = std::time::Instant::now();
+    while !unpacked_dirs(tmp.path())
+        .iter()
+        .any(|n| n != "fmi2-import-stale")
+    {
+        assert!(started.elapsed().as_secs() < 20, "no FMU was unpacked");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    assert!(
+        !stale.exists(),
+        "the stale folder of a dead process was not removed"
+    );
+    let status = Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let exit = child.wait().unwrap();
+    assert_eq!(exit.code(), Some(130), "{exit:?}");
+    assert!(
+        unpacked_dirs(tmp.path()).is_empty(),
+        "{:?}",
+        unpacked_dirs(tmp.path())
+    );
+}

@@ -35,6 +35,12 @@ pub struct Fmu {
 
 /// Shared by the `Fmu` and all its instances, so the binary and the unpacked folder stay alive
 /// while any of them does.
+impl Drop for Inner {
+    fn drop(&mut self) {
+        crate::unpacked::unregister(self.dir.path());
+    }
+}
+
 pub(crate) struct Inner {
     pub(crate) fns: Functions,
     pub(crate) md: ModelDescription,
@@ -104,7 +110,14 @@ impl Fmu {
             });
         }
 
-        let dir = tempfile::Builder::new().prefix("fmi2-import-").tempdir()?;
+        crate::unpacked::reap_stale(&std::env::temp_dir());
+        let dir = tempfile::Builder::new()
+            .prefix(crate::unpacked::PREFIX)
+            .tempdir()?;
+        crate::unpacked::register(dir.path()).map_err(|source| Error::Io {
+            path: dir.path().to_path_buf(),
+            source,
+        })?;
         extract(&mut zip, dir.path(), limits, path)?;
         let library_path = dir.path().join(&binary_entry);
         let resources = dir.path().join("resources");

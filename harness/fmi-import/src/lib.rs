@@ -35,6 +35,7 @@ mod fmu;
 mod instance;
 mod log;
 mod model_description;
+mod unpacked;
 
 pub use archive::ArchiveLimits;
 pub use error::Error;
@@ -47,6 +48,7 @@ pub use model_description::{
     RealAttributes, ScalarVariable, SimpleType, SimpleTypeKind, StringAttributes, UnitDefinition,
     Unknown, Variability, VariableKind,
 };
+pub use unpacked::remove_unpacked;
 
 /// Alias for results of this crate.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
