@@ -307,3 +307,58 @@ fn restored_parameters_are_checked_as_initialization_checks_them() {
         fmi2FreeInstance(c);
     }
 }
+
+/// Mutation fuzzing of the FMU-state deserializer behind its checksum: payloads edited and
+/// re-summed (so that they reach the JSON reader and the restore checks) are refused or
+/// restored, never crash, and the instance steps on afterwards.
+#[test]
+fn edited_states_behind_a_valid_checksum_never_crash_the_fmu() {
+    let (c, bytes) = stepped_instance_and_state();
+    let header_len = bytes.iter().position(|&b| b == b'\n').unwrap() + 1;
+    let payload = bytes[header_len + 8..].to_vec();
+    let mut x: u64 = 0x5eed_0004;
+    let mut next = || {
+        x ^= x >> 12;
+        x ^= x << 25;
+        x ^= x >> 27;
+        x.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    };
+    let mut restored = 0;
+    for i in 0..400 {
+        let mut p = payload.clone();
+        for _ in 0..1 + next() % 3 {
+            let at = (next() % p.len() as u64) as usize;
+            match next() % 3 {
+                0 => p[at] = b"0123456789-.e,:[]{}\"nul"[(next() % 23) as usize],
+                1 => p.truncate(at.max(1)),
+                _ => p[at] ^= 1 << (next() % 7),
+            }
+        }
+        let fnv = p.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
+            (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+        });
+        let mut edited = bytes[..header_len].to_vec();
+        edited.extend_from_slice(&fnv.to_le_bytes());
+        edited.extend_from_slice(&p);
+        let (s, mut state) = deserialize(c, &edited);
+        assert!(s == OK || s == ERROR, "case {i}: status {s}");
+        if s == OK {
+            // SAFETY: c and state are live.
+            unsafe {
+                let r = fmi2SetFMUstate(c, state);
+                assert!(r == OK || r == ERROR, "case {i}: status {r}");
+                restored += (r == OK) as usize;
+                assert_eq!(fmi2FreeFMUstate(c, &mut state), OK);
+            }
+        }
+    }
+    println!("{restored} of 400 edited states restored");
+    let (_, mut good) = deserialize(c, &bytes);
+    // SAFETY: c and good are live.
+    unsafe {
+        assert_eq!(fmi2SetFMUstate(c, good), OK);
+        assert_eq!(fmi2FreeFMUstate(c, &mut good), OK);
+        assert_eq!(fmi2DoStep(c, 1e-5, 1e-5, 1), OK);
+        fmi2FreeInstance(c);
+    }
+}
