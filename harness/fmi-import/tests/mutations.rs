@@ -87,6 +87,6 @@ fn the_archive_reader_never_panics() {
             "seed {seed:#x}, case {i}: the archive reader panicked"
         );
         // No binary in these archives: none may open.
-        assert_eq!(r.unwrap(), false, "seed {seed:#x}, case {i} opened");
+        assert!(!r.unwrap(), "seed {seed:#x}, case {i} opened");
     }
 }
