@@ -369,3 +369,43 @@ fn interrupted_runs_leave_no_unpacked_fmus_behind() {
         unpacked_dirs(tmp.path())
     );
 }
+
+/// An out-of-range field is blamed on its own key and line, and a torque the designed relief
+/// cannot follow is blamed on the torque.
+#[test]
+fn errors_name_the_key_that_is_wrong() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/aviation_no3_rated.toml"),
+    )
+    .unwrap();
+    let z1_line = text.lines().position(|l| l.starts_with("z1 ")).unwrap() + 1;
+    let bad = dir.path().join("z1.toml");
+    std::fs::write(
+        &bad,
+        text.lines()
+            .map(|l| {
+                if l.starts_with("z1 ") {
+                    "z1 = 0".to_string()
+                } else {
+                    l.to_string()
+                }
+            })
+            .collect::<Vec<_>>()
+            .join("\n"),
+    )
+    .unwrap();
+    let (ok, _, err) = gearkv(&["kv", "--case", bad.to_str().unwrap()]);
+    assert!(!ok);
+    assert!(
+        err.contains(&format!("z1.toml:{z1_line}: pair.z1:")),
+        "{err}"
+    );
+    let (ok, _, err) = gearkv(&["kv", "--set", "operating.pinion_torque_nm=1e7"]);
+    assert!(!ok);
+    assert!(
+        err.contains("operating.pinion_torque_nm")
+            && err.contains("beyond what this pair can carry"),
+        "{err}"
+    );
+}

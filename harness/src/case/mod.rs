@@ -134,7 +134,8 @@ pub fn parse(source: Source, text: String, overrides: &[String]) -> Result<Loade
     let case = match (direct, overrides.is_empty()) {
         (Err(e), _) => {
             let line = e.span().map(|s| text[..s.start].matches('\n').count() + 1);
-            return Err(fail(String::new(), line, false, e.message().to_string()));
+            let (key, line) = field_of(&text, line, e.message());
+            return Err(fail(key, line, false, e.message().to_string()));
         }
         (Ok(case), true) => case,
         (Ok(_), false) => {
@@ -157,6 +158,36 @@ pub fn parse(source: Source, text: String, overrides: &[String]) -> Result<Loade
         }
     };
     finish(source, text, case, Vec::new())
+}
+
+/// A table's validation error names its field first (`z1 (pinion teeth) = 0 is outside …`)
+/// while TOML locates the table: the key and line of that field within the table, if found.
+fn field_of(text: &str, line: Option<usize>, message: &str) -> (String, Option<usize>) {
+    let field = message.split([' ', '(']).next().unwrap_or("");
+    let (Some(start), true) = (
+        line,
+        !field.is_empty() && field.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'),
+    ) else {
+        return (String::new(), line);
+    };
+    let lines: Vec<&str> = text.lines().collect();
+    let table = lines.get(start.saturating_sub(1)).and_then(|l| {
+        l.trim()
+            .strip_prefix('[')?
+            .strip_suffix(']')
+            .map(str::to_string)
+    });
+    for (i, l) in lines.iter().enumerate().skip(start) {
+        let l = l.split('#').next().unwrap_or("").trim();
+        if l.starts_with('[') {
+            break;
+        }
+        if l.split('=').next().map(str::trim) == Some(field) {
+            let key = table.map_or(field.to_string(), |t| format!("{t}.{field}"));
+            return (key, Some(i + 1));
+        }
+    }
+    (String::new(), line)
 }
 
 fn finish(

@@ -98,6 +98,21 @@ pub struct Resolved {
     pub start: Start,
 }
 
+/// Whether the dotted `key` appears in the case text.
+fn locate_key(text: &str, key: &str) -> bool {
+    let (table, field) = key.rsplit_once('.').unwrap_or(("", key));
+    let mut current = String::new();
+    for line in text.lines() {
+        let l = line.split('#').next().unwrap_or("").trim();
+        if let Some(h) = l.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
+            current = h.trim().to_string();
+        } else if current == table && l.split('=').next().map(str::trim) == Some(field) {
+            return true;
+        }
+    }
+    false
+}
+
 impl LoadedCase {
     /// Resolves the case at its operating speed.
     pub fn resolve(&self) -> Result<Resolved, CaseError> {
@@ -108,7 +123,22 @@ impl LoadedCase {
     /// drivetrain's target does).
     pub fn resolve_at(&self, rpm: f64) -> Result<Resolved, CaseError> {
         let c: &Case = &self.case;
-        let engineering = |key: &str, e: gear_engineering::Error| self.error(key, e.to_string());
+        // An out-of-range input of a section is blamed on its own key where the name says
+        // which (`z1 (pinion teeth)` → pair.z1), else on the section.
+        let engineering = |key: &str, e: gear_engineering::Error| {
+            let field = match &e {
+                gear_engineering::Error::OutOfRange { name, .. } => name
+                    .split([' ', '('])
+                    .next()
+                    .filter(|f| {
+                        !f.is_empty() && f.chars().all(|ch| ch.is_ascii_alphanumeric() || ch == '_')
+                    })
+                    .map(|f| format!("{key}.{f}"))
+                    .filter(|k| locate_key(&self.text, k)),
+                _ => None,
+            };
+            self.error(field.as_deref().unwrap_or(key), e.to_string())
+        };
         let geometry = c.pair.geometry().map_err(|e| engineering("pair", e))?;
         let rb1 = geometry.pinion.base_diameter_mm * 0.5e-3;
         let rb2 = geometry.wheel.base_diameter_mm * 0.5e-3;
@@ -135,7 +165,25 @@ impl LoadedCase {
                     .stiffness_spec(&geometry, t1, static_force)?
                     .expect("a potential-energy model");
                 let fit = mesh_stiffness_fourier(&spec, *harmonics)
-                    .map_err(|e| engineering("stiffness", e))?;
+                    .map_err(|e| {
+                        let relief_designed = matches!(
+                            &c.stiffness,
+                            StiffnessModel::PotentialEnergy { tip_relief_design: Some(_), .. }
+                        );
+                        if relief_designed && e.to_string().contains("tip relief") {
+                            // The relief is designed to the torque: the torque is what is wrong.
+                            let key = if c.operating.pinion_torque_nm.is_some() {
+                                "operating.pinion_torque_nm"
+                            } else {
+                                "operating.gear_torque_nm"
+                            };
+                            self.error(key, format!(
+                                "T1 = {t1} N·m is beyond what this pair can carry: the tip relief designed to it (stiffness.tip_relief_design) fails ({e})"
+                            ))
+                        } else {
+                            engineering("stiffness", e)
+                        }
+                    })?;
                 p.real("k_mean", fit.k_mean_n_per_m);
                 p.integers.push(("k_harmonics".into(), *harmonics as i32));
                 p.array("k_cos", &fit.k_cos_n_per_m);
