@@ -447,7 +447,14 @@ impl<M: Model> Instance<M> {
         values: &[f64],
     ) -> Result<(), FmiError> {
         const F: &str = "fmi2SetRealInputDerivatives";
-        self.require(F, &[State::InitializationMode, State::StepComplete])?;
+        self.require(
+            F,
+            &[
+                State::Instantiated,
+                State::InitializationMode,
+                State::StepComplete,
+            ],
+        )?;
         for ((vr, order), v) in vrs.iter().zip(orders).zip(values) {
             self.check_type(F, *vr, VarType::Real, "Real")?;
             let (def, element) = self.lookup(*vr).expect("type checked above");
