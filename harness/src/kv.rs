@@ -16,6 +16,7 @@ pub fn steady_rule(sim: &Simulation) -> SteadyRule {
         max_time_s: sim.max_time_s,
         window_revolutions: sim.window_revolutions,
         tolerance: sim.steady_tolerance,
+        max_wall_s: sim.max_wall_s,
     }
 }
 

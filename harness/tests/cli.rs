@@ -409,3 +409,24 @@ fn errors_name_the_key_that_is_wrong() {
         "{err}"
     );
 }
+
+/// `--max-wall` stops a run that would take longer, saying how far it got.
+#[test]
+fn a_wall_limit_stops_a_long_run() {
+    let started = std::time::Instant::now();
+    let (ok, _, err) = gearkv(&[
+        "kv",
+        "--max-wall",
+        "0.05",
+        "--set",
+        "simulation.steady_tolerance=1e-12",
+        "--set",
+        "simulation.max_time_s=100",
+    ]);
+    assert!(!ok);
+    assert!(
+        err.contains("wall-clock") && err.contains("simulated"),
+        "{err}"
+    );
+    assert!(started.elapsed().as_secs() < 10);
+}

@@ -49,6 +49,9 @@ pub enum Error {
         model: String,
         supplied: String,
     },
+    /// A run reached its wall-clock limit.
+    #[error("{0}")]
+    WallLimit(String),
     /// The master's stability check failed.
     #[error("co-simulation: {0}")]
     Coupling(String),

@@ -122,6 +122,8 @@ pub struct SteadyRule {
     pub window_revolutions: u32,
     /// Relative agreement of consecutive windows.
     pub tolerance: f64,
+    /// Give up after this much wall-clock time, s (None: no limit).
+    pub max_wall_s: Option<f64>,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -313,8 +315,23 @@ pub fn run_to_steady(
     mut on_step: impl FnMut(&System),
 ) -> Result<Vec<KvResult>, Error> {
     let t0 = sys.time();
+    let started = std::time::Instant::now();
+    let mut steps: u64 = 0;
+    let mut wall = |sys: &System| -> Result<(), Error> {
+        steps += 1;
+        if let Some(limit) = rule.max_wall_s {
+            if steps.is_multiple_of(256) && started.elapsed().as_secs_f64() > limit {
+                return Err(Error::WallLimit(format!(
+                    "stopped after {limit} s of wall-clock time (the wall limit) at t = {:.4} s simulated, before a steady state",
+                    sys.time() - t0
+                )));
+            }
+        }
+        Ok(())
+    };
     while sys.time() < t0 + rule.min_time_s - 0.5 * sys.step_size() {
         sys.step()?;
+        wall(sys)?;
         on_step(sys);
     }
     for m in meters.iter_mut() {
@@ -322,6 +339,7 @@ pub fn run_to_steady(
     }
     loop {
         sys.step()?;
+        wall(sys)?;
         on_step(sys);
         for m in meters.iter_mut() {
             m.observe(sys);

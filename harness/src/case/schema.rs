@@ -295,6 +295,9 @@ pub struct Simulation {
     /// Default stop time of `gearkv run`, s.
     #[serde(default)]
     pub run_time_s: Option<f64>,
+    /// Stop a Kv run after this much wall-clock time, s (`gearkv kv --max-wall`; none: no limit).
+    #[serde(default)]
+    pub max_wall_s: Option<f64>,
     /// Internal step of GearMesh.fmu as fractions of the mesh and natural periods.
     #[serde(default = "fraction_mesh")]
     pub step_fraction_mesh: f64,
@@ -578,6 +581,9 @@ impl Case {
             s.steady_tolerance,
             "must be in (0, 0.5)",
         )?;
+        if let Some(t) = s.max_wall_s {
+            positive("simulation.max_wall_s", t)?;
+        }
         if let Some(t) = s.run_time_s {
             positive("simulation.run_time_s", t)?;
         }

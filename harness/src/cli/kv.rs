@@ -9,6 +9,9 @@ use crate::Error;
 pub struct KvArgs {
     #[command(flatten)]
     pub case: CaseArgs,
+    /// Stop after this much wall-clock time, s (as --set simulation.max_wall_s=SECONDS).
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    pub max_wall: Option<f64>,
     /// Pinion speed, r/min [default: the case's operating speed].
     #[arg(long, allow_negative_numbers = true)]
     pub speed: Option<f64>,
@@ -18,6 +21,10 @@ pub struct KvArgs {
 }
 
 pub fn run(a: KvArgs) -> Result<(), Error> {
+    let mut a = a;
+    if let Some(w) = a.max_wall {
+        a.case.set.push(format!("simulation.max_wall_s={w}"));
+    }
     let case = a.case.load()?;
     let rpm = a.speed.unwrap_or(case.case.operating.pinion_speed_rpm);
     if !(rpm.is_finite() && rpm > 0.0) {

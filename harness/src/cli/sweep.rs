@@ -20,6 +20,9 @@ pub enum Direction {
 pub struct SweepArgs {
     #[command(flatten)]
     pub case: CaseArgs,
+    /// Stop after this much wall-clock time, s (as --set simulation.max_wall_s=SECONDS).
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    pub max_wall: Option<f64>,
     /// Lowest pinion speed, r/min.
     #[arg(long, allow_negative_numbers = true)]
     pub from: f64,
@@ -98,6 +101,10 @@ pub fn run(a: SweepArgs) -> Result<(), Error> {
     check_output(&a.out, "--out")?;
     if let Some(p) = &a.plot {
         crate::plot::check_plot_path(p)?;
+    }
+    let mut a = a;
+    if let Some(w) = a.max_wall {
+        a.case.set.push(format!("simulation.max_wall_s={w}"));
     }
     let case = a.case.load()?;
     let mut list = sweep::speeds(a.from, a.to, a.points)?;
