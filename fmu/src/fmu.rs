@@ -4,7 +4,7 @@
 use fmi2_slave::{Model, ModelError, Store};
 use gearmesh_model::{GearPair, Outputs, Params};
 use model_description::gearmesh as v;
-use model_description::VariableTable;
+use model_description::{VarRef, VariableTable};
 use serde::{Deserialize, Serialize};
 
 use gearmesh_model::Inputs;
@@ -17,58 +17,50 @@ pub struct GearMesh {
     pair: Option<GearPair>,
 }
 
+/// The Real outputs and their values: one list that both writing and checking use.
+fn real_outputs(o: &Outputs) -> [(VarRef, f64); 19] {
+    let s = &o.stats;
+    [
+        (v::PHI1, o.phi1),
+        (v::W1, o.w1),
+        (v::PHI2, o.phi2),
+        (v::W2, o.w2),
+        (v::MESH_FORCE, o.mesh_force),
+        (v::DTE, o.dte),
+        (v::DTE_RATE, o.dte_rate),
+        (v::MESH_STIFFNESS, o.mesh_stiffness),
+        (v::TE, o.te),
+        (v::MESH_PHASE, o.mesh_phase),
+        (v::MESH_FORCE_MAX, s.force_max),
+        (v::MESH_FORCE_MIN, s.force_min),
+        (v::MESH_FORCE_MEAN, o.mesh_force_mean),
+        (v::DTE_MAX, s.dte_max),
+        (v::DTE_MIN, s.dte_min),
+        (v::TIME_SEPARATED, s.time_separated),
+        (v::TIME_BACK_CONTACT, s.time_back),
+        (v::SHAFT1_TORQUE, o.shaft1_torque),
+        (v::SHAFT2_TORQUE, o.shaft2_torque),
+    ]
+}
+
 /// Writes the instantaneous outputs, and the step statistics.
 fn write_outputs(store: &mut Store, o: &Outputs) {
+    for (var, x) in real_outputs(o) {
+        store.set_real(var, x);
+    }
     let stats = &o.stats;
-    store.set_real(v::PHI1, o.phi1);
-    store.set_real(v::W1, o.w1);
-    store.set_real(v::PHI2, o.phi2);
-    store.set_real(v::W2, o.w2);
-    store.set_real(v::MESH_FORCE, o.mesh_force);
-    store.set_real(v::DTE, o.dte);
-    store.set_real(v::DTE_RATE, o.dte_rate);
-    store.set_real(v::MESH_STIFFNESS, o.mesh_stiffness);
-    store.set_real(v::TE, o.te);
-    store.set_real(v::MESH_PHASE, o.mesh_phase);
-    store.set_real(v::MESH_FORCE_MAX, stats.force_max);
-    store.set_real(v::MESH_FORCE_MIN, stats.force_min);
-    store.set_real(v::MESH_FORCE_MEAN, o.mesh_force_mean);
-    store.set_real(v::DTE_MAX, stats.dte_max);
-    store.set_real(v::DTE_MIN, stats.dte_min);
-    store.set_real(v::TIME_SEPARATED, stats.time_separated);
-    store.set_real(v::TIME_BACK_CONTACT, stats.time_back);
     store.set_integer(v::CONTACT_STATE, o.region.code());
     store.set_integer(v::CONTACT_LOSSES, stats.contact_losses as i32);
     store.set_integer(v::BACK_IMPACTS, stats.back_impacts as i32);
     store.set_integer(v::SUBSTEPS, stats.substeps.min(i32::MAX as u64) as i32);
-    store.set_real(v::SHAFT1_TORQUE, o.shaft1_torque);
-    store.set_real(v::SHAFT2_TORQUE, o.shaft2_torque);
 }
 
 /// The first output that is not a finite number, by its FMU name.
 fn non_finite(o: &Outputs) -> Option<(&'static str, f64)> {
-    let s = &o.stats;
-    [
-        ("phi1", o.phi1),
-        ("w1", o.w1),
-        ("phi2", o.phi2),
-        ("w2", o.w2),
-        ("mesh_force", o.mesh_force),
-        ("dte", o.dte),
-        ("dte_rate", o.dte_rate),
-        ("mesh_stiffness", o.mesh_stiffness),
-        ("te", o.te),
-        ("mesh_phase", o.mesh_phase),
-        ("mesh_force_mean", o.mesh_force_mean),
-        ("mesh_force_max", s.force_max),
-        ("mesh_force_min", s.force_min),
-        ("dte_max", s.dte_max),
-        ("dte_min", s.dte_min),
-        ("shaft1_torque", o.shaft1_torque),
-        ("shaft2_torque", o.shaft2_torque),
-    ]
-    .into_iter()
-    .find(|(_, x)| !x.is_finite())
+    real_outputs(o)
+        .into_iter()
+        .find(|(_, x)| !x.is_finite())
+        .map(|(var, x)| (v::VARIABLES[var.index].name, x))
 }
 
 impl Model for GearMesh {

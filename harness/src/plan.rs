@@ -169,12 +169,12 @@ pub fn chain_plan(chain: &Chain) -> Plan {
             connect(&mut conns, "drive.torque", &m(0, "tau1"));
         }
         (drive, Some(s)) => {
-            let (angle0, _) = match &components[0].kind {
+            let angle0 = match &components[0].kind {
                 Kind::SpeedSource {
                     angle_offset_rad, ..
-                } => (*angle_offset_rad, 0.0),
-                Kind::PiMotor { start, .. } => (start[0], 0.0),
-                _ => (0.0, 0.0),
+                } => *angle_offset_rad,
+                Kind::PiMotor { start, .. } => start[0],
+                _ => 0.0,
             };
             port(0, 1, s, (angle0, w1));
             tau_start[0].0 = 0.0;

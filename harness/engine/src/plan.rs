@@ -119,8 +119,7 @@ pub struct Plan {
 /// The model identifier of the FMU that exports the in-process elements.
 pub const ELEMENT_FMU: &str = "Element";
 
-fn ramp_start(m: &mut BTreeMap<String, Value>, prefix: &str, r: &StepRamp, names: [&str; 4]) {
-    let _ = prefix;
+fn ramp_start(m: &mut BTreeMap<String, Value>, r: &StepRamp, names: [&str; 4]) {
     for (n, x) in names.iter().zip([r.start_s, r.from, r.end_s, r.to]) {
         m.insert((*n).into(), Value::Real(x));
     }
@@ -136,7 +135,6 @@ fn load_start(m: &mut BTreeMap<String, Value>, law: &LoadTorque) {
         LoadTorque::Step { torque } => {
             ramp_start(
                 m,
-                "load",
                 torque,
                 ["load_ramp_start", "load_from", "load_ramp_end", "load_to"],
             );
@@ -237,7 +235,7 @@ impl Kind {
                 speed: r,
                 angle_offset_rad,
             } => {
-                ramp_start(&mut m, "speed", r, speed);
+                ramp_start(&mut m, r, speed);
                 m.insert("angle_offset".into(), Value::Real(*angle_offset_rad));
                 e::SPEED_SOURCE
             }
@@ -249,7 +247,7 @@ impl Kind {
                 torque_limit_nm,
                 start,
             } => {
-                ramp_start(&mut m, "speed", r, speed);
+                ramp_start(&mut m, r, speed);
                 for (n, x) in [
                     ("inertia", *inertia_kg_m2),
                     ("kp", *kp_nm_s_per_rad),
