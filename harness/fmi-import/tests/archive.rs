@@ -7,6 +7,7 @@ use fmi2_import::{Error, Fmu};
 
 #[test]
 fn missing_file() {
+    let _unpacking = serial();
     let err = Fmu::open("/nonexistent/Missing.fmu").unwrap_err();
     assert!(matches!(err, Error::Io { .. }), "{err:?}");
     assert!(
@@ -17,6 +18,7 @@ fn missing_file() {
 
 #[test]
 fn not_a_zip() {
+    let _unpacking = serial();
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("Text.fmu");
     std::fs::write(&path, "this is not a zip archive").unwrap();
@@ -31,6 +33,7 @@ fn not_a_zip() {
 
 #[test]
 fn zip_without_model_description() {
+    let _unpacking = serial();
     let dir = tempfile::tempdir().unwrap();
     let path = zip_fmu(
         dir.path(),
@@ -48,6 +51,7 @@ fn zip_without_model_description() {
 
 #[test]
 fn xml_error_names_archive_and_position() {
+    let _unpacking = serial();
     let dir = tempfile::tempdir().unwrap();
     let path = zip_fmu(
         dir.path(),
@@ -65,6 +69,7 @@ fn xml_error_names_archive_and_position() {
 
 #[test]
 fn fmi3_archive_is_rejected() {
+    let _unpacking = serial();
     let dir = tempfile::tempdir().unwrap();
     let md = br#"<fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="t"><CoSimulation modelIdentifier="M"/></fmiModelDescription>"#;
     let path = zip_fmu(dir.path(), "Three.fmu", &[("modelDescription.xml", md)]);
@@ -78,6 +83,7 @@ fn fmi3_archive_is_rejected() {
 
 #[test]
 fn no_binary_for_this_platform_lists_binaries() {
+    let _unpacking = serial();
     let dir = tempfile::tempdir().unwrap();
     let path = zip_fmu(
         dir.path(),
@@ -117,6 +123,7 @@ fn no_binary_for_this_platform_lists_binaries() {
 
 #[test]
 fn binary_that_is_not_a_library() {
+    let _unpacking = serial();
     let dir = tempfile::tempdir().unwrap();
     let path = zip_fmu(
         dir.path(),
@@ -133,6 +140,7 @@ fn binary_that_is_not_a_library() {
 
 #[test]
 fn missing_symbol_is_named() {
+    let _unpacking = serial();
     let dir = tempfile::tempdir().unwrap();
     let so = dir.path().join("Partial.so");
     compile_so(
@@ -168,6 +176,7 @@ fn missing_symbol_is_named() {
 
 #[test]
 fn system_library_lacks_fmi_symbols() {
+    let _unpacking = serial();
     // Any real shared library without FMI functions: libc's, found through the test binary's maps.
     let maps = std::fs::read_to_string("/proc/self/maps").unwrap();
     let libc = maps
@@ -199,6 +208,7 @@ fn system_library_lacks_fmi_symbols() {
 
 #[test]
 fn open_unpacks_and_cleans_up() {
+    let _unpacking = serial();
     let dir = tempfile::tempdir().unwrap();
     let path = dummy_fmu(dir.path());
     let fmu = Fmu::open(&path).unwrap();
@@ -241,6 +251,13 @@ fn fmu_with_zeros(dir: &std::path::Path, bytes: usize) -> std::path::PathBuf {
     )
 }
 
+/// Tests in this file unpack FMUs into the shared temp folder; the one that counts the
+/// folders left behind must not see another test's folder, so they take turns.
+fn serial() -> std::sync::MutexGuard<'static, ()> {
+    static UNPACKING: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    UNPACKING.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 fn tmp_dirs() -> usize {
     std::fs::read_dir(std::env::temp_dir())
         .unwrap()
@@ -256,6 +273,7 @@ fn tmp_dirs() -> usize {
 /// nothing behind.
 #[test]
 fn archives_unpack_within_their_limits() {
+    let _unpacking = serial();
     let dir = tempfile::tempdir().unwrap();
     let path = fmu_with_zeros(dir.path(), 4 << 20);
     let before = tmp_dirs();
@@ -312,6 +330,7 @@ fn archives_unpack_within_their_limits() {
 /// refused rather than followed.
 #[test]
 fn symlink_entries_are_refused() {
+    let _unpacking = serial();
     use std::io::Write;
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("Link.fmu");
@@ -336,6 +355,7 @@ fn symlink_entries_are_refused() {
 /// Looking up several names refuses with every unknown one listed, each with its suggestion.
 #[test]
 fn every_unknown_name_is_listed() {
+    let _unpacking = serial();
     let md = fmi2_import::ModelDescription::parse(DUMMY_MD).unwrap();
     let err = md
         .vrs(&["u", "yy", "nothing_like_it", "uu"])
