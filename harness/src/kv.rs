@@ -4,6 +4,7 @@
 pub use cosim_engine::observe::{hunting_revolutions, window_revolutions, KvResult, Window};
 use cosim_engine::observe::{run_to_steady, KvMeter, SteadyRule};
 use cosim_engine::{Plan, System};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::case::{LoadedCase, Resolved, Simulation};
 use crate::master::{case_plan, start};
@@ -22,12 +23,88 @@ pub fn steady_rule(sim: &Simulation) -> SteadyRule {
 
 /// Runs `sys` until every mesh of its plan is steady and returns the Kv of each mesh.
 pub fn measure_all(sys: &mut System, rule: &SteadyRule) -> Result<Vec<KvResult>, Error> {
+    measure_all_shown(sys, rule, &mut PointProgress::hidden())
+}
+
+/// [`measure_all`], telling `progress` the simulated time after every step.
+pub fn measure_all_shown(
+    sys: &mut System,
+    rule: &SteadyRule,
+    progress: &mut PointProgress,
+) -> Result<Vec<KvResult>, Error> {
     let meshes = sys.plan.meshes.clone();
     let mut meters = meshes
         .iter()
         .map(|m| KvMeter::new(sys, m, rule))
         .collect::<Result<Vec<_>, _>>()?;
-    Ok(run_to_steady(sys, &mut meters, rule, |_| {})?)
+    progress.start(rule.max_time_s);
+    let r = run_to_steady(sys, &mut meters, rule, |s| progress.observe(s.time()));
+    progress.finish();
+    Ok(r?)
+}
+
+/// Progress of one Kv run: a bar of simulated time against `max_time_s` that appears only
+/// once the run has taken longer than a delay (a quick point prints nothing), on a target
+/// such as stderr (which indicatif leaves blank when it is not a terminal).
+pub struct PointProgress {
+    bar: ProgressBar,
+    /// Attached to the bar once `delay` has passed; `None` once attached, or never to show.
+    target: Option<ProgressDrawTarget>,
+    delay: std::time::Duration,
+    started: std::time::Instant,
+    calls: u32,
+}
+
+impl PointProgress {
+    /// No progress shown (sweeps, which show their own, and library callers).
+    pub fn hidden() -> Self {
+        PointProgress {
+            bar: ProgressBar::hidden(),
+            target: None,
+            delay: std::time::Duration::ZERO,
+            started: std::time::Instant::now(),
+            calls: 0,
+        }
+    }
+
+    /// Progress drawn on `target` once a run has taken longer than `delay`.
+    pub fn after(delay: std::time::Duration, target: ProgressDrawTarget) -> Self {
+        PointProgress {
+            target: Some(target),
+            delay,
+            ..Self::hidden()
+        }
+    }
+
+    fn start(&mut self, max_time_s: f64) {
+        self.bar = ProgressBar::with_draw_target(
+            Some((max_time_s * 1e3).ceil().max(1.0) as u64),
+            ProgressDrawTarget::hidden(),
+        );
+        self.bar.set_style(
+            ProgressStyle::with_template(
+                "{spinner} Kv run [{elapsed_precise}] {bar:30} {pos}/{len} ms simulated (stops at a steady state, at most max_time_s)",
+            )
+            .expect("valid template"),
+        );
+        self.started = std::time::Instant::now();
+    }
+
+    fn observe(&mut self, t_s: f64) {
+        self.calls = self.calls.wrapping_add(1);
+        if !self.calls.is_multiple_of(32) {
+            return;
+        }
+        if self.target.is_some() && self.started.elapsed() >= self.delay {
+            self.bar
+                .set_draw_target(self.target.take().expect("checked"));
+        }
+        self.bar.set_position((t_s * 1e3) as u64);
+    }
+
+    fn finish(&mut self) {
+        self.bar.finish_and_clear();
+    }
 }
 
 /// Most internal mesh steps one Kv run may take (about 8 minutes at 1 µs a step): a case whose
@@ -94,10 +171,11 @@ pub fn kv_of_plan(
     fmu: &fmi2_import::Fmu,
     plan: Plan,
     sim: &Simulation,
+    progress: &mut PointProgress,
 ) -> Result<Vec<KvResult>, Error> {
     check_budget(&plan, sim)?;
     let mut sys = start(fmu, plan)?;
-    let r = measure_all(&mut sys, &steady_rule(sim))?;
+    let r = measure_all_shown(&mut sys, &steady_rule(sim), progress)?;
     sys.finish()?;
     Ok(r)
 }
@@ -108,9 +186,10 @@ pub fn kv_case(
     fmu: &fmi2_import::Fmu,
     case: &LoadedCase,
     rpm: f64,
+    progress: &mut PointProgress,
 ) -> Result<(Vec<KvResult>, Plan), Error> {
     let (plan, _) = case_plan(fmu, case, rpm)?;
-    let r = kv_of_plan(fmu, plan.clone(), &case.case.simulation)?;
+    let r = kv_of_plan(fmu, plan.clone(), &case.case.simulation, progress)?;
     Ok((r, plan))
 }
 
@@ -121,7 +200,13 @@ pub fn kv_at(
     rpm: f64,
 ) -> Result<(KvResult, Resolved), Error> {
     let (plan, train) = case_plan(fmu, case, rpm)?;
-    let r = kv_of_plan(fmu, plan, &case.case.simulation)?.remove(0);
+    let r = kv_of_plan(
+        fmu,
+        plan,
+        &case.case.simulation,
+        &mut PointProgress::hidden(),
+    )?
+    .remove(0);
     Ok((r, train.stages.into_iter().next().expect("stage 1")))
 }
 
@@ -135,5 +220,44 @@ mod tests {
         assert_eq!(window_revolutions(20, 20, 26), 26);
         assert_eq!(window_revolutions(2, 30, 70), 7);
         assert_eq!(window_revolutions(1, 17, 17), 1);
+    }
+
+    /// A point that takes longer than the delay shows its progress; one that does not, none.
+    #[test]
+    fn a_long_point_shows_its_progress() {
+        let fmu = crate::package::open_gearmesh(None).unwrap();
+        let case = crate::case::load(None, &[]).unwrap();
+        let rpm = case.case.operating.pinion_speed_rpm;
+        let term = indicatif::InMemoryTerm::new(4, 160);
+        let mut shown = PointProgress::after(
+            std::time::Duration::ZERO,
+            ProgressDrawTarget::term_like(Box::new(term.clone())),
+        );
+        // The bar is drawn at most 20 times a second: hold the run until one draw is due.
+        let (plan, _) = case_plan(&fmu, &case, rpm).unwrap();
+        let mut sys = start(&fmu, plan).unwrap();
+        let rule = steady_rule(&case.case.simulation);
+        shown.start(rule.max_time_s);
+        for _ in 0..64 {
+            sys.step().unwrap();
+            shown.observe(sys.time());
+        }
+        std::thread::sleep(std::time::Duration::from_millis(120));
+        for _ in 0..64 {
+            sys.step().unwrap();
+            shown.observe(sys.time());
+        }
+        let text = term.contents();
+        assert!(text.contains("ms simulated"), "no progress drawn: {text:?}");
+        assert!(shown.bar.position() > 0);
+
+        let quiet_term = indicatif::InMemoryTerm::new(4, 160);
+        let mut quiet = PointProgress::after(
+            std::time::Duration::from_secs(3600),
+            ProgressDrawTarget::term_like(Box::new(quiet_term.clone())),
+        );
+        let r = kv_case(&fmu, &case, rpm, &mut quiet).unwrap();
+        assert!(r.0[0].kv > 1.0);
+        assert_eq!(quiet_term.contents(), "", "a quick point drew progress");
     }
 }

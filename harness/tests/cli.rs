@@ -117,6 +117,75 @@ fn run_writes_series_and_spectrum() {
         .starts_with("frequency_hz,mesh_force_amplitude_n"));
     let svg = std::fs::read_to_string(&plot).unwrap();
     assert!(svg.contains("mesh force (N)") && svg.contains("frequency (Hz)"));
+    // Every file written is named, on stderr (stdout stays the table).
+    for p in [&series, &spectrum, &plot] {
+        let notice = format!("gearkv: wrote {}", p.display());
+        assert!(err.contains(&notice), "{notice} missing in {err}");
+        assert!(!out.contains(&notice));
+    }
+}
+
+/// The keys of a JSON document in the order it has them (serde_json here keeps it).
+fn keys(v: &serde_json::Value) -> Vec<String> {
+    v.as_object().unwrap().keys().cloned().collect()
+}
+
+/// Every command's JSON starts with `case`, and the result keys kv and sweep share stand in
+/// the same order in both; sweep and stiffness name the files they write.
+#[test]
+fn json_documents_share_one_key_order() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("sweep.csv");
+    let svg = dir.path().join("sweep.svg");
+    let doc = |args: &[&str]| {
+        let (ok, out, err) = gearkv(args);
+        assert!(ok, "{args:?}: {err}");
+        (
+            serde_json::from_str::<serde_json::Value>(&out).expect("JSON"),
+            err,
+        )
+    };
+    let (kv, _) = doc(&["kv", "--json"]);
+    let (sweep, err) = doc(&[
+        "sweep",
+        "--from",
+        "50000",
+        "--to",
+        "54600",
+        "--points",
+        "2",
+        "--direction",
+        "up",
+        "--json",
+        "--out",
+        csv.to_str().unwrap(),
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    let (rate, _) = doc(&["rate", "--json"]);
+    let (params, _) = doc(&["params", "--json"]);
+    for d in [&kv, &sweep, &rate, &params] {
+        assert_eq!(keys(d)[0], "case", "{:?}", keys(d));
+    }
+    assert!(sweep["sweep"].as_str().unwrap().starts_with("up-sweep"));
+    let point = &sweep["points"][1];
+    assert_eq!(point["speed_rpm"], 54600.0);
+    let kv_keys: Vec<String> = keys(&kv).into_iter().filter(|k| k != "case").collect();
+    let shared: Vec<String> = keys(point)
+        .into_iter()
+        .filter(|k| kv_keys.contains(k))
+        .collect();
+    let in_kv: Vec<String> = kv_keys.into_iter().filter(|k| shared.contains(k)).collect();
+    assert!(shared.len() >= 10, "{shared:?}");
+    assert_eq!(shared, in_kv, "kv and sweep order their keys differently");
+    // params keeps the case's order: k_cos[2] before k_cos[10].
+    let names = keys(&params["gearmesh"]);
+    let at = |n: &str| names.iter().position(|k| k == n).unwrap();
+    assert!(at("k_cos[2]") < at("k_cos[10]"), "{names:?}");
+    for p in [&csv, &svg] {
+        assert!(err.contains(&format!("gearkv: wrote {}", p.display())), "{err}");
+    }
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("up-sweep"));
 }
 
 /// The FMUs are built into gearkv: several runs at once, from a folder outside the checkout

@@ -19,7 +19,8 @@ fn base_radius_m(module_mm: f64, z: u32, alpha_deg: f64) -> f64 {
 fn each_mesh_carries_its_static_force_and_has_a_kv() {
     let fmu = open_gearmesh();
     let c = case::load(Some(&case_path("two_stage_demo.toml")), &[]).unwrap();
-    let (results, plan) = gearkv::kv::kv_case(&fmu, &c, 3000.0).unwrap();
+    let (results, plan) =
+        gearkv::kv::kv_case(&fmu, &c, 3000.0, &mut gearkv::kv::PointProgress::hidden()).unwrap();
     assert_eq!(results.len(), 2);
     assert_eq!(plan.meshes.len(), 2);
     // T1 = 100 N·m on the 30-tooth m 3 mm pinion; stage 2's pinion (50 teeth, m 2 mm) carries

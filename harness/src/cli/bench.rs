@@ -58,7 +58,6 @@ pub fn run(a: BenchArgs) -> Result<(), Error> {
     let sweep_simulated: f64 = results.iter().map(|r| r.simulated_s).sum();
     let threads = rayon::current_num_threads();
     let figures = serde_json::json!({
-        "case": case.case.case.name,
         "kv_point_best_s": best,
         "kv_point_median_s": median,
         "kv_point_simulated_s": simulated,
@@ -71,10 +70,7 @@ pub fn run(a: BenchArgs) -> Result<(), Error> {
         "threads": threads,
     });
     if a.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&figures).expect("serializable")
-        );
+        super::print_json(&case.case.case.name, figures);
     } else {
         println!("one Kv point at {rpm} r/min      {best:.3} s best, {median:.3} s median of {} ({simulated:.4} s simulated, Kv {kv:.4})", a.repeat);
         println!(

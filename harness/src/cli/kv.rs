@@ -33,7 +33,12 @@ pub fn run(a: KvArgs) -> Result<(), Error> {
         )));
     }
     let fmu = a.case.fmu()?;
-    let (results, plan) = crate::kv::kv_case(&fmu, &case, rpm)?;
+    // A point that takes longer than a second shows how far it has got (on a terminal).
+    let mut progress = crate::kv::PointProgress::after(
+        std::time::Duration::from_secs(1),
+        indicatif::ProgressDrawTarget::stderr(),
+    );
+    let (results, plan) = crate::kv::kv_case(&fmu, &case, rpm, &mut progress)?;
     let modes = cosim_engine::modal::LinearTrain::of(&plan)?.natural_frequencies_hz();
     if a.json {
         let mut v = if results.len() == 1 {
@@ -41,12 +46,8 @@ pub fn run(a: KvArgs) -> Result<(), Error> {
         } else {
             serde_json::json!({ "meshes": results })
         };
-        v["case"] = plan.name.clone().into();
         v["natural_frequencies_hz"] = modes.clone().into();
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&v).expect("serializable")
-        );
+        super::print_json(&plan.name, v);
     } else {
         println!("case                      {}", plan.name);
         for r in &results {

@@ -103,3 +103,29 @@ pub(crate) fn check_output(path: &Option<PathBuf>, flag: &str) -> Result<(), Err
     }
     Ok(())
 }
+
+/// Tells that a file was written, on stderr so that stdout stays the table or the JSON
+/// document (`gearkv fmu` and `gearkv system`, whose output is the path, print it on stdout).
+pub(crate) fn wrote(what: &str, path: &std::path::Path) {
+    eprintln!("gearkv: wrote {}: {what}", path.display());
+}
+
+/// Prints a command's JSON document in the shape every command shares: `case` (the case
+/// name) first, then the command's own keys in the order of its result structs (serde_json
+/// keeps insertion order here, its `preserve_order` feature), so that a key such as
+/// `speed_rpm` or `kv` stands in the same place in every command. A list (a sweep) goes
+/// under `points`.
+pub(crate) fn print_json(case: &str, body: impl serde::Serialize) {
+    let mut doc = serde_json::Map::new();
+    doc.insert("case".into(), case.into());
+    match serde_json::to_value(body).expect("serializable") {
+        serde_json::Value::Object(m) => doc.extend(m.into_iter().filter(|(k, _)| k != "case")),
+        list => {
+            doc.insert("points".into(), list);
+        }
+    }
+    println!(
+        "{}",
+        serde_json::to_string_pretty(&doc).expect("serializable")
+    );
+}

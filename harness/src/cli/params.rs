@@ -99,10 +99,7 @@ pub fn run(a: ParamsArgs) -> Result<(), Error> {
         crate::plan::check_mesh_fmu(&fmu, &plan, crate::package::GEARMESH.identifier())?;
     }
     if a.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&v).expect("serializable")
-        );
+        super::print_json(v["case"].as_str().unwrap_or_default(), &v);
         return Ok(());
     }
     println!(

@@ -58,14 +58,10 @@ pub fn run(a: RateArgs) -> Result<(), Error> {
     let (report, relief) = rate_case(&case, rpm, a.stiffness)?;
     if a.json {
         let mut v = serde_json::to_value(&report).expect("serializable");
-        v["case"] = case.case.case.name.clone().into();
         v["stiffness_source"] = serde_json::to_value(a.stiffness).expect("serializable");
         v["tip_relief"] = serde_json::to_value(relief).expect("serializable");
         v["iso_resonance_speed_rpm"] = iso_resonance_speed_rpm(&report).ok().into();
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&v).expect("serializable")
-        );
+        super::print_json(&case.case.case.name, v);
     } else {
         print!("{}", text(&case, &report, relief.as_ref(), a.stiffness));
     }

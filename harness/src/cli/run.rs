@@ -194,9 +194,11 @@ pub fn run(a: RunArgs) -> Result<(), Error> {
     let lines = amplitude_spectrum(&window, h);
     if let Some(p) = &a.out {
         write_series(p, &samples)?;
+        super::wrote("the time series (CSV)", p);
     }
     if let Some(p) = &a.spectrum {
         write_spectrum(p, &lines)?;
+        super::wrote("the mesh-force spectrum (CSV)", p);
     }
     if let Some(p) = &a.plot {
         plot(
@@ -209,6 +211,7 @@ pub fn run(a: RunArgs) -> Result<(), Error> {
             &lines,
             nominal.mesh_frequency_hz,
         )?;
+        super::wrote("the plot (SVG)", p);
     }
     let last = samples.last().expect("at least one step");
     let n = window.len().max(1) as f64;

@@ -210,7 +210,7 @@ pub fn run(a: StiffnessArgs) -> Result<(), Error> {
     }
     if let Some(path) = &a.out {
         write_csv(path, &cycle)?;
-        println!("wrote                     {}", path.display());
+        super::wrote("the stiffness cycle (CSV)", path);
     }
     if let Some(path) = &a.plot {
         let to_n_per_um = 1e-6;
@@ -276,7 +276,7 @@ pub fn run(a: StiffnessArgs) -> Result<(), Error> {
             &series,
             plot::SeriesLabelPosition::LowerRight,
         )?;
-        println!("wrote                     {}", path.display());
+        super::wrote("the stiffness plot (SVG)", path);
     }
     Ok(())
 }

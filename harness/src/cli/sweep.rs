@@ -16,6 +16,15 @@ pub enum Direction {
     Down,
 }
 
+/// What kind of sweep was run, as the JSON, the CSV notice and the plot title say it.
+fn kind(direction: Option<Direction>) -> &'static str {
+    match direction {
+        None => "independent points (each started afresh)",
+        Some(Direction::Up) => "up-sweep (state carried from point to point, speed rising)",
+        Some(Direction::Down) => "down-sweep (state carried from point to point, speed falling)",
+    }
+}
+
 #[derive(Args)]
 pub struct SweepArgs {
     #[command(flatten)]
@@ -120,6 +129,7 @@ pub fn run(a: SweepArgs) -> Result<(), Error> {
     bar.finish_and_clear();
     if let Some(path) = &a.out {
         write_csv(path, &results)?;
+        super::wrote("the sweep (CSV)", path);
     }
     if let Some(path) = &a.plot {
         let nominal = case.resolve()?.nominal;
@@ -133,15 +143,21 @@ pub fn run(a: SweepArgs) -> Result<(), Error> {
             &standards,
             nominal.natural_frequency_hz,
             nominal.z1,
-            &format!("Kv of {} against speed", case.case.case.name),
+            &format!(
+                "Kv of {} against speed: {}",
+                case.case.case.name,
+                kind(a.direction)
+            ),
         )?;
+        super::wrote("the sweep plot (SVG)", path);
     }
     if a.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&results).expect("serializable")
+        super::print_json(
+            &case.case.case.name,
+            serde_json::json!({ "sweep": kind(a.direction), "points": results }),
         );
     } else {
+        println!("sweep: {}", kind(a.direction));
         println!(
             "{:>12} {:>8} {:>8} {:>12} {:>12} {:>10} {:>7}",
             "speed_rpm", "N", "Kv", "max_force_n", "min_force_n", "loss_frac", "steady"
