@@ -14,13 +14,11 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-pub use plotters::chart::SeriesLabelPosition;
-
 use crate::standards::StandardsPoint;
 use crate::Error;
 
-/// Plot size in pixels.
-pub const SIZE: (u32, u32) = (1000, 640);
+/// Plot size in pixels (the legend column included).
+pub const SIZE: (u32, u32) = (1300, 640);
 
 /// Line colours in order (colour-blind safe Okabe–Ito palette).
 pub const PALETTE: [RGBColor; 8] = [
@@ -159,7 +157,7 @@ type Chart<'a, 'b> = ChartContext<
     Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
 >;
 
-/// Draws `series` on `chart` with legend entries (one per labelled series).
+/// Draws `series` on `chart` (their legend goes in its own column, see [`draw_legend`]).
 pub fn draw_series<'a, 'b: 'a>(
     chart: &mut Chart<'a, 'b>,
     path: &Path,
@@ -168,74 +166,147 @@ pub fn draw_series<'a, 'b: 'a>(
     let err = |e| plot_error(path, e);
     for s in series {
         let color = s.color;
-        let runs = finite_runs(&s.points);
-        if runs.is_empty() && !s.label.is_empty() {
-            // Keep the legend entry, saying there is nothing to draw.
-            chart
-                .draw_series(std::iter::empty::<Circle<(f64, f64), u32>>())
-                .map_err(err)?
-                .label(format!("{}: none in this range", s.label))
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(1))
-                });
-        }
-        for (i, run) in runs.into_iter().enumerate() {
-            let annotation = match s.style {
+        for run in finite_runs(&s.points) {
+            match s.style {
                 Style::Line(w) => chart
                     .draw_series(LineSeries::new(run, color.stroke_width(w)))
-                    .map_err(err)?,
+                    .map(drop),
                 Style::Dashed(w) => chart
                     .draw_series(DashedLineSeries::new(run, 8, 5, color.stroke_width(w)))
-                    .map_err(err)?,
+                    .map(drop),
                 Style::LinePoints(r) => {
                     chart
                         .draw_series(LineSeries::new(run.clone(), color.stroke_width(1)))
                         .map_err(err)?;
                     chart
                         .draw_series(run.into_iter().map(|p| Circle::new(p, r, color.filled())))
-                        .map_err(err)?
+                        .map(drop)
                 }
                 Style::Points(r) => chart
                     .draw_series(run.into_iter().map(|p| Circle::new(p, r, color.filled())))
-                    .map_err(err)?,
-            };
-            if i == 0 && !s.label.is_empty() {
-                let style = s.style;
-                annotation
-                    .label(s.label.clone())
-                    .legend(move |(x, y)| match style {
-                        Style::Points(r) | Style::LinePoints(r) => {
-                            Circle::new((x + 10, y), r, color.filled()).into_dyn()
-                        }
-                        Style::Line(w) | Style::Dashed(w) => {
-                            PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(w))
-                                .into_dyn()
-                        }
-                    });
+                    .map(drop),
             }
+            .map_err(err)?;
         }
     }
     Ok(())
 }
 
-fn draw_legend<'a, 'b: 'a>(
-    chart: &mut Chart<'a, 'b>,
+/// A long x-ordered series reduced to `bins` columns: the highest, lowest and mean point of
+/// each column of consecutive points (at the column's mean x), so that a signal faster than a
+/// pixel column is drawn as its envelope and its slow part instead of a solid block of lines.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Envelope {
+    pub upper: Vec<(f64, f64)>,
+    pub lower: Vec<(f64, f64)>,
+    pub mean: Vec<(f64, f64)>,
+}
+
+/// The [`Envelope`] of `points` in `bins` columns, or `None` when there are no more than two
+/// points a column (drawn as they are) or a non-finite point (a gap, kept as it is).
+pub fn envelope(points: &[(f64, f64)], bins: usize) -> Option<Envelope> {
+    if bins == 0
+        || points.len() <= 2 * bins
+        || points.iter().any(|p| !(p.0.is_finite() && p.1.is_finite()))
+    {
+        return None;
+    }
+    let per = points.len().div_ceil(bins);
+    let mut e = Envelope {
+        upper: Vec::with_capacity(bins),
+        lower: Vec::with_capacity(bins),
+        mean: Vec::with_capacity(bins),
+    };
+    for chunk in points.chunks(per) {
+        let n = chunk.len() as f64;
+        let x = chunk.iter().map(|p| p.0).sum::<f64>() / n;
+        let hi = chunk.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+        let lo = chunk.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+        e.upper.push((x, hi));
+        e.lower.push((x, lo));
+        e.mean.push((x, chunk.iter().map(|p| p.1).sum::<f64>() / n));
+    }
+    Some(e)
+}
+
+/// A series' legend entry ("…: none in this range" when it has no point to draw).
+fn legend_label(s: &Series) -> String {
+    if finite_runs(&s.points).is_empty() {
+        format!("{}: none in this range", s.label)
+    } else {
+        s.label.clone()
+    }
+}
+
+/// Width of the legend column beside a chart, px: room for the longest label (sans-serif at
+/// 15 px averages under 8 px a character).
+pub fn legend_width<'a>(series: impl IntoIterator<Item = &'a Series>) -> u32 {
+    let longest = series
+        .into_iter()
+        .filter(|s| !s.label.is_empty())
+        .map(|s| legend_label(s).chars().count())
+        .max()
+        .unwrap_or(0);
+    (56 + 8 * longest as u32).clamp(140, 480)
+}
+
+/// Splits `area` into the chart (left) and a legend column (right), so that no legend ever
+/// covers data.
+fn with_legend_column<'a>(
+    area: &DrawingArea<SVGBackend<'a>, Shift>,
+    legend_px: u32,
+) -> (
+    DrawingArea<SVGBackend<'a>, Shift>,
+    DrawingArea<SVGBackend<'a>, Shift>,
+) {
+    let width = area.dim_in_pixel().0;
+    area.split_horizontally(width.saturating_sub(legend_px))
+}
+
+/// The legend of `series` in its own column `area`: one row per labelled series, its line or
+/// marker beside its label, from the top.
+fn draw_legend(
+    area: &DrawingArea<SVGBackend<'_>, Shift>,
     path: &Path,
-    position: SeriesLabelPosition,
+    series: &[Series],
 ) -> Result<(), Error> {
-    chart
-        .configure_series_labels()
-        .position(position)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 15))
-        .draw()
-        .map_err(|e| plot_error(path, e))
+    let err = |e| plot_error(path, e);
+    let font = ("sans-serif", 15).into_font();
+    let mut y = 70;
+    for s in series.iter().filter(|s| !s.label.is_empty()) {
+        let c = s.color;
+        let mid = y + 8;
+        match s.style {
+            Style::Line(w) => area
+                .draw(&PathElement::new(
+                    vec![(8, mid), (36, mid)],
+                    c.stroke_width(w),
+                ))
+                .map_err(err)?,
+            Style::Dashed(w) => {
+                for x in [8, 22] {
+                    area.draw(&PathElement::new(
+                        vec![(x, mid), (x + 9, mid)],
+                        c.stroke_width(w),
+                    ))
+                    .map_err(err)?;
+                }
+            }
+            Style::LinePoints(r) | Style::Points(r) => area
+                .draw(&Circle::new((22, mid), r, c.filled()))
+                .map_err(err)?,
+        }
+        area.draw(&Text::new(legend_label(s), (44, y), font.clone()))
+            .map_err(err)?;
+        y += 24;
+    }
+    Ok(())
 }
 
 /// An x–y line chart of `series` on `area` (a whole plot or one panel of it), with axis
-/// descriptions (give the unit, e.g. "time (s)"), an optional caption and a legend at
-/// `legend`. The axes span the series' points (y padded by 8 %).
+/// descriptions (give the unit, e.g. "time (s)"), an optional caption and the legend in a
+/// column `legend_px` wide to the right ([`legend_width`]). The axes span the series' points
+/// (y padded by 8 %).
 #[allow(clippy::too_many_arguments)]
 pub fn xy_panel(
     area: &DrawingArea<SVGBackend<'_>, Shift>,
@@ -244,8 +315,9 @@ pub fn xy_panel(
     x_desc: &str,
     y_desc: &str,
     series: &[Series],
-    legend: SeriesLabelPosition,
+    legend_px: u32,
 ) -> Result<(), Error> {
+    let (area, legend) = with_legend_column(area, legend_px);
     let err = |e| plot_error(path, e);
     let xs = padded_range(
         series.iter().flat_map(|s| s.points.iter().map(|p| p.0)),
@@ -255,7 +327,7 @@ pub fn xy_panel(
         series.iter().flat_map(|s| s.points.iter().map(|p| p.1)),
         0.08,
     );
-    let mut builder = ChartBuilder::on(area);
+    let mut builder = ChartBuilder::on(&area);
     if let Some(c) = caption {
         builder.caption(c, ("sans-serif", 22));
     }
@@ -275,21 +347,28 @@ pub fn xy_panel(
         .draw()
         .map_err(err)?;
     draw_series(&mut chart, path, series)?;
-    draw_legend(&mut chart, path, legend)
+    draw_legend(&legend, path, series)
 }
 
 /// An x–y line plot of `series` with axis descriptions (give the unit, e.g. "time (s)"),
-/// a title and a legend at `legend`, written to the SVG `path`.
+/// a title and the legend beside the chart, written to the SVG `path`.
 pub fn xy_plot(
     path: &Path,
     title: &str,
     x_desc: &str,
     y_desc: &str,
     series: &[Series],
-    legend: SeriesLabelPosition,
 ) -> Result<(), Error> {
     let root = open_svg(path)?;
-    xy_panel(&root, path, Some(title), x_desc, y_desc, series, legend)?;
+    xy_panel(
+        &root,
+        path,
+        Some(title),
+        x_desc,
+        y_desc,
+        series,
+        legend_width(series),
+    )?;
     root.present().map_err(|e| plot_error(path, e))
 }
 
@@ -306,17 +385,11 @@ pub fn stacked_plot(
     let root = SVGBackend::new(path, (SIZE.0, height)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     let root = root.titled(title, ("sans-serif", 22)).map_err(err)?;
+    // One legend width for all panels, so that their x axes line up.
+    let legend_px = legend_width(panels.iter().flat_map(|p| &p.2));
     for (area, (x_desc, y_desc, series)) in root.split_evenly((panels.len(), 1)).iter().zip(panels)
     {
-        xy_panel(
-            area,
-            path,
-            None,
-            x_desc,
-            y_desc,
-            series,
-            SeriesLabelPosition::UpperRight,
-        )?;
+        xy_panel(area, path, None, x_desc, y_desc, series, legend_px)?;
     }
     root.present().map_err(err)
 }
@@ -346,6 +419,7 @@ pub fn plot_kv_sweep(
     }
     let root = open_svg(path)?;
     let err = |e| plot_error(path, e);
+    let root = root.titled(title, ("sans-serif", 22)).map_err(err)?;
     let ratio_n = |rpm: f64| f64::from(z1) * rpm / 60.0 / mesh_natural_frequency_hz;
     let rpm_at_fe = 60.0 * mesh_natural_frequency_hz / f64::from(z1);
     // ISO's nE1 from any point: speed / N.
@@ -373,36 +447,6 @@ pub fn plot_kv_sweep(
     let ys = padded_range(kvs, 0.08);
     let ys = ys.start.min(0.95)..ys.end;
     let n_range = ratio_n(xs.start)..ratio_n(xs.end);
-
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 22))
-        .margin(15)
-        .x_label_area_size(50)
-        .top_x_label_area_size(50)
-        .y_label_area_size(70)
-        .build_cartesian_2d(xs.clone(), ys.clone())
-        .map_err(err)?
-        .set_secondary_coord(n_range, ys.clone());
-    chart
-        .configure_mesh()
-        .x_desc("pinion speed n1 (r/min)")
-        .x_label_formatter(&|v| format!("{v:.0}"))
-        .y_desc("dynamic factor Kv (1)")
-        .axis_desc_style(("sans-serif", 17))
-        .label_style(("sans-serif", 14))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()
-        .map_err(err)?;
-    chart
-        .configure_secondary_axes()
-        .x_desc(format!(
-            "N = fm/fe (1), fe = {mesh_natural_frequency_hz:.0} Hz"
-        ))
-        .axis_desc_style(("sans-serif", 17))
-        .label_style(("sans-serif", 14))
-        .y_labels(0)
-        .draw()
-        .map_err(err)?;
 
     let per = |f: fn(&StandardsPoint) -> Option<f64>| {
         standards
@@ -453,8 +497,38 @@ pub fn plot_kv_sweep(
             Style::Dashed(1),
         ));
     }
+    let (area, legend) = with_legend_column(&root, legend_width(&series));
+    let mut chart = ChartBuilder::on(&area)
+        .margin(15)
+        .x_label_area_size(50)
+        .top_x_label_area_size(50)
+        .y_label_area_size(70)
+        .build_cartesian_2d(xs.clone(), ys.clone())
+        .map_err(err)?
+        .set_secondary_coord(n_range, ys.clone());
+    chart
+        .configure_mesh()
+        .x_desc("pinion speed n1 (r/min)")
+        .x_label_formatter(&|v| format!("{v:.0}"))
+        .y_desc("dynamic factor Kv (1)")
+        .axis_desc_style(("sans-serif", 17))
+        .label_style(("sans-serif", 14))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(err)?;
+    chart
+        .configure_secondary_axes()
+        .x_desc(format!(
+            "N = fm/fe (1), fe = {mesh_natural_frequency_hz:.0} Hz"
+        ))
+        .axis_desc_style(("sans-serif", 17))
+        .label_style(("sans-serif", 14))
+        .y_labels(0)
+        .draw()
+        .map_err(err)?;
+
     draw_series(&mut chart, path, &series)?;
-    draw_legend(&mut chart, path, SeriesLabelPosition::UpperLeft)?;
+    draw_legend(&legend, path, &series)?;
     root.present().map_err(err)
 }
 
@@ -476,6 +550,31 @@ mod tests {
         assert_eq!(padded_range([f64::NAN], 0.5), 0.0..1.0);
         let c = padded_range([2.0, 2.0], 0.1);
         assert!(c.start < 2.0 && c.end > 2.0);
+    }
+
+    #[test]
+    fn the_envelope_keeps_every_extreme_in_few_points() {
+        let pts: Vec<(f64, f64)> = (0..100_000)
+            .map(|i| {
+                let t = f64::from(i) * 1e-5;
+                let spike = if i == 54_321 { 5.0 } else { 0.0 };
+                (
+                    t,
+                    0.5 + (2.0 * std::f64::consts::PI * 1800.0 * t).sin() + spike,
+                )
+            })
+            .collect();
+        let e = envelope(&pts, 1000).unwrap();
+        assert_eq!(e.upper.len(), 1000);
+        let max = |v: &[(f64, f64)]| v.iter().map(|p| p.1).fold(f64::MIN, f64::max);
+        let min = |v: &[(f64, f64)]| v.iter().map(|p| p.1).fold(f64::MAX, f64::min);
+        assert_eq!(max(&e.upper), max(&pts));
+        assert_eq!(min(&e.lower), min(&pts));
+        // The column means keep the slow part: the 0.5 offset (the 1.8 kHz averages out).
+        let m = e.mean.iter().map(|p| p.1).sum::<f64>() / 1000.0;
+        assert!((m - 0.5).abs() < 1e-2, "{m}");
+        assert!(e.mean.windows(2).all(|w| w[0].0 < w[1].0), "not in x order");
+        assert_eq!(envelope(&pts[..50], 1000), None);
     }
 
     #[test]
@@ -503,6 +602,35 @@ mod tests {
         )
         .unwrap();
         let svg = std::fs::read_to_string(&path).unwrap();
+        // The legend stands right of every data point: no entry covers data.
+        let lines: Vec<&str> = svg.lines().collect();
+        let label_at = lines
+            .iter()
+            .position(|l| l.trim() == "simulated (GearMesh.fmu)")
+            .unwrap();
+        let attr = |tag: &str, name: &str| -> f64 {
+            let at = tag.find(&format!("{name}=\"")).unwrap() + name.len() + 2;
+            tag[at..].split('"').next().unwrap().parse().unwrap()
+        };
+        let legend_x = attr(lines[label_at - 1], "x");
+        let data_x = lines
+            .iter()
+            .filter(|l| l.starts_with("<circle") && l.contains("#0072B2"))
+            .map(|l| attr(l, "cx"))
+            .collect::<Vec<_>>();
+        assert_eq!(
+            data_x.len(),
+            simulated.len() + 1,
+            "points and the legend's marker"
+        );
+        let marker_x = attr(lines[label_at - 2], "cx");
+        assert!(
+            data_x
+                .iter()
+                .filter(|&&x| x != marker_x)
+                .all(|&x| x < marker_x - 20.0),
+            "a data point under the legend: {data_x:?}, legend at {legend_x}"
+        );
         for text in [
             "pinion speed n1 (r/min)",
             "N = fm/fe",

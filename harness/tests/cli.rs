@@ -117,6 +117,13 @@ fn run_writes_series_and_spectrum() {
         .starts_with("frequency_hz,mesh_force_amplitude_n"));
     let svg = std::fs::read_to_string(&plot).unwrap();
     assert!(svg.contains("mesh force (N)") && svg.contains("frequency (Hz)"));
+    // fm = 18.2 kHz sampled at 50 kHz: 2·fm aliases to 13.6 kHz, which is marked and said.
+    assert!(svg.contains("Nyquist limit 25.0 kHz"), "no Nyquist marker");
+    assert!(svg.contains("aliases of harmonics above it"));
+    assert!(
+        err.contains("Nyquist limit 25.0 kHz") && err.contains("alias to 13.6"),
+        "{err}"
+    );
     // Every file written is named, on stderr (stdout stays the table).
     for p in [&series, &spectrum, &plot] {
         let notice = format!("gearkv: wrote {}", p.display());
@@ -183,7 +190,10 @@ fn json_documents_share_one_key_order() {
     let at = |n: &str| names.iter().position(|k| k == n).unwrap();
     assert!(at("k_cos[2]") < at("k_cos[10]"), "{names:?}");
     for p in [&csv, &svg] {
-        assert!(err.contains(&format!("gearkv: wrote {}", p.display())), "{err}");
+        assert!(
+            err.contains(&format!("gearkv: wrote {}", p.display())),
+            "{err}"
+        );
     }
     assert!(std::fs::read_to_string(&svg).unwrap().contains("up-sweep"));
 }

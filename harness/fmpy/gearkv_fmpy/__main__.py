@@ -45,8 +45,7 @@ def cmd_simulate(a):
 def cmd_kv(a):
     from .sweep import kv_at
     c = cases.load(a.case, speed_rpm=a.speed, overrides=a.set)
-    r = kv_at(gearmesh_fmu(a.fmu), c)
-    r["case"] = c.name
+    r = {"case": c.name, **kv_at(gearmesh_fmu(a.fmu), c)}  # case first, as gearkv's JSON
     if a.json:
         print(json.dumps(r, indent=2))
     else:

@@ -8,7 +8,7 @@ use clap::Args;
 use super::{check_output, CaseArgs};
 use crate::master::{simulate, Sample};
 use crate::plot::{stacked_plot, Series, Style, PALETTE};
-use crate::spectrum::{amplitude_spectrum, peak_between, Line};
+use crate::spectrum::{aliased_harmonics, amplitude_spectrum, peak_between, Line};
 use crate::Error;
 
 #[derive(Args)]
@@ -88,23 +88,50 @@ fn write_spectrum(path: &Path, lines: &[Line]) -> Result<(), Error> {
     w.flush().map_err(|e| Error::io(path, e))
 }
 
+/// Mesh harmonics the spectrum panel shows.
+const SHOWN_HARMONICS: u32 = 6;
+
+/// Columns of a decimated time series: about one per pixel of the chart.
+const ENVELOPE_BINS: usize = 800;
+
 fn plot(
     path: &Path,
     title: &str,
     samples: &[Sample],
     lines: &[Line],
     mesh_hz: f64,
+    h: f64,
+    aliases: &[(u32, f64)],
 ) -> Result<(), Error> {
-    let series = |label: &str, color: usize, f: &dyn Fn(&Sample) -> f64| {
-        Series::new(
-            label,
-            samples.iter().map(|s| (s.t, f(s))).collect(),
-            PALETTE[color],
-            Style::Line(1),
-        )
+    // A series denser than the plot's pixel columns is drawn as its envelope (`band`: the
+    // extremes of each column) or its column means (`slow`), not as a solid block.
+    #[derive(Clone, Copy)]
+    enum Dense {
+        Upper,
+        Lower,
+        Band,
+        Slow,
+    }
+    let series = |label: &str, color: usize, dense: Dense, f: &dyn Fn(&Sample) -> f64| {
+        let points: Vec<(f64, f64)> = samples.iter().map(|s| (s.t, f(s))).collect();
+        let line =
+            |label: String, points| Series::new(label, points, PALETTE[color], Style::Line(1));
+        match crate::plot::envelope(&points, ENVELOPE_BINS) {
+            None => vec![line(label.to_string(), points)],
+            Some(e) => match dense {
+                Dense::Upper => vec![line(format!("{label} (highest per column)"), e.upper)],
+                Dense::Lower => vec![line(format!("{label} (lowest per column)"), e.lower)],
+                Dense::Slow => vec![line(format!("{label} (mean per column)"), e.mean)],
+                Dense::Band => vec![
+                    line(format!("{label} (band per column)"), e.upper),
+                    line(String::new(), e.lower),
+                ],
+            },
+        }
     };
     let rpm = 60.0 / (2.0 * std::f64::consts::PI);
-    let f_max = (6.0 * mesh_hz)
+    let nyquist = 0.5 / h;
+    let f_max = (f64::from(SHOWN_HARMONICS) * mesh_hz)
         .min(lines.last().map_or(1.0, |l| l.frequency_hz))
         .max(1.0);
     let shown: Vec<(f64, f64)> = lines
@@ -119,37 +146,57 @@ fn plot(
         .take_while(|f| *f <= f_max)
         .flat_map(|f| [(f, 0.0), (f, a_max), (f64::NAN, f64::NAN)])
         .collect();
+    let markers = |fs: &mut dyn Iterator<Item = f64>| -> Vec<(f64, f64)> {
+        fs.flat_map(|f| [(f, 0.0), (f, a_max), (f64::NAN, f64::NAN)])
+            .collect()
+    };
+    let mut spectrum = vec![
+        Series::new("Hann-windowed spectrum", shown, PALETTE[7], Style::Line(1)),
+        Series::new(
+            "mesh frequency and harmonics",
+            harmonics,
+            PALETTE[2],
+            Style::Dashed(1),
+        ),
+    ];
+    if !aliases.is_empty() {
+        spectrum.push(Series::new(
+            format!(
+                "Nyquist limit {:.1} kHz (communication step)",
+                nyquist / 1e3
+            ),
+            markers(&mut std::iter::once(nyquist)),
+            PALETTE[1],
+            Style::Line(2),
+        ));
+        spectrum.push(Series::new(
+            "aliases of harmonics above it (not physical)",
+            markers(&mut aliases.iter().map(|a| a.1).filter(|f| *f <= f_max)),
+            PALETTE[3],
+            Style::Dashed(1),
+        ));
+    }
     let panels = [
         (
             "time (s)",
             "mesh force (N)",
-            vec![
-                series("max within step", 1, &|s| s.force_max),
-                series("min within step", 0, &|s| s.force_min),
-                series("at step end", 7, &|s| s.force),
-            ],
+            [
+                series("max within step", 1, Dense::Upper, &|s| s.force_max),
+                series("min within step", 0, Dense::Lower, &|s| s.force_min),
+                series("at step end", 7, Dense::Slow, &|s| s.force),
+            ]
+            .concat(),
         ),
         (
             "time (s)",
             "speed (r/min)",
-            vec![
-                series("pinion", 1, &|s| s.w1 * rpm),
-                series("gear", 0, &|s| s.w2 * rpm),
-            ],
+            [
+                series("pinion", 1, Dense::Band, &|s| s.w1 * rpm),
+                series("gear", 0, Dense::Band, &|s| s.w2 * rpm),
+            ]
+            .concat(),
         ),
-        (
-            "frequency (Hz)",
-            "mesh force amplitude (N)",
-            vec![
-                Series::new("Hann-windowed spectrum", shown, PALETTE[7], Style::Line(1)),
-                Series::new(
-                    "mesh frequency and harmonics",
-                    harmonics,
-                    PALETTE[2],
-                    Style::Dashed(1),
-                ),
-            ],
-        ),
+        ("frequency (Hz)", "mesh force amplitude (N)", spectrum),
     ];
     stacked_plot(path, title, &panels)
 }
@@ -184,7 +231,16 @@ pub fn run(a: RunArgs) -> Result<(), Error> {
         )));
     }
     let fmu = a.case.fmu()?;
-    let nominal = case.resolve()?.nominal;
+    let resolved = case.resolve()?;
+    let nominal = resolved.nominal;
+    // The excitation's harmonics of fm: the most of the stiffness and the TE series.
+    let harmonics = ["k_harmonics", "te_harmonics"]
+        .iter()
+        .filter_map(|n| resolved.params.integers.iter().find(|(k, _)| k == n))
+        .map(|(_, v)| u32::try_from(*v).unwrap_or(0))
+        .max()
+        .unwrap_or(1)
+        .max(1);
     let (samples, h) = simulate(&fmu, &case, stop)?;
     let window: Vec<f64> = samples
         .iter()
@@ -192,6 +248,21 @@ pub fn run(a: RunArgs) -> Result<(), Error> {
         .map(|s| s.force)
         .collect();
     let lines = amplitude_spectrum(&window, h);
+    let aliases = aliased_harmonics(nominal.mesh_frequency_hz, harmonics, h);
+    if let Some(&(k, _)) = aliases.first() {
+        let at: Vec<String> = aliases
+            .iter()
+            .take(4)
+            .map(|a| format!("{:.1}", a.1 / 1e3))
+            .collect();
+        eprintln!(
+            "gearkv: warning: the {h} s communication step samples the mesh force up to the Nyquist limit {:.1} kHz; the excitation's harmonics {k}·fm to {harmonics}·fm lie above it and alias to {}{} kHz in the spectrum (lines there are not physical); a step of at most {:.2e} s (--set simulation.communication_step_s=…) resolves the harmonics up to {SHOWN_HARMONICS}·fm",
+            0.5e-3 / h,
+            at.join(", "),
+            if aliases.len() > 4 { ", …" } else { "" },
+            1.0 / (2.0 * f64::from(SHOWN_HARMONICS) * nominal.mesh_frequency_hz)
+        );
+    }
     if let Some(p) = &a.out {
         write_series(p, &samples)?;
         super::wrote("the time series (CSV)", p);
@@ -210,6 +281,8 @@ pub fn run(a: RunArgs) -> Result<(), Error> {
             &samples,
             &lines,
             nominal.mesh_frequency_hz,
+            h,
+            &aliases,
         )?;
         super::wrote("the plot (SVG)", p);
     }

@@ -274,7 +274,6 @@ pub fn run(a: StiffnessArgs) -> Result<(), Error> {
             "mesh phase ψ = z1·φ1 (rad)",
             "mesh stiffness k (N/µm)",
             &series,
-            plot::SeriesLabelPosition::LowerRight,
         )?;
         super::wrote("the stiffness plot (SVG)", path);
     }
