@@ -292,11 +292,8 @@ fn restored_parameters_are_checked_as_initialization_checks_them() {
     let j1 = model_description::gearmesh::J1.vr as usize;
     doc["store"]["reals"][j1] = serde_json::json!(-1.0);
     let payload = serde_json::to_vec(&doc).unwrap();
-    let fnv = payload.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
-    });
     let mut edited = bytes[..header_len].to_vec();
-    edited.extend_from_slice(&fnv.to_le_bytes());
+    edited.extend_from_slice(&fmi2_slave::state_checksum(&payload).to_le_bytes());
     edited.extend_from_slice(&payload);
     let (s, mut state) = deserialize(c, &edited);
     assert_eq!(s, OK, "well-formed");
@@ -308,51 +305,56 @@ fn restored_parameters_are_checked_as_initialization_checks_them() {
     }
 }
 
-/// Mutation fuzzing of the FMU-state deserializer behind its checksum: payloads edited and
-/// re-summed (so that they reach the JSON reader and the restore checks) are refused or
-/// restored, never crash, and the instance steps on afterwards.
+/// Mutation fuzzing of the FMU-state deserializer behind its checksum (gearmesh-fuzz): the
+/// payload of a stepped instance's state, edited and re-summed so that it reaches the JSON
+/// reader and the restore checks, is refused or restored, never crashes, and the instance
+/// steps on afterwards. (The seed is made here, not committed: a state carries the GUID.)
 #[test]
 fn edited_states_behind_a_valid_checksum_never_crash_the_fmu() {
     let (c, bytes) = stepped_instance_and_state();
     let header_len = bytes.iter().position(|&b| b == b'\n').unwrap() + 1;
     let payload = bytes[header_len + 8..].to_vec();
-    let mut x: u64 = 0x5eed_0004;
-    let mut next = || {
-        x ^= x >> 12;
-        x ^= x << 25;
-        x ^= x >> 27;
-        x.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    };
-    let mut restored = 0;
-    for i in 0..400 {
-        let mut p = payload.clone();
-        for _ in 0..1 + next() % 3 {
-            let at = (next() % p.len() as u64) as usize;
-            match next() % 3 {
-                0 => p[at] = b"0123456789-.e,:[]{}\"nul"[(next() % 23) as usize],
+    // JSON-aware edits: a character that JSON gives meaning to, a truncation, a bit flip.
+    let mutate = |rng: &mut gearmesh_fuzz::Rng, seed: &[u8]| {
+        let mut p = seed.to_vec();
+        for _ in 0..1 + rng.below(3) {
+            let at = rng.below(p.len());
+            match rng.below(3) {
+                0 => p[at] = b"0123456789-.e,:[]{}\"nul"[rng.below(23)],
                 1 => p.truncate(at.max(1)),
-                _ => p[at] ^= 1 << (next() % 7),
+                _ => p[at] ^= 1 << rng.below(7),
             }
         }
-        let fnv = p.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
-            (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
-        });
-        let mut edited = bytes[..header_len].to_vec();
-        edited.extend_from_slice(&fnv.to_le_bytes());
-        edited.extend_from_slice(&p);
-        let (s, mut state) = deserialize(c, &edited);
-        assert!(s == OK || s == ERROR, "case {i}: status {s}");
-        if s == OK {
+        p
+    };
+    let tally = gearmesh_fuzz::fuzz(
+        "fmu_state",
+        vec![("a stepped GearMesh state".into(), payload)],
+        0x5eed_0004,
+        gearmesh_fuzz::cases(400),
+        mutate,
+        |p| {
+            let mut edited = bytes[..header_len].to_vec();
+            edited.extend_from_slice(&fmi2_slave::state_checksum(p).to_le_bytes());
+            edited.extend_from_slice(p);
+            let (s, mut state) = deserialize(c, &edited);
+            assert!(s == OK || s == ERROR, "status {s}");
+            if s != OK {
+                return false;
+            }
             // SAFETY: c and state are live.
             unsafe {
                 let r = fmi2SetFMUstate(c, state);
-                assert!(r == OK || r == ERROR, "case {i}: status {r}");
-                restored += (r == OK) as usize;
+                assert!(r == OK || r == ERROR, "status {r}");
                 assert_eq!(fmi2FreeFMUstate(c, &mut state), OK);
+                r == OK
             }
-        }
-    }
-    println!("{restored} of 400 edited states restored");
+        },
+    );
+    assert!(
+        tally.accepted >= 1,
+        "not even the unedited state restored: {tally:?}"
+    );
     let (_, mut good) = deserialize(c, &bytes);
     // SAFETY: c and good are live.
     unsafe {

@@ -1,22 +1,10 @@
-//! Mutation fuzzing of the case files (deterministic, stable Rust): thousands of corrupted
-//! copies of the shipped rated case are parsed, validated and resolved into a plan; each gives
-//! a case or an error naming what is wrong, never a panic. A failure prints the seed, the case
-//! number and the text, which becomes a regression test.
+//! Mutation fuzzing of the case files (deterministic, stable Rust; see gearmesh-fuzz):
+//! the committed corpus (tests/fuzz/corpus/case), the shipped cases and a thousand corrupted
+//! copies are parsed, validated and resolved into a plan; each gives a case or an error naming
+//! what is wrong, never a panic. A failure names a file with the text, which joins the corpus
+//! as a regression test.
 
-/// xorshift64*.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-}
+use gearmesh_fuzz::{cases, corpus, fuzz, Rng};
 
 /// Replacements a user might type for a value: extreme, wrong-typed, empty.
 const VALUES: [&str; 12] = [
@@ -37,7 +25,16 @@ const VALUES: [&str; 12] = [
 /// One to three edits of `text`: a value replaced, a line dropped or duplicated, bytes flipped.
 fn mutate(rng: &mut Rng, text: &str) -> String {
     let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    if lines.is_empty() {
+        lines.push(format!(
+            "[case]\nname = {}",
+            VALUES[rng.below(VALUES.len())]
+        ));
+    }
     for _ in 0..1 + rng.below(3) {
+        if lines.is_empty() {
+            lines.push(String::new());
+        }
         let i = rng.below(lines.len());
         match rng.below(4) {
             0 => {
@@ -65,28 +62,39 @@ fn mutate(rng: &mut Rng, text: &str) -> String {
     lines.join("\n")
 }
 
+/// The shipped cases, as seeds beside the committed corpus.
+fn shipped_cases() -> Vec<(String, Vec<u8>)> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("cases");
+    let mut v: Vec<(String, Vec<u8>)> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .map(|p| {
+            let name = p.file_name().unwrap().to_string_lossy().into_owned();
+            (name, std::fs::read(&p).unwrap())
+        })
+        .collect();
+    v.sort();
+    v
+}
+
 #[test]
 fn case_files_never_panic_the_parser_or_the_resolver() {
-    let text = std::fs::read_to_string(
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/aviation_no3_rated.toml"),
-    )
-    .unwrap();
-    let seed = 0x5eed_0003;
-    let mut rng = Rng(seed);
-    let mut resolved = 0;
-    for i in 0..1000 {
-        let m = mutate(&mut rng, &text);
-        let r = std::panic::catch_unwind(|| {
-            let Ok(case) = gearkv::case::parse(gearkv::case::Source::BuiltIn, m.clone(), &[])
-            else {
+    let seeds = [corpus("case"), shipped_cases()].concat();
+    let tally = fuzz(
+        "case",
+        seeds,
+        0x5eed_0003,
+        cases(200),
+        |rng, bytes| mutate(rng, &String::from_utf8_lossy(bytes)).into_bytes(),
+        |bytes| {
+            let text = String::from_utf8_lossy(bytes).into_owned();
+            let Ok(case) = gearkv::case::parse(gearkv::case::Source::BuiltIn, text, &[]) else {
                 return false;
             };
             gearkv::plan::case_plan(&case, case.case.operating.pinion_speed_rpm, "GearMesh").is_ok()
-        });
-        match r {
-            Ok(ok) => resolved += ok as usize,
-            Err(_) => panic!("seed {seed:#x}, case {i}: a panic on\n{m}"),
-        }
-    }
-    println!("{resolved} of 1000 mutated cases resolve to a plan");
+        },
+    );
+    // The shipped cases resolve, and so do some of their mutations.
+    assert!(tally.accepted > shipped_cases().len(), "{tally:?}");
 }

@@ -46,8 +46,9 @@ pub(crate) struct Snapshot<M: Model> {
 /// Tag and format version at the start of a serialized FMU state.
 const STATE_HEADER: &[u8] = b"fmi2-slave state v1\n";
 
-/// 64-bit FNV-1a of `bytes`: detects a corrupted serialized state (not a forged one).
-fn fnv1a(bytes: &[u8]) -> u64 {
+/// 64-bit FNV-1a of `bytes`: detects a corrupted serialized state (not a forged one). Public
+/// so that a fuzzer can re-sum an edited payload and reach the checks behind the checksum.
+pub fn state_checksum(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
         (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
     })
@@ -610,7 +611,7 @@ impl<M: Model> Instance<M> {
         let payload = serde_json::to_vec(snapshot)?;
         let mut out = Vec::with_capacity(STATE_HEADER.len() + 8 + payload.len());
         out.extend_from_slice(STATE_HEADER);
-        out.extend_from_slice(&fnv1a(&payload).to_le_bytes());
+        out.extend_from_slice(&state_checksum(&payload).to_le_bytes());
         out.extend_from_slice(&payload);
         Ok(out)
     }
@@ -627,7 +628,7 @@ impl<M: Model> Instance<M> {
             return Err(bad("the serialized FMU state is truncated".into()));
         }
         let (sum, payload) = rest.split_at(8);
-        if u64::from_le_bytes(sum.try_into().expect("8 bytes")) != fnv1a(payload) {
+        if u64::from_le_bytes(sum.try_into().expect("8 bytes")) != state_checksum(payload) {
             return Err(bad(
                 "the serialized FMU state is corrupted (checksum mismatch)".into(),
             ));

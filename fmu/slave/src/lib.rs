@@ -13,7 +13,7 @@ pub mod shim;
 mod store;
 
 pub use error::{FmiError, ModelError};
-pub use instance::{Instance, State};
+pub use instance::{state_checksum, Instance, State};
 pub use log::Category;
 pub use store::Store;
 

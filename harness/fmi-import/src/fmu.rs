@@ -170,6 +170,12 @@ impl Fmu {
         self.inner.dir.path()
     }
 
+    /// The binary's FMI functions, unchecked (see [`crate::raw`]); valid while this `Fmu` (or
+    /// a clone or an instance of it) lives.
+    pub fn raw_functions(&self) -> &crate::raw::Functions {
+        &self.inner.fns
+    }
+
     /// The loaded shared library.
     pub fn library_path(&self) -> &Path {
         &self.inner.library_path

@@ -50,6 +50,13 @@ pub use model_description::{
 };
 pub use unpacked::remove_unpacked;
 
+/// The FMI 2.0 C functions of a loaded binary, unchecked ([`Fmu::raw_functions`]): for tests
+/// of a binary's own argument checks, such as fuzzing its C API with calls [`Instance`] would
+/// refuse. Every call is `unsafe`; nothing is checked on this side.
+pub mod raw {
+    pub use crate::ffi::{CallbackFunctions, Component, FmuStatePtr, Functions, ValueReference};
+}
+
 /// Alias for results of this crate.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
