@@ -10,6 +10,7 @@ pub mod plan;
 pub mod plot;
 pub mod spectrum;
 pub mod standards;
+pub mod study;
 pub mod sweep;
 pub mod system;
 

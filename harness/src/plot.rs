@@ -532,6 +532,121 @@ pub fn plot_kv_sweep(
     root.present().map_err(err)
 }
 
+/// A histogram of `values` (√n bins, at most 40) with the median, 5 % and 95 % of `band` as
+/// vertical lines, written to the SVG `path`.
+pub fn histogram(
+    path: &Path,
+    title: &str,
+    x_desc: &str,
+    values: &[f64],
+    band: &crate::study::Band,
+) -> Result<(), Error> {
+    let err = |e| plot_error(path, e);
+    let finite: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
+    if finite.is_empty() {
+        return Err(plot_error(path, "no finite value to plot"));
+    }
+    let xs = padded_range(finite.iter().copied(), 0.05);
+    let bins = ((finite.len() as f64).sqrt().ceil() as usize).clamp(5, 40);
+    let width = (xs.end - xs.start) / bins as f64;
+    let mut counts = vec![0u32; bins];
+    for v in &finite {
+        let i = (((v - xs.start) / width) as usize).min(bins - 1);
+        counts[i] += 1;
+    }
+    let top = f64::from(*counts.iter().max().expect("bins")) * 1.1;
+    let root = open_svg(path)?;
+    let root = root.titled(title, ("sans-serif", 22)).map_err(err)?;
+    let vertical = |x: f64| vec![(x, 0.0), (x, top)];
+    let markers = vec![
+        Series::new(
+            format!("5 % {:.4}", band.p05),
+            vertical(band.p05),
+            PALETTE[2],
+            Style::Dashed(2),
+        ),
+        Series::new(
+            format!("median {:.4}", band.median),
+            vertical(band.median),
+            PALETTE[1],
+            Style::Line(2),
+        ),
+        Series::new(
+            format!("95 % {:.4}", band.p95),
+            vertical(band.p95),
+            PALETTE[2],
+            Style::Dashed(2),
+        ),
+    ];
+    let bars_label = Series::new(
+        format!("{} pairs, {bins} bins", finite.len()),
+        vec![(band.median, 0.0)],
+        PALETTE[0],
+        Style::Line(8),
+    );
+    let legend_series: Vec<Series> = std::iter::once(bars_label).chain(markers.clone()).collect();
+    let (area, legend) = with_legend_column(&root, legend_width(&legend_series));
+    let mut chart = ChartBuilder::on(&area)
+        .margin(15)
+        .x_label_area_size(50)
+        .y_label_area_size(70)
+        .build_cartesian_2d(xs.clone(), 0.0..top)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc("pairs (1)")
+        .axis_desc_style(("sans-serif", 17))
+        .label_style(("sans-serif", 14))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(err)?;
+    let bars = |style: ShapeStyle| {
+        counts.iter().enumerate().map(move |(i, &c)| {
+            let x0 = xs.start + i as f64 * width;
+            Rectangle::new([(x0, 0.0), (x0 + width, f64::from(c))], style)
+        })
+    };
+    chart
+        .draw_series(bars(PALETTE[0].mix(0.7).filled()))
+        .map_err(err)?;
+    // White edges keep neighbouring bars apart.
+    chart
+        .draw_series(bars(WHITE.stroke_width(1)))
+        .map_err(err)?;
+    draw_series(&mut chart, path, &markers)?;
+    draw_legend(&legend, path, &legend_series)?;
+    root.present().map_err(err)
+}
+
+/// A tolerance study over speed: the median Kv and its 5–95 % band against pinion speed,
+/// written to the SVG `path`.
+pub fn band_over_speed(
+    path: &Path,
+    title: &str,
+    summary: &[crate::study::SpeedSummary],
+) -> Result<(), Error> {
+    let line = |label: &str, f: fn(&crate::study::SpeedSummary) -> f64, color, style| {
+        Series::new(
+            label,
+            summary.iter().map(|s| (s.speed_rpm, f(s))).collect(),
+            color,
+            style,
+        )
+    };
+    xy_plot(
+        path,
+        title,
+        "pinion speed n1 (r/min)",
+        "dynamic factor Kv (1)",
+        &[
+            line("95 %", |s| s.kv.p95, PALETTE[2], Style::Dashed(2)),
+            line("median", |s| s.kv.median, PALETTE[1], Style::LinePoints(3)),
+            line("5 %", |s| s.kv.p05, PALETTE[2], Style::Dashed(2)),
+        ],
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -509,3 +509,98 @@ fn a_wall_limit_stops_a_long_run() {
     );
     assert!(started.elapsed().as_secs() < 10);
 }
+
+/// A tolerance study: the same seed gives the same pairs and Kv, the batch command (for Dask)
+/// gives each sample exactly as the study does, bad batch input names its line.
+#[test]
+fn a_tolerance_study_is_reproducible_and_batches_agree() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("mc.csv");
+    let svg = dir.path().join("hist.svg");
+    let args = |out: &str| {
+        vec![
+            "montecarlo".to_string(),
+            "--samples".into(),
+            "4".into(),
+            "--seed".into(),
+            "9".into(),
+            "--json".into(),
+            "--out".into(),
+            out.into(),
+        ]
+    };
+    let run = |a: Vec<String>| {
+        let a: Vec<&str> = a.iter().map(String::as_str).collect();
+        let (ok, out, err) = gearkv(&a);
+        assert!(ok, "{err}");
+        (
+            serde_json::from_str::<serde_json::Value>(&out).unwrap(),
+            err,
+        )
+    };
+    let mut with_plot = args(csv.to_str().unwrap());
+    with_plot.extend(["--plot".to_string(), svg.to_str().unwrap().to_string()]);
+    let (first, err) = run(with_plot);
+    assert!(
+        err.contains(&format!("gearkv: wrote {}", svg.display())),
+        "{err}"
+    );
+    let csv2 = dir.path().join("mc2.csv");
+    let (second, _) = run(args(csv2.to_str().unwrap()));
+    assert_eq!(first["speeds"], second["speeds"]);
+    assert_eq!(
+        std::fs::read_to_string(&csv).unwrap(),
+        std::fs::read_to_string(&csv2).unwrap()
+    );
+    let s = &first["speeds"][0];
+    assert_eq!(s["samples"], 4);
+    let (p05, med, p95) = (
+        s["kv"]["p05"].as_f64().unwrap(),
+        s["kv"]["median"].as_f64().unwrap(),
+        s["kv"]["p95"].as_f64().unwrap(),
+    );
+    assert!(1.0 < p05 && p05 <= med && med <= p95, "{s}");
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("median"));
+
+    // Sample 2 through the batch command equals row 2 of the study's CSV.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_gearkv"))
+        .args(["batch", "--seed", "9"])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    {
+        use std::io::Write;
+        let mut stdin = child.stdin.take().unwrap();
+        writeln!(stdin, "{{\"sample\": 2, \"speed_rpm\": 54600.0}}").unwrap();
+    }
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success());
+    let line: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let row: Vec<&str> = text.lines().nth(3).unwrap().split(',').collect();
+    assert_eq!(row[0], "2");
+    assert_eq!(line["kv"].as_f64().unwrap(), row[2].parse::<f64>().unwrap());
+    assert_eq!(
+        line["pair"]["runout_wheel_um"].as_f64().unwrap(),
+        row[17].parse::<f64>().unwrap()
+    );
+
+    let mut child = Command::new(env!("CARGO_BIN_EXE_gearkv"))
+        .args(["batch"])
+        .stdin(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    {
+        use std::io::Write;
+        let mut stdin = child.stdin.take().unwrap();
+        writeln!(stdin, "{{\"sample\": 0, \"speed\": 5}}").unwrap();
+    }
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("stdin line 1"),
+        "{err}"
+    );
+}

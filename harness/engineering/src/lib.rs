@@ -2,7 +2,8 @@
 //! from a gear drawing. Units as the standards use them (mm, µm, N, min⁻¹) unless a name says otherwise.
 //!
 //! Layers: [`geometry`] (the drawing), [`iso1328`] (tolerances), [`iso6336`] (stiffness, Methods B
-//! and C), [`agma2001`], and [`rating`], which runs them all for one operating point.
+//! and C), [`agma2001`], and [`rating`], which runs them all for one operating point;
+//! [`tolerance`] draws the deviations of pairs made to a grade.
 //! Every formula returns [`Error`] outside its validity rather than a number.
 
 pub mod agma2001;
@@ -13,6 +14,7 @@ pub mod iso6336;
 pub mod rating;
 pub mod stiffness;
 pub mod te;
+pub mod tolerance;
 
 pub use error::{Error, Result};
 

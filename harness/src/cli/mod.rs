@@ -1,8 +1,10 @@
 //! The `gearkv` command line.
 
+mod batch;
 mod bench;
 mod fmu;
 mod kv;
+mod montecarlo;
 mod params;
 mod rate;
 mod run;
@@ -57,6 +59,10 @@ pub enum Command {
     Sweep(sweep::SweepArgs),
     /// A time series and the mesh-force spectrum.
     Run(run::RunArgs),
+    /// Kv of pairs made to the case's grade: a tolerance study (median, 5 %, 95 % per speed).
+    Montecarlo(montecarlo::MonteCarloArgs),
+    /// Samples of a tolerance study from JSON lines on stdin, results as JSON lines (for Dask).
+    Batch(batch::BatchArgs),
     /// Time one rated Kv point and a sweep (benchmark figures).
     Bench(bench::BenchArgs),
     /// Write GearMesh.fmu (or Element.fmu), built with gearkv, to a file.
@@ -78,6 +84,8 @@ pub fn run(cli: Cli) -> Result<(), Error> {
         Command::Sweep(a) => sweep::run(a),
         Command::Run(a) => run::run(a),
         Command::Fmu(a) => fmu::run(a),
+        Command::Montecarlo(a) => montecarlo::run(a),
+        Command::Batch(a) => batch::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Rate(a) => rate::run(a),
         Command::Stiffness(a) => stiffness::run(a),

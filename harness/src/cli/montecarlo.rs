@@ -1,0 +1,216 @@
+//! `gearkv montecarlo`: the Kv of pairs made to the case's grade (a tolerance study, see
+//! [`crate::study`]), at one speed or over a range: median, 5 % and 95 % per speed, how far
+//! they move between N/2 and N samples, CSV of every sample with its drawn deviations, and a
+//! histogram (one speed) or a band over speed (SVG).
+
+use std::path::{Path, PathBuf};
+
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+
+use super::{check_output, CaseArgs};
+use crate::study::{SampleResult, SpeedSummary, Study};
+use crate::Error;
+
+#[derive(Args)]
+pub struct MonteCarloArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Number of random pairs.
+    #[arg(long, default_value_t = 200)]
+    pub samples: u64,
+    /// Seed of the study: sample i is the same pair in every run with this seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// One pinion speed, r/min [default: the case's operating speed].
+    #[arg(long, allow_negative_numbers = true, conflicts_with_all = ["from", "to"])]
+    pub speed: Option<f64>,
+    /// Lowest pinion speed of a range, r/min.
+    #[arg(long, allow_negative_numbers = true, requires = "to")]
+    pub from: Option<f64>,
+    /// Highest pinion speed of a range, r/min.
+    #[arg(long, allow_negative_numbers = true, requires = "from")]
+    pub to: Option<f64>,
+    /// Speeds of the range, evenly spaced.
+    #[arg(long, default_value_t = 10)]
+    pub points: usize,
+    /// Write every sample (one row per sample and speed, with its deviations) as CSV.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Plot the Kv histogram (one speed) or the 5–95 % band over speed (SVG).
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    /// Print the per-speed summary as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn write_csv(path: &Path, results: &[SampleResult]) -> Result<(), Error> {
+    let err = |e: csv::Error| Error::Usage(format!("{}: {e}", path.display()));
+    let mut w = csv::Writer::from_path(path).map_err(err)?;
+    let z1 = results
+        .first()
+        .map_or(0, |r| r.pair.single_pitch_pinion_um.len());
+    let mut header: Vec<String> = [
+        "sample",
+        "speed_rpm",
+        "kv",
+        "max_force_n",
+        "min_force_n",
+        "static_force_n",
+        "contact_loss_fraction",
+        "dte_amplitude_m",
+        "steady",
+        "seed",
+        "base_pitch_pinion_um",
+        "base_pitch_wheel_um",
+        "profile_form_pinion_um",
+        "profile_form_wheel_um",
+        "profile_phase_pinion_rad",
+        "profile_phase_wheel_rad",
+        "runout_pinion_um",
+        "runout_wheel_um",
+        "runout_phase_pinion_rad",
+        "runout_phase_wheel_rad",
+    ]
+    .map(String::from)
+    .to_vec();
+    header.extend((1..=z1).map(|j| format!("single_pitch_pinion_{j}_um")));
+    w.write_record(&header).map_err(err)?;
+    for r in results {
+        let p = &r.pair;
+        let mut row = vec![
+            r.sample.to_string(),
+            r.speed_rpm.to_string(),
+            r.kv.to_string(),
+            r.max_force_n.to_string(),
+            r.min_force_n.to_string(),
+            r.static_force_n.to_string(),
+            r.contact_loss_fraction.to_string(),
+            r.dte_amplitude_m.to_string(),
+            r.steady.to_string(),
+            p.seed.to_string(),
+        ];
+        row.extend(
+            [
+                p.base_pitch_pinion_um,
+                p.base_pitch_wheel_um,
+                p.profile_form_pinion_um,
+                p.profile_form_wheel_um,
+                p.profile_phase_pinion_rad,
+                p.profile_phase_wheel_rad,
+                p.runout_pinion_um,
+                p.runout_wheel_um,
+                p.runout_phase_pinion_rad,
+                p.runout_phase_wheel_rad,
+            ]
+            .iter()
+            .chain(&p.single_pitch_pinion_um)
+            .map(f64::to_string),
+        );
+        w.write_record(&row).map_err(err)?;
+    }
+    w.flush().map_err(|e| Error::io(path, e))
+}
+
+fn print_table(summary: &[SpeedSummary]) {
+    println!(
+        "{:>10} {:>7} {:>8} {:>8} {:>8} {:>11} {:>12} {:>10}",
+        "speed_rpm", "samples", "Kv p05", "median", "p95", "Δmed(N/2)", "min F p05", "loss p95"
+    );
+    for s in summary {
+        println!(
+            "{:>10.1} {:>7} {:>8.4} {:>8.4} {:>8.4} {:>11.4} {:>10.2} N {:>10.4}",
+            s.speed_rpm,
+            s.samples,
+            s.kv.p05,
+            s.kv.median,
+            s.kv.p95,
+            s.kv.median - s.kv_first_half.median,
+            s.min_force_n.p05,
+            s.contact_loss_fraction.p95
+        );
+    }
+}
+
+pub fn run(a: MonteCarloArgs) -> Result<(), Error> {
+    check_output(&a.out, "--out")?;
+    if let Some(p) = &a.plot {
+        crate::plot::check_plot_path(p)?;
+    }
+    if a.samples < 2 {
+        return Err(Error::Usage(format!(
+            "--samples {}: a distribution needs at least 2 samples",
+            a.samples
+        )));
+    }
+    let case = a.case.load()?;
+    let speeds = match (a.from, a.to) {
+        (Some(from), Some(to)) => crate::sweep::speeds(from, to, a.points)?,
+        _ => {
+            let rpm = a.speed.unwrap_or(case.case.operating.pinion_speed_rpm);
+            if !(rpm.is_finite() && rpm > 0.0) {
+                return Err(Error::Usage(format!(
+                    "--speed {rpm}: the pinion speed must be a number > 0 (r/min)"
+                )));
+            }
+            vec![rpm]
+        }
+    };
+    let study = Study::new(&case, a.seed)?;
+    let fmu = a.case.fmu()?;
+    let bar = if a.json {
+        ProgressBar::hidden()
+    } else {
+        let bar = ProgressBar::new(a.samples * speeds.len() as u64);
+        bar.set_style(
+            ProgressStyle::with_template(
+                "{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} pairs × speeds (eta {eta})",
+            )
+            .expect("valid template"),
+        );
+        bar
+    };
+    let results = study.run_all(&fmu, a.samples, &speeds, &bar)?;
+    bar.finish_and_clear();
+    let summary = crate::study::summarize(&results);
+    if let Some(p) = &a.out {
+        write_csv(p, &results)?;
+        super::wrote("every sample with its deviations (CSV)", p);
+    }
+    if let Some(p) = &a.plot {
+        let title = format!(
+            "Kv of {} pairs of {} made to ISO 1328 grade {} (seed {})",
+            a.samples, case.case.case.name, case.case.material.iso1328_grade, a.seed
+        );
+        if speeds.len() == 1 {
+            let kv: Vec<f64> = results.iter().map(|r| r.kv).collect();
+            crate::plot::histogram(p, &title, "dynamic factor Kv (1)", &kv, &summary[0].kv)?;
+        } else {
+            crate::plot::band_over_speed(p, &title, &summary)?;
+        }
+        super::wrote("the plot (SVG)", p);
+    }
+    if a.json {
+        super::print_json(
+            &case.case.case.name,
+            serde_json::json!({
+                "seed": a.seed,
+                "grade": case.case.material.iso1328_grade,
+                "samples": a.samples,
+                "speeds": summary,
+            }),
+        );
+    } else {
+        println!(
+            "tolerance study: {} pairs of {} at ISO 1328 grade {}, seed {}",
+            a.samples, case.case.case.name, case.case.material.iso1328_grade, a.seed
+        );
+        print_table(&summary);
+    }
+    let unsteady = results.iter().filter(|r| !r.steady).count();
+    if unsteady > 0 {
+        eprintln!("gearkv: warning: {unsteady} of {} runs did not reach a steady state within simulation.max_time_s; their Kv is from the last window", results.len());
+    }
+    Ok(())
+}

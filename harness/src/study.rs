@@ -1,0 +1,284 @@
+//! Tolerance studies: the Kv of pairs made to the case's ISO 1328 grade, each pair's deviations
+//! drawn by the statistical model of `gear_engineering::tolerance` (seeded: a sample is a pure
+//! function of the seed and its index), run at one or more speeds, and the distribution of the
+//! results per speed.
+
+use gear_engineering::iso1328::ToleranceSet;
+use gear_engineering::tolerance::DrawnPair;
+use indicatif::ProgressBar;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::case::{LoadedCase, StiffnessModel, TeSource};
+use crate::kv::kv_at;
+use crate::Error;
+
+/// TE harmonics of a sample's base-pitch sawtooth when the case names none.
+pub const DEFAULT_TE_HARMONICS: usize = 6;
+
+/// A tolerance study of one pair case.
+pub struct Study {
+    /// The case with its stiffness frozen to the resolved Fourier series (the potential-energy
+    /// computation does not depend on the deviations, so it is done once).
+    base: LoadedCase,
+    pinion: ToleranceSet,
+    wheel: ToleranceSet,
+    z1: u32,
+    transverse_pressure_angle_deg: f64,
+    harmonics: usize,
+    pub seed: u64,
+}
+
+/// One sample at one speed: what its pair gave, and the pair.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SampleResult {
+    pub sample: u64,
+    pub speed_rpm: f64,
+    pub kv: f64,
+    pub max_force_n: f64,
+    pub min_force_n: f64,
+    pub static_force_n: f64,
+    pub contact_loss_fraction: f64,
+    /// Half the peak-to-peak dynamic transmission error, m.
+    pub dte_amplitude_m: f64,
+    pub steady: bool,
+    pub pair: DrawnPair,
+}
+
+impl Study {
+    /// The study of `case` (a single pair: its grade, geometry and operating point) with `seed`.
+    pub fn new(case: &LoadedCase, seed: u64) -> Result<Study, Error> {
+        if !case.case.stage.is_empty() {
+            return Err(Error::Usage(format!(
+                "{}: a tolerance study of a gear train ([[stage]]) is not supported yet: study each stage's pair case",
+                case.case.case.name
+            )));
+        }
+        let resolved = case.resolve()?;
+        let g = resolved.geometry;
+        let grade = case.case.material.iso1328_grade;
+        let m = case.case.pair.module_mm;
+        let b = g.effective_face_width_mm;
+        let alpha_t = g.transverse_pressure_angle_deg;
+        let pinion = ToleranceSet::new(grade, m, g.pinion.reference_diameter_mm, b, alpha_t)?;
+        let wheel = ToleranceSet::new(grade, m, g.wheel.reference_diameter_mm, b, alpha_t)?;
+        let mut base = case.clone();
+        let reals = |prefix: &str| -> Vec<f64> {
+            resolved
+                .params
+                .reals
+                .iter()
+                .filter(|(n, _)| n.starts_with(prefix) && n.ends_with(']'))
+                .map(|(_, v)| *v)
+                .collect()
+        };
+        base.case.stiffness = StiffnessModel::Fourier {
+            k_mean_n_per_m: resolved.nominal.k_mean_n_per_m,
+            k_cos_n_per_m: reals("k_cos["),
+            k_sin_n_per_m: reals("k_sin["),
+        };
+        let harmonics = match case.case.te.harmonics {
+            0 => DEFAULT_TE_HARMONICS,
+            n => n,
+        };
+        Ok(Study {
+            base,
+            pinion,
+            wheel,
+            z1: case.case.pair.z1,
+            transverse_pressure_angle_deg: alpha_t,
+            harmonics,
+            seed,
+        })
+    }
+
+    /// The deviations of sample `sample`.
+    pub fn pair(&self, sample: u64) -> DrawnPair {
+        DrawnPair::draw(&self.pinion, &self.wheel, self.z1, self.seed, sample)
+    }
+
+    /// The case of a pair with `pair`'s deviations: the study's case with that pair's TE.
+    pub fn case_of(&self, pair: &DrawnPair) -> Result<LoadedCase, Error> {
+        let te = pair.excitation(self.harmonics, self.transverse_pressure_angle_deg)?;
+        let mut c = self.base.clone();
+        let t = &mut c.case.te;
+        t.model = TeSource::Fourier;
+        t.te_cos_m = te.te_cos_m;
+        t.te_sin_m = te.te_sin_m;
+        t.runout1_amplitude_m = te.runout1_amplitude_m;
+        t.runout1_phase_rad = te.runout1_phase_rad;
+        t.runout2_amplitude_m = te.runout2_amplitude_m;
+        t.runout2_phase_rad = te.runout2_phase_rad;
+        t.pitch_dev_m = te.pitch_dev_m;
+        Ok(c)
+    }
+
+    /// Kv of sample `sample` at `rpm` with `fmu`.
+    pub fn run(
+        &self,
+        fmu: &fmi2_import::Fmu,
+        sample: u64,
+        rpm: f64,
+    ) -> Result<SampleResult, Error> {
+        let pair = self.pair(sample);
+        let (r, _) = kv_at(fmu, &self.case_of(&pair)?, rpm)
+            .map_err(|e| Error::Usage(format!("sample {sample} at {rpm} r/min: {e}")))?;
+        Ok(SampleResult {
+            sample,
+            speed_rpm: rpm,
+            kv: r.kv,
+            max_force_n: r.max_force_n,
+            min_force_n: r.min_force_n,
+            static_force_n: r.static_force_n,
+            contact_loss_fraction: r.contact_loss_fraction,
+            dte_amplitude_m: r.dte_amplitude_m,
+            steady: r.steady,
+            pair,
+        })
+    }
+
+    /// Samples 0…`samples` at every speed of `speeds`, in parallel on all cores, in (speed,
+    /// sample) order; `bar` advances as runs finish.
+    pub fn run_all(
+        &self,
+        fmu: &fmi2_import::Fmu,
+        samples: u64,
+        speeds: &[f64],
+        bar: &ProgressBar,
+    ) -> Result<Vec<SampleResult>, Error> {
+        let jobs: Vec<(f64, u64)> = speeds
+            .iter()
+            .flat_map(|&rpm| (0..samples).map(move |s| (rpm, s)))
+            .collect();
+        jobs.par_iter()
+            .map(|&(rpm, s)| {
+                let r = self.run(fmu, s, rpm);
+                bar.inc(1);
+                r
+            })
+            .collect()
+    }
+}
+
+/// The `q`-quantile (0…1) of ascending `sorted` values, linearly interpolated (Hyndman–Fan
+/// type 7, as NumPy's default).
+pub fn quantile(sorted: &[f64], q: f64) -> f64 {
+    if sorted.is_empty() {
+        return f64::NAN;
+    }
+    let h = q.clamp(0.0, 1.0) * (sorted.len() - 1) as f64;
+    let (lo, hi) = (h.floor() as usize, h.ceil() as usize);
+    sorted[lo] + (h - lo as f64) * (sorted[hi] - sorted[lo])
+}
+
+/// Median, 5 % and 95 % of a quantity.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Band {
+    pub median: f64,
+    pub p05: f64,
+    pub p95: f64,
+}
+
+impl Band {
+    pub fn of(values: impl IntoIterator<Item = f64>) -> Band {
+        let mut v: Vec<f64> = values.into_iter().collect();
+        v.sort_by(f64::total_cmp);
+        Band {
+            median: quantile(&v, 0.5),
+            p05: quantile(&v, 0.05),
+            p95: quantile(&v, 0.95),
+        }
+    }
+}
+
+/// The distribution of a study's results at one speed.
+#[derive(Debug, Clone, Serialize)]
+pub struct SpeedSummary {
+    pub speed_rpm: f64,
+    pub samples: usize,
+    pub kv: Band,
+    /// Kv from the first half of the samples: how far the percentiles still move with N.
+    pub kv_first_half: Band,
+    pub min_force_n: Band,
+    pub contact_loss_fraction: Band,
+    /// Samples that reached a steady state.
+    pub steady_fraction: f64,
+}
+
+/// Per-speed summaries of `results` (any order), ascending in speed.
+pub fn summarize(results: &[SampleResult]) -> Vec<SpeedSummary> {
+    let mut speeds: Vec<f64> = results.iter().map(|r| r.speed_rpm).collect();
+    speeds.sort_by(f64::total_cmp);
+    speeds.dedup();
+    speeds
+        .into_iter()
+        .map(|rpm| {
+            let mut at: Vec<&SampleResult> =
+                results.iter().filter(|r| r.speed_rpm == rpm).collect();
+            at.sort_by_key(|r| r.sample);
+            let half = at.len().div_ceil(2);
+            SpeedSummary {
+                speed_rpm: rpm,
+                samples: at.len(),
+                kv: Band::of(at.iter().map(|r| r.kv)),
+                kv_first_half: Band::of(at[..half].iter().map(|r| r.kv)),
+                min_force_n: Band::of(at.iter().map(|r| r.min_force_n)),
+                contact_loss_fraction: Band::of(at.iter().map(|r| r.contact_loss_fraction)),
+                steady_fraction: at.iter().filter(|r| r.steady).count() as f64 / at.len() as f64,
+            }
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quantiles_interpolate_as_numpy_does() {
+        let v = [1.0, 2.0, 3.0, 4.0, 5.0];
+        assert_eq!(quantile(&v, 0.5), 3.0);
+        assert_eq!(quantile(&v, 0.05), 1.2);
+        assert!((quantile(&v, 0.95) - 4.8).abs() < 1e-12);
+        assert!(quantile(&[], 0.5).is_nan());
+    }
+
+    /// Freezing the stiffness to its resolved series changes nothing; a sample's case carries
+    /// exactly its pair's excitation; the same sample gives the same Kv.
+    #[test]
+    fn a_sample_is_its_pair_on_the_case() {
+        let fmu = crate::package::open_gearmesh(None).unwrap();
+        let case = crate::case::load(None, &[]).unwrap();
+        let study = Study::new(&case, 11).unwrap();
+        let frozen = study.base.resolve().unwrap();
+        let original = case.resolve().unwrap();
+        assert_eq!(
+            frozen.nominal.k_mean_n_per_m,
+            original.nominal.k_mean_n_per_m
+        );
+        let k = |r: &crate::case::Resolved| {
+            r.params
+                .reals
+                .iter()
+                .filter(|(n, _)| n.starts_with("k_"))
+                .cloned()
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(k(&frozen), k(&original));
+
+        let a = study.run(&fmu, 3, 54_600.0).unwrap();
+        let again = study.run(&fmu, 3, 54_600.0).unwrap();
+        assert_eq!(a, again);
+        let p = study.case_of(&a.pair).unwrap().resolve().unwrap();
+        let real = |n: &str| p.params.reals.iter().find(|(k, _)| k == n).unwrap().1;
+        assert_eq!(real("runout2_amplitude"), 0.5e-6 * a.pair.runout_wheel_um);
+        assert_eq!(real("runout1_phase"), a.pair.runout_phase_pinion_rad);
+        assert!(a.kv > 1.0 && a.kv < 3.0, "{a:?}");
+        assert!(
+            Study::new(&crate::case::load(None, &[]).unwrap(), 12)
+                .unwrap()
+                .pair(3)
+                != a.pair
+        );
+    }
+}
