@@ -1,4 +1,4 @@
-"""python -m gearkv_fmpy simulate|kv|sweep|system — see README.md beside this package."""
+"""python -m gearkv_fmpy simulate|kv|sweep|system|study — see README.md beside this package."""
 import argparse
 import json
 import os
@@ -13,6 +13,7 @@ from fmpy.fmi1 import FMICallException
 from . import case as cases
 from .fmus import element_fmu, gearmesh_fmu
 from .plan import PlanError
+from .study import StudyError
 
 
 def _case_args(p):
@@ -107,6 +108,21 @@ def cmd_system(a):
     return 0
 
 
+def cmd_study(a):
+    from .study import Identity, run_study
+    from .sweep import parse_speeds
+    c = cases.load(a.case, overrides=a.set)
+    speeds = parse_speeds(a.speeds) if a.speeds else [c.speed_rpm]
+    identity = Identity(seed=a.seed, samples=a.samples, speeds_rpm=[float(v) for v in speeds], batch=a.batch,
+                        case=str(a.case.resolve()) if a.case else None, overrides=list(a.set))
+    r = run_study(Path(a.out_dir), identity, scheduler=a.scheduler, workers=a.workers)
+    print(f"tolerance study of {c.name}: {a.samples} pairs, seed {a.seed}, {r['submitted']} batches run now; parts in {a.out_dir}")
+    print(f"{'speed_rpm':>10} {'samples':>7} {'Kv p05':>8} {'median':>8} {'p95':>8}")
+    for s in r["summary"]:
+        print(f"{s['speed_rpm']:>10.1f} {s['samples']:>7} {s['kv']['p05']:>8.4f} {s['kv']['median']:>8.4f} {s['kv']['p95']:>8.4f}")
+    return 0
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="python -m gearkv_fmpy",
                                  description="GearMesh.fmu from Python: simulate, Kv, Kv sweep, and the two-FMU system in libcosim.")
@@ -136,10 +152,20 @@ def main(argv=None):
     p.add_argument("--stop", type=float, help="stop time, s [default: the case's simulation.max_time_s]")
     p.add_argument("--out-dir", default="target/system", help="folder for the system files [default: target/system]")
     p.set_defaults(func=cmd_system)
+    p = sub.add_parser("study", help="tolerance study on Dask: Kv of pairs made to the case's grade (gearkv batch per task), Parquet parts")
+    _case_args(p)
+    p.add_argument("--samples", type=int, default=200, help="random pairs [default: 200]")
+    p.add_argument("--seed", type=int, default=1, help="seed: sample i is the same pair in every run [default: 1]")
+    p.add_argument("--speeds", help="START:END:COUNT or a comma-separated list, r/min [default: the case's speed]")
+    p.add_argument("--batch", type=int, default=25, help="samples per Dask task [default: 25]")
+    p.add_argument("--scheduler", help="Dask scheduler address, e.g. tcp://HOST:8786 [default: a LocalCluster here]")
+    p.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes [default: 2]")
+    p.add_argument("--out-dir", default="target/study", help="folder for the Parquet parts (resumed if rerun) [default: target/study]")
+    p.set_defaults(func=cmd_study)
     a = ap.parse_args(argv)
     try:
         return a.func(a) or 0
-    except (cases.CaseError, PlanError, FMICallException, ValueError, KeyError, OSError, zipfile.BadZipFile) as e:
+    except (cases.CaseError, PlanError, StudyError, FMICallException, ValueError, KeyError, OSError, zipfile.BadZipFile) as e:
         # What a user can get wrong (a case, a path, a file that is not an FMU): one line.
         print(f"gearkv_fmpy: error: {e}", file=sys.stderr)
         return 2

@@ -1,0 +1,69 @@
+"""Tolerance studies on Dask: a worker killed mid-run loses no finished result and the study
+equals a serial run with the same seed; a rerun resumes; a folder keeps one study."""
+import csv
+import os
+import signal
+
+import pytest
+
+from gearkv_fmpy import case as cases
+from gearkv_fmpy.study import Identity, StudyError, read_results, run_study
+
+distributed = pytest.importorskip("dask.distributed")
+
+IDENTITY = Identity(seed=5, samples=8, speeds_rpm=[54600.0], batch=2)
+
+
+@pytest.fixture(scope="module")
+def client():
+    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                       dashboard_address=":0", silence_logs=40)
+    c = distributed.Client(cluster)
+    yield c
+    c.close()
+    cluster.close()
+
+
+@pytest.fixture(scope="module")
+def serial(scratch):
+    """Kv per sample from one serial gearkv montecarlo run with the same seed."""
+    out = scratch / "serial.csv"
+    cases.run_gearkv(["montecarlo", "--samples", str(IDENTITY.samples), "--seed", str(IDENTITY.seed),
+                      "--speed", "54600", "--out", out, "--json"])
+    with open(out) as f:
+        return {int(r["sample"]): float(r["kv"]) for r in csv.DictReader(f)}
+
+
+def test_a_killed_worker_loses_nothing_and_the_result_equals_a_serial_run(client, scratch, serial):
+    out = scratch / "study-killed"
+    before = client.run(os.getpid)
+    killed = []
+
+    def kill_one(done, total):
+        if done == 1:
+            pid = next(iter(before.values()))
+            os.kill(pid, signal.SIGKILL)
+            killed.append(pid)
+
+    r = run_study(out, IDENTITY, client=client, on_part=kill_one, quiet=True)
+    assert killed, "no worker was killed"
+    with pytest.raises(ProcessLookupError):
+        os.kill(killed[0], 0)
+    assert r["submitted"] == 4
+    rows = read_results(out)
+    assert [row["sample"] for row in rows] == list(range(IDENTITY.samples))
+    assert {row["sample"]: row["kv"] for row in rows} == serial
+    assert len(rows[0]["single_pitch_pinion_um"]) == 20
+    s = r["summary"][0]
+    assert s["samples"] == 8 and s["kv"]["p05"] <= s["kv"]["median"] <= s["kv"]["p95"]
+
+
+def test_a_rerun_resumes_where_it_stopped(client, scratch, serial):
+    out = scratch / "study-resume"
+    run_study(out, IDENTITY, client=client, quiet=True)
+    (out / "part-0000-0000004.parquet").unlink()
+    r = run_study(out, IDENTITY, client=client, quiet=True)
+    assert r["submitted"] == 1
+    assert {row["sample"]: row["kv"] for row in read_results(out)} == serial
+    with pytest.raises(StudyError, match="another study"):
+        run_study(out, Identity(seed=6, samples=8, speeds_rpm=[54600.0], batch=2), client=client, quiet=True)
