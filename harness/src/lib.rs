@@ -8,6 +8,7 @@ pub mod master;
 pub mod package;
 pub mod plan;
 pub mod plot;
+pub mod sensitivity;
 pub mod spectrum;
 pub mod standards;
 pub mod study;

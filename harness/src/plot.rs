@@ -647,6 +647,106 @@ pub fn band_over_speed(
     )
 }
 
+/// Sobol indices as horizontal bars, one row per group of inputs: the first-order index and
+/// the total effect side by side with their 95 % intervals, written to the SVG `path`.
+pub fn sensitivity_bars(
+    path: &Path,
+    title: &str,
+    groups: &[crate::study::GroupSensitivity],
+) -> Result<(), Error> {
+    let err = |e| plot_error(path, e);
+    let n = groups.len();
+    let hi = groups
+        .iter()
+        .map(|g| {
+            (g.indices.total + g.indices.total_ci95)
+                .max(g.indices.first_order + g.indices.first_order_ci95)
+        })
+        .fold(0.1, f64::max)
+        .min(1.5);
+    let lo = groups
+        .iter()
+        .map(|g| (g.indices.first_order - g.indices.first_order_ci95).min(0.0))
+        .fold(0.0, f64::min)
+        .max(-0.5);
+    let root = open_svg(path)?;
+    let root = root.titled(title, ("sans-serif", 20)).map_err(err)?;
+    let keys = [
+        Series::new(
+            "first order S (alone)",
+            vec![(0.0, 0.0)],
+            PALETTE[0],
+            Style::Line(10),
+        ),
+        Series::new(
+            "total effect S_T (with interactions)",
+            vec![(0.0, 0.0)],
+            PALETTE[1],
+            Style::Line(10),
+        ),
+        Series::new(
+            "95 % bootstrap interval",
+            vec![(0.0, 0.0)],
+            PALETTE[7],
+            Style::Line(1),
+        ),
+    ];
+    let (area, legend) = with_legend_column(&root, legend_width(&keys));
+    let names: Vec<&str> = groups.iter().map(|g| g.group).collect();
+    let mut chart = ChartBuilder::on(&area)
+        .margin(15)
+        .x_label_area_size(50)
+        .y_label_area_size(180)
+        .build_cartesian_2d(lo..hi * 1.05, -0.5..n as f64 - 0.5)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("Sobol index of Kv (1)")
+        .y_labels(n)
+        .y_label_formatter(&|y| {
+            let i = y.round();
+            if (y - i).abs() < 0.01 && i >= 0.0 && (i as usize) < names.len() {
+                names[names.len() - 1 - i as usize].to_string()
+            } else {
+                String::new()
+            }
+        })
+        .axis_desc_style(("sans-serif", 17))
+        .label_style(("sans-serif", 14))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(err)?;
+    // Row of group k (the first at the top).
+    let row = |k: usize| (n - 1 - k) as f64;
+    for (k, g) in groups.iter().enumerate() {
+        let y = row(k);
+        for (value, half, offset, color) in [
+            (
+                g.indices.first_order,
+                g.indices.first_order_ci95,
+                0.18,
+                PALETTE[0],
+            ),
+            (g.indices.total, g.indices.total_ci95, -0.18, PALETTE[1]),
+        ] {
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(0.0, y + offset - 0.15), (value, y + offset + 0.15)],
+                    color.mix(0.8).filled(),
+                )))
+                .map_err(err)?;
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    vec![(value - half, y + offset), (value + half, y + offset)],
+                    PALETTE[7].stroke_width(1),
+                )))
+                .map_err(err)?;
+        }
+    }
+    draw_legend(&legend, path, &keys)?;
+    root.present().map_err(err)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -120,7 +120,17 @@ impl Study {
         sample: u64,
         rpm: f64,
     ) -> Result<SampleResult, Error> {
-        let pair = self.pair(sample);
+        self.run_pair(fmu, self.pair(sample), rpm)
+    }
+
+    /// Kv of the pair `pair` at `rpm` with `fmu`.
+    pub fn run_pair(
+        &self,
+        fmu: &fmi2_import::Fmu,
+        pair: DrawnPair,
+        rpm: f64,
+    ) -> Result<SampleResult, Error> {
+        let sample = pair.sample;
         let (r, _) = kv_at(fmu, &self.case_of(&pair)?, rpm)
             .map_err(|e| Error::Usage(format!("sample {sample} at {rpm} r/min: {e}")))?;
         Ok(SampleResult {
@@ -157,6 +167,72 @@ impl Study {
                 r
             })
             .collect()
+    }
+}
+
+/// Sobol indices of Kv to one group of deviations.
+#[derive(Debug, Clone, Serialize)]
+pub struct GroupSensitivity {
+    pub group: &'static str,
+    #[serde(flatten)]
+    pub indices: crate::sensitivity::Indices,
+}
+
+impl Study {
+    /// The Sobol indices of Kv at `rpm` to each group of deviations
+    /// ([`gear_engineering::tolerance::GROUPS`]), from `rows` rows of the Saltelli scheme:
+    /// row j of A is sample j, of B sample rows + j, and AB_i is A's row with group i from B's;
+    /// rows·(groups + 2) runs in parallel. Also the mean and standard deviation of Kv over A
+    /// and B.
+    pub fn sensitivity(
+        &self,
+        fmu: &fmi2_import::Fmu,
+        rows: u64,
+        rpm: f64,
+        bar: &ProgressBar,
+    ) -> Result<(Vec<GroupSensitivity>, f64, f64), Error> {
+        use gear_engineering::tolerance::GROUPS;
+        let groups = GROUPS.len();
+        // Column c of a row: 0 = A, 1 = B, 2 + i = AB_i.
+        let jobs: Vec<(u64, usize)> = (0..rows)
+            .flat_map(|j| (0..groups + 2).map(move |c| (j, c)))
+            .collect();
+        let kv: Vec<f64> = jobs
+            .par_iter()
+            .map(|&(j, c)| {
+                let mut sources = [j; GROUPS.len()];
+                match c {
+                    0 => {}
+                    1 => sources = [rows + j; GROUPS.len()],
+                    _ => sources[c - 2] = rows + j,
+                }
+                let pair =
+                    DrawnPair::mixed(&self.pinion, &self.wheel, self.z1, self.seed, j, sources);
+                let r = self.run_pair(fmu, pair, rpm).map(|r| r.kv);
+                bar.inc(1);
+                r
+            })
+            .collect::<Result<_, _>>()?;
+        let column = |c: usize| -> Vec<f64> {
+            (0..rows as usize)
+                .map(|j| kv[j * (groups + 2) + c])
+                .collect()
+        };
+        let (f_a, f_b) = (column(0), column(1));
+        let f_ab: Vec<Vec<f64>> = (0..groups).map(|i| column(2 + i)).collect();
+        let indices = crate::sensitivity::sobol(&f_a, &f_b, &f_ab, 500, self.seed);
+        let both: Vec<f64> = f_a.iter().chain(&f_b).copied().collect();
+        let mean = both.iter().sum::<f64>() / both.len() as f64;
+        let sd = (both.iter().map(|k| (k - mean).powi(2)).sum::<f64>() / both.len() as f64).sqrt();
+        Ok((
+            GROUPS
+                .iter()
+                .zip(indices)
+                .map(|(&group, indices)| GroupSensitivity { group, indices })
+                .collect(),
+            mean,
+            sd,
+        ))
     }
 }
 

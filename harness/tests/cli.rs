@@ -604,3 +604,45 @@ fn a_tolerance_study_is_reproducible_and_batches_agree() {
         "{err}"
     );
 }
+
+/// Sensitivity: every group of deviations gets indices; the runouts (once per revolution, far
+/// below the mesh modes) barely move Kv while the mesh-periodic and tooth-to-tooth deviations
+/// do.
+#[test]
+fn sensitivity_ranks_the_deviations() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("sobol.svg");
+    let (ok, out, err) = gearkv(&[
+        "sensitivity",
+        "--rows",
+        "4",
+        "--json",
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["runs"], 36);
+    let groups = v["groups"].as_array().unwrap();
+    assert_eq!(groups.len(), 7);
+    let total = |name: &str| {
+        groups.iter().find(|g| g["group"] == name).unwrap()["total"]
+            .as_f64()
+            .unwrap()
+    };
+    assert!(
+        total("runout, pinion") < 0.05 && total("runout, wheel") < 0.05,
+        "{out}"
+    );
+    let others = groups
+        .iter()
+        .filter(|g| !g["group"].as_str().unwrap().starts_with("runout"))
+        .map(|g| g["total"].as_f64().unwrap())
+        .fold(0.0, f64::max);
+    assert!(others > 0.1, "{out}");
+    assert!(std::fs::read_to_string(&svg)
+        .unwrap()
+        .contains("total effect"));
+    let (ok, _, err) = gearkv(&["sensitivity", "--rows", "2"]);
+    assert!(!ok && err.contains("--rows 2"), "{err}");
+}

@@ -18,9 +18,10 @@
 //!   GearMesh.fmu carries per-tooth deviations of the pinion only.
 //! * Not drawn: profile slope fHα and helix deviations (GearMesh.fmu's TE has no term for them).
 //!
-//! A pair is a pure function of (seed, sample index): each sample has its own random stream
-//! (ChaCha8, stream = sample index), so samples can be drawn in any order, on any machine, and
-//! a study resumed, with identical results.
+//! A pair is a pure function of (seed, sample index): each group of its deviations
+//! ([`GROUPS`]) has its own random stream (ChaCha8, one stream per sample and group), so
+//! samples can be drawn in any order, on any machine, and a study resumed, with identical
+//! results; a sensitivity study mixes groups of two samples ([`DrawnPair::mixed`]).
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -59,6 +60,25 @@ pub struct DrawnPair {
     pub single_pitch_pinion_um: Vec<f64>,
 }
 
+/// The groups of deviations that are drawn together, each from its own random stream: a
+/// variance-based sensitivity study swaps whole groups between samples.
+pub const GROUPS: [&str; 7] = [
+    "base pitch, pinion",
+    "base pitch, wheel",
+    "profile form, pinion",
+    "profile form, wheel",
+    "runout, pinion",
+    "runout, wheel",
+    "single pitch, pinion",
+];
+
+/// The random stream of group `group` of sample `sample` of study `seed`.
+fn stream(seed: u64, sample: u64, group: usize) -> ChaCha8Rng {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(sample.wrapping_mul(GROUPS.len() as u64) + group as u64);
+    rng
+}
+
 impl DrawnPair {
     /// Sample `sample` of the study `seed` for a pinion of `z1` teeth with tolerances
     /// `pinion` and a wheel with `wheel`.
@@ -69,36 +89,48 @@ impl DrawnPair {
         seed: u64,
         sample: u64,
     ) -> DrawnPair {
-        let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        rng.set_stream(sample);
-        let mut normal = |tolerance_um: f64| {
+        Self::mixed(pinion, wheel, z1, seed, sample, [sample; GROUPS.len()])
+    }
+
+    /// A pair whose group g of deviations ([`GROUPS`]) is that of sample `sources[g]`, reported
+    /// as sample `sample`: the A/B mixing of a variance-based sensitivity study.
+    pub fn mixed(
+        pinion: &ToleranceSet,
+        wheel: &ToleranceSet,
+        z1: u32,
+        seed: u64,
+        sample: u64,
+        sources: [u64; GROUPS.len()],
+    ) -> DrawnPair {
+        let mut rngs: Vec<ChaCha8Rng> = sources
+            .iter()
+            .enumerate()
+            .map(|(g, &s)| stream(seed, s, g))
+            .collect();
+        let normal = |rng: &mut ChaCha8Rng, tolerance_um: f64| {
             let x: f64 = rng.sample(StandardNormal);
             x * tolerance_um / SIGMAS_PER_TOLERANCE
         };
-        let base_pitch_pinion_um = normal(pinion.base_pitch_fpb_um);
-        let base_pitch_wheel_um = normal(wheel.base_pitch_fpb_um);
-        let profile_form_pinion_um = normal(pinion.profile_form_ff_alpha_um).abs();
-        let profile_form_wheel_um = normal(wheel.profile_form_ff_alpha_um).abs();
-        let runout_pinion_um = normal(pinion.runout_fr_um).abs();
-        let runout_wheel_um = normal(wheel.runout_fr_um).abs();
-        let single_pitch_pinion_um = (0..z1)
-            .map(|_| normal(pinion.single_pitch_fpt_um))
-            .collect();
-        let mut phase = || rng.random_range(0.0..2.0 * PI);
+        let phase = |rng: &mut ChaCha8Rng| rng.random_range(0.0..2.0 * PI);
+        let [bp1, bp2, pf1, pf2, ro1, ro2, sp1] = &mut rngs[..] else {
+            unreachable!("one stream per group")
+        };
         DrawnPair {
             seed,
             sample,
-            base_pitch_pinion_um,
-            base_pitch_wheel_um,
-            profile_form_pinion_um,
-            profile_form_wheel_um,
-            profile_phase_pinion_rad: phase(),
-            profile_phase_wheel_rad: phase(),
-            runout_pinion_um,
-            runout_wheel_um,
-            runout_phase_pinion_rad: phase(),
-            runout_phase_wheel_rad: phase(),
-            single_pitch_pinion_um,
+            base_pitch_pinion_um: normal(bp1, pinion.base_pitch_fpb_um),
+            base_pitch_wheel_um: normal(bp2, wheel.base_pitch_fpb_um),
+            profile_form_pinion_um: normal(pf1, pinion.profile_form_ff_alpha_um).abs(),
+            profile_form_wheel_um: normal(pf2, wheel.profile_form_ff_alpha_um).abs(),
+            profile_phase_pinion_rad: phase(pf1),
+            profile_phase_wheel_rad: phase(pf2),
+            runout_pinion_um: normal(ro1, pinion.runout_fr_um).abs(),
+            runout_wheel_um: normal(ro2, wheel.runout_fr_um).abs(),
+            runout_phase_pinion_rad: phase(ro1),
+            runout_phase_wheel_rad: phase(ro2),
+            single_pitch_pinion_um: (0..z1)
+                .map(|_| normal(sp1, pinion.single_pitch_fpt_um))
+                .collect(),
         }
     }
 
@@ -168,6 +200,13 @@ mod tests {
         assert_ne!(DrawnPair::draw(&p, &w, 20, 7, 4), a);
         assert_ne!(DrawnPair::draw(&p, &w, 20, 8, 3), a);
         assert_eq!(a.single_pitch_pinion_um.len(), 20);
+        // Mixing: the runout of the wheel (group 5) from sample 4, all else from sample 3.
+        let b = DrawnPair::draw(&p, &w, 20, 7, 4);
+        let m = DrawnPair::mixed(&p, &w, 20, 7, 3, [3, 3, 3, 3, 3, 4, 3]);
+        assert_eq!(m.runout_wheel_um, b.runout_wheel_um);
+        assert_eq!(m.runout_phase_wheel_rad, b.runout_phase_wheel_rad);
+        assert_eq!(m.runout_pinion_um, a.runout_pinion_um);
+        assert_eq!(m.single_pitch_pinion_um, a.single_pitch_pinion_um);
     }
 
     /// Over many pairs each deviation has the stated spread: σ = T/3, 99.73 % within T.

@@ -26,12 +26,7 @@ pub fn run(a: KvArgs) -> Result<(), Error> {
         a.case.set.push(format!("simulation.max_wall_s={w}"));
     }
     let case = a.case.load()?;
-    let rpm = a.speed.unwrap_or(case.case.operating.pinion_speed_rpm);
-    if !(rpm.is_finite() && rpm > 0.0) {
-        return Err(Error::Usage(format!(
-            "--speed {rpm}: the pinion speed must be a number > 0 (r/min)"
-        )));
-    }
+    let rpm = super::speed_of(a.speed, &case)?;
     let fmu = a.case.fmu()?;
     // A point that takes longer than a second shows how far it has got (on a terminal).
     let mut progress = crate::kv::PointProgress::after(

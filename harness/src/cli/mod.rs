@@ -8,6 +8,7 @@ mod montecarlo;
 mod params;
 mod rate;
 mod run;
+mod sensitivity;
 mod stiffness;
 mod sweep;
 mod system;
@@ -61,6 +62,8 @@ pub enum Command {
     Run(run::RunArgs),
     /// Kv of pairs made to the case's grade: a tolerance study (median, 5 %, 95 % per speed).
     Montecarlo(montecarlo::MonteCarloArgs),
+    /// Which deviation drives Kv: Sobol indices to each group of a grade's deviations.
+    Sensitivity(sensitivity::SensitivityArgs),
     /// Samples of a tolerance study from JSON lines on stdin, results as JSON lines (for Dask).
     Batch(batch::BatchArgs),
     /// Time one rated Kv point and a sweep (benchmark figures).
@@ -86,6 +89,7 @@ pub fn run(cli: Cli) -> Result<(), Error> {
         Command::Fmu(a) => fmu::run(a),
         Command::Montecarlo(a) => montecarlo::run(a),
         Command::Batch(a) => batch::run(a),
+        Command::Sensitivity(a) => sensitivity::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Rate(a) => rate::run(a),
         Command::Stiffness(a) => stiffness::run(a),
@@ -136,4 +140,31 @@ pub(crate) fn print_json(case: &str, body: impl serde::Serialize) {
         "{}",
         serde_json::to_string_pretty(&doc).expect("serializable")
     );
+}
+
+/// `--speed`, else the case's operating speed, r/min; refused unless a number > 0.
+pub(crate) fn speed_of(speed: Option<f64>, case: &LoadedCase) -> Result<f64, Error> {
+    let rpm = speed.unwrap_or(case.case.operating.pinion_speed_rpm);
+    if !(rpm.is_finite() && rpm > 0.0) {
+        return Err(Error::Usage(format!(
+            "--speed {rpm}: the pinion speed must be a number > 0 (r/min)"
+        )));
+    }
+    Ok(rpm)
+}
+
+/// A progress bar of `n` `things` on stderr (blank when stderr is not a terminal), or none
+/// when `quiet` (JSON output).
+pub(crate) fn progress(n: u64, things: &str, quiet: bool) -> indicatif::ProgressBar {
+    if quiet {
+        return indicatif::ProgressBar::hidden();
+    }
+    let bar = indicatif::ProgressBar::new(n);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(&format!(
+            "{{spinner}} [{{elapsed_precise}}] {{bar:40}} {{pos}}/{{len}} {things} (eta {{eta}})"
+        ))
+        .expect("valid template"),
+    );
+    bar
 }

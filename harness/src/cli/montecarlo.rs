@@ -6,7 +6,6 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
 
 use super::{check_output, CaseArgs};
 use crate::study::{SampleResult, SpeedSummary, Study};
@@ -148,29 +147,12 @@ pub fn run(a: MonteCarloArgs) -> Result<(), Error> {
     let speeds = match (a.from, a.to) {
         (Some(from), Some(to)) => crate::sweep::speeds(from, to, a.points)?,
         _ => {
-            let rpm = a.speed.unwrap_or(case.case.operating.pinion_speed_rpm);
-            if !(rpm.is_finite() && rpm > 0.0) {
-                return Err(Error::Usage(format!(
-                    "--speed {rpm}: the pinion speed must be a number > 0 (r/min)"
-                )));
-            }
-            vec![rpm]
+            vec![super::speed_of(a.speed, &case)?]
         }
     };
     let study = Study::new(&case, a.seed)?;
     let fmu = a.case.fmu()?;
-    let bar = if a.json {
-        ProgressBar::hidden()
-    } else {
-        let bar = ProgressBar::new(a.samples * speeds.len() as u64);
-        bar.set_style(
-            ProgressStyle::with_template(
-                "{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} pairs × speeds (eta {eta})",
-            )
-            .expect("valid template"),
-        );
-        bar
-    };
+    let bar = super::progress(a.samples * speeds.len() as u64, "pairs × speeds", a.json);
     let results = study.run_all(&fmu, a.samples, &speeds, &bar)?;
     bar.finish_and_clear();
     let summary = crate::study::summarize(&results);

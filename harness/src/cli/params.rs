@@ -85,12 +85,7 @@ pub fn params_json(case: &crate::case::LoadedCase, rpm: f64) -> Result<Value, Er
 
 pub fn run(a: ParamsArgs) -> Result<(), Error> {
     let case = a.case.load()?;
-    let rpm = a.speed.unwrap_or(case.case.operating.pinion_speed_rpm);
-    if !(rpm.is_finite() && rpm > 0.0) {
-        return Err(Error::Usage(format!(
-            "--speed {rpm}: the pinion speed must be a number > 0 (r/min)"
-        )));
-    }
+    let rpm = super::speed_of(a.speed, &case)?;
     let v = params_json(&case, rpm)?;
     if a.case.fmu.is_some() {
         // --fmu: check that it can run this case's meshes.

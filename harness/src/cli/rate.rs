@@ -49,12 +49,7 @@ pub struct RateArgs {
 
 pub fn run(a: RateArgs) -> Result<(), Error> {
     let case = a.case.load()?;
-    let rpm = a.speed.unwrap_or(case.case.operating.pinion_speed_rpm);
-    if !(rpm.is_finite() && rpm > 0.0) {
-        return Err(Error::Usage(format!(
-            "--speed {rpm}: the pinion speed must be a number > 0 (r/min)"
-        )));
-    }
+    let rpm = super::speed_of(a.speed, &case)?;
     let (report, relief) = rate_case(&case, rpm, a.stiffness)?;
     if a.json {
         let mut v = serde_json::to_value(&report).expect("serializable");

@@ -3,7 +3,6 @@
 use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
-use indicatif::{ProgressBar, ProgressStyle};
 
 use super::{check_output, CaseArgs};
 use crate::kv::KvResult;
@@ -58,18 +57,6 @@ pub struct SweepArgs {
     pub json: bool,
 }
 
-fn progress(n: usize, quiet: bool) -> ProgressBar {
-    if quiet {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(n as u64);
-    bar.set_style(
-        ProgressStyle::with_template("{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} speeds")
-            .expect("valid template"),
-    );
-    bar
-}
-
 fn write_csv(path: &PathBuf, results: &[KvResult]) -> Result<(), Error> {
     let mut w = csv::Writer::from_path(path)
         .map_err(|e| Error::Usage(format!("{}: {e}", path.display())))?;
@@ -121,7 +108,7 @@ pub fn run(a: SweepArgs) -> Result<(), Error> {
         list.reverse();
     }
     let fmu = a.case.fmu()?;
-    let bar = progress(list.len(), a.json);
+    let bar = super::progress(list.len() as u64, "speeds", a.json);
     let results = match a.direction {
         None => sweep::parallel(&fmu, &case, &list, &bar)?,
         Some(_) => sweep::directed(&fmu, &case, &list, a.ramp_revolutions, &bar)?,

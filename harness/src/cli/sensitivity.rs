@@ -1,0 +1,94 @@
+//! `gearkv sensitivity`: which deviation drives Kv — the Sobol indices of Kv at one speed to
+//! each group of a grade's deviations (see [`crate::sensitivity`] and
+//! `gear_engineering::tolerance::GROUPS`), as a table, JSON and a bar plot.
+
+use std::path::PathBuf;
+
+use clap::Args;
+
+use super::CaseArgs;
+use crate::study::Study;
+use crate::Error;
+
+#[derive(Args)]
+pub struct SensitivityArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Rows of the Saltelli scheme (runs: rows × (groups + 2)).
+    #[arg(long, default_value_t = 64)]
+    pub rows: u64,
+    /// Seed of the study.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Pinion speed, r/min [default: the case's operating speed].
+    #[arg(long, allow_negative_numbers = true)]
+    pub speed: Option<f64>,
+    /// Bar plot of the indices (SVG).
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    /// Print the indices as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(a: SensitivityArgs) -> Result<(), Error> {
+    if let Some(p) = &a.plot {
+        crate::plot::check_plot_path(p)?;
+    }
+    if a.rows < 4 {
+        return Err(Error::Usage(format!(
+            "--rows {}: the estimators need at least 4 rows (64 or more for useful indices)",
+            a.rows
+        )));
+    }
+    let case = a.case.load()?;
+    let rpm = super::speed_of(a.speed, &case)?;
+    let study = Study::new(&case, a.seed)?;
+    let fmu = a.case.fmu()?;
+    let runs = a.rows * (gear_engineering::tolerance::GROUPS.len() as u64 + 2);
+    let bar = super::progress(runs, "runs", a.json);
+    let (groups, mean, sd) = study.sensitivity(&fmu, a.rows, rpm, &bar)?;
+    bar.finish_and_clear();
+    if let Some(p) = &a.plot {
+        crate::plot::sensitivity_bars(
+            p,
+            &format!(
+                "Sobol indices of Kv, {} at {rpm:.0} r/min, ISO 1328 grade {} ({} rows, {runs} runs)",
+                case.case.case.name, case.case.material.iso1328_grade, a.rows
+            ),
+            &groups,
+        )?;
+        super::wrote("the bar plot (SVG)", p);
+    }
+    if a.json {
+        super::print_json(
+            &case.case.case.name,
+            serde_json::json!({
+                "speed_rpm": rpm,
+                "seed": a.seed,
+                "rows": a.rows,
+                "runs": runs,
+                "kv_mean": mean,
+                "kv_sd": sd,
+                "groups": groups,
+            }),
+        );
+        return Ok(());
+    }
+    println!(
+        "Kv at {rpm:.0} r/min over pairs of grade {}: mean {mean:.4}, sd {sd:.4} ({} rows, {runs} runs)",
+        case.case.material.iso1328_grade, a.rows
+    );
+    println!(
+        "{:<24} {:>16} {:>16}",
+        "deviations", "first order S", "total S_T"
+    );
+    for g in &groups {
+        let i = g.indices;
+        println!(
+            "{:<24} {:>8.3} ± {:<5.3} {:>8.3} ± {:<5.3}",
+            g.group, i.first_order, i.first_order_ci95, i.total, i.total_ci95
+        );
+    }
+    Ok(())
+}
