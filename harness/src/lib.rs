@@ -1,6 +1,7 @@
 //! gearkv: steps GearMesh.fmu (or any FMU with its variable names) against a drivetrain and
 //! extracts the dynamic factor Kv.
 
+pub mod campbell;
 pub mod case;
 pub mod cli;
 pub mod kv;

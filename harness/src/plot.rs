@@ -747,6 +747,79 @@ pub fn sensitivity_bars(
     root.present().map_err(err)
 }
 
+/// The Campbell diagram: natural frequencies (horizontal lines) against input speed, the
+/// excitation orders as lines through the origin (mesh orders solid, shaft orders dashed),
+/// their crossings as points and the Kv peaks of a sweep as vertical markers, written to the
+/// SVG `path`.
+pub fn campbell(
+    path: &Path,
+    title: &str,
+    (from, to): (f64, f64),
+    modes_hz: &[f64],
+    orders: &[crate::campbell::Order],
+    crossings: &[crate::campbell::Crossing],
+    kv_peaks: &[(f64, f64)],
+) -> Result<(), Error> {
+    let top = modes_hz.iter().copied().fold(1.0, f64::max) * 1.25;
+    let gap = (f64::NAN, f64::NAN);
+    let mut series = Vec::new();
+    let modes: Vec<(f64, f64)> = modes_hz
+        .iter()
+        .flat_map(|&f| [(from, f), (to, f), gap])
+        .collect();
+    series.push(Series::new(
+        "natural frequencies (linearised train)",
+        modes,
+        PALETTE[7],
+        Style::Dashed(1),
+    ));
+    for (i, o) in orders.iter().enumerate() {
+        // An order line, clipped to the frequency range shown.
+        let end = to.min(top / o.hz_per_rpm);
+        series.push(Series::new(
+            o.name.clone(),
+            vec![(from, from * o.hz_per_rpm), (end, end * o.hz_per_rpm)],
+            PALETTE[i % 6],
+            if o.mesh {
+                Style::Line(2)
+            } else {
+                Style::Dashed(1)
+            },
+        ));
+    }
+    series.push(Series::new(
+        "crossings",
+        crossings.iter().map(|c| (c.speed_rpm, c.mode_hz)).collect(),
+        PALETTE[7],
+        Style::Points(4),
+    ));
+    if !kv_peaks.is_empty() {
+        series.push(Series::new(
+            "Kv peaks of the sweep",
+            kv_peaks
+                .iter()
+                .flat_map(|&(s, _)| [(s, 0.0), (s, top), gap])
+                .collect(),
+            PALETTE[1],
+            Style::Dashed(2),
+        ));
+    }
+    // Anchor the axes at 0 Hz and the top of the range.
+    series.push(Series::new(
+        "",
+        vec![(from, 0.0), (to, top)],
+        WHITE,
+        Style::Points(0),
+    ));
+    xy_plot(
+        path,
+        title,
+        "input speed (r/min)",
+        "frequency (Hz)",
+        &series,
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -646,3 +646,55 @@ fn sensitivity_ranks_the_deviations() {
     let (ok, _, err) = gearkv(&["sensitivity", "--rows", "2"]);
     assert!(!ok && err.contains("--rows 2"), "{err}");
 }
+
+/// modes: the rated train's three modes with their strain energy; campbell: the mesh order
+/// meets the mesh mode at 60·f/z1, and a sweep's peaks are read and marked.
+#[test]
+fn modes_and_campbell() {
+    let (ok, out, err) = gearkv(&["modes", "--json"]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let modes = v["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 3, "{out}");
+    let springs: Vec<&str> = v["springs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["name"].as_str().unwrap())
+        .collect();
+    let mesh = springs.iter().position(|s| s.ends_with(".mesh")).unwrap();
+    let top = &modes[2];
+    assert!(top["strain_energy"][mesh].as_f64().unwrap() > 0.9, "{top}");
+
+    let dir = tempfile::tempdir().unwrap();
+    let sweep = dir.path().join("sweep.csv");
+    std::fs::write(&sweep, "speed_rpm,kv\n20000,1.5\n25000,3.0\n30000,2.0\n").unwrap();
+    let svg = dir.path().join("campbell.svg");
+    let (ok, out, err) = gearkv(&[
+        "campbell",
+        "--json",
+        "--kv",
+        sweep.to_str().unwrap(),
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let f = top["frequency_hz"].as_f64().unwrap();
+    let c = v["crossings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["order"] == "mesh 1×fm" && c["mode_hz"].as_f64() == Some(f))
+        .unwrap();
+    assert!(
+        (c["speed_rpm"].as_f64().unwrap() - 3.0 * f).abs() < 1e-6 * f,
+        "{c}"
+    );
+    assert_eq!(v["kv_peaks"][0]["speed_rpm"], 25000.0);
+    assert!(std::fs::read_to_string(&svg)
+        .unwrap()
+        .contains("Kv peaks of the sweep"));
+    let (ok, _, err) = gearkv(&["campbell", "--kv", "/nonexistent.csv"]);
+    assert!(!ok && err.contains("/nonexistent.csv"), "{err}");
+}

@@ -23,6 +23,36 @@ pub struct LinearTrain {
     pub stiffness: DMatrix<f64>,
     /// (shaft component, its ω_c in rad/s)
     pub shaft_rates: Vec<(String, f64)>,
+    /// Every spring of the train, as assembled into `stiffness`.
+    pub springs: Vec<Spring>,
+}
+
+/// A spring between two degrees of freedom: its stretch is ca·φa − cb·φb (a mesh: the base
+/// radii along the line of action; a shaft: 1 and 1).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Spring {
+    /// "component" for a shaft element, "component.shaft1"/"shaft2" for a port shaft,
+    /// "component.mesh" for a mesh.
+    pub name: String,
+    pub a: usize,
+    pub b: usize,
+    /// m for a mesh, 1 for a shaft.
+    pub ca: f64,
+    pub cb: f64,
+    /// N/m for a mesh, N·m/rad for a shaft.
+    pub stiffness: f64,
+}
+
+/// A natural mode of the free train.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct Mode {
+    pub frequency_hz: f64,
+    /// Angle of each degree of freedom ([`LinearTrain::dofs`]), scaled so that the largest is
+    /// 1 (0 for a prescribed motion), rad.
+    pub shape: Vec<f64>,
+    /// Share of the mode's strain energy in each spring, in the order of
+    /// [`LinearTrain::springs`]; they sum to 1.
+    pub strain_energy: Vec<f64>,
 }
 
 fn real(
@@ -98,8 +128,21 @@ impl LinearTrain {
             k[(a, b)] -= stiff * ca * cb;
             k[(b, a)] -= stiff * ca * cb;
         };
+        let mut springs = Vec::new();
+        let mut spring = |name: String, a, b, ca, cb, stiffness, k: &mut DMatrix<f64>| {
+            couple(a, b, ca, cb, stiffness, k);
+            springs.push(Spring {
+                name,
+                a,
+                b,
+                ca,
+                cb,
+                stiffness,
+            });
+        };
         for (a, b, rb1, rb2, km) in meshes {
-            couple(at[&a], at[&b], rb1, rb2, km, &mut k);
+            let name = format!("{}.mesh", a.rsplit_once('.').map_or(a.as_str(), |x| x.0));
+            spring(name, at[&a], at[&b], rb1, rb2, km, &mut k);
         }
         let feeding = |to: String| -> Option<usize> {
             let from = &plan.connections.iter().find(|c| c.to == to)?.from;
@@ -130,9 +173,10 @@ impl LinearTrain {
                         c.name, c.name
                     )]));
                 };
-                couple(a, b, 1.0, 1.0, k_port, &mut k);
+                let name = format!("{}.{}", c.name, &stiffness[..6]);
+                spring(name.clone(), a, b, 1.0, 1.0, k_port, &mut k);
                 let rate = (k_port * (1.0 / inertia[a] + 1.0 / inertia[b])).sqrt();
-                shaft_rates.push((format!("{}.{}", c.name, &stiffness[..6]), rate));
+                shaft_rates.push((name, rate));
             }
         }
         for c in &plan.components {
@@ -147,7 +191,15 @@ impl LinearTrain {
                         c.name
                     )]));
                 };
-                couple(a, b, 1.0, 1.0, shaft.stiffness_nm_per_rad, &mut k);
+                spring(
+                    c.name.clone(),
+                    a,
+                    b,
+                    1.0,
+                    1.0,
+                    shaft.stiffness_nm_per_rad,
+                    &mut k,
+                );
                 let rate =
                     (shaft.stiffness_nm_per_rad * (1.0 / inertia[a] + 1.0 / inertia[b])).sqrt();
                 shaft_rates.push((c.name.clone(), rate));
@@ -158,12 +210,19 @@ impl LinearTrain {
             inertia_kg_m2: inertia,
             stiffness: k,
             shaft_rates,
+            springs,
         })
     }
 
     /// Natural frequencies of the free (undamped) train with prescribed motions held, Hz,
     /// ascending; rigid-body modes (0 Hz) left out.
     pub fn natural_frequencies_hz(&self) -> Vec<f64> {
+        self.modes().iter().map(|m| m.frequency_hz).collect()
+    }
+
+    /// The natural modes of the free (undamped) train with prescribed motions held, ascending
+    /// in frequency; rigid-body modes (0 Hz) left out.
+    pub fn modes(&self) -> Vec<Mode> {
         let free: Vec<usize> = (0..self.dofs.len())
             .filter(|&i| self.inertia_kg_m2[i].is_finite())
             .collect();
@@ -171,20 +230,40 @@ impl LinearTrain {
         if m == 0 {
             return Vec::new();
         }
+        // The mass-normalised problem M^-½ K M^-½ is symmetric.
         let a = DMatrix::from_fn(m, m, |i, j| {
             let (p, q) = (free[i], free[j]);
             self.stiffness[(p, q)] / (self.inertia_kg_m2[p] * self.inertia_kg_m2[q]).sqrt()
         });
         let eig = SymmetricEigen::new(a);
         let largest = eig.eigenvalues.iter().cloned().fold(0.0, f64::max);
-        let mut f: Vec<f64> = eig
-            .eigenvalues
-            .iter()
-            .filter(|&&l| l > 1e-9 * largest)
-            .map(|&l| l.sqrt() / (2.0 * std::f64::consts::PI))
+        let mut modes: Vec<Mode> = (0..m)
+            .filter(|&i| eig.eigenvalues[i] > 1e-9 * largest)
+            .map(|i| {
+                let mut shape = vec![0.0; self.dofs.len()];
+                for (r, &p) in free.iter().enumerate() {
+                    shape[p] = eig.eigenvectors[(r, i)] / self.inertia_kg_m2[p].sqrt();
+                }
+                let scale =
+                    shape
+                        .iter()
+                        .fold(0.0f64, |s, x| if x.abs() > s.abs() { *x } else { s });
+                shape.iter_mut().for_each(|x| *x /= scale);
+                let energy: Vec<f64> = self
+                    .springs
+                    .iter()
+                    .map(|s| 0.5 * s.stiffness * (s.ca * shape[s.a] - s.cb * shape[s.b]).powi(2))
+                    .collect();
+                let total: f64 = energy.iter().sum();
+                Mode {
+                    frequency_hz: eig.eigenvalues[i].sqrt() / (2.0 * std::f64::consts::PI),
+                    shape,
+                    strain_energy: energy.iter().map(|e| e / total).collect(),
+                }
+            })
             .collect();
-        f.sort_by(f64::total_cmp);
-        f
+        modes.sort_by(|x, y| x.frequency_hz.total_cmp(&y.frequency_hz));
+        modes
     }
 }
 

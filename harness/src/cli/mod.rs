@@ -4,6 +4,7 @@ mod batch;
 mod bench;
 mod fmu;
 mod kv;
+mod modes;
 mod montecarlo;
 mod params;
 mod rate;
@@ -62,6 +63,10 @@ pub enum Command {
     Run(run::RunArgs),
     /// Kv of pairs made to the case's grade: a tolerance study (median, 5 %, 95 % per speed).
     Montecarlo(montecarlo::MonteCarloArgs),
+    /// Natural modes of the linearised train: frequencies, shapes, strain energy per mesh and shaft.
+    Modes(modes::ModesArgs),
+    /// Campbell diagram: natural frequencies against speed with the mesh and shaft orders.
+    Campbell(modes::CampbellArgs),
     /// Which deviation drives Kv: Sobol indices to each group of a grade's deviations.
     Sensitivity(sensitivity::SensitivityArgs),
     /// Samples of a tolerance study from JSON lines on stdin, results as JSON lines (for Dask).
@@ -90,6 +95,8 @@ pub fn run(cli: Cli) -> Result<(), Error> {
         Command::Montecarlo(a) => montecarlo::run(a),
         Command::Batch(a) => batch::run(a),
         Command::Sensitivity(a) => sensitivity::run(a),
+        Command::Modes(a) => modes::run_modes(a),
+        Command::Campbell(a) => modes::run_campbell(a),
         Command::Bench(a) => bench::run(a),
         Command::Rate(a) => rate::run(a),
         Command::Stiffness(a) => stiffness::run(a),

@@ -1,0 +1,189 @@
+//! `gearkv modes` and `gearkv campbell`: the natural modes of the case's linearised train
+//! (mean mesh stiffnesses) with the share of strain energy in each mesh and shaft, and the
+//! Campbell diagram against input speed.
+
+use std::path::PathBuf;
+
+use clap::Args;
+
+use super::CaseArgs;
+use crate::campbell::{crossings, orders, peaks};
+use crate::Error;
+use cosim_engine::modal::LinearTrain;
+
+#[derive(Args)]
+pub struct ModesArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Print the modes as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args)]
+pub struct CampbellArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Lowest input (stage-1 pinion) speed, r/min.
+    #[arg(long, default_value_t = 1000.0, allow_negative_numbers = true)]
+    pub from: f64,
+    /// Highest input speed, r/min.
+    #[arg(long, default_value_t = 70000.0, allow_negative_numbers = true)]
+    pub to: f64,
+    /// Harmonics of each mesh frequency drawn.
+    #[arg(long, default_value_t = 3)]
+    pub harmonics: u32,
+    /// A sweep's CSV (`gearkv sweep --out`): its Kv peaks are marked on the diagram.
+    #[arg(long)]
+    pub kv: Option<PathBuf>,
+    /// The diagram (SVG).
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    /// Print modes, orders and crossings as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn train(
+    case: &CaseArgs,
+) -> Result<(crate::case::LoadedCase, cosim_engine::Plan, LinearTrain), Error> {
+    let loaded = case.load()?;
+    let rpm = loaded.case.operating.pinion_speed_rpm;
+    let (plan, _) = crate::plan::case_plan(&loaded, rpm, crate::package::GEARMESH.identifier())?;
+    let train = LinearTrain::of(&plan)?;
+    Ok((loaded, plan, train))
+}
+
+pub fn run_modes(a: ModesArgs) -> Result<(), Error> {
+    let (case, _, train) = train(&a.case)?;
+    let modes = train.modes();
+    if a.json {
+        super::print_json(
+            &case.case.case.name,
+            serde_json::json!({
+                "dofs": train.dofs,
+                "springs": train.springs,
+                "modes": modes,
+            }),
+        );
+        return Ok(());
+    }
+    println!(
+        "natural modes of {} (linearised train, mean mesh stiffnesses, prescribed motions held)",
+        case.case.case.name
+    );
+    for (i, m) in modes.iter().enumerate() {
+        println!("\nmode {}   {:.1} Hz", i + 1, m.frequency_hz);
+        let mut dofs: Vec<(usize, f64)> = m.shape.iter().copied().enumerate().collect();
+        dofs.sort_by(|x, y| y.1.abs().total_cmp(&x.1.abs()));
+        let shape: Vec<String> = dofs
+            .iter()
+            .filter(|d| d.1.abs() >= 0.05)
+            .map(|(d, x)| format!("{} {x:+.3}", train.dofs[*d]))
+            .collect();
+        println!("  shape (rad, largest 1)   {}", shape.join(", "));
+        let mut energy: Vec<(usize, f64)> = m.strain_energy.iter().copied().enumerate().collect();
+        energy.sort_by(|x, y| y.1.total_cmp(&x.1));
+        let shares: Vec<String> = energy
+            .iter()
+            .filter(|e| e.1 >= 0.01)
+            .map(|(s, e)| format!("{} {:.1} %", train.springs[*s].name, 100.0 * e))
+            .collect();
+        println!("  strain energy            {}", shares.join(", "));
+    }
+    Ok(())
+}
+
+/// (speed_rpm, kv) of a `gearkv sweep --out` CSV.
+fn read_sweep(path: &PathBuf) -> Result<Vec<(f64, f64)>, Error> {
+    let err = |e: csv::Error| Error::Usage(format!("--kv {}: {e}", path.display()));
+    let mut r = csv::Reader::from_path(path).map_err(err)?;
+    let header = r.headers().map_err(err)?.clone();
+    let col = |name: &str| {
+        header.iter().position(|h| h == name).ok_or_else(|| {
+            Error::Usage(format!(
+                "--kv {}: no column {name} (expected a gearkv sweep --out CSV)",
+                path.display()
+            ))
+        })
+    };
+    let (s, k) = (col("speed_rpm")?, col("kv")?);
+    let mut out = Vec::new();
+    for (line, row) in r.records().enumerate() {
+        let row = row.map_err(err)?;
+        let num = |i: usize| -> Result<f64, Error> {
+            row.get(i).and_then(|v| v.parse().ok()).ok_or_else(|| {
+                Error::Usage(format!(
+                    "--kv {}:{}: not a number",
+                    path.display(),
+                    line + 2
+                ))
+            })
+        };
+        out.push((num(s)?, num(k)?));
+    }
+    out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    Ok(out)
+}
+
+pub fn run_campbell(a: CampbellArgs) -> Result<(), Error> {
+    if let Some(p) = &a.plot {
+        crate::plot::check_plot_path(p)?;
+    }
+    if !(a.from.is_finite() && a.to.is_finite() && a.from >= 0.0 && a.to > a.from) {
+        return Err(Error::Usage(format!(
+            "--from {} --to {}: speeds must be >= 0 r/min with from < to",
+            a.from, a.to
+        )));
+    }
+    if !(1..=32).contains(&a.harmonics) {
+        return Err(Error::Usage(format!(
+            "--harmonics {}: must be in 1..=32",
+            a.harmonics
+        )));
+    }
+    let (case, plan, train) = train(&a.case)?;
+    let modes: Vec<f64> = train.natural_frequencies_hz();
+    let orders = orders(&plan, a.harmonics);
+    let crossings = crossings(&orders, &modes, a.from, a.to);
+    let kv_peaks = match &a.kv {
+        Some(p) => peaks(&read_sweep(p)?),
+        None => Vec::new(),
+    };
+    if let Some(p) = &a.plot {
+        crate::plot::campbell(
+            p,
+            &format!("Campbell diagram of {}", case.case.case.name),
+            (a.from, a.to),
+            &modes,
+            &orders,
+            &crossings,
+            &kv_peaks,
+        )?;
+        super::wrote("the Campbell diagram (SVG)", p);
+    }
+    if a.json {
+        super::print_json(
+            &case.case.case.name,
+            serde_json::json!({
+                "modes_hz": modes,
+                "orders": orders,
+                "crossings": crossings,
+                "kv_peaks": kv_peaks.iter().map(|(s, k)| serde_json::json!({"speed_rpm": s, "kv": k})).collect::<Vec<_>>(),
+            }),
+        );
+        return Ok(());
+    }
+    println!(
+        "crossings of the excitation orders with the natural frequencies, {}–{} r/min:",
+        a.from, a.to
+    );
+    println!("{:>12} {:>12}  order", "speed_rpm", "mode_hz");
+    for c in &crossings {
+        println!("{:>12.0} {:>12.1}  {}", c.speed_rpm, c.mode_hz, c.order);
+    }
+    for (s, k) in &kv_peaks {
+        println!("Kv peak of the sweep at {s:.0} r/min: {k:.4}");
+    }
+    Ok(())
+}
