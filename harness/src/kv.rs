@@ -1,7 +1,7 @@
 //! The dynamic factor Kv of a case: its plan run on the engine with a Kv meter per mesh until
 //! steady (see `cosim_engine::observe` for the definition and the windows).
 
-pub use cosim_engine::observe::{hunting_revolutions, window_revolutions, KvResult, Window};
+pub use cosim_engine::observe::{hunting_revolutions, window_revolutions, Flank, KvResult, Window};
 use cosim_engine::observe::{run_to_steady, KvMeter, SteadyRule};
 use cosim_engine::{Plan, System};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};

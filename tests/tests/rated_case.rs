@@ -201,3 +201,35 @@ fn rated_peak_force_converges_in_the_internal_step() {
     );
     assert!(change < 2e-4, "F_max changed by {:.4} %", change * 100.0);
 }
+
+/// Coast: a negative pinion torque loads the back flanks. Kv is taken on that flank, and with
+/// ideal teeth the coast pair is the drive pair's mirror image: the same Kv (to 1e-5: the
+/// integrator's located contact events are not bit-for-bit mirror-symmetric; measured 4e-7).
+#[test]
+fn coast_loads_the_back_flank_and_mirrors_drive_with_ideal_teeth() {
+    let fmu = open_gearmesh();
+    let ideal = |torque: &str| {
+        let c = gearkv::case::load(
+            None,
+            &[
+                "te.model=none".into(),
+                format!("operating.pinion_torque_nm={torque}"),
+            ],
+        )
+        .unwrap();
+        kv_at(&fmu, &c, 54_600.0).unwrap().0
+    };
+    let (drive, coast) = (ideal("9.0"), ideal("-9.0"));
+    assert_eq!(drive.loaded_flank, gearkv::kv::Flank::Drive);
+    assert_eq!(coast.loaded_flank, gearkv::kv::Flank::Back);
+    assert!(coast.static_force_n < 0.0);
+    assert!(
+        (coast.kv - drive.kv).abs() < 1e-5 * drive.kv,
+        "coast {} vs drive {}",
+        coast.kv,
+        drive.kv
+    );
+    // In steady back contact (to the round-off of summing step lengths).
+    assert!(coast.contact_loss_fraction.abs() < 1e-9, "{coast:?}");
+    assert!((coast.back_contact_fraction - 1.0).abs() < 1e-9, "{coast:?}");
+}

@@ -244,10 +244,9 @@ impl LinearTrain {
                 for (r, &p) in free.iter().enumerate() {
                     shape[p] = eig.eigenvectors[(r, i)] / self.inertia_kg_m2[p].sqrt();
                 }
-                let scale =
-                    shape
-                        .iter()
-                        .fold(0.0f64, |s, x| if x.abs() > s.abs() { *x } else { s });
+                let scale = shape
+                    .iter()
+                    .fold(0.0f64, |s, x| if x.abs() > s.abs() { *x } else { s });
                 shape.iter_mut().for_each(|x| *x /= scale);
                 let energy: Vec<f64> = self
                     .springs

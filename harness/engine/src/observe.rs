@@ -65,17 +65,54 @@ pub struct Window {
     pub mean_w1_rad_s: f64,
 }
 
+/// The flank that carries the load.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Flank {
+    /// A positive static mesh force: the pinion drives.
+    Drive,
+    /// A negative one: coast, the back flanks carry the load.
+    Back,
+}
+
+impl Window {
+    /// Kv on the loaded flank (the largest force magnitude on it over the static force's,
+    /// `static_force_n` signed), the fraction of the window out of contact on that flank, and
+    /// which flank it is.
+    pub fn on_loaded_flank(&self, static_force_n: f64) -> (f64, f64, Flank) {
+        if static_force_n < 0.0 {
+            // 1 − (back-contact time)/span: the step sums' round-off can leave −1e-12; a
+            // fraction of time is not negative.
+            (
+                self.min_force_n / static_force_n,
+                (1.0 - self.back_contact_fraction).max(0.0),
+                Flank::Back,
+            )
+        } else {
+            (
+                self.max_force_n / static_force_n,
+                self.contact_loss_fraction,
+                Flank::Drive,
+            )
+        }
+    }
+}
+
 /// The Kv of one mesh at one operating point.
 #[derive(Debug, Clone, Serialize)]
 pub struct KvResult {
     /// The mesh component.
     pub mesh: String,
+    /// On the loaded flank: max |F| over |F static|.
     pub kv: f64,
+    /// The flank that carries the load (the back flank when coasting).
+    pub loaded_flank: Flank,
     pub speed_rpm: f64,
     pub static_force_n: f64,
     pub max_force_n: f64,
     pub min_force_n: f64,
     pub mean_force_n: f64,
+    /// Fraction of the window out of contact on the loaded flank.
     pub contact_loss_fraction: f64,
     pub back_contact_fraction: f64,
     /// Half the peak-to-peak dynamic transmission error, m.
@@ -279,15 +316,17 @@ impl KvMeter {
         let m = &self.mesh;
         let f0 = m.static_force_n;
         let rpm = m.w1_rad_s * 60.0 / (2.0 * std::f64::consts::PI);
+        let (kv, loss, loaded_flank) = w.on_loaded_flank(f0);
         Some(KvResult {
             mesh: m.component.clone(),
-            kv: w.max_force_n / f0,
+            kv,
+            loaded_flank,
             speed_rpm: rpm,
             static_force_n: f0,
             max_force_n: w.max_force_n,
             min_force_n: w.min_force_n,
             mean_force_n: w.mean_force_n,
-            contact_loss_fraction: w.contact_loss_fraction,
+            contact_loss_fraction: loss,
             back_contact_fraction: w.back_contact_fraction,
             dte_amplitude_m: 0.5 * (w.dte_max_m - w.dte_min_m),
             mesh_frequency_hz: m.mesh_frequency_hz,

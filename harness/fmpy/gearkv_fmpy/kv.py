@@ -8,7 +8,7 @@ and mean force (relative to the static force) and in pinion speed within the cas
 """
 import math
 
-from .plan import _Acc, hunting_revolutions, window_revolutions  # noqa: F401
+from .plan import _Acc, hunting_revolutions, on_loaded_flank, window_revolutions  # noqa: F401
 
 
 class Acc(_Acc):
@@ -36,10 +36,11 @@ def agree(a, b, f0, tol):
 
 def result(window, nominal, steady, simulated):
     f0 = nominal["static_force_n"]
-    return {"kv": window["max_force_n"] / f0, "speed_rpm": nominal["speed_rpm"], "static_force_n": f0,
+    kv, loss, flank = on_loaded_flank(window, f0)
+    return {"kv": kv, "loaded_flank": flank, "speed_rpm": nominal["speed_rpm"], "static_force_n": f0,
             "max_force_n": window["max_force_n"], "min_force_n": window["min_force_n"],
             "mean_force_n": window["mean_force_n"],
-            "contact_loss_fraction": window["contact_loss_fraction"],
+            "contact_loss_fraction": loss,
             "back_contact_fraction": window["back_contact_fraction"],
             "dte_amplitude_m": 0.5 * (window["dte_max_m"] - window["dte_min_m"]),
             "mesh_frequency_hz": nominal["mesh_frequency_hz"],

@@ -383,16 +383,25 @@ class KvMeter:
         w, m = self.current, self.mesh
         assert w is not None
         f0 = m["static_force_n"]
-        return {"mesh": m["component"], "kv": w["max_force_n"] / f0,
+        kv, loss, flank = on_loaded_flank(w, f0)
+        return {"mesh": m["component"], "kv": kv, "loaded_flank": flank,
                 "speed_rpm": m["w1_rad_s"] * 60.0 / (2.0 * math.pi), "static_force_n": f0,
                 "max_force_n": w["max_force_n"], "min_force_n": w["min_force_n"],
-                "mean_force_n": w["mean_force_n"], "contact_loss_fraction": w["contact_loss_fraction"],
+                "mean_force_n": w["mean_force_n"], "contact_loss_fraction": loss,
                 "back_contact_fraction": w["back_contact_fraction"],
                 "dte_amplitude_m": 0.5 * (w["dte_max_m"] - w["dte_min_m"]),
                 "mesh_frequency_hz": m["mesh_frequency_hz"], "natural_frequency_hz": m["natural_frequency_hz"],
                 "speed_ratio_n": m["mesh_frequency_hz"] / m["natural_frequency_hz"], "steady": self.steady,
                 "window_start_s": w["start_s"], "window_s": w["end_s"] - w["start_s"],
                 "simulated_s": simulated}
+
+
+def on_loaded_flank(w: Mapping[str, Any], f0: float) -> tuple[float, float, str]:
+    """Kv on the loaded flank (max |F| over |F static|, f0 signed), the fraction of the window
+    out of contact on it, and which flank it is: gearkv's ``Window::on_loaded_flank``."""
+    if f0 < 0.0:
+        return w["min_force_n"] / f0, max(0.0, 1.0 - w["back_contact_fraction"]), "back"
+    return w["max_force_n"] / f0, w["contact_loss_fraction"], "drive"
 
 
 def run_to_steady(sys: System, rule: Mapping[str, Any],

@@ -108,3 +108,12 @@ def test_a_file_that_is_not_an_fmu_gives_one_line_not_a_traceback(workdir):
     p, _ = run_module(["gearkv_fmpy", "kv", "--fmu", fake], workdir)
     assert p.returncode == 2, p.stderr
     assert "Traceback" not in p.stderr and p.stderr.startswith("gearkv_fmpy: error:"), p.stderr
+
+
+def test_coast_is_measured_on_the_back_flank_as_gearkv_does(gearmesh_fmu, gearkv_kv):
+    coast = ["operating.pinion_torque_nm=-9.0"]
+    py = kv_at(gearmesh_fmu, cases.load(overrides=coast))
+    rust = gearkv_kv(coast)
+    assert py["loaded_flank"] == rust["loaded_flank"] == "back"
+    assert py["kv"] == pytest.approx(rust["kv"], rel=1e-9)
+    assert py["kv"] > 1.0 and py["contact_loss_fraction"] == pytest.approx(rust["contact_loss_fraction"], abs=1e-12)

@@ -81,11 +81,17 @@ fn print_result(r: &crate::kv::KvResult) {
         r.max_force_n, r.min_force_n, r.mean_force_n
     );
     println!("Kv                        {:.4}", r.kv);
-    println!(
-        "out of contact            {:.3} % of the time ({:.3} % on the back flank)",
-        100.0 * r.contact_loss_fraction,
-        100.0 * r.back_contact_fraction
-    );
+    match r.loaded_flank {
+        cosim_engine::observe::Flank::Drive => println!(
+            "out of contact            {:.3} % of the time ({:.3} % on the back flank)",
+            100.0 * r.contact_loss_fraction,
+            100.0 * r.back_contact_fraction
+        ),
+        cosim_engine::observe::Flank::Back => println!(
+            "out of contact            {:.3} % of the time on the loaded back flank (coast)",
+            100.0 * r.contact_loss_fraction
+        ),
+    }
     println!(
         "DTE amplitude             {:.3} µm",
         r.dte_amplitude_m * 1e6
