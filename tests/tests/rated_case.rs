@@ -231,5 +231,8 @@ fn coast_loads_the_back_flank_and_mirrors_drive_with_ideal_teeth() {
     );
     // In steady back contact (to the round-off of summing step lengths).
     assert!(coast.contact_loss_fraction.abs() < 1e-9, "{coast:?}");
-    assert!((coast.back_contact_fraction - 1.0).abs() < 1e-9, "{coast:?}");
+    assert!(
+        (coast.back_contact_fraction - 1.0).abs() < 1e-9,
+        "{coast:?}"
+    );
 }

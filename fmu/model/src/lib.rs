@@ -28,6 +28,8 @@ pub use excitation::{Excitation, FourierSeries, Harmonics, Runout, TeValue};
 pub use integrator::{Inputs, StepStats};
 pub use mesh::{Contact, Mesh, MeshState};
 pub use pair::{GearPair, Outputs, Start};
-pub use params::{ParamError, Params, ParamsInput, PARAMETER_NAMES};
+pub use params::{
+    damping_from_ratio, equivalent_mass_kg, ParamError, Params, ParamsInput, PARAMETER_NAMES,
+};
 pub use ports::{Boundary, Port};
 pub use state::State;

@@ -6,6 +6,18 @@ use crate::excitation::{Excitation, FourierSeries, Runout};
 use crate::limits;
 use crate::ports::Port;
 
+/// The pair's equivalent mass along the line of action, m_e = J1·J2/(J1·rb2² + J2·rb1²), kg
+/// (inertias kg·m², base radii m).
+pub fn equivalent_mass_kg(j1: f64, j2: f64, rb1: f64, rb2: f64) -> f64 {
+    j1 * j2 / (j1 * rb2 * rb2 + j2 * rb1 * rb1)
+}
+
+/// The mesh damping coefficient of a damping ratio ζ, c = 2ζ·√(k_mean·m_e), N·s/m (k_mean
+/// N/m, m_e kg).
+pub fn damping_from_ratio(damping_ratio: f64, k_mean_n_per_m: f64, equivalent_mass: f64) -> f64 {
+    2.0 * damping_ratio * (k_mean_n_per_m * equivalent_mass).sqrt()
+}
+
 /// A parameter outside what is physical or supported; the message names the variable, its
 /// value and the allowed range.
 #[derive(Debug, Clone, thiserror::Error)]
@@ -407,10 +419,13 @@ impl Params {
         let pitch = pitch(&raw.pitch_dev_m, z1)?;
 
         let backlash_half = non_negative(name::BACKLASH_HALF, raw.backlash_half_m, "m")?;
-        let equivalent_mass = j1 * j2 / (j1 * rb2 * rb2 + j2 * rb1 * rb1);
+        let equivalent_mass = equivalent_mass_kg(j1, j2, rb1, rb2);
         let damping = if raw.use_damping_ratio {
-            2.0 * non_negative(name::DAMPING_RATIO, raw.damping_ratio, "1")?
-                * (stiffness.mean * equivalent_mass).sqrt()
+            damping_from_ratio(
+                non_negative(name::DAMPING_RATIO, raw.damping_ratio, "1")?,
+                stiffness.mean,
+                equivalent_mass,
+            )
         } else {
             non_negative(name::MESH_DAMPING, raw.mesh_damping_n_s_per_m, "N.s/m")?
         };

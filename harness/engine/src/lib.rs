@@ -17,6 +17,7 @@
 pub mod component;
 pub mod elements;
 pub mod fmu;
+pub mod frequency;
 pub mod modal;
 pub mod observe;
 pub mod plan;

@@ -41,6 +41,8 @@ pub struct Spring {
     pub cb: f64,
     /// N/m for a mesh, N·m/rad for a shaft.
     pub stiffness: f64,
+    /// The viscous damping in parallel: N·s/m for a mesh, N·m·s/rad for a shaft.
+    pub damping: f64,
 }
 
 /// A natural mode of the free train.
@@ -111,7 +113,18 @@ impl LinearTrain {
                     let r = |n: &str| real(&c.start, n, &c.name);
                     add(p("phi1"), r("J1")?, &mut dofs, &mut inertia);
                     add(p("phi2"), r("J2")?, &mut dofs, &mut inertia);
-                    meshes.push((p("phi1"), p("phi2"), r("rb1")?, r("rb2")?, r("k_mean")?));
+                    let (j1, j2, rb1, rb2, km) =
+                        (r("J1")?, r("J2")?, r("rb1")?, r("rb2")?, r("k_mean")?);
+                    // The mesh damping as GearMesh computes it from its parameters.
+                    let c = match c.start.get("use_damping_ratio") {
+                        Some(Value::Boolean(false)) => r("mesh_damping").unwrap_or(0.0),
+                        _ => gearmesh_model::damping_from_ratio(
+                            r("damping_ratio")?,
+                            km,
+                            gearmesh_model::equivalent_mass_kg(j1, j2, rb1, rb2),
+                        ),
+                    };
+                    meshes.push((p("phi1"), p("phi2"), rb1, rb2, km, c));
                 }
                 Kind::Fmu { .. } | Kind::Torque { .. } | Kind::Shaft { .. } => {}
                 Kind::SpeedSource { .. } => add(p("phi"), f64::INFINITY, &mut dofs, &mut inertia),
@@ -129,20 +142,22 @@ impl LinearTrain {
             k[(b, a)] -= stiff * ca * cb;
         };
         let mut springs = Vec::new();
-        let mut spring = |name: String, a, b, ca, cb, stiffness, k: &mut DMatrix<f64>| {
-            couple(a, b, ca, cb, stiffness, k);
-            springs.push(Spring {
-                name,
-                a,
-                b,
-                ca,
-                cb,
-                stiffness,
-            });
-        };
-        for (a, b, rb1, rb2, km) in meshes {
+        let mut spring =
+            |name: String, a, b, (ca, cb), (stiffness, damping), k: &mut DMatrix<f64>| {
+                couple(a, b, ca, cb, stiffness, k);
+                springs.push(Spring {
+                    name,
+                    a,
+                    b,
+                    ca,
+                    cb,
+                    stiffness,
+                    damping,
+                });
+            };
+        for (a, b, rb1, rb2, km, c) in meshes {
             let name = format!("{}.mesh", a.rsplit_once('.').map_or(a.as_str(), |x| x.0));
-            spring(name, at[&a], at[&b], rb1, rb2, km, &mut k);
+            spring(name, at[&a], at[&b], (rb1, rb2), (km, c), &mut k);
         }
         let feeding = |to: String| -> Option<usize> {
             let from = &plan.connections.iter().find(|c| c.to == to)?.from;
@@ -160,6 +175,10 @@ impl LinearTrain {
                 continue;
             }
             for (stiffness, own, far) in PORTS {
+                let c_port = match c.start.get(&stiffness.replace("stiffness", "damping")) {
+                    Some(Value::Real(c)) => *c,
+                    _ => 0.0,
+                };
                 let k_port = match c.start.get(stiffness) {
                     Some(Value::Real(k)) if *k > 0.0 => *k,
                     _ => continue,
@@ -174,7 +193,7 @@ impl LinearTrain {
                     )]));
                 };
                 let name = format!("{}.{}", c.name, &stiffness[..6]);
-                spring(name.clone(), a, b, 1.0, 1.0, k_port, &mut k);
+                spring(name.clone(), a, b, (1.0, 1.0), (k_port, c_port), &mut k);
                 let rate = (k_port * (1.0 / inertia[a] + 1.0 / inertia[b])).sqrt();
                 shaft_rates.push((name, rate));
             }
@@ -195,9 +214,8 @@ impl LinearTrain {
                     c.name.clone(),
                     a,
                     b,
-                    1.0,
-                    1.0,
-                    shaft.stiffness_nm_per_rad,
+                    (1.0, 1.0),
+                    (shaft.stiffness_nm_per_rad, shaft.damping_nm_s_per_rad),
                     &mut k,
                 );
                 let rate =

@@ -2,6 +2,7 @@
 
 mod batch;
 mod bench;
+mod fdsweep;
 mod fmu;
 mod kv;
 mod modes;
@@ -67,6 +68,8 @@ pub enum Command {
     Modes(modes::ModesArgs),
     /// Campbell diagram: natural frequencies against speed with the mesh and shaft orders.
     Campbell(modes::CampbellArgs),
+    /// Kv against speed by the frequency-domain method (linearised train), beside a time-domain sweep.
+    Fdsweep(fdsweep::FdSweepArgs),
     /// Which deviation drives Kv: Sobol indices to each group of a grade's deviations.
     Sensitivity(sensitivity::SensitivityArgs),
     /// Samples of a tolerance study from JSON lines on stdin, results as JSON lines (for Dask).
@@ -96,6 +99,7 @@ pub fn run(cli: Cli) -> Result<(), Error> {
         Command::Batch(a) => batch::run(a),
         Command::Sensitivity(a) => sensitivity::run(a),
         Command::Modes(a) => modes::run_modes(a),
+        Command::Fdsweep(a) => fdsweep::run(a),
         Command::Campbell(a) => modes::run_campbell(a),
         Command::Bench(a) => bench::run(a),
         Command::Rate(a) => rate::run(a),

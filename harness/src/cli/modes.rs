@@ -95,7 +95,7 @@ pub fn run_modes(a: ModesArgs) -> Result<(), Error> {
 }
 
 /// (speed_rpm, kv) of a `gearkv sweep --out` CSV.
-fn read_sweep(path: &PathBuf) -> Result<Vec<(f64, f64)>, Error> {
+pub(crate) fn read_sweep(path: &PathBuf) -> Result<Vec<(f64, f64)>, Error> {
     let err = |e: csv::Error| Error::Usage(format!("--kv {}: {e}", path.display()));
     let mut r = csv::Reader::from_path(path).map_err(err)?;
     let header = r.headers().map_err(err)?.clone();

@@ -1,0 +1,104 @@
+//! `gearkv fdsweep`: Kv against speed by the frequency-domain method (see
+//! `cosim_engine::frequency`): the linearised train's steady response to each mesh's
+//! excitation harmonics, for every mesh, at hundreds of speeds in milliseconds; with `--kv`
+//! the time-domain sweep's points on the same plot, to show where the two differ.
+
+use std::path::PathBuf;
+
+use clap::Args;
+
+use super::CaseArgs;
+use crate::plot::{Series, Style, PALETTE};
+use crate::Error;
+use cosim_engine::frequency::FrequencyDomain;
+
+#[derive(Args)]
+pub struct FdSweepArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Lowest input (stage-1 pinion) speed, r/min.
+    #[arg(long, default_value_t = 6000.0, allow_negative_numbers = true)]
+    pub from: f64,
+    /// Highest input speed, r/min.
+    #[arg(long, default_value_t = 70000.0, allow_negative_numbers = true)]
+    pub to: f64,
+    /// Number of speeds, evenly spaced.
+    #[arg(long, default_value_t = 400)]
+    pub points: usize,
+    /// A time-domain sweep's CSV (`gearkv sweep --out`) to draw beside it.
+    #[arg(long)]
+    pub kv: Option<PathBuf>,
+    /// Plot Kv against speed (SVG).
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    /// Print the results as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(a: FdSweepArgs) -> Result<(), Error> {
+    if let Some(p) = &a.plot {
+        crate::plot::check_plot_path(p)?;
+    }
+    let speeds = crate::sweep::speeds(a.from, a.to, a.points)?;
+    let case = a.case.load()?;
+    let (plan, _) = crate::plan::case_plan(
+        &case,
+        case.case.operating.pinion_speed_rpm,
+        crate::package::GEARMESH.identifier(),
+    )?;
+    let fd = FrequencyDomain::of(&plan)?;
+    let results: Vec<_> = speeds.iter().map(|&rpm| fd.kv_at(rpm)).collect();
+    let time_domain = match &a.kv {
+        Some(p) => super::modes::read_sweep(p)?,
+        None => Vec::new(),
+    };
+    if let Some(p) = &a.plot {
+        let mut series: Vec<Series> = plan
+            .meshes
+            .iter()
+            .enumerate()
+            .map(|(m, mesh)| {
+                Series::new(
+                    format!("{}: frequency domain (linearised train)", mesh.component),
+                    speeds
+                        .iter()
+                        .zip(&results)
+                        .map(|(&s, r)| (s, r[m].kv))
+                        .collect(),
+                    PALETTE[m % 6],
+                    Style::Line(2),
+                )
+            })
+            .collect();
+        if !time_domain.is_empty() {
+            series.push(Series::new(
+                "time domain (gearkv sweep, first mesh)",
+                time_domain.clone(),
+                PALETTE[7],
+                Style::Points(3),
+            ));
+        }
+        crate::plot::xy_plot(
+            p,
+            &format!(
+                "Kv of {} against speed: frequency and time domain",
+                case.case.case.name
+            ),
+            "input speed (r/min)",
+            "dynamic factor Kv (1)",
+            &series,
+        )?;
+        super::wrote("the plot (SVG)", p);
+    }
+    let flat: Vec<_> = results.into_iter().flatten().collect();
+    if a.json {
+        super::print_json(&case.case.case.name, serde_json::json!({ "points": flat }));
+        return Ok(());
+    }
+    println!("{:>12} {:>10} {:>8}", "speed_rpm", "mesh", "Kv_fd");
+    for r in &flat {
+        println!("{:>12.1} {:>10} {:>8.4}", r.speed_rpm, r.mesh, r.kv);
+    }
+    Ok(())
+}
