@@ -9,7 +9,7 @@ use indicatif::ProgressBar;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::case::{LoadedCase, StiffnessModel, TeSource};
+use crate::case::{LoadedCase, TeSource};
 use crate::kv::kv_at;
 use crate::Error;
 
@@ -62,21 +62,7 @@ impl Study {
         let alpha_t = g.transverse_pressure_angle_deg;
         let pinion = ToleranceSet::new(grade, m, g.pinion.reference_diameter_mm, b, alpha_t)?;
         let wheel = ToleranceSet::new(grade, m, g.wheel.reference_diameter_mm, b, alpha_t)?;
-        let mut base = case.clone();
-        let reals = |prefix: &str| -> Vec<f64> {
-            resolved
-                .params
-                .reals
-                .iter()
-                .filter(|(n, _)| n.starts_with(prefix) && n.ends_with(']'))
-                .map(|(_, v)| *v)
-                .collect()
-        };
-        base.case.stiffness = StiffnessModel::Fourier {
-            k_mean_n_per_m: resolved.nominal.k_mean_n_per_m,
-            k_cos_n_per_m: reals("k_cos["),
-            k_sin_n_per_m: reals("k_sin["),
-        };
+        let base = case.with_frozen_stiffness()?;
         let harmonics = match case.case.te.harmonics {
             0 => DEFAULT_TE_HARMONICS,
             n => n,

@@ -46,6 +46,7 @@ pub fn parallel(
     speeds: &[f64],
     bar: &ProgressBar,
 ) -> Result<Vec<KvResult>, Error> {
+    let case = &case.with_frozen_stiffness()?;
     let results: Vec<Result<KvResult, Error>> = speeds
         .par_iter()
         .map(|rpm| {

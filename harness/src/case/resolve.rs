@@ -19,7 +19,7 @@ use super::{
 };
 
 /// Start values for the FMU's parameters, by FMI variable name.
-#[derive(Debug, Clone, Default, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub struct FmuParams {
     pub reals: Vec<(String, f64)>,
     pub integers: Vec<(String, i32)>,
@@ -114,6 +114,34 @@ fn locate_key(text: &str, key: &str) -> bool {
 }
 
 impl LoadedCase {
+    /// The same case with its mesh stiffness given as the Fourier series it resolves to, so
+    /// that runs at many speeds or with many TEs do not repeat the potential-energy
+    /// computation (which depends on neither). A train's stages keep their own cases.
+    pub fn with_frozen_stiffness(&self) -> Result<LoadedCase, CaseError> {
+        if !self.case.stage.is_empty()
+            || matches!(self.case.stiffness, StiffnessModel::Fourier { .. })
+        {
+            return Ok(self.clone());
+        }
+        let resolved = self.resolve()?;
+        let series = |prefix: &str| -> Vec<f64> {
+            resolved
+                .params
+                .reals
+                .iter()
+                .filter(|(n, _)| n.starts_with(prefix) && n.ends_with(']'))
+                .map(|(_, v)| *v)
+                .collect()
+        };
+        let mut frozen = self.clone();
+        frozen.case.stiffness = StiffnessModel::Fourier {
+            k_mean_n_per_m: resolved.nominal.k_mean_n_per_m,
+            k_cos_n_per_m: series("k_cos["),
+            k_sin_n_per_m: series("k_sin["),
+        };
+        Ok(frozen)
+    }
+
     /// Resolves the case at its operating speed.
     pub fn resolve(&self) -> Result<Resolved, CaseError> {
         self.resolve_at(self.case.operating.pinion_speed_rpm)
