@@ -9,6 +9,7 @@ import math
 import os
 import shutil
 import subprocess
+import sys
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -30,6 +31,19 @@ class CaseError(Exception):
     """A case that cannot be read or resolved; the message names the file and the key."""
 
 
+#: The shipped cases (harness/cases, inside the package when installed from the wheel).
+CASES = Path(__file__).resolve().parent / "cases"
+
+
+def shipped_case(name: str) -> Path:
+    """The shipped case `name` (with or without .toml), e.g. "two_stage_demo"."""
+    p = CASES / (name if name.endswith(".toml") else f"{name}.toml")
+    if not p.is_file():
+        have = sorted(c.stem for c in CASES.glob("*.toml"))
+        raise CaseError(f"no shipped case {name!r}: the shipped cases are {', '.join(have)}")
+    return p
+
+
 def gearkv_command() -> list[str]:
     """The command that runs gearkv: $GEARKV, the checkout's target/release/gearkv, gearkv on
     PATH, or cargo in the checkout."""
@@ -40,6 +54,10 @@ def gearkv_command() -> list[str]:
         built = REPO / "target" / "release" / "gearkv"
         if built.is_file() and os.access(built, os.X_OK):
             return [str(built)]
+    # Installed with the gearmesh wheel: gearkv sits beside this interpreter.
+    beside = Path(sys.executable).parent / "gearkv"
+    if beside.is_file() and os.access(beside, os.X_OK):
+        return [str(beside)]
     on_path = shutil.which("gearkv")
     if on_path:
         return [on_path]
@@ -116,13 +134,16 @@ class Case:
 
 def load(path=None, speed_rpm=None, overrides=()):
     """Reads the case TOML at `path` (default: the rated aviation case, gearkv's built-in copy
-    when no checkout is at hand) and resolves it at `speed_rpm` (default: its operating speed)
-    through ``gearkv params``."""
+    when no checkout is at hand; a bare name that is no file, such as "two_stage_demo", is a
+    shipped case) and resolves it at `speed_rpm` (default: its operating speed) through
+    ``gearkv params``."""
     if path is None and DEFAULT_CASE is not None:
         path = DEFAULT_CASE
     args = ["params", "--json"]
     if path is not None:
         path = Path(path)
+        if not path.exists() and path.parent == Path(".") and (CASES / f"{path.stem}.toml").is_file():
+            path = shipped_case(path.stem)
         toml = read_toml(path)
         args += ["--case", path]
     else:
