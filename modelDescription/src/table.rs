@@ -181,12 +181,16 @@ pub struct VarRef {
     pub vr: u32,
     /// Number of elements (1 for a scalar).
     pub count: u32,
+    /// The variable's name (without an array index).
+    pub name: &'static str,
+    /// Its unit, if it has one.
+    pub unit: Option<&'static str>,
 }
 
 impl VarRef {
     /// The handle of `vars[index]`: value references are assigned by position, each array
     /// taking `count` consecutive ones.
-    pub const fn at(vars: &[VarDef], index: usize) -> Self {
+    pub const fn at(vars: &'static [VarDef], index: usize) -> Self {
         let mut vr = 0u32;
         let mut i = 0;
         while i < index {
@@ -197,6 +201,8 @@ impl VarRef {
             index,
             vr,
             count: vars[index].count,
+            name: vars[index].name,
+            unit: vars[index].unit,
         }
     }
     /// The value reference of element `i` (0-based); panics (at compile time in const

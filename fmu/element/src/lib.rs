@@ -32,37 +32,47 @@ fn invalid(name: &str, value: f64, unit: &str, allowed: &str) -> ModelError {
     ModelError::Invalid(format!("{name} = {value} {unit}: {allowed}"))
 }
 
-fn positive(store: &Store, var: VarRef, name: &str, unit: &str) -> Result<f64, ModelError> {
+fn positive(store: &Store, var: VarRef) -> Result<f64, ModelError> {
     let x = store.real(var);
     if x.is_finite() && x > 0.0 {
         Ok(x)
     } else {
-        Err(invalid(name, x, unit, "must be a finite number > 0"))
+        Err(invalid(
+            var.name,
+            x,
+            var.unit.unwrap_or(""),
+            "must be a finite number > 0",
+        ))
     }
 }
 
-fn finite(store: &Store, var: VarRef, name: &str, unit: &str) -> Result<f64, ModelError> {
+fn finite(store: &Store, var: VarRef) -> Result<f64, ModelError> {
     let x = store.real(var);
     if x.is_finite() {
         Ok(x)
     } else {
-        Err(invalid(name, x, unit, "must be a finite number"))
+        Err(invalid(
+            var.name,
+            x,
+            var.unit.unwrap_or(""),
+            "must be a finite number",
+        ))
     }
 }
 
 fn speed_ramp(store: &Store) -> Result<StepRamp, ModelError> {
     let ramp = StepRamp {
-        start_s: finite(store, v::SPEED_RAMP_START, "speed_ramp_start", "s")?,
-        from: finite(store, v::SPEED_FROM, "speed_from", "rad/s")?,
-        end_s: finite(store, v::SPEED_RAMP_END, "speed_ramp_end", "s")?,
-        to: finite(store, v::SPEED_TO, "speed_to", "rad/s")?,
+        start_s: finite(store, v::SPEED_RAMP_START)?,
+        from: finite(store, v::SPEED_FROM)?,
+        end_s: finite(store, v::SPEED_RAMP_END)?,
+        to: finite(store, v::SPEED_TO)?,
     };
     if ramp.end_s < ramp.start_s {
         return Err(invalid(
-            "speed_ramp_end",
+            v::SPEED_RAMP_END.name,
             ramp.end_s,
             "s",
-            "must not be before speed_ramp_start",
+            &format!("must not be before {}", v::SPEED_RAMP_START.name),
         ));
     }
     Ok(ramp)
@@ -71,36 +81,31 @@ fn speed_ramp(store: &Store) -> Result<StepRamp, ModelError> {
 fn load_law(store: &Store) -> Result<LoadTorque, ModelError> {
     Ok(match store.integer(v::LOAD_KIND) {
         v::LOAD_CONSTANT => LoadTorque::Constant {
-            torque_nm: finite(store, v::LOAD_TORQUE, "load_torque", "N.m")?,
+            torque_nm: finite(store, v::LOAD_TORQUE)?,
         },
         v::LOAD_STEP => {
             let torque = StepRamp {
-                start_s: finite(store, v::LOAD_RAMP_START, "load_ramp_start", "s")?,
-                from: finite(store, v::LOAD_FROM, "load_from", "N.m")?,
-                end_s: finite(store, v::LOAD_RAMP_END, "load_ramp_end", "s")?,
-                to: finite(store, v::LOAD_TO, "load_to", "N.m")?,
+                start_s: finite(store, v::LOAD_RAMP_START)?,
+                from: finite(store, v::LOAD_FROM)?,
+                end_s: finite(store, v::LOAD_RAMP_END)?,
+                to: finite(store, v::LOAD_TO)?,
             };
             if torque.end_s < torque.start_s {
                 return Err(invalid(
-                    "load_ramp_end",
+                    v::LOAD_RAMP_END.name,
                     torque.end_s,
                     "s",
-                    "must not be before load_ramp_start",
+                    &format!("must not be before {}", v::LOAD_RAMP_START.name),
                 ));
             }
             LoadTorque::Step { torque }
         }
         v::LOAD_SPEED_PROPORTIONAL => LoadTorque::SpeedProportional {
-            coefficient_nm_s_per_rad: finite(
-                store,
-                v::LOAD_COEFFICIENT,
-                "load_coefficient",
-                "N.m.s/rad",
-            )?,
+            coefficient_nm_s_per_rad: finite(store, v::LOAD_COEFFICIENT)?,
         },
         k => {
             return Err(invalid(
-                "load_kind",
+                v::LOAD_KIND.name,
                 f64::from(k),
                 "",
                 "must be 0 (constant), 1 (STEP ramp) or 2 (speed-proportional)",
@@ -114,35 +119,32 @@ fn element(store: &Store) -> Result<AnyElement, ModelError> {
     Ok(match store.integer(v::ELEMENT) {
         v::SPEED_SOURCE => AnyElement::SpeedSource(SpeedSource::new(
             speed_ramp(store)?,
-            finite(store, v::ANGLE_OFFSET, "angle_offset", "rad")?,
+            finite(store, v::ANGLE_OFFSET)?,
         )),
         v::PI_MOTOR => AnyElement::PiMotor(PiMotor::new(
             speed_ramp(store)?,
-            positive(store, v::INERTIA_PARAM, "inertia", "kg.m2")?,
-            finite(store, v::KP, "kp", "N.m.s/rad")?,
-            finite(store, v::KI, "ki", "N.m/rad")?,
-            positive(store, v::TORQUE_LIMIT, "torque_limit", "N.m")?,
+            positive(store, v::INERTIA_PARAM)?,
+            finite(store, v::KP)?,
+            finite(store, v::KI)?,
+            positive(store, v::TORQUE_LIMIT)?,
             [
-                finite(store, v::PHI_START, "phi_start", "rad")?,
-                finite(store, v::W_START, "w_start", "rad/s")?,
-                finite(store, v::INTEGRAL_START, "integral_start", "rad")?,
+                finite(store, v::PHI_START)?,
+                finite(store, v::W_START)?,
+                finite(store, v::INTEGRAL_START)?,
             ],
         )),
         v::SHAFT => AnyElement::Shaft(ShaftElement::new(Shaft {
-            stiffness_nm_per_rad: positive(store, v::STIFFNESS, "stiffness", "N.m/rad")?,
-            damping_nm_s_per_rad: finite(store, v::DAMPING, "damping", "N.m.s/rad")?,
+            stiffness_nm_per_rad: positive(store, v::STIFFNESS)?,
+            damping_nm_s_per_rad: finite(store, v::DAMPING)?,
         })),
         v::INERTIA => AnyElement::Inertia(Inertia::new(
-            positive(store, v::INERTIA_PARAM, "inertia", "kg.m2")?,
+            positive(store, v::INERTIA_PARAM)?,
             load_law(store)?,
-            [
-                finite(store, v::PHI_START, "phi_start", "rad")?,
-                finite(store, v::W_START, "w_start", "rad/s")?,
-            ],
+            [finite(store, v::PHI_START)?, finite(store, v::W_START)?],
         )),
         v::TORQUE_SOURCE => AnyElement::Torque(TorqueSource::new(load_law(store)?)),
         k => return Err(invalid(
-            "element",
+            v::ELEMENT.name,
             f64::from(k),
             "",
             "must be 0 (speed source), 1 (PI motor), 2 (shaft), 3 (inertia) or 4 (torque source)",

@@ -20,6 +20,7 @@ use serde::Serialize;
 use crate::modal::LinearTrain;
 use crate::plan::{Plan, Value};
 use crate::Error;
+use model_description::gearmesh as g;
 
 /// One mesh's excitation, from its component's start values.
 #[derive(Debug, Clone)]
@@ -94,8 +95,8 @@ impl FrequencyDomain {
                 spring,
                 static_force_n: m.static_force_n,
                 mesh_hz_per_w1: m.mesh_frequency_hz / first.w1_rad_s,
-                te: harmonics(&c.start, "te_cos", "te_sin"),
-                k: harmonics(&c.start, "k_cos", "k_sin"),
+                te: harmonics(&c.start, g::TE_COS.name, g::TE_SIN.name),
+                k: harmonics(&c.start, g::K_COS.name, g::K_SIN.name),
             });
         }
         Ok(Self {

@@ -8,6 +8,8 @@ use nalgebra::{DMatrix, SymmetricEigen};
 
 use crate::plan::{Kind, Plan, Value, ELEMENT_FMU};
 use crate::Error;
+use model_description::gearmesh as g;
+use model_description::VarRef;
 
 /// Largest ω_c·h accepted for a shaft coupled explicitly between two components, where ω_c is
 /// the shaft's natural angular frequency between its two end inertias.
@@ -109,22 +111,27 @@ impl LinearTrain {
             let p = |v: &str| format!("{}.{v}", c.name);
             match &c.kind {
                 // A GearMesh (or any FMU with its parameters): two inertias and a mesh spring.
-                Kind::Fmu { .. } if c.start.contains_key("k_mean") => {
+                Kind::Fmu { .. } if c.start.contains_key(g::K_MEAN.name) => {
                     let r = |n: &str| real(&c.start, n, &c.name);
-                    add(p("phi1"), r("J1")?, &mut dofs, &mut inertia);
-                    add(p("phi2"), r("J2")?, &mut dofs, &mut inertia);
-                    let (j1, j2, rb1, rb2, km) =
-                        (r("J1")?, r("J2")?, r("rb1")?, r("rb2")?, r("k_mean")?);
+                    add(p(g::PHI1.name), r(g::J1.name)?, &mut dofs, &mut inertia);
+                    add(p(g::PHI2.name), r(g::J2.name)?, &mut dofs, &mut inertia);
+                    let (j1, j2, rb1, rb2, km) = (
+                        r(g::J1.name)?,
+                        r(g::J2.name)?,
+                        r(g::RB1.name)?,
+                        r(g::RB2.name)?,
+                        r(g::K_MEAN.name)?,
+                    );
                     // The mesh damping as GearMesh computes it from its parameters.
-                    let c = match c.start.get("use_damping_ratio") {
-                        Some(Value::Boolean(false)) => r("mesh_damping").unwrap_or(0.0),
+                    let c = match c.start.get(g::USE_DAMPING_RATIO.name) {
+                        Some(Value::Boolean(false)) => r(g::MESH_DAMPING.name).unwrap_or(0.0),
                         _ => gearmesh_model::damping_from_ratio(
-                            r("damping_ratio")?,
+                            r(g::DAMPING_RATIO.name)?,
                             km,
                             gearmesh_model::equivalent_mass_kg(j1, j2, rb1, rb2),
                         ),
                     };
-                    meshes.push((p("phi1"), p("phi2"), rb1, rb2, km, c));
+                    meshes.push((p(g::PHI1.name), p(g::PHI2.name), rb1, rb2, km, c));
                 }
                 Kind::Fmu { .. } | Kind::Torque { .. } | Kind::Shaft { .. } => {}
                 Kind::SpeedSource { .. } => add(p("phi"), f64::INFINITY, &mut dofs, &mut inertia),
@@ -166,16 +173,27 @@ impl LinearTrain {
         let mut shaft_rates = Vec::new();
         // Port shafts of FMU components: `<port>_stiffness` between an angle output and the
         // angle that feeds the port's far-end input.
-        const PORTS: [(&str, &str, &str); 2] = [
-            ("shaft1_stiffness", "phi1", "phi1_drive"),
-            ("shaft2_stiffness", "phi2", "phi2_load"),
+        const PORTS: [(VarRef, VarRef, VarRef, VarRef); 2] = [
+            (
+                g::SHAFT1_STIFFNESS,
+                g::SHAFT1_DAMPING,
+                g::PHI1,
+                g::PHI1_DRIVE,
+            ),
+            (
+                g::SHAFT2_STIFFNESS,
+                g::SHAFT2_DAMPING,
+                g::PHI2,
+                g::PHI2_LOAD,
+            ),
         ];
         for c in &plan.components {
             if !matches!(c.kind, Kind::Fmu { .. }) {
                 continue;
             }
-            for (stiffness, own, far) in PORTS {
-                let c_port = match c.start.get(&stiffness.replace("stiffness", "damping")) {
+            for (stiffness, damping, own, far) in PORTS {
+                let (stiffness, own, far) = (stiffness.name, own.name, far.name);
+                let c_port = match c.start.get(damping.name) {
                     Some(Value::Real(c)) => *c,
                     _ => 0.0,
                 };

@@ -129,14 +129,19 @@ fn load_start(m: &mut BTreeMap<String, Value>, law: &LoadTorque) {
     use model_description::element as e;
     let kind = match law {
         LoadTorque::Constant { torque_nm } => {
-            m.insert("load_torque".into(), Value::Real(*torque_nm));
+            m.insert(e::LOAD_TORQUE.name.into(), Value::Real(*torque_nm));
             e::LOAD_CONSTANT
         }
         LoadTorque::Step { torque } => {
             ramp_start(
                 m,
                 torque,
-                ["load_ramp_start", "load_from", "load_ramp_end", "load_to"],
+                [
+                    e::LOAD_RAMP_START.name,
+                    e::LOAD_FROM.name,
+                    e::LOAD_RAMP_END.name,
+                    e::LOAD_TO.name,
+                ],
             );
             e::LOAD_STEP
         }
@@ -144,13 +149,13 @@ fn load_start(m: &mut BTreeMap<String, Value>, law: &LoadTorque) {
             coefficient_nm_s_per_rad,
         } => {
             m.insert(
-                "load_coefficient".into(),
+                e::LOAD_COEFFICIENT.name.into(),
                 Value::Real(*coefficient_nm_s_per_rad),
             );
             e::LOAD_SPEED_PROPORTIONAL
         }
     };
-    m.insert("load_kind".into(), Value::Integer(kind.into()));
+    m.insert(e::LOAD_KIND.name.into(), Value::Integer(kind.into()));
 }
 
 impl Kind {
@@ -169,50 +174,54 @@ impl Kind {
             _ => None,
         };
         let speed = || StepRamp {
-            start_s: r("speed_ramp_start"),
-            from: r("speed_from"),
-            end_s: r("speed_ramp_end"),
-            to: r("speed_to"),
+            start_s: r(e::SPEED_RAMP_START.name),
+            from: r(e::SPEED_FROM.name),
+            end_s: r(e::SPEED_RAMP_END.name),
+            to: r(e::SPEED_TO.name),
         };
-        let load = || match int("load_kind").unwrap_or(e::LOAD_CONSTANT) {
+        let load = || match int(e::LOAD_KIND.name).unwrap_or(e::LOAD_CONSTANT) {
             e::LOAD_STEP => LoadTorque::Step {
                 torque: StepRamp {
-                    start_s: r("load_ramp_start"),
-                    from: r("load_from"),
-                    end_s: r("load_ramp_end"),
-                    to: r("load_to"),
+                    start_s: r(e::LOAD_RAMP_START.name),
+                    from: r(e::LOAD_FROM.name),
+                    end_s: r(e::LOAD_RAMP_END.name),
+                    to: r(e::LOAD_TO.name),
                 },
             },
             e::LOAD_SPEED_PROPORTIONAL => LoadTorque::SpeedProportional {
-                coefficient_nm_s_per_rad: r("load_coefficient"),
+                coefficient_nm_s_per_rad: r(e::LOAD_COEFFICIENT.name),
             },
             _ => LoadTorque::Constant {
-                torque_nm: r("load_torque"),
+                torque_nm: r(e::LOAD_TORQUE.name),
             },
         };
-        Some(match int("element")? {
+        Some(match int(e::ELEMENT.name)? {
             e::SPEED_SOURCE => Kind::SpeedSource {
                 speed: speed(),
-                angle_offset_rad: r("angle_offset"),
+                angle_offset_rad: r(e::ANGLE_OFFSET.name),
             },
             e::PI_MOTOR => Kind::PiMotor {
                 speed: speed(),
-                inertia_kg_m2: real("inertia")?,
-                kp_nm_s_per_rad: r("kp"),
-                ki_nm_per_rad: r("ki"),
-                torque_limit_nm: r("torque_limit"),
-                start: [r("phi_start"), r("w_start"), r("integral_start")],
+                inertia_kg_m2: real(e::INERTIA_PARAM.name)?,
+                kp_nm_s_per_rad: r(e::KP.name),
+                ki_nm_per_rad: r(e::KI.name),
+                torque_limit_nm: r(e::TORQUE_LIMIT.name),
+                start: [
+                    r(e::PHI_START.name),
+                    r(e::W_START.name),
+                    r(e::INTEGRAL_START.name),
+                ],
             },
             e::SHAFT => Kind::Shaft {
                 shaft: Shaft {
-                    stiffness_nm_per_rad: real("stiffness")?,
-                    damping_nm_s_per_rad: r("damping"),
+                    stiffness_nm_per_rad: real(e::STIFFNESS.name)?,
+                    damping_nm_s_per_rad: r(e::DAMPING.name),
                 },
             },
             e::INERTIA => Kind::Inertia {
-                inertia_kg_m2: real("inertia")?,
+                inertia_kg_m2: real(e::INERTIA_PARAM.name)?,
                 load: load(),
-                start: [r("phi_start"), r("w_start")],
+                start: [r(e::PHI_START.name), r(e::W_START.name)],
             },
             e::TORQUE_SOURCE => Kind::Torque { law: load() },
             _ => return None,
@@ -224,10 +233,10 @@ impl Kind {
         use model_description::element as e;
         let mut m = BTreeMap::new();
         let speed = [
-            "speed_ramp_start",
-            "speed_from",
-            "speed_ramp_end",
-            "speed_to",
+            e::SPEED_RAMP_START.name,
+            e::SPEED_FROM.name,
+            e::SPEED_RAMP_END.name,
+            e::SPEED_TO.name,
         ];
         let code = match self {
             Kind::Fmu { .. } => return None,
@@ -236,7 +245,7 @@ impl Kind {
                 angle_offset_rad,
             } => {
                 ramp_start(&mut m, r, speed);
-                m.insert("angle_offset".into(), Value::Real(*angle_offset_rad));
+                m.insert(e::ANGLE_OFFSET.name.into(), Value::Real(*angle_offset_rad));
                 e::SPEED_SOURCE
             }
             Kind::PiMotor {
@@ -249,21 +258,27 @@ impl Kind {
             } => {
                 ramp_start(&mut m, r, speed);
                 for (n, x) in [
-                    ("inertia", *inertia_kg_m2),
-                    ("kp", *kp_nm_s_per_rad),
-                    ("ki", *ki_nm_per_rad),
-                    ("torque_limit", *torque_limit_nm),
-                    ("phi_start", start[0]),
-                    ("w_start", start[1]),
-                    ("integral_start", start[2]),
+                    (e::INERTIA_PARAM.name, *inertia_kg_m2),
+                    (e::KP.name, *kp_nm_s_per_rad),
+                    (e::KI.name, *ki_nm_per_rad),
+                    (e::TORQUE_LIMIT.name, *torque_limit_nm),
+                    (e::PHI_START.name, start[0]),
+                    (e::W_START.name, start[1]),
+                    (e::INTEGRAL_START.name, start[2]),
                 ] {
                     m.insert(n.into(), Value::Real(x));
                 }
                 e::PI_MOTOR
             }
             Kind::Shaft { shaft } => {
-                m.insert("stiffness".into(), Value::Real(shaft.stiffness_nm_per_rad));
-                m.insert("damping".into(), Value::Real(shaft.damping_nm_s_per_rad));
+                m.insert(
+                    e::STIFFNESS.name.into(),
+                    Value::Real(shaft.stiffness_nm_per_rad),
+                );
+                m.insert(
+                    e::DAMPING.name.into(),
+                    Value::Real(shaft.damping_nm_s_per_rad),
+                );
                 e::SHAFT
             }
             Kind::Inertia {
@@ -271,9 +286,9 @@ impl Kind {
                 load,
                 start,
             } => {
-                m.insert("inertia".into(), Value::Real(*inertia_kg_m2));
-                m.insert("phi_start".into(), Value::Real(start[0]));
-                m.insert("w_start".into(), Value::Real(start[1]));
+                m.insert(e::INERTIA_PARAM.name.into(), Value::Real(*inertia_kg_m2));
+                m.insert(e::PHI_START.name.into(), Value::Real(start[0]));
+                m.insert(e::W_START.name.into(), Value::Real(start[1]));
                 load_start(&mut m, load);
                 e::INERTIA
             }
@@ -282,7 +297,7 @@ impl Kind {
                 e::TORQUE_SOURCE
             }
         };
-        m.insert("element".into(), Value::Integer(code.into()));
+        m.insert(e::ELEMENT.name.into(), Value::Integer(code.into()));
         Some(m)
     }
 }
