@@ -49,25 +49,40 @@ impl FourierSeries {
     /// The value at the phase whose harmonics are `h`.
     #[inline]
     pub fn value(&self, h: &Harmonics) -> f64 {
-        let mut v = self.mean;
-        for n in 1..=self.harmonics() {
-            v += self.cos[n - 1] * h.cos[n] + self.sin[n - 1] * h.sin[n];
-        }
-        v
+        self.derivatives::<1>(h)[0]
     }
 
-    /// Value, first and second derivative with respect to ψ.
+    /// The value and the first `D − 1` derivatives with respect to ψ (unit of the series per
+    /// rad^m) at the phase whose harmonics are `h`: dᵐ/dψᵐ (a·cos nψ + b·sin nψ) =
+    /// nᵐ·(a·cos(nψ + m·π/2) + b·sin(nψ + m·π/2)).
     #[inline]
-    pub fn value_d1_d2(&self, h: &Harmonics) -> (f64, f64, f64) {
-        let (mut v, mut d1, mut d2) = (self.mean, 0.0, 0.0);
+    pub fn derivatives<const D: usize>(&self, h: &Harmonics) -> [f64; D] {
+        let mut out = [0.0; D];
+        out[0] = self.mean;
         for n in 1..=self.harmonics() {
             let (a, b, nf) = (self.cos[n - 1], self.sin[n - 1], n as f64);
-            let (c, s) = (h.cos[n], h.sin[n]);
-            v += a * c + b * s;
-            d1 += nf * (b * c - a * s);
-            d2 -= nf * nf * (a * c + b * s);
+            let (mut c, mut s, mut scale) = (h.cos[n], h.sin[n], 1.0);
+            for d in out.iter_mut() {
+                *d += scale * (a * c + b * s);
+                (c, s) = (-s, c);
+                scale *= nf;
+            }
         }
-        (v, d1, d2)
+        out
+    }
+
+    /// Amplitude √(a² + b²) of harmonic n (from 1), unit of the series.
+    #[inline]
+    pub fn amplitude(&self, n: usize) -> f64 {
+        self.cos[n - 1].hypot(self.sin[n - 1])
+    }
+
+    /// The highest harmonic whose amplitude is at least `min` (0: none).
+    pub fn highest_above(&self, min: f64) -> usize {
+        (1..=self.harmonics())
+            .rev()
+            .find(|&n| self.amplitude(n) >= min && self.amplitude(n) > 0.0)
+            .unwrap_or(0)
     }
 
     /// Smallest and largest value over one cycle, sampled finely enough for N harmonics.
@@ -95,6 +110,25 @@ pub struct Runout {
     pub phase: f64,
 }
 
+impl Runout {
+    /// TE (m) and its derivative with respect to φ1 (m/rad) of a runout turning `r` times per
+    /// pinion revolution, from `(cos, sin)` of its angle `r·φ1 + phase`.
+    #[inline]
+    pub fn te(&self, r: f64, (cos, sin): (f64, f64)) -> (f64, f64) {
+        (self.amplitude * cos, -self.amplitude * r * sin)
+    }
+}
+
+/// The pitch deviation's TE (m) and its derivative with respect to φ1 (m/rad) a fraction `s` into
+/// the mesh cycle that passes the contact from a tooth at deviation `this` to one at `next` (m),
+/// from `(cos πs, sin πs)`: across the cycle a raised-cosine blend keeps e and de/dφ1
+/// continuous.
+#[inline]
+pub fn pitch_blend(this: f64, next: f64, z1: f64, (cos, sin): (f64, f64)) -> (f64, f64) {
+    let delta = next - this;
+    (this + delta * 0.5 * (1.0 - cos), z1 * delta * sin / 4.0)
+}
+
 /// The complete static TE, a function of the pinion angle φ1 only, so that run-ups and speed
 /// changes keep every component locked to the gears' rotation.
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
@@ -112,15 +146,13 @@ pub struct Excitation {
     pub pitch: Vec<f64>,
 }
 
-/// e and its derivatives with respect to φ1.
+/// e and its derivative with respect to φ1.
 #[derive(Debug, Clone, Copy)]
 pub struct TeValue {
     /// m
     pub e: f64,
     /// m/rad
     pub de: f64,
-    /// m/rad²
-    pub d2e: f64,
 }
 
 impl Excitation {
@@ -129,59 +161,65 @@ impl Excitation {
         self.stiffness.harmonics().max(self.te.harmonics())
     }
 
-    /// Stiffness k (N/m) and TE at pinion angle `phi1` (rad).
+    /// The highest harmonic of k(ψ) or e(ψ) the internal step must resolve: the highest whose
+    /// amplitude is at least [`limits::RESOLVED_HARMONIC_MIN`] of its series' scale (k_mean for
+    /// the stiffness, the largest harmonic for the TE).
+    pub fn highest_resolved_harmonic(&self) -> usize {
+        let min = limits::RESOLVED_HARMONIC_MIN;
+        let te_scale = (1..=self.te.harmonics())
+            .map(|n| self.te.amplitude(n))
+            .fold(0.0, f64::max);
+        self.stiffness
+            .highest_above(min * self.stiffness.mean.abs())
+            .max(self.te.highest_above(min * te_scale))
+    }
+
+    /// Turns of gear i's runout per pinion revolution: 1 and z1/z2.
+    #[inline]
+    pub fn runout_rates(&self) -> [f64; 2] {
+        [1.0, f64::from(self.z1) / f64::from(self.z2)]
+    }
+
+    /// Stiffness k (N/m) and TE at pinion angle `phi1` (rad), from the series themselves: the
+    /// reference implementation, which [`crate::TabulatedExcitation`] tabulates.
     #[inline]
     pub fn at(&self, phi1: f64) -> (f64, TeValue) {
         let z1 = f64::from(self.z1);
         let psi = z1 * phi1;
         let h = Harmonics::new(psi, self.order());
         let k = self.stiffness.value(&h);
-        let (e, de, d2e) = self.te.value_d1_d2(&h);
-        let mut te = TeValue {
-            e,
-            de: z1 * de,
-            d2e: z1 * z1 * d2e,
-        };
-        let ratio = z1 / f64::from(self.z2);
-        for (runout, r) in self.runout.iter().zip([1.0, ratio]) {
+        let [e, de] = self.te.derivatives::<2>(&h);
+        let mut te = TeValue { e, de: z1 * de };
+        for (runout, r) in self.runout.iter().zip(self.runout_rates()) {
             if runout.amplitude != 0.0 {
                 let (s, c) = (r * phi1 + runout.phase).sin_cos();
-                te.e += runout.amplitude * c;
-                te.de -= runout.amplitude * r * s;
-                te.d2e -= runout.amplitude * r * r * c;
+                let (e, de) = runout.te(r, (c, s));
+                te.e += e;
+                te.de += de;
             }
         }
         if !self.pitch.is_empty() {
-            // Across mesh cycle j the contact passes from tooth j to tooth j+1: a raised-
-            // cosine blend keeps e and de/dφ1 continuous.
+            // Across mesh cycle j the contact passes from tooth j to tooth j+1.
             let cycles = psi / (2.0 * PI);
             let j = cycles.floor();
-            let s = cycles - j;
             let n = self.pitch.len() as i64;
             let this = self.pitch[(j as i64).rem_euclid(n) as usize];
             let next = self.pitch[(j as i64 + 1).rem_euclid(n) as usize];
-            let delta = next - this;
-            let (sp, cp) = (PI * s).sin_cos();
-            te.e += this + delta * 0.5 * (1.0 - cp);
-            te.de += z1 * delta * sp / 4.0;
-            te.d2e += z1 * z1 * delta * cp / 8.0;
+            let (sp, cp) = (PI * (cycles - j)).sin_cos();
+            let (e, de) = pitch_blend(this, next, z1, (cp, sp));
+            te.e += e;
+            te.de += de;
         }
         (k, te)
-    }
-
-    /// Time derivatives of e for a pinion turning at `w1` (rad/s) with acceleration `a1`
-    /// (rad/s²): (de/dt in m/s, d²e/dt² in m/s²).
-    #[inline]
-    pub fn time_derivatives(te: &TeValue, w1: f64, a1: f64) -> (f64, f64) {
-        (te.de * w1, te.d2e * w1 * w1 + te.de * a1)
     }
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn sample() -> Excitation {
+    /// z 20/26, a few harmonics, both runouts and a pitch pattern.
+    pub(crate) fn sample() -> Excitation {
         Excitation {
             z1: 20,
             z2: 26,
@@ -219,37 +257,42 @@ mod tests {
     }
 
     #[test]
-    fn te_derivatives_match_finite_differences() {
+    fn te_derivative_matches_finite_differences() {
         let ex = sample();
         let d = 1e-6;
         for i in 0..200 {
             let phi = 0.0123 + i as f64 * 0.0317;
-            // d²e jumps at the mesh-cycle boundaries of the pitch blend: skip points whose
-            // differences would straddle one.
-            let cycle = (20.0 * phi / (2.0 * std::f64::consts::PI)).fract();
-            if !(0.01..=0.99).contains(&cycle) {
-                continue;
-            }
             let (_, c) = ex.at(phi);
             let (_, p) = ex.at(phi + d);
             let (_, m) = ex.at(phi - d);
             let de = (p.e - m.e) / (2.0 * d);
-            // A wider step for the second difference, whose rounding error grows as 1/d².
-            let d2 = 1e-4;
-            let (_, p2) = ex.at(phi + d2);
-            let (_, m2) = ex.at(phi - d2);
-            let d2e = (p2.e - 2.0 * c.e + m2.e) / (d2 * d2);
             // Central differences carry ~d²·e‴ truncation and ~eps·e/d rounding error.
             assert!(
                 (de - c.de).abs() < 1e-6 * c.de.abs().max(1e-5),
                 "de at {phi}: {de} vs {}",
                 c.de
             );
-            assert!(
-                (d2e - c.d2e).abs() < 1e-4 * c.d2e.abs().max(1e-4),
-                "d2e at {phi}: {d2e} vs {}",
-                c.d2e
-            );
+        }
+    }
+
+    #[test]
+    fn series_derivatives_match_finite_differences() {
+        let te = sample().te;
+        let d = 1e-5;
+        let at = |psi: f64| te.derivatives::<4>(&Harmonics::new(psi, te.harmonics()));
+        for i in 0..50 {
+            let psi = 0.05 + i as f64 * 0.13;
+            let (c, p, m) = (at(psi), at(psi + d), at(psi - d));
+            for order in 1..4 {
+                let fd = (p[order - 1] - m[order - 1]) / (2.0 * d);
+                // The m-th derivative's scale: Σ nᵐ·|coefficient|.
+                let scale = 3f64.powi(order as i32) * 3e-6;
+                assert!(
+                    (fd - c[order]).abs() < 1e-8 * scale,
+                    "order {order} at {psi}: {fd} vs {}",
+                    c[order]
+                );
+            }
         }
     }
 

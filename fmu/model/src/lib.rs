@@ -12,6 +12,7 @@
 //! - [`limits`]: every supported limit, defined once;
 //! - [`Params`]: the parameters, checked from a plain [`ParamsInput`];
 //! - [`Excitation`], [`Mesh`]: stiffness, TE and the mesh law with backlash;
+//! - [`TabulatedExcitation`]: the excitation tabulated over a mesh cycle for the integrator;
 //! - [`integrator`]: fixed-step RK4 with location of the backlash contact transitions;
 //! - [`GearPair`]: parameters, state and contact region together: start, step, outputs.
 
@@ -23,11 +24,13 @@ mod pair;
 mod params;
 mod ports;
 mod state;
+mod tabulated;
 
-pub use excitation::{Excitation, FourierSeries, Harmonics, Runout, TeValue};
+pub use excitation::{pitch_blend, Excitation, FourierSeries, Harmonics, Runout, TeValue};
 pub use integrator::{Inputs, StepStats};
 pub use mesh::{Contact, Mesh, MeshState};
 pub use pair::{GearPair, Outputs, Start};
 pub use params::{ParamError, Params, ParamsInput, PARAMETER_NAMES};
 pub use ports::{Boundary, Port};
 pub use state::State;
+pub use tabulated::{TabulatedExcitation, CELLS as TABLE_CELLS};

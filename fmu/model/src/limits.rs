@@ -27,6 +27,16 @@ pub const STEP_FRACTION_MESH_DEFAULT: f64 = 0.02;
 /// Default largest internal step as a fraction of the mesh's natural period, 1.
 pub const STEP_FRACTION_NATURAL_DEFAULT: f64 = 0.02;
 
+/// Fewest internal steps per period of the highest harmonic of k(ψ) or e(ψ) that is resolved,
+/// count: RK4 at 4 steps per period keeps that harmonic's response within a few per cent,
+/// at 2 it would be at the edge of stability.
+pub const HARMONIC_STEPS_MIN: f64 = 4.0;
+
+/// Smallest amplitude of a harmonic that the internal step resolves, relative to the series'
+/// scale (k_mean for the stiffness, the largest harmonic for the TE), 1: a harmonic this small
+/// moves the mesh force by less than its share even when stepped coarsely.
+pub const RESOLVED_HARMONIC_MIN: f64 = 1e-3;
+
 /// Fewest internal steps a communication step may be allowed, count.
 pub const MIN_SUBSTEPS: u32 = 1;
 

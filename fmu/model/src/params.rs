@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 use crate::excitation::{Excitation, FourierSeries, Runout};
 use crate::limits;
 use crate::ports::Port;
+use crate::tabulated::TabulatedExcitation;
 
 /// A parameter outside what is physical or supported; the message names the variable, its
 /// value and the allowed range.
@@ -207,7 +208,8 @@ pub struct Params {
     pub rb1: f64,
     /// m
     pub rb2: f64,
-    pub excitation: Excitation,
+    /// The excitation, tabulated (its series through `Deref`).
+    pub excitation: TabulatedExcitation,
     /// Half backlash b, m.
     pub backlash_half: f64,
     /// Mesh damping coefficient c, N·s/m.
@@ -464,7 +466,8 @@ impl Params {
                 te,
                 runout,
                 pitch,
-            },
+            }
+            .into(),
             backlash_half,
             damping,
             damping_in_backlash: raw.damping_in_backlash,
@@ -481,6 +484,13 @@ impl Params {
             port_natural_rate,
             port_damping_rate,
         })
+    }
+
+    /// The same parameters with the excitation evaluated from its series at every call (the
+    /// reference the table is checked against).
+    pub fn with_analytic_excitation(mut self) -> Self {
+        self.excitation = TabulatedExcitation::analytic_only(self.excitation.analytic().clone());
+        self
     }
 
     /// Natural angular frequency of the mesh at its stiffest, rad/s.
