@@ -3,7 +3,7 @@
 //! transitions located (Illinois regula falsi on the step fraction) so that each RK4 step
 //! sees a smooth right-hand side and the scheme keeps its fourth order across the kinks.
 
-use crate::{Boundary, Contact, Mesh, State};
+use crate::{limits, Boundary, Contact, Mesh, Params, State};
 use std::f64::consts::PI;
 
 /// What acts on the pair from outside, as a function of time within the step being taken.
@@ -122,49 +122,88 @@ impl StepStats {
 
 /// One classical RK4 step of `h` s from (t, y) with the law of `region`.
 pub fn rk4(mesh: &Mesh, inputs: &impl Inputs, t: f64, y: &State, h: f64, region: Contact) -> State {
-    let f = |t: f64, y: &State| {
-        let b = inputs.boundary(t);
-        mesh.rhs(y, region, &b)
-    };
-    let k1 = f(t, y);
+    rk4_from(mesh, inputs, t, y, mesh.state(y, region).force, h, region)
+}
+
+/// [`rk4`] with the mesh force at (t, y) already known, `force` N (the previous step's end).
+#[inline]
+fn rk4_from(
+    mesh: &Mesh,
+    inputs: &impl Inputs,
+    t: f64,
+    y: &State,
+    force: f64,
+    h: f64,
+    region: Contact,
+) -> State {
+    let f = |t: f64, y: &State| mesh.rhs(y, region, &inputs.boundary(t));
+    let k1 = mesh.rhs_with_force(y, &inputs.boundary(t), force);
     let k2 = f(t + 0.5 * h, &y.axpy(0.5 * h, &k1));
     let k3 = f(t + 0.5 * h, &y.axpy(0.5 * h, &k2));
     let k4 = f(t + h, &y.axpy(h, &k3));
     y.rk4_update(h, [&k1, &k2, &k3, &k4])
 }
 
+/// The largest internal step: a time from the natural, damping and port rates, and a pinion
+/// angle from the mesh period and the highest harmonic resolved.
+#[derive(Debug, Clone, Copy)]
+pub struct StepLimit {
+    /// s
+    time_s: f64,
+    /// rad
+    angle_rad: f64,
+}
+
+impl StepLimit {
+    pub fn new(p: &Params) -> Self {
+        let natural = p.step_fraction_natural * 2.0 * PI / p.natural_rate_max();
+        // Heavy damping is a faster rate than the natural frequency: keep RK4 well inside its
+        // stability region for it too.
+        let damping_rate = (p.damping / p.equivalent_mass).max(p.port_damping_rate);
+        let damped = if damping_rate > 0.0 {
+            0.5 / damping_rate
+        } else {
+            f64::INFINITY
+        };
+        let port = if p.port_natural_rate > 0.0 {
+            p.step_fraction_natural * 2.0 * PI / p.port_natural_rate
+        } else {
+            f64::INFINITY
+        };
+        // The mesh period's fraction, and HARMONIC_STEPS_MIN steps per period of the highest
+        // harmonic resolved.
+        let n = p.excitation.highest_resolved_harmonic();
+        let fraction = if n > 0 {
+            p.step_fraction_mesh
+                .min(1.0 / (limits::HARMONIC_STEPS_MIN * n as f64))
+        } else {
+            p.step_fraction_mesh
+        };
+        Self {
+            time_s: natural.min(damped).min(port),
+            angle_rad: fraction * 2.0 * PI / f64::from(p.excitation.z1),
+        }
+    }
+
+    /// The largest internal step at pinion speed `w1` (rad/s), s.
+    #[inline]
+    pub fn at(&self, w1: f64) -> f64 {
+        // At rest the angle bounds nothing (angle / 0 = ∞).
+        self.time_s.min(self.angle_rad / w1.abs())
+    }
+}
+
 /// The largest internal step at pinion speed `w1` (rad/s), s.
-#[inline]
 pub fn max_substep(mesh: &Mesh, w1: f64) -> f64 {
-    let p = mesh.p;
-    let natural = p.step_fraction_natural * 2.0 * PI / p.natural_rate_max();
-    // Heavy damping is a faster rate than the natural frequency: keep RK4 well inside its
-    // stability region for it too.
-    let damping_rate = (p.damping / p.equivalent_mass).max(p.port_damping_rate);
-    let damped = if damping_rate > 0.0 {
-        0.5 / damping_rate
-    } else {
-        f64::INFINITY
-    };
-    let port = if p.port_natural_rate > 0.0 {
-        p.step_fraction_natural * 2.0 * PI / p.port_natural_rate
-    } else {
-        f64::INFINITY
-    };
-    let mesh_rate = f64::from(p.excitation.z1) * w1.abs();
-    let mesh_period = if mesh_rate > 0.0 {
-        p.step_fraction_mesh * 2.0 * PI / mesh_rate
-    } else {
-        f64::INFINITY
-    };
-    natural.min(damped).min(port).min(mesh_period)
+    StepLimit::new(mesh.p).at(w1)
 }
 
 /// Most transitions located within one internal step before it is accepted as it is.
 const MAX_EVENTS_PER_SUBSTEP: usize = 16;
 
-/// Integrates from `t` over `h` s, updating `y`, `region` and `stats`. Errors on a state that
-/// becomes non-finite or a step that would need more than `max_substeps` internal steps.
+/// Integrates from `t` over `h` s, updating `y`, `region` and `stats` (seeded with the state at
+/// `t`: [`StepStats::start`]). Errors on a state that becomes non-finite or a step that would
+/// need more than `max_substeps` internal steps.
 pub fn advance(
     mesh: &Mesh,
     inputs: &impl Inputs,
@@ -175,7 +214,8 @@ pub fn advance(
     stats: &mut StepStats,
 ) -> Result<(), String> {
     let p = mesh.p;
-    let estimate = (h / max_substep(mesh, y.w1_rad_s)).ceil();
+    let limit = StepLimit::new(p);
+    let estimate = (h / limit.at(y.w1_rad_s)).ceil();
     if estimate > p.max_substeps as f64 {
         return Err(format!(
             "communication step {h} s needs about {estimate:.0} internal steps, more than max_substeps = {}: use a shorter communication step or raise max_substeps",
@@ -184,11 +224,14 @@ pub fn advance(
     }
     let t_end = t + h;
     let mut now = t;
+    // The last sample is the force at (now, y) in `region`, which each internal step's first
+    // stage needs: kept from the step before rather than evaluated again.
+    let mut force = stats.window[2].1;
     while now < t_end {
         let remaining = t_end - now;
-        let n = (remaining / max_substep(mesh, y.w1_rad_s)).ceil().max(1.0);
+        let n = (remaining / limit.at(y.w1_rad_s)).ceil().max(1.0);
         let dt = if n <= 1.0 { remaining } else { remaining / n };
-        substep(mesh, inputs, now, dt, y, region, stats);
+        force = substep(mesh, inputs, now, dt, y, region, force, stats);
         now = if n <= 1.0 { t_end } else { now + dt };
         stats.substeps += 1;
         if stats.substeps > p.max_substeps {
@@ -206,7 +249,9 @@ pub fn advance(
     Ok(())
 }
 
-/// One internal step of `dt` s, split at every contact transition inside it.
+/// One internal step of `dt` s, split at every contact transition inside it, from the mesh
+/// force `force` (N) at (t, y) in `region`; returns the force at its end.
+#[allow(clippy::too_many_arguments)]
 fn substep(
     mesh: &Mesh,
     inputs: &impl Inputs,
@@ -214,13 +259,14 @@ fn substep(
     dt: f64,
     y: &mut State,
     region: &mut Contact,
+    mut force: f64,
     stats: &mut StepStats,
-) {
+) -> f64 {
     let locate = mesh.p.backlash_half > 0.0;
     let mut now = t;
     let mut left = dt;
     for _ in 0..MAX_EVENTS_PER_SUBSTEP {
-        let trial = rk4(mesh, inputs, now, y, left, *region);
+        let trial = rk4_from(mesh, inputs, now, y, force, left, *region);
         let m = mesh.state(&trial, *region);
         let x_trial = m.x;
         let target = mesh.classify(x_trial);
@@ -232,18 +278,17 @@ fn substep(
             now += left;
             *region = target;
             stats.sample(now, m.force, m.x, target);
-            return;
+            return m.force;
         }
         let (level, entered) = mesh.boundary(*region, target);
         let g0 = mesh.state(y, *region).x - level;
         let g1 = x_trial - level;
         let theta = illinois(g0, g1, |th| {
-            mesh.state(&rk4(mesh, inputs, now, y, th * left, *region), *region)
-                .x
-                - level
+            let end = rk4_from(mesh, inputs, now, y, force, th * left, *region);
+            mesh.state(&end, *region).x - level
         });
         let step = theta * left;
-        *y = rk4(mesh, inputs, now, y, step, *region);
+        *y = rk4_from(mesh, inputs, now, y, force, step, *region);
         account(stats, *region, step);
         now += step;
         left -= step;
@@ -254,17 +299,17 @@ fn substep(
             _ => {}
         }
         *region = entered;
-        record(mesh, stats, now, y, *region);
+        force = record(mesh, stats, now, y, *region);
         if left <= 1e-15 * dt {
-            return;
+            return force;
         }
     }
     // Chattering: accept the rest of the step as it comes.
-    let trial = rk4(mesh, inputs, now, y, left, *region);
+    let trial = rk4_from(mesh, inputs, now, y, force, left, *region);
     account(stats, *region, left);
     *y = trial;
     *region = mesh.classify(mesh.state(y, *region).x);
-    record(mesh, stats, now + left, y, *region);
+    record(mesh, stats, now + left, y, *region)
 }
 
 #[inline]
@@ -276,10 +321,12 @@ fn account(stats: &mut StepStats, region: Contact, dt: f64) {
     }
 }
 
+/// Samples the state `y` in `region` at `t`; returns its mesh force, N.
 #[inline]
-fn record(mesh: &Mesh, stats: &mut StepStats, t: f64, y: &State, region: Contact) {
+fn record(mesh: &Mesh, stats: &mut StepStats, t: f64, y: &State, region: Contact) -> f64 {
     let m = mesh.state(y, region);
     stats.sample(t, m.force, m.x, region);
+    m.force
 }
 
 /// The root in (0, 1] of a function with `g(0) = g0`, `g(1) = g1` of opposite signs, by the
@@ -322,4 +369,41 @@ fn illinois(g0: f64, g1: f64, g: impl Fn(f64) -> f64) -> f64 {
         }
     }
     b
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ParamsInput;
+
+    /// Steps per mesh period at a pinion speed where the mesh bounds the step.
+    fn steps_per_mesh_period(raw: &ParamsInput) -> f64 {
+        let p = Params::new(raw).unwrap();
+        let w1 = 5000.0;
+        let mesh_period = 2.0 * PI / (f64::from(p.excitation.z1) * w1);
+        mesh_period / StepLimit::new(&p).at(w1)
+    }
+
+    #[test]
+    fn the_step_resolves_the_highest_harmonic_that_matters() {
+        let k = 5e7;
+        // No harmonics: 1/step_fraction_mesh steps per mesh period.
+        let mut raw = ParamsInput::default();
+        assert!((steps_per_mesh_period(&raw) - 50.0).abs() < 1e-9);
+        // A TE sawtooth of 32 harmonics: 4 steps per period of the 32nd.
+        raw.te_harmonics = 32;
+        for n in 1..=32 {
+            raw.te_sin_m[n - 1] = -1e-6 / n as f64;
+        }
+        assert!((steps_per_mesh_period(&raw) - 128.0).abs() < 1e-9);
+        // 12 TE harmonics, and stiffness harmonics up to 32 of which only those up to 16 reach
+        // 1e-3 of k_mean: the 16th sets the step.
+        raw.te_harmonics = 12;
+        raw.te_sin_m[12..].fill(0.0);
+        raw.k_harmonics = 32;
+        for n in 1..=32 {
+            raw.k_cos_n_per_m[n - 1] = if n <= 16 { 2e-3 * k } else { 5e-4 * k };
+        }
+        assert!((steps_per_mesh_period(&raw) - 64.0).abs() < 1e-9);
+    }
 }

@@ -124,11 +124,16 @@ impl Mesh<'_> {
     /// dy/dt under the boundary `b` (torque inputs and port shafts' far ends).
     #[inline]
     pub fn rhs(&self, y: &State, region: Contact, b: &Boundary) -> State {
+        self.rhs_with_force(y, b, self.state(y, region).force)
+    }
+
+    /// dy/dt under the boundary `b` with the mesh force at `y` already known, `force` N.
+    #[inline]
+    pub fn rhs_with_force(&self, y: &State, b: &Boundary, force: f64) -> State {
         let p = self.p;
         let (tau1, tau2) = self.torques(y, b);
-        let f = self.state(y, region).force;
-        let a1 = (tau1 - p.rb1 * f) / p.j1;
-        let a2 = (p.rb2 * f - tau2) / p.j2;
+        let a1 = (tau1 - p.rb1 * force) / p.j1;
+        let a2 = (p.rb2 * force - tau2) / p.j2;
         State {
             phi1_rad: y.w1_rad_s,
             w1_rad_s: a1,
