@@ -1,70 +1,81 @@
-//! Cost of the gear pair's integration: ns per internal RK4 step and µs per communication
-//! step on the rated aviation pair (24 stiffness and 6 TE harmonics, backlash, speed
-//! 54,600 r/min, comm. step 20 µs ≈ 22 internal steps). No FMI layer: its per-doStep overhead
-//! (inputs, outputs into the store) is not included.
+//! Cost of the gear pair's integration, ns per internal RK4 step, on the rated aviation pair's
+//! inertias and mesh (54,600 r/min, communication step 20 µs) with every excitation on:
+//! backlash, both runouts and pitch deviations, at 24 stiffness + 6 TE harmonics (the rated
+//! case's counts) and at 32 + 32 (the most supported). No FMI layer: its per-doStep overhead is
+//! measured in gearmesh-fmu's bench.
+//!
+//! Each excitation is timed tabulated (what the integrator uses) and analytic (the series
+//! evaluated at every call: the reference, as all evaluations were before the table).
+//!
+//! Each figure is the time of whole communication steps divided by the internal steps they
+//! took, so a communication step's own overhead is shared among its internal steps as in use.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use gearmesh_model::{Boundary, GearPair, Params, ParamsInput, Start};
+use gearmesh_model::{limits, GearPair, Params};
+use std::time::Instant;
 
-const TAU1: f64 = 9.0;
-const TAU2: f64 = 9.0 * 0.017673 / 0.0135946;
+#[path = "../tests/support/loaded_pair.rs"]
+mod loaded_pair;
+use loaded_pair::{params, start, TAU1, TAU2};
 
-fn rated() -> GearPair {
-    let k = 5.0e7;
-    let mut raw = ParamsInput {
-        j1_kg_m2: 5.7e-6,
-        j2_kg_m2: 1.2e-5,
-        k_mean_n_per_m: k,
-        damping_ratio: 0.03,
-        k_harmonics: 24,
-        te_harmonics: 6,
-        ..ParamsInput::default()
-    };
-    for n in 1..=24 {
-        raw.k_cos_n_per_m[n - 1] = 0.2 * k / (n * n) as f64;
+/// Communication step, s.
+const H: f64 = 2.0e-5;
+
+/// Benchmarks ns per internal step of `pair` (settled first) under the name `name`.
+fn per_internal_step(c: &mut Criterion, name: &str, mut pair: GearPair) {
+    let torques = |_t: f64| (TAU1, TAU2);
+    let mut t = 0.0;
+    for _ in 0..2000 {
+        pair.step(&torques, t, H).unwrap();
+        t += H;
     }
-    for n in 1..=6 {
-        raw.te_sin_m[n - 1] = -1.5e-6 / n as f64;
-    }
-    let start = Start {
-        w1_rad_s: 5717.7,
-        ..Start::default()
-    };
-    GearPair::start(
-        Params::new(&raw).unwrap(),
-        &start,
-        &Boundary::torques(TAU1, 0.0),
-    )
-    .unwrap()
+    c.bench_function(name, |b| {
+        b.iter_custom(|iters| {
+            let mut substeps = 0;
+            let begin = Instant::now();
+            for _ in 0..iters {
+                substeps += pair.step(&torques, t, H).unwrap().substeps;
+                t += H;
+            }
+            // Criterion divides by `iters`: scale so that it reports per internal step.
+            begin.elapsed().mul_f64(iters as f64 / substeps as f64)
+        })
+    });
+}
+
+/// ns per evaluation of k and e at successive angles a step apart, as the integrator asks.
+fn per_evaluation(c: &mut Criterion, name: &str, params: &Params) {
+    // A fiftieth of the mesh period, rad.
+    let dphi = 2.0 * std::f64::consts::PI / f64::from(params.excitation.z1) / 50.0;
+    let mut phi = 0.0;
+    c.bench_function(name, |b| {
+        b.iter(|| {
+            phi += dphi;
+            params.excitation.at(std::hint::black_box(phi))
+        })
+    });
 }
 
 fn bench(c: &mut Criterion) {
-    let torques = |_t: f64| (TAU1, TAU2);
-    let h = 2.0e-5;
-    let mut pair = rated();
-    let mut t = 0.0;
-    // Settle, and count the internal steps per communication step.
-    let mut substeps = 0;
-    for _ in 0..1000 {
-        substeps = pair.step(&torques, t, h).unwrap().substeps;
-        t += h;
+    for (nk, ne) in [(24, 6), (32, 32)] {
+        let p = params(nk, ne, limits::STEP_FRACTION_MESH_DEFAULT);
+        per_evaluation(c, &format!("excitation, {nk}+{ne}, tabulated"), &p);
+        per_evaluation(
+            c,
+            &format!("excitation, {nk}+{ne}, analytic"),
+            &p.with_analytic_excitation(),
+        );
     }
-    println!("internal steps per step of {h} s: {substeps}");
-    c.bench_function("step 20 us, rated aviation pair", |b| {
-        b.iter(|| {
-            pair.step(&torques, t, h).unwrap();
-            t += h;
-        })
-    });
-    let mut one = rated();
-    let mut t1 = 0.0;
-    let tiny = 1.0e-7; // below one internal step: exactly one RK4 step per step
-    c.bench_function("one internal RK4 step (step of 0.1 us)", |b| {
-        b.iter(|| {
-            one.step(&torques, t1, tiny).unwrap();
-            t1 += tiny;
-        })
-    });
+    for (nk, ne) in [(24, 6), (32, 32)] {
+        let p = params(nk, ne, limits::STEP_FRACTION_MESH_DEFAULT);
+        let name = format!("internal step, {nk}+{ne} harmonics, backlash+runouts+pitch");
+        per_internal_step(c, &format!("{name}, tabulated"), start(p.clone()));
+        per_internal_step(
+            c,
+            &format!("{name}, analytic"),
+            start(p.with_analytic_excitation()),
+        );
+    }
 }
 
 criterion_group! {
