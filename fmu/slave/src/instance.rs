@@ -331,7 +331,8 @@ impl<M: Model> Instance<M> {
     ) -> Result<(), FmiError> {
         self.check_type(function, vr, ty, expected)?;
         let (def, element) = self.lookup(vr).expect("type checked above");
-        let name = def.element_name(element);
+        // Named only for an error: a set that passes allocates nothing.
+        let name = || def.element_name(element);
         let allowed = match self.state {
             State::Instantiated | State::InitializationMode => def.settable_before_init(),
             State::StepComplete => def.settable_while_stepping(),
@@ -347,7 +348,7 @@ impl<M: Model> Instance<M> {
             };
             return Err(FmiError::NotSettable {
                 function,
-                name,
+                name: name(),
                 causality: causality.into(),
                 state: self.state,
             });
@@ -355,7 +356,7 @@ impl<M: Model> Instance<M> {
         if !value.is_finite() {
             return Err(FmiError::NonFinite {
                 function,
-                name,
+                name: name(),
                 value,
             });
         }
@@ -366,7 +367,7 @@ impl<M: Model> Instance<M> {
         if value < min || value > max {
             return Err(FmiError::OutOfRange {
                 function,
-                name,
+                name: name(),
                 value,
                 min,
                 max,
