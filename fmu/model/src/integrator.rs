@@ -3,6 +3,7 @@
 //! transitions located (Illinois regula falsi on the step fraction) so that each RK4 step
 //! sees a smooth right-hand side and the scheme keeps its fourth order across the kinks.
 
+use crate::tabulated::ceil;
 use crate::{limits, Boundary, Contact, Mesh, Params, State};
 use std::f64::consts::PI;
 
@@ -191,6 +192,15 @@ impl StepLimit {
         // At rest the angle bounds nothing (angle / 0 = ∞).
         self.time_s.min(self.angle_rad / w1.abs())
     }
+
+    /// The number of equal internal steps that cover `span` s at pinion speed `w1` (rad/s)
+    /// within the limit, ⌈span/limit⌉ (at least 1), without the divisions of [`Self::at`]:
+    /// span·max(1/time, |w1|/angle).
+    #[inline]
+    pub fn steps(&self, span: f64, w1: f64) -> f64 {
+        let per_s = (1.0 / self.time_s).max(w1.abs() / self.angle_rad);
+        ceil(span * per_s).max(1.0)
+    }
 }
 
 /// The largest internal step at pinion speed `w1` (rad/s), s.
@@ -215,7 +225,7 @@ pub fn advance(
 ) -> Result<(), String> {
     let p = mesh.p;
     let limit = StepLimit::new(p);
-    let estimate = (h / limit.at(y.w1_rad_s)).ceil();
+    let estimate = limit.steps(h, y.w1_rad_s);
     if estimate > p.max_substeps as f64 {
         return Err(format!(
             "communication step {h} s needs about {estimate:.0} internal steps, more than max_substeps = {}: use a shorter communication step or raise max_substeps",
@@ -229,7 +239,7 @@ pub fn advance(
     let mut force = stats.window[2].1;
     while now < t_end {
         let remaining = t_end - now;
-        let n = (remaining / limit.at(y.w1_rad_s)).ceil().max(1.0);
+        let n = limit.steps(remaining, y.w1_rad_s);
         let dt = if n <= 1.0 { remaining } else { remaining / n };
         force = substep(mesh, inputs, now, dt, y, region, force, stats);
         now = if n <= 1.0 { t_end } else { now + dt };

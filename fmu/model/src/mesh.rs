@@ -132,8 +132,8 @@ impl Mesh<'_> {
     pub fn rhs_with_force(&self, y: &State, b: &Boundary, force: f64) -> State {
         let p = self.p;
         let (tau1, tau2) = self.torques(y, b);
-        let a1 = (tau1 - p.rb1 * force) / p.j1;
-        let a2 = (p.rb2 * force - tau2) / p.j2;
+        let a1 = (tau1 - p.rb1 * force) * p.inv_j[0];
+        let a2 = (p.rb2 * force - tau2) * p.inv_j[1];
         State {
             phi1_rad: y.w1_rad_s,
             w1_rad_s: a1,

@@ -204,6 +204,8 @@ pub struct Params {
     pub j1: f64,
     /// kg·m²
     pub j2: f64,
+    /// 1/J1 and 1/J2, 1/(kg·m²): the equations of motion multiply rather than divide.
+    pub inv_j: [f64; 2],
     /// m
     pub rb1: f64,
     /// m
@@ -457,6 +459,7 @@ impl Params {
         Ok(Self {
             j1,
             j2,
+            inv_j: [1.0 / j1, 1.0 / j2],
             rb1,
             rb2,
             excitation: Excitation {

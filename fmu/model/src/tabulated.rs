@@ -36,8 +36,9 @@ struct Cell {
     e: Quintic,
     /// de/dψ of the mesh-periodic series, m/rad.
     de: Quintic,
-    /// (cos, sin) of 2π·r·s at the cell's start s (mesh cycles), for the rotation rates r of
-    /// [`Table::rates`].
+    /// (cos, sin) of 2π·r·s at the cell's start s (mesh cycles), for the rotation rates r
+    /// (turns per mesh cycle) of the pinion runout 1/z1, the gear runout 1/z2 and the pitch
+    /// blend's πs, 1/2.
     turn: [(f64, f64); 3],
 }
 
@@ -51,13 +52,17 @@ struct PinionTooth {
 }
 
 struct Table {
-    cells: Vec<Cell>,
+    cells: Box<[Cell; CELLS]>,
     pinion: Vec<PinionTooth>,
     /// (cos, sin) of the gear runout's angle at the start of each of the gear's mesh cycles.
     gear: Vec<(f64, f64)>,
-    /// Rotations per mesh cycle: the pinion runout 1/z1, the gear runout 1/z2, the pitch
-    /// blend's πs 1/2.
-    rates: [f64; 3],
+    /// Each rotation's angle per cell, 2π·rate/[`CELLS`] rad, for the rates of
+    /// [`Cell::turn`].
+    turn_per_cell: [f64; 3],
+    /// [`Excitation::runout_rates`].
+    runout_rates: [f64; 2],
+    /// 1/(z·CELLS) for the pinion and the gear.
+    per_cell_z: [f64; 2],
 }
 
 /// `(cos, sin)` of the sum of two angles given as `(cos, sin)`.
@@ -66,13 +71,14 @@ fn rotate((c1, s1): (f64, f64), (c2, s2): (f64, f64)) -> (f64, f64) {
     (c1 * c2 - s1 * s2, s1 * c2 + c1 * s2)
 }
 
-/// `(cos ε, sin ε)` for |ε| ≤ 2π/[`CELLS`] rad by Taylor series (remainder < 1e-16).
+/// `(cos ε, sin ε)` for |ε| ≤ 2π/[`CELLS`] rad by Taylor series (remainders ε⁶/720 < 1e-16
+/// and ε⁵/120 < 1e-13).
 #[inline]
 fn small_turn(eps: f64) -> (f64, f64) {
     let e2 = eps * eps;
     (
-        1.0 - e2 * (0.5 - e2 * (1.0 / 24.0 - e2 / 720.0)),
-        eps * (1.0 - e2 * (1.0 / 6.0 - e2 / 120.0)),
+        1.0 - e2 * (0.5 - e2 * (1.0 / 24.0)),
+        eps * (1.0 - e2 * (1.0 / 6.0)),
     )
 }
 
@@ -83,15 +89,24 @@ fn quintic_at(p: &Quintic, t: f64) -> f64 {
     (p[0] + p[1] * t) + t2 * ((p[2] + p[3] * t) + t2 * (p[4] + p[5] * t))
 }
 
-/// ⌊x⌋ for |x| < 2⁶³ without a libm call (baseline x86-64 has no rounding instruction).
+/// ⌊x⌋ for |x| < 2⁵¹ without a libm call or an integer conversion (baseline x86-64 has no
+/// rounding instruction): adding and taking away 1.5·2⁵² leaves an integer within 1 of x in
+/// any rounding mode, which the comparison corrects.
 #[inline]
-fn floor(x: f64) -> f64 {
-    let t = x as i64 as f64;
-    if t > x {
-        t - 1.0
+pub(crate) fn floor(x: f64) -> f64 {
+    const SHIFT: f64 = 6_755_399_441_055_744.0;
+    let r = (x + SHIFT) - SHIFT;
+    if r > x {
+        r - 1.0
     } else {
-        t
+        r
     }
+}
+
+/// ⌈x⌉ for |x| < 2⁵¹, as [`floor`].
+#[inline]
+pub(crate) fn ceil(x: f64) -> f64 {
+    -floor(-x)
 }
 
 /// The quintic on [0, 1] with value, first and second derivative `f0` at 0 and `f1` at 1.
@@ -108,16 +123,18 @@ fn quintic_hermite(f0: [f64; 3], f1: [f64; 3]) -> Quintic {
     ]
 }
 
-/// `m mod z` for an integer-valued `m` (|m| < 2⁵³) and `1/z` given: the tooth of mesh cycle m.
+/// `m mod z`, the tooth of mesh cycle m = ⌊x/[`CELLS`]⌋, with `per_cell_z` = 1/(z·CELLS): the
+/// quotient ⌊x/(z·CELLS)⌋ is floored from x itself, alongside m, rather than from m; its
+/// rounding at a tooth's edge is corrected like that of any quotient.
 #[inline]
-fn tooth(m: f64, z: f64, inv_z: f64) -> usize {
-    let mut r = m - z * floor(m * inv_z);
+fn tooth(x: f64, m: f64, z: f64, per_cell_z: f64) -> usize {
+    let mut r = m - z * floor(x * per_cell_z);
     if r < 0.0 {
         r += z;
     } else if r >= z {
         r -= z;
     }
-    r as usize
+    r as u32 as usize
 }
 
 impl Table {
@@ -171,10 +188,12 @@ impl Table {
             .map(|j| turn(2.0 * PI * f64::from(j) / f64::from(ex.z2) + r2.phase))
             .collect();
         Some(Self {
-            cells,
+            cells: cells.into_boxed_slice().try_into().ok()?,
             pinion,
             gear,
-            rates,
+            turn_per_cell: rates.map(|r| 2.0 * PI * r / CELLS as f64),
+            runout_rates: ex.runout_rates(),
+            per_cell_z: [ex.z1, ex.z2].map(|z| 1.0 / (f64::from(z) * CELLS as f64)),
         })
     }
 }
@@ -267,33 +286,31 @@ impl TabulatedExcitation {
         };
         let ex = &self.analytic;
         let z1 = f64::from(ex.z1);
-        let cycles = z1 * phi1 * (0.5 / PI);
-        let m = floor(cycles);
-        let u = (cycles - m) * CELLS as f64;
-        let i = (u as usize).min(CELLS - 1);
-        let t = u - i as f64;
-        let cell = &table.cells[i];
+        // Cells from φ1 = 0, the cell's start, and the mesh cycle, floored from x alongside
+        // (cells are a power of 2: the scalings are exact and ⌊x/CELLS⌋ = ⌊⌊x⌋/CELLS⌋).
+        let x = z1 * phi1 * (CELLS as f64 / (2.0 * PI));
+        let start = floor(x);
+        let t = x - start;
+        let m = floor(x * (1.0 / CELLS as f64));
+        let cell = &table.cells[(start - m * CELLS as f64) as u32 as usize & (CELLS - 1)];
         let k = quintic_at(&cell.k, t);
         let mut te = TeValue {
             e: quintic_at(&cell.e, t),
             de: z1 * quintic_at(&cell.de, t),
         };
-        // The rotation at rate r (turns per mesh cycle) since the start of mesh cycle m.
-        let within = |j: usize| {
-            let eps = 2.0 * PI * table.rates[j] * t / CELLS as f64;
-            rotate(cell.turn[j], small_turn(eps))
-        };
-        let rates = ex.runout_rates();
-        let pinion = &table.pinion[tooth(m, z1, table.rates[0])];
+        // The rotation at rate j since the start of mesh cycle m.
+        let within = |j: usize| rotate(cell.turn[j], small_turn(table.turn_per_cell[j] * t));
+        let pinion = &table.pinion[tooth(x, m, z1, table.per_cell_z[0])];
         let [r1, r2] = &ex.runout;
         if r1.amplitude != 0.0 {
-            let (e, de) = r1.te(rates[0], rotate(pinion.turn, within(0)));
+            let turn = rotate(pinion.turn, within(0));
+            let (e, de) = r1.te(table.runout_rates[0], turn);
             te.e += e;
             te.de += de;
         }
         if r2.amplitude != 0.0 {
-            let gear = table.gear[tooth(m, f64::from(ex.z2), table.rates[1])];
-            let (e, de) = r2.te(rates[1], rotate(gear, within(1)));
+            let gear = table.gear[tooth(x, m, f64::from(ex.z2), table.per_cell_z[1])];
+            let (e, de) = r2.te(table.runout_rates[1], rotate(gear, within(1)));
             te.e += e;
             te.de += de;
         }
@@ -362,15 +379,21 @@ mod tests {
             1e15 + 0.5,
         ] {
             assert_eq!(floor(x), x.floor(), "{x}");
+            assert_eq!(ceil(x), x.ceil(), "{x}");
         }
     }
 
     #[test]
     fn tooth_index_is_the_euclidean_remainder() {
+        let cells = CELLS as f64;
         for m in -100i64..100 {
             for z in [1, 2, 7, 20, 26] {
-                let got = tooth(m as f64, z as f64, 1.0 / z as f64);
-                assert_eq!(got as i64, m.rem_euclid(z), "{m} mod {z}");
+                let per = 1.0 / (z as f64 * cells);
+                // At a cycle's first and last cell and within.
+                for x in [0.0, 0.5, cells - 1e-9].map(|d| m as f64 * cells + d) {
+                    let got = tooth(x, m as f64, z as f64, per);
+                    assert_eq!(got as i64, m.rem_euclid(z), "{m} mod {z} at {x}");
+                }
             }
         }
     }
