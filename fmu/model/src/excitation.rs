@@ -184,23 +184,32 @@ impl Excitation {
     /// reference implementation, which [`crate::TabulatedExcitation`] tabulates.
     #[inline]
     pub fn at(&self, phi1: f64) -> (f64, TeValue) {
-        let z1 = f64::from(self.z1);
-        let psi = z1 * phi1;
-        let h = Harmonics::new(psi, self.order());
-        let k = self.stiffness.value(&h);
-        let [e, de] = self.te.derivatives::<2>(&h);
-        let mut te = TeValue { e, de: z1 * de };
-        for (runout, r) in self.runout.iter().zip(self.runout_rates()) {
-            if runout.amplitude != 0.0 {
-                let (s, c) = (r * phi1 + runout.phase).sin_cos();
-                let (e, de) = runout.te(r, (c, s));
-                te.e += e;
-                te.de += de;
-            }
+        let (k, mut te) = self.mesh_periodic(phi1);
+        for part in [self.pinion_periodic(phi1), self.gear_periodic(phi1)] {
+            te.e += part.e;
+            te.de += part.de;
         }
+        (k, te)
+    }
+
+    /// k (N/m) and the TE series, periodic over a mesh cycle, at pinion angle `phi1` (rad).
+    #[inline]
+    pub fn mesh_periodic(&self, phi1: f64) -> (f64, TeValue) {
+        let z1 = f64::from(self.z1);
+        let h = Harmonics::new(z1 * phi1, self.order());
+        let [e, de] = self.te.derivatives::<2>(&h);
+        (self.stiffness.value(&h), TeValue { e, de: z1 * de })
+    }
+
+    /// The TE periodic over a pinion revolution, the pinion runout and the pitch deviations,
+    /// at pinion angle `phi1` (rad).
+    #[inline]
+    pub fn pinion_periodic(&self, phi1: f64) -> TeValue {
+        let mut te = self.runout_te(0, phi1);
         if !self.pitch.is_empty() {
             // Across mesh cycle j the contact passes from tooth j to tooth j+1.
-            let cycles = psi / (2.0 * PI);
+            let z1 = f64::from(self.z1);
+            let cycles = z1 * phi1 / (2.0 * PI);
             let j = cycles.floor();
             let n = self.pitch.len() as i64;
             let this = self.pitch[(j as i64).rem_euclid(n) as usize];
@@ -210,7 +219,25 @@ impl Excitation {
             te.e += e;
             te.de += de;
         }
-        (k, te)
+        te
+    }
+
+    /// The TE periodic over a gear revolution, the gear runout, at pinion angle `phi1` (rad).
+    #[inline]
+    pub fn gear_periodic(&self, phi1: f64) -> TeValue {
+        self.runout_te(1, phi1)
+    }
+
+    /// Runout `i`'s TE at pinion angle `phi1` (rad).
+    #[inline]
+    fn runout_te(&self, i: usize, phi1: f64) -> TeValue {
+        let (runout, r) = (self.runout[i], self.runout_rates()[i]);
+        if runout.amplitude == 0.0 {
+            return TeValue { e: 0.0, de: 0.0 };
+        }
+        let (s, c) = (r * phi1 + runout.phase).sin_cos();
+        let (e, de) = runout.te(r, (c, s));
+        TeValue { e, de }
     }
 }
 

@@ -4,7 +4,7 @@
 //! sees a smooth right-hand side and the scheme keeps its fourth order across the kinks.
 
 use crate::tabulated::ceil;
-use crate::{limits, Boundary, Contact, Mesh, Params, State};
+use crate::{limits, Boundary, Contact, Mesh, MeshState, Params, State};
 use std::f64::consts::PI;
 
 /// What acts on the pair from outside, as a function of time within the step being taken.
@@ -123,10 +123,16 @@ impl StepStats {
 
 /// One classical RK4 step of `h` s from (t, y) with the law of `region`.
 pub fn rk4(mesh: &Mesh, inputs: &impl Inputs, t: f64, y: &State, h: f64, region: Contact) -> State {
-    rk4_from(mesh, inputs, t, y, mesh.state(y, region).force, h, region)
+    rk4_from(mesh, inputs, t, y, mesh.state(y, region).force, h, region).0
 }
 
-/// [`rk4`] with the mesh force at (t, y) already known, `force` N (the previous step's end).
+/// [`rk4`] with the mesh force at (t, y) already known, `force` N (the previous step's end);
+/// returns the end state and the mesh there.
+///
+/// The excitation depends on the angle alone, and each stage's angle is known a stage before
+/// its force: stage 3's angle needs only stage 2's speed, the end's only stage 4's. So the
+/// excitations of stages 2 and 3, and of stage 4 and the end, are evaluated in pairs, two
+/// independent computations the processor overlaps, rather than one after another.
 #[inline]
 fn rk4_from(
     mesh: &Mesh,
@@ -136,13 +142,31 @@ fn rk4_from(
     force: f64,
     h: f64,
     region: Contact,
-) -> State {
-    let f = |t: f64, y: &State| mesh.rhs(y, region, &inputs.boundary(t));
-    let k1 = mesh.rhs_with_force(y, &inputs.boundary(t), force);
-    let k2 = f(t + 0.5 * h, &y.axpy(0.5 * h, &k1));
-    let k3 = f(t + 0.5 * h, &y.axpy(0.5 * h, &k2));
-    let k4 = f(t + h, &y.axpy(h, &k3));
-    y.rk4_update(h, [&k1, &k2, &k3, &k4])
+) -> (State, MeshState) {
+    let at = |phi1: f64| mesh.p.excitation.at(phi1);
+    let half = 0.5 * h;
+    let (b1, b2, b4) = (
+        inputs.boundary(t),
+        inputs.boundary(t + half),
+        inputs.boundary(t + h),
+    );
+    let k1 = mesh.rhs_with_force(y, &b1, force);
+    let y2 = y.axpy(half, &k1);
+    // y3's angle, φ1 + h/2·(dφ1/dt at y2), as `axpy` forms it.
+    let phi3 = y.phi1_rad + half * y2.w1_rad_s;
+    let (ex2, ex3) = (at(y2.phi1_rad), at(phi3));
+    let k2 = mesh.rhs_with_force(&y2, &b2, mesh.state_with(&y2, region, ex2).force);
+    let y3 = y.axpy(half, &k2);
+    let k3 = mesh.rhs_with_force(&y3, &b2, mesh.state_with(&y3, region, ex3).force);
+    let y4 = y.axpy(h, &k3);
+    // The end's angle as `rk4_update` forms it, stage 4's angle rate being y4's speed.
+    let phi_end =
+        y.phi1_rad + h / 6.0 * (k1.phi1_rad + 2.0 * k2.phi1_rad + 2.0 * k3.phi1_rad + y4.w1_rad_s);
+    let (ex4, ex_end) = (at(y4.phi1_rad), at(phi_end));
+    let k4 = mesh.rhs_with_force(&y4, &b4, mesh.state_with(&y4, region, ex4).force);
+    let end = y.rk4_update(h, [&k1, &k2, &k3, &k4]);
+    debug_assert!(y3.phi1_rad == phi3 && end.phi1_rad == phi_end);
+    (end, mesh.state_with(&end, region, ex_end))
 }
 
 /// The largest internal step: a time from the natural, damping and port rates, and a pinion
@@ -276,8 +300,7 @@ fn substep(
     let mut now = t;
     let mut left = dt;
     for _ in 0..MAX_EVENTS_PER_SUBSTEP {
-        let trial = rk4_from(mesh, inputs, now, y, force, left, *region);
-        let m = mesh.state(&trial, *region);
+        let (trial, m) = rk4_from(mesh, inputs, now, y, force, left, *region);
         let x_trial = m.x;
         let target = mesh.classify(x_trial);
         if target == *region || !locate {
@@ -294,11 +317,13 @@ fn substep(
         let g0 = mesh.state(y, *region).x - level;
         let g1 = x_trial - level;
         let theta = illinois(g0, g1, |th| {
-            let end = rk4_from(mesh, inputs, now, y, force, th * left, *region);
-            mesh.state(&end, *region).x - level
+            rk4_from(mesh, inputs, now, y, force, th * left, *region)
+                .1
+                .x
+                - level
         });
         let step = theta * left;
-        *y = rk4_from(mesh, inputs, now, y, force, step, *region);
+        *y = rk4_from(mesh, inputs, now, y, force, step, *region).0;
         account(stats, *region, step);
         now += step;
         left -= step;
@@ -315,10 +340,10 @@ fn substep(
         }
     }
     // Chattering: accept the rest of the step as it comes.
-    let trial = rk4_from(mesh, inputs, now, y, force, left, *region);
+    let (trial, m) = rk4_from(mesh, inputs, now, y, force, left, *region);
     account(stats, *region, left);
     *y = trial;
-    *region = mesh.classify(mesh.state(y, *region).x);
+    *region = mesh.classify(m.x);
     record(mesh, stats, now + left, y, *region)
 }
 

@@ -102,7 +102,13 @@ impl Mesh<'_> {
     /// The mesh at state `y` evaluated with the law of region `region`.
     #[inline]
     pub fn state(&self, y: &State, region: Contact) -> MeshState {
-        let (k, te) = self.p.excitation.at(y.phi1_rad);
+        self.state_with(y, region, self.p.excitation.at(y.phi1_rad))
+    }
+
+    /// [`Self::state`] with the excitation at y's angle, `(k, te)` from
+    /// [`crate::TabulatedExcitation::at`], already evaluated.
+    #[inline]
+    pub fn state_with(&self, y: &State, region: Contact, (k, te): (f64, TeValue)) -> MeshState {
         let x = y.q_m - te.e;
         let x_rate = y.q_rate_m_s - te.de * y.w1_rad_s;
         let b = self.p.backlash_half;

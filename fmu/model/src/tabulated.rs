@@ -4,25 +4,30 @@
 //! - k(ψ), e(ψ) and de/dψ of the mesh-periodic series: quintic Hermite pieces (value and first
 //!   two derivatives, from [`FourierSeries::derivatives`], matched at both ends) on
 //!   [`CELLS`] cells of one mesh cycle;
-//! - the per-revolution terms (the runouts, the pitch deviations: periodic over a revolution of
-//!   a gear, z mesh cycles, not over one) keep their own formulas ([`Runout::te`],
-//!   [`pitch_blend`]); only the rotations they need are composed from tables: a per-tooth
-//!   rotation, a per-cell rotation and the short remainder within the cell by its Taylor series.
+//! - the terms periodic over a revolution of a gear (the runouts, the pitch deviations: z mesh
+//!   cycles, not one): quintics through six samples of [`Excitation::pinion_periodic`] and
+//!   [`Excitation::gear_periodic`] on [`SUB_CELLS`] cells of each tooth's mesh cycle.
 
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::ops::Deref;
 use std::sync::Arc;
 
-use crate::excitation::{pitch_blend, Excitation, Harmonics, TeValue};
+use crate::excitation::{Excitation, Harmonics, TeValue};
 
 /// Cells over one mesh cycle, count. A quintic Hermite piece of width h interpolates a
 /// harmonic n to (n·h)⁶/46080 of its amplitude: 1.2e-9 for the 32nd at h = 2π/1024 rad.
 pub const CELLS: usize = 1024;
 
-/// Most teeth on either gear for which the per-tooth rotations are tabulated, teeth (beyond:
-/// the analytic series is evaluated).
-const MAX_TABULATED_TEETH: u32 = 4096;
+/// Cells per tooth's mesh cycle of the per-revolution terms, count (a power of 2 dividing
+/// [`CELLS`]). They turn at most half a turn per mesh cycle (the pitch blend's πs; a runout
+/// 1/z turn), so a cell spans at most 2π/32 rad of them, which six samples interpolate to
+/// ~1e-10 of their amplitude.
+pub const SUB_CELLS: usize = 32;
+
+/// Most teeth on either gear whose per-revolution terms are tabulated, teeth (beyond: the
+/// analytic series is evaluated).
+const MAX_TABULATED_TEETH: u32 = 1024;
 
 /// A quintic in the cell's local coordinate t ∈ [0, 1], coefficients of t⁰…t⁵.
 type Quintic = [f64; 6];
@@ -36,50 +41,30 @@ struct Cell {
     e: Quintic,
     /// de/dψ of the mesh-periodic series, m/rad.
     de: Quintic,
-    /// (cos, sin) of 2π·r·s at the cell's start s (mesh cycles), for the rotation rates r
-    /// (turns per mesh cycle) of the pinion runout 1/z1, the gear runout 1/z2 and the pitch
-    /// blend's πs, 1/2.
-    turn: [(f64, f64); 3],
 }
 
-/// A pinion tooth.
+/// A TE on one cell: e (m) and de/dφ1 (m/rad).
 #[derive(Clone, Copy)]
-struct PinionTooth {
-    /// (cos, sin) of the pinion runout's angle φ1 + phase at the tooth's mesh cycle's start.
-    turn: (f64, f64),
-    /// Pitch deviation of this tooth and of the next, m.
-    pitch: (f64, f64),
+struct TeCell {
+    e: Quintic,
+    de: Quintic,
+}
+
+/// A TE periodic over a revolution of a gear on [`SUB_CELLS`] cells of each tooth's cycle.
+struct Revolution {
+    cells: Vec<TeCell>,
+    /// The gear's turns per radian of pinion angle, 1/(2π) or z1/(z2·2π), 1/rad.
+    turns_per_rad: f64,
+    /// z·SUB_CELLS.
+    cells_per_turn: f64,
 }
 
 struct Table {
     cells: Box<[Cell; CELLS]>,
-    pinion: Vec<PinionTooth>,
-    /// (cos, sin) of the gear runout's angle at the start of each of the gear's mesh cycles.
-    gear: Vec<(f64, f64)>,
-    /// Each rotation's angle per cell, 2π·rate/[`CELLS`] rad, for the rates of
-    /// [`Cell::turn`].
-    turn_per_cell: [f64; 3],
-    /// [`Excitation::runout_rates`].
-    runout_rates: [f64; 2],
-    /// 1/(z·CELLS) for the pinion and the gear.
-    per_cell_z: [f64; 2],
-}
-
-/// `(cos, sin)` of the sum of two angles given as `(cos, sin)`.
-#[inline]
-fn rotate((c1, s1): (f64, f64), (c2, s2): (f64, f64)) -> (f64, f64) {
-    (c1 * c2 - s1 * s2, s1 * c2 + c1 * s2)
-}
-
-/// `(cos ε, sin ε)` for |ε| ≤ 2π/[`CELLS`] rad by Taylor series (remainders ε⁶/720 < 1e-16
-/// and ε⁵/120 < 1e-13).
-#[inline]
-fn small_turn(eps: f64) -> (f64, f64) {
-    let e2 = eps * eps;
-    (
-        1.0 - e2 * (0.5 - e2 * (1.0 / 24.0)),
-        eps * (1.0 - e2 * (1.0 / 6.0)),
-    )
+    /// Mesh cells per radian of pinion angle, z1·CELLS/(2π), 1/rad.
+    cells_per_rad: f64,
+    /// [`Excitation::pinion_periodic`] and [`Excitation::gear_periodic`] (None: 0).
+    revolutions: [Option<Revolution>; 2],
 }
 
 /// The quintic at `t`, by Estrin's scheme: half the dependency chain of Horner's.
@@ -123,18 +108,57 @@ fn quintic_hermite(f0: [f64; 3], f1: [f64; 3]) -> Quintic {
     ]
 }
 
-/// `m mod z`, the tooth of mesh cycle m = ⌊x/[`CELLS`]⌋, with `per_cell_z` = 1/(z·CELLS): the
-/// quotient ⌊x/(z·CELLS)⌋ is floored from x itself, alongside m, rather than from m; its
-/// rounding at a tooth's edge is corrected like that of any quotient.
-#[inline]
-fn tooth(x: f64, m: f64, z: f64, per_cell_z: f64) -> usize {
-    let mut r = m - z * floor(x * per_cell_z);
-    if r < 0.0 {
-        r += z;
-    } else if r >= z {
-        r -= z;
+/// The quintic through `v` at t = 0, 1/5, …, 1 (Newton's divided differences, expanded).
+fn quintic_through(v: [f64; 6]) -> Quintic {
+    let node = |k: usize| k as f64 / 5.0;
+    let mut d = v;
+    for j in 1..6 {
+        for k in (j..6).rev() {
+            d[k] = (d[k] - d[k - 1]) / (node(k) - node(k - j));
+        }
     }
-    r as u32 as usize
+    // p = d0 + (t − t0)·(d1 + (t − t1)·(…)), multiplied out from the innermost factor.
+    let mut p = [0.0; 6];
+    p[0] = d[5];
+    for k in (0..5).rev() {
+        // p ← p·(t − t_k) + d_k
+        for i in (1..6).rev() {
+            p[i] = p[i - 1] - node(k) * p[i];
+        }
+        p[0] = d[k] - node(k) * p[0];
+    }
+    p
+}
+
+/// ⌊x⌋ as an integer and as a float, |x| < 2⁶³: truncation, corrected below 0, so that a
+/// table index waits for two conversions only.
+#[inline]
+fn floor_parts(x: f64) -> (i64, f64) {
+    let k = x as i64;
+    let kf = k as f64;
+    if kf > x {
+        (k - 1, kf - 1.0)
+    } else {
+        (k, kf)
+    }
+}
+
+impl Revolution {
+    /// The TE at pinion angle `phi1` (rad): the gear's turns, the fraction of the current one,
+    /// its cell and the coordinate in that cell.
+    #[inline]
+    fn at(&self, phi1: f64) -> TeValue {
+        let turns = phi1 * self.turns_per_rad;
+        let v = (turns - floor_parts(turns).1) * self.cells_per_turn;
+        // v < z·SUB_CELLS but for rounding at the turn's end.
+        let i = (v as u32 as usize).min(self.cells.len() - 1);
+        let u = v - i as f64;
+        let c = &self.cells[i];
+        TeValue {
+            e: quintic_at(&c.e, u),
+            de: quintic_at(&c.de, u),
+        }
+    }
 }
 
 impl Table {
@@ -156,44 +180,53 @@ impl Table {
                 scaled([de, d2e, d3e]),
             )
         };
-        let rates = [1.0 / f64::from(ex.z1), 1.0 / f64::from(ex.z2), 0.5];
-        let turn = |angle: f64| {
-            let (s, c) = angle.sin_cos();
-            (c, s)
-        };
         let mut cells = Vec::with_capacity(CELLS);
         let mut left = node(0);
         for i in 0..CELLS {
             // The last node is the first of the next cycle: the series are periodic.
             let right = node(i + 1);
-            let s = i as f64 / CELLS as f64;
             cells.push(Cell {
                 k: quintic_hermite(left.0, right.0),
                 e: quintic_hermite(left.1, right.1),
                 de: quintic_hermite(left.2, right.2),
-                turn: rates.map(|r| turn(2.0 * PI * r * s)),
             });
             left = right;
         }
-        let [r1, r2] = ex.runout;
-        let z1 = ex.z1 as usize;
-        let pitch = |j: usize| ex.pitch.get(j % z1).copied().unwrap_or(0.0);
-        let pinion = (0..z1)
-            .map(|j| PinionTooth {
-                turn: turn(2.0 * PI * j as f64 / f64::from(ex.z1) + r1.phase),
-                pitch: (pitch(j), pitch(j + 1)),
+        // Tooth j's cycle of either gear is the pinion's mesh cycle j (pinion angle
+        // 2π·(j + s)/z1): the gear's runout turns z1/z2 as fast.
+        let z1 = f64::from(ex.z1);
+        let per_tooth = |teeth: u32, f: &dyn Fn(f64) -> TeValue| {
+            (0..teeth as usize * SUB_CELLS)
+                .map(|c| {
+                    let at = |k: usize| {
+                        let s = (c as f64 + k as f64 / 5.0) / SUB_CELLS as f64;
+                        f(2.0 * PI * s / z1)
+                    };
+                    let samples: [TeValue; 6] = std::array::from_fn(at);
+                    TeCell {
+                        e: quintic_through(samples.map(|v| v.e)),
+                        de: quintic_through(samples.map(|v| v.de)),
+                    }
+                })
+                .collect()
+        };
+        let revolution = |on: bool, teeth: u32, f: &dyn Fn(f64) -> TeValue| {
+            on.then(|| Revolution {
+                cells: per_tooth(teeth, f),
+                turns_per_rad: z1 / (f64::from(teeth) * 2.0 * PI),
+                cells_per_turn: f64::from(teeth) * SUB_CELLS as f64,
             })
-            .collect();
-        let gear = (0..ex.z2)
-            .map(|j| turn(2.0 * PI * f64::from(j) / f64::from(ex.z2) + r2.phase))
-            .collect();
+        };
+        let pinion_on = ex.runout[0].amplitude != 0.0 || !ex.pitch.is_empty();
         Some(Self {
             cells: cells.into_boxed_slice().try_into().ok()?,
-            pinion,
-            gear,
-            turn_per_cell: rates.map(|r| 2.0 * PI * r / CELLS as f64),
-            runout_rates: ex.runout_rates(),
-            per_cell_z: [ex.z1, ex.z2].map(|z| 1.0 / (f64::from(z) * CELLS as f64)),
+            cells_per_rad: z1 * CELLS as f64 / (2.0 * PI),
+            revolutions: [
+                revolution(pinion_on, ex.z1, &|phi1| ex.pinion_periodic(phi1)),
+                revolution(ex.runout[1].amplitude != 0.0, ex.z2, &|phi1| {
+                    ex.gear_periodic(phi1)
+                }),
+            ],
         })
     }
 }
@@ -284,41 +317,19 @@ impl TabulatedExcitation {
         let Some(table) = &self.table else {
             return self.analytic.at(phi1);
         };
-        let ex = &self.analytic;
-        let z1 = f64::from(ex.z1);
-        // Cells from φ1 = 0, the cell's start, and the mesh cycle, floored from x alongside
-        // (cells are a power of 2: the scalings are exact and ⌊x/CELLS⌋ = ⌊⌊x⌋/CELLS⌋).
-        let x = z1 * phi1 * (CELLS as f64 / (2.0 * PI));
-        let start = floor(x);
-        let t = x - start;
-        let m = floor(x * (1.0 / CELLS as f64));
-        let cell = &table.cells[(start - m * CELLS as f64) as u32 as usize & (CELLS - 1)];
+        let (i, start) = floor_parts(phi1 * table.cells_per_rad);
+        let t = phi1 * table.cells_per_rad - start;
+        // i mod CELLS, CELLS a power of 2, also for negative i.
+        let cell = &table.cells[i as usize & (CELLS - 1)];
         let k = quintic_at(&cell.k, t);
         let mut te = TeValue {
             e: quintic_at(&cell.e, t),
-            de: z1 * quintic_at(&cell.de, t),
+            de: f64::from(self.analytic.z1) * quintic_at(&cell.de, t),
         };
-        // The rotation at rate j since the start of mesh cycle m.
-        let within = |j: usize| rotate(cell.turn[j], small_turn(table.turn_per_cell[j] * t));
-        let pinion = &table.pinion[tooth(x, m, z1, table.per_cell_z[0])];
-        let [r1, r2] = &ex.runout;
-        if r1.amplitude != 0.0 {
-            let turn = rotate(pinion.turn, within(0));
-            let (e, de) = r1.te(table.runout_rates[0], turn);
-            te.e += e;
-            te.de += de;
-        }
-        if r2.amplitude != 0.0 {
-            let gear = table.gear[tooth(x, m, f64::from(ex.z2), table.per_cell_z[1])];
-            let (e, de) = r2.te(table.runout_rates[1], rotate(gear, within(1)));
-            te.e += e;
-            te.de += de;
-        }
-        if !ex.pitch.is_empty() {
-            let (this, next) = pinion.pitch;
-            let (e, de) = pitch_blend(this, next, z1, within(2));
-            te.e += e;
-            te.de += de;
+        for revolution in table.revolutions.iter().flatten() {
+            let part = revolution.at(phi1);
+            te.e += part.e;
+            te.de += part.de;
         }
         (k, te)
     }
@@ -365,8 +376,8 @@ mod tests {
     }
 
     #[test]
-    fn floor_matches_the_standard_one() {
-        for x in [
+    fn floors_and_ceil_match_the_standard_ones() {
+        let xs = [
             -2.5,
             -2.0,
             -1e-300,
@@ -377,24 +388,12 @@ mod tests {
             1.0,
             3.999,
             1e15 + 0.5,
-        ] {
+        ];
+        for x in xs.into_iter().chain([-7e14 - 0.25]) {
             assert_eq!(floor(x), x.floor(), "{x}");
             assert_eq!(ceil(x), x.ceil(), "{x}");
-        }
-    }
-
-    #[test]
-    fn tooth_index_is_the_euclidean_remainder() {
-        let cells = CELLS as f64;
-        for m in -100i64..100 {
-            for z in [1, 2, 7, 20, 26] {
-                let per = 1.0 / (z as f64 * cells);
-                // At a cycle's first and last cell and within.
-                for x in [0.0, 0.5, cells - 1e-9].map(|d| m as f64 * cells + d) {
-                    let got = tooth(x, m as f64, z as f64, per);
-                    assert_eq!(got as i64, m.rem_euclid(z), "{m} mod {z} at {x}");
-                }
-            }
+            let (k, kf) = floor_parts(x);
+            assert_eq!((k as f64, kf), (x.floor(), x.floor()), "{x}");
         }
     }
 
