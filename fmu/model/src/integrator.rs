@@ -177,6 +177,10 @@ pub struct StepLimit {
     time_s: f64,
     /// rad
     angle_rad: f64,
+    /// 1/time_s, 1/s.
+    per_s: f64,
+    /// 1/angle_rad, 1/rad.
+    per_rad: f64,
 }
 
 impl StepLimit {
@@ -204,9 +208,13 @@ impl StepLimit {
         } else {
             p.step_fraction_mesh
         };
+        let time_s = natural.min(damped).min(port);
+        let angle_rad = fraction * 2.0 * PI / f64::from(p.excitation.z1);
         Self {
-            time_s: natural.min(damped).min(port),
-            angle_rad: fraction * 2.0 * PI / f64::from(p.excitation.z1),
+            time_s,
+            angle_rad,
+            per_s: 1.0 / time_s,
+            per_rad: 1.0 / angle_rad,
         }
     }
 
@@ -222,7 +230,7 @@ impl StepLimit {
     /// span·max(1/time, |w1|/angle).
     #[inline]
     pub fn steps(&self, span: f64, w1: f64) -> f64 {
-        let per_s = (1.0 / self.time_s).max(w1.abs() / self.angle_rad);
+        let per_s = self.per_s.max(w1.abs() * self.per_rad);
         ceil(span * per_s).max(1.0)
     }
 }

@@ -32,22 +32,26 @@ const MAX_TABULATED_TEETH: u32 = 1024;
 /// A quintic in the cell's local coordinate t ∈ [0, 1], coefficients of t⁰…t⁵.
 type Quintic = [f64; 6];
 
+/// Two quintics, coefficient by coefficient: evaluated together, two lanes of one vector.
+type QuinticPair = [[f64; 2]; 6];
+
+fn pair(a: Quintic, b: Quintic) -> QuinticPair {
+    std::array::from_fn(|i| [a[i], b[i]])
+}
+
 /// One cell of the mesh cycle.
 #[derive(Clone, Copy)]
 struct Cell {
-    /// k, N/m.
-    k: Quintic,
-    /// e of the mesh-periodic series, m.
-    e: Quintic,
-    /// de/dψ of the mesh-periodic series, m/rad.
+    /// k (N/m) and e (m) of the mesh-periodic series.
+    k_e: QuinticPair,
+    /// de/dφ1 = z1·de/dψ of the mesh-periodic series, m/rad.
     de: Quintic,
 }
 
 /// A TE on one cell: e (m) and de/dφ1 (m/rad).
 #[derive(Clone, Copy)]
 struct TeCell {
-    e: Quintic,
-    de: Quintic,
+    e_de: QuinticPair,
 }
 
 /// A TE periodic over a revolution of a gear on [`SUB_CELLS`] cells of each tooth's cycle.
@@ -72,6 +76,15 @@ struct Table {
 fn quintic_at(p: &Quintic, t: f64) -> f64 {
     let t2 = t * t;
     (p[0] + p[1] * t) + t2 * ((p[2] + p[3] * t) + t2 * (p[4] + p[5] * t))
+}
+
+/// [`quintic_at`] of both quintics of a pair.
+#[inline]
+fn quintic_pair_at(p: &QuinticPair, t: f64) -> [f64; 2] {
+    let t2 = t * t;
+    std::array::from_fn(|j| {
+        (p[0][j] + p[1][j] * t) + t2 * ((p[2][j] + p[3][j] * t) + t2 * (p[4][j] + p[5][j] * t))
+    })
 }
 
 /// ⌊x⌋ for |x| < 2⁵¹ without a libm call or an integer conversion (baseline x86-64 has no
@@ -153,11 +166,8 @@ impl Revolution {
         // v < z·SUB_CELLS but for rounding at the turn's end.
         let i = (v as u32 as usize).min(self.cells.len() - 1);
         let u = v - i as f64;
-        let c = &self.cells[i];
-        TeValue {
-            e: quintic_at(&c.e, u),
-            de: quintic_at(&c.de, u),
-        }
+        let [e, de] = quintic_pair_at(&self.cells[i].e_de, u);
+        TeValue { e, de }
     }
 }
 
@@ -174,10 +184,12 @@ impl Table {
             let [k, dk, d2k] = ex.stiffness.derivatives::<3>(&h_psi);
             let [e, de, d2e, d3e] = ex.te.derivatives::<4>(&h_psi);
             let scaled = |f: [f64; 3]| [f[0], f[1] * h, f[2] * h * h];
+            // de/dφ1 = z1·de/dψ.
+            let z1 = f64::from(ex.z1);
             (
                 scaled([k, dk, d2k]),
                 scaled([e, de, d2e]),
-                scaled([de, d2e, d3e]),
+                scaled([de, d2e, d3e].map(|d| z1 * d)),
             )
         };
         let mut cells = Vec::with_capacity(CELLS);
@@ -186,8 +198,10 @@ impl Table {
             // The last node is the first of the next cycle: the series are periodic.
             let right = node(i + 1);
             cells.push(Cell {
-                k: quintic_hermite(left.0, right.0),
-                e: quintic_hermite(left.1, right.1),
+                k_e: pair(
+                    quintic_hermite(left.0, right.0),
+                    quintic_hermite(left.1, right.1),
+                ),
                 de: quintic_hermite(left.2, right.2),
             });
             left = right;
@@ -204,8 +218,10 @@ impl Table {
                     };
                     let samples: [TeValue; 6] = std::array::from_fn(at);
                     TeCell {
-                        e: quintic_through(samples.map(|v| v.e)),
-                        de: quintic_through(samples.map(|v| v.de)),
+                        e_de: pair(
+                            quintic_through(samples.map(|v| v.e)),
+                            quintic_through(samples.map(|v| v.de)),
+                        ),
                     }
                 })
                 .collect()
@@ -321,10 +337,10 @@ impl TabulatedExcitation {
         let t = phi1 * table.cells_per_rad - start;
         // i mod CELLS, CELLS a power of 2, also for negative i.
         let cell = &table.cells[i as usize & (CELLS - 1)];
-        let k = quintic_at(&cell.k, t);
+        let [k, e] = quintic_pair_at(&cell.k_e, t);
         let mut te = TeValue {
-            e: quintic_at(&cell.e, t),
-            de: f64::from(self.analytic.z1) * quintic_at(&cell.de, t),
+            e,
+            de: quintic_at(&cell.de, t),
         };
         for revolution in table.revolutions.iter().flatten() {
             let part = revolution.at(phi1);
