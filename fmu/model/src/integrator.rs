@@ -1,5 +1,6 @@
 //! Sub-stepping inside one communication step: classical RK4 on a step no larger than a
-//! fraction of the mesh period and of the mesh's natural period, with the backlash contact
+//! fraction of the mesh period and of the mesh's natural period, nor than a quarter period of
+//! the highest harmonic of k or e that matters ([`StepLimit`]), with the backlash contact
 //! transitions located (Illinois regula falsi on the step fraction) so that each RK4 step
 //! sees a smooth right-hand side and the scheme keeps its fourth order across the kinks.
 

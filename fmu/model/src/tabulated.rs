@@ -327,8 +327,9 @@ impl TabulatedExcitation {
     }
 
     /// Stiffness k (N/m) and TE at pinion angle `phi1` (rad): [`Excitation::at`] to within
-    /// the table's interpolation error.
-    #[inline]
+    /// the table's interpolation error. Always inlined: the integrator's stages then share the
+    /// table's addresses and overlap their evaluations.
+    #[inline(always)]
     pub fn at(&self, phi1: f64) -> (f64, TeValue) {
         let Some(table) = &self.table else {
             return self.analytic.at(phi1);
