@@ -1,7 +1,8 @@
 //! Per-doStep overhead across the FMI boundary: one importer cycle (set the two torque inputs,
 //! fmi2DoStep, get five outputs) through the generic FMI layer, on a communication step that
 //! takes exactly one internal step, against one internal step inside a long communication step
-//! of the same pair. The overhead per doStep is the difference of the two figures.
+//! of the same pair. The overhead per doStep is the difference of the two figures. Times are
+//! the thread's CPU time (the machine is shared with other work).
 //!
 //! The pair: the rated aviation pair's inertias at 54,600 r/min, 24 stiffness + 6 TE harmonics,
 //! backlash, both runouts and pitch deviations.
@@ -10,7 +11,10 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use fmi2_slave::ffi::Fmi2CallbackFunctions;
 use fmi2_slave::{Instance, Model};
 use gearmesh_fmu::GearMesh;
-use std::time::Instant;
+
+#[path = "../model/tests/support/cpu_time.rs"]
+mod cpu_time;
+use cpu_time::cpu_time_of;
 
 const TAU1: f64 = 9.0;
 const TAU2: f64 = 9.0 * 0.017673 / 0.0135946;
@@ -82,11 +86,15 @@ fn bench(c: &mut Criterion) {
     inst.get_integer(&[substeps], &mut n).unwrap();
     assert_eq!(n[0], 1, "one internal step per doStep");
     c.bench_function("FMI doStep cycle with one internal step", |b| {
-        b.iter(|| {
-            inst.set_real(&inputs, &[TAU1, TAU2]).unwrap();
-            inst.do_step(t, tiny).unwrap();
-            inst.get_real(&outputs, &mut values).unwrap();
-            t += tiny;
+        b.iter_custom(|iters| {
+            cpu_time_of(|| {
+                for _ in 0..iters {
+                    inst.set_real(&inputs, &[TAU1, TAU2]).unwrap();
+                    inst.do_step(t, tiny).unwrap();
+                    inst.get_real(&outputs, &mut values).unwrap();
+                    t += tiny;
+                }
+            })
         })
     });
 
@@ -97,15 +105,16 @@ fn bench(c: &mut Criterion) {
     c.bench_function("internal step in 1 ms doSteps", |b| {
         b.iter_custom(|iters| {
             let mut total = 0u64;
-            let begin = Instant::now();
-            for _ in 0..iters {
-                long.do_step(t, h).unwrap();
-                t += h;
-                long.get_integer(&[substeps], &mut n).unwrap();
-                total += n[0] as u64;
-            }
+            let cpu = cpu_time_of(|| {
+                for _ in 0..iters {
+                    long.do_step(t, h).unwrap();
+                    t += h;
+                    long.get_integer(&[substeps], &mut n).unwrap();
+                    total += n[0] as u64;
+                }
+            });
             // Criterion divides by `iters`: scale so that it reports per internal step.
-            begin.elapsed().mul_f64(iters as f64 / total as f64)
+            cpu.mul_f64(iters as f64 / total as f64)
         })
     });
 }

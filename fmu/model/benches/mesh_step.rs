@@ -7,12 +7,16 @@
 //! Each excitation is timed tabulated (what the integrator uses) and analytic (the series
 //! evaluated at every call: the reference, as all evaluations were before the table).
 //!
-//! Each figure is the time of whole communication steps divided by the internal steps they
-//! took, so a communication step's own overhead is shared among its internal steps as in use.
+//! Times are the thread's CPU time (the machine is shared with other work). Each step figure
+//! is the time of whole communication steps divided by the internal steps they took, so a
+//! communication step's own overhead is shared among its internal steps as in use.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use gearmesh_model::{limits, GearPair, Params};
-use std::time::Instant;
+
+#[path = "../tests/support/cpu_time.rs"]
+mod cpu_time;
+use cpu_time::cpu_time_of;
 
 #[path = "../tests/support/loaded_pair.rs"]
 mod loaded_pair;
@@ -32,13 +36,14 @@ fn per_internal_step(c: &mut Criterion, name: &str, mut pair: GearPair) {
     c.bench_function(name, |b| {
         b.iter_custom(|iters| {
             let mut substeps = 0;
-            let begin = Instant::now();
-            for _ in 0..iters {
-                substeps += pair.step(&torques, t, H).unwrap().substeps;
-                t += H;
-            }
+            let cpu = cpu_time_of(|| {
+                for _ in 0..iters {
+                    substeps += pair.step(&torques, t, H).unwrap().substeps;
+                    t += H;
+                }
+            });
             // Criterion divides by `iters`: scale so that it reports per internal step.
-            begin.elapsed().mul_f64(iters as f64 / substeps as f64)
+            cpu.mul_f64(iters as f64 / substeps as f64)
         })
     });
 }
@@ -49,14 +54,28 @@ fn per_evaluation(c: &mut Criterion, name: &str, params: &Params) {
     let dphi = 2.0 * std::f64::consts::PI / f64::from(params.excitation.z1) / 50.0;
     let mut phi = 0.0;
     c.bench_function(name, |b| {
-        b.iter(|| {
-            phi += dphi;
-            params.excitation.at(std::hint::black_box(phi))
+        b.iter_custom(|iters| {
+            cpu_time_of(|| {
+                for _ in 0..iters {
+                    phi += dphi;
+                    std::hint::black_box(params.excitation.at(std::hint::black_box(phi)));
+                }
+            })
         })
     });
 }
 
 fn bench(c: &mut Criterion) {
+    // What the table costs once, when the parameters are set.
+    c.bench_function("parameters checked and tabulated, 32+32 harmonics", |b| {
+        b.iter_custom(|iters| {
+            cpu_time_of(|| {
+                for _ in 0..iters {
+                    std::hint::black_box(params(32, 32, limits::STEP_FRACTION_MESH_DEFAULT));
+                }
+            })
+        })
+    });
     for (nk, ne) in [(24, 6), (32, 32)] {
         let p = params(nk, ne, limits::STEP_FRACTION_MESH_DEFAULT);
         per_evaluation(c, &format!("excitation, {nk}+{ne}, tabulated"), &p);
