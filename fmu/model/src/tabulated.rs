@@ -305,8 +305,9 @@ impl TabulatedExcitation {
     /// that the table is checked against).
     pub fn analytic_only(analytic: Excitation) -> Self {
         Self {
+            resolved_harmonic: analytic.highest_resolved_harmonic(),
             table: None,
-            ..analytic.into()
+            analytic,
         }
     }
 
