@@ -114,7 +114,7 @@ impl Runout {
     /// TE (m) and its derivative with respect to φ1 (m/rad) of a runout turning `r` times per
     /// pinion revolution, from `(cos, sin)` of its angle `r·φ1 + phase`.
     #[inline]
-    pub fn te(&self, r: f64, (cos, sin): (f64, f64)) -> (f64, f64) {
+    fn te(&self, r: f64, (cos, sin): (f64, f64)) -> (f64, f64) {
         (self.amplitude * cos, -self.amplitude * r * sin)
     }
 }
@@ -124,7 +124,7 @@ impl Runout {
 /// from `(cos πs, sin πs)`: across the cycle a raised-cosine blend keeps e and de/dφ1
 /// continuous.
 #[inline]
-pub fn pitch_blend(this: f64, next: f64, z1: f64, (cos, sin): (f64, f64)) -> (f64, f64) {
+fn pitch_blend(this: f64, next: f64, z1: f64, (cos, sin): (f64, f64)) -> (f64, f64) {
     let delta = next - this;
     (this + delta * 0.5 * (1.0 - cos), z1 * delta * sin / 4.0)
 }

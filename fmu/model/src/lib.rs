@@ -26,7 +26,7 @@ mod ports;
 mod state;
 mod tabulated;
 
-pub use excitation::{pitch_blend, Excitation, FourierSeries, Harmonics, Runout, TeValue};
+pub use excitation::{Excitation, FourierSeries, Harmonics, Runout, TeValue};
 pub use integrator::{Inputs, StepStats};
 pub use mesh::{Contact, Mesh, MeshState};
 pub use pair::{GearPair, Outputs, Start};
