@@ -12,6 +12,7 @@
 //! - [`limits`]: every supported limit, defined once;
 //! - [`Params`]: the parameters, checked from a plain [`ParamsInput`];
 //! - [`Excitation`], [`Mesh`]: stiffness, TE and the mesh law with backlash;
+//! - [`TabulatedExcitation`]: the excitation tabulated over a mesh cycle for the integrator;
 //! - [`integrator`]: fixed-step RK4 with location of the backlash contact transitions;
 //! - [`GearPair`]: parameters, state and contact region together: start, step, outputs.
 
@@ -23,6 +24,7 @@ mod pair;
 mod params;
 mod ports;
 mod state;
+mod tabulated;
 
 pub use excitation::{Excitation, FourierSeries, Harmonics, Runout, TeValue};
 pub use integrator::{Inputs, StepStats};
@@ -33,3 +35,4 @@ pub use params::{
 };
 pub use ports::{Boundary, Port};
 pub use state::State;
+pub use tabulated::{TabulatedExcitation, CELLS as TABLE_CELLS};

@@ -102,7 +102,13 @@ impl Mesh<'_> {
     /// The mesh at state `y` evaluated with the law of region `region`.
     #[inline]
     pub fn state(&self, y: &State, region: Contact) -> MeshState {
-        let (k, te) = self.p.excitation.at(y.phi1_rad);
+        self.state_with(y, region, self.p.excitation.at(y.phi1_rad))
+    }
+
+    /// [`Self::state`] with the excitation at y's angle, `(k, te)` from
+    /// [`crate::TabulatedExcitation::at`], already evaluated.
+    #[inline]
+    pub fn state_with(&self, y: &State, region: Contact, (k, te): (f64, TeValue)) -> MeshState {
         let x = y.q_m - te.e;
         let x_rate = y.q_rate_m_s - te.de * y.w1_rad_s;
         let b = self.p.backlash_half;
@@ -124,11 +130,16 @@ impl Mesh<'_> {
     /// dy/dt under the boundary `b` (torque inputs and port shafts' far ends).
     #[inline]
     pub fn rhs(&self, y: &State, region: Contact, b: &Boundary) -> State {
+        self.rhs_with_force(y, b, self.state(y, region).force)
+    }
+
+    /// dy/dt under the boundary `b` with the mesh force at `y` already known, `force` N.
+    #[inline]
+    pub fn rhs_with_force(&self, y: &State, b: &Boundary, force: f64) -> State {
         let p = self.p;
         let (tau1, tau2) = self.torques(y, b);
-        let f = self.state(y, region).force;
-        let a1 = (tau1 - p.rb1 * f) / p.j1;
-        let a2 = (p.rb2 * f - tau2) / p.j2;
+        let a1 = (tau1 - p.rb1 * force) * p.inv_j[0];
+        let a2 = (p.rb2 * force - tau2) * p.inv_j[1];
         State {
             phi1_rad: y.w1_rad_s,
             w1_rad_s: a1,

@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 use crate::excitation::{Excitation, FourierSeries, Runout};
 use crate::limits;
 use crate::ports::Port;
+use crate::tabulated::TabulatedExcitation;
 
 /// The pair's equivalent mass along the line of action, m_e = J1·J2/(J1·rb2² + J2·rb1²), kg
 /// (inertias kg·m², base radii m).
@@ -215,11 +216,14 @@ pub struct Params {
     pub j1: f64,
     /// kg·m²
     pub j2: f64,
+    /// 1/J1 and 1/J2, 1/(kg·m²): the equations of motion multiply rather than divide.
+    pub inv_j: [f64; 2],
     /// m
     pub rb1: f64,
     /// m
     pub rb2: f64,
-    pub excitation: Excitation,
+    /// The excitation, tabulated (its series through `Deref`).
+    pub excitation: TabulatedExcitation,
     /// Half backlash b, m.
     pub backlash_half: f64,
     /// Mesh damping coefficient c, N·s/m.
@@ -470,6 +474,7 @@ impl Params {
         Ok(Self {
             j1,
             j2,
+            inv_j: [1.0 / j1, 1.0 / j2],
             rb1,
             rb2,
             excitation: Excitation {
@@ -479,7 +484,8 @@ impl Params {
                 te,
                 runout,
                 pitch,
-            },
+            }
+            .into(),
             backlash_half,
             damping,
             damping_in_backlash: raw.damping_in_backlash,
@@ -496,6 +502,13 @@ impl Params {
             port_natural_rate,
             port_damping_rate,
         })
+    }
+
+    /// The same parameters with the excitation evaluated from its series at every call (the
+    /// reference the table is checked against).
+    pub fn with_analytic_excitation(mut self) -> Self {
+        self.excitation = TabulatedExcitation::analytic_only(self.excitation.analytic().clone());
+        self
     }
 
     /// Natural angular frequency of the mesh at its stiffest, rad/s.
