@@ -172,7 +172,7 @@ crate::variables! {
 
     // ---- parameters: internal integration ----
     /// 1
-    STEP_FRACTION_MESH = VarDef::real("step_fraction_mesh", "Largest internal step as a fraction of the mesh period").parameter()
+    STEP_FRACTION_MESH = VarDef::real("step_fraction_mesh", "Largest internal step as a fraction of the mesh period (the step is also limited by the mesh natural period and by the highest harmonic of k or e that matters)").parameter()
         .min(STEP_FRACTION_MIN).max(STEP_FRACTION_MAX).start(STEP_FRACTION_MESH_DEFAULT);
     /// 1
     STEP_FRACTION_NATURAL = VarDef::real("step_fraction_natural", "Largest internal step as a fraction of the mesh's natural period").parameter()
