@@ -236,3 +236,21 @@ fn coast_loads_the_back_flank_and_mirrors_drive_with_ideal_teeth() {
         "{coast:?}"
     );
 }
+
+/// Off resonance, Kv falls with torque (the multibody-gearbox seed's finding): the TE's
+/// dynamic force stays while the static force grows (the relief designed to each load).
+#[test]
+fn kv_falls_with_torque_off_resonance() {
+    let fmu = open_gearmesh();
+    let kv: Vec<f64> = ["4.5", "9.0", "13.5"]
+        .iter()
+        .map(|t| {
+            let c = gearkv::case::load(None, &[format!("operating.pinion_torque_nm={t}")]).unwrap();
+            kv_at(&fmu, &c, 54_600.0).unwrap().0.kv
+        })
+        .collect();
+    assert!(
+        kv[0] > kv[1] && kv[1] > kv[2],
+        "Kv at 4.5, 9, 13.5 N·m: {kv:?}"
+    );
+}
