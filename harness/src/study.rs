@@ -7,10 +7,10 @@ use gear_engineering::iso1328::ToleranceSet;
 use gear_engineering::tolerance::DrawnPair;
 use indicatif::ProgressBar;
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::case::{LoadedCase, TeSource};
-use crate::kv::kv_at;
+use crate::kv::{kv_at, KvResult};
 use crate::Error;
 
 /// TE harmonics of a sample's base-pitch sawtooth when the case names none.
@@ -29,19 +29,12 @@ pub struct Study {
     pub seed: u64,
 }
 
-/// One sample at one speed: what its pair gave, and the pair.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// One sample at one speed: the Kv run of its pair, and the pair.
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SampleResult {
     pub sample: u64,
-    pub speed_rpm: f64,
-    pub kv: f64,
-    pub max_force_n: f64,
-    pub min_force_n: f64,
-    pub static_force_n: f64,
-    pub contact_loss_fraction: f64,
-    /// Half the peak-to-peak dynamic transmission error, m.
-    pub dte_amplitude_m: f64,
-    pub steady: bool,
+    #[serde(flatten)]
+    pub result: KvResult,
     pub pair: DrawnPair,
 }
 
@@ -54,15 +47,15 @@ impl Study {
                 case.case.case.name
             )));
         }
-        let resolved = case.resolve()?;
-        let g = resolved.geometry;
+        // The potential-energy stiffness once: the frozen case resolves from its series.
+        let base = case.with_frozen_stiffness()?;
+        let g = base.resolve()?.geometry;
         let grade = case.case.material.iso1328_grade;
         let m = case.case.pair.module_mm;
         let b = g.effective_face_width_mm;
         let alpha_t = g.transverse_pressure_angle_deg;
         let pinion = ToleranceSet::new(grade, m, g.pinion.reference_diameter_mm, b, alpha_t)?;
         let wheel = ToleranceSet::new(grade, m, g.wheel.reference_diameter_mm, b, alpha_t)?;
-        let base = case.with_frozen_stiffness()?;
         let harmonics = match case.case.te.harmonics {
             0 => DEFAULT_TE_HARMONICS,
             n => n,
@@ -121,14 +114,7 @@ impl Study {
             .map_err(|e| Error::Usage(format!("sample {sample} at {rpm} r/min: {e}")))?;
         Ok(SampleResult {
             sample,
-            speed_rpm: rpm,
-            kv: r.kv,
-            max_force_n: r.max_force_n,
-            min_force_n: r.min_force_n,
-            static_force_n: r.static_force_n,
-            contact_loss_fraction: r.contact_loss_fraction,
-            dte_amplitude_m: r.dte_amplitude_m,
-            steady: r.steady,
+            result: r,
             pair,
         })
     }
@@ -194,7 +180,7 @@ impl Study {
                 }
                 let pair =
                     DrawnPair::mixed(&self.pinion, &self.wheel, self.z1, self.seed, j, sources);
-                let r = self.run_pair(fmu, pair, rpm).map(|r| r.kv);
+                let r = self.run_pair(fmu, pair, rpm).map(|r| r.result.kv);
                 bar.inc(1);
                 r
             })
@@ -269,24 +255,27 @@ pub struct SpeedSummary {
 
 /// Per-speed summaries of `results` (any order), ascending in speed.
 pub fn summarize(results: &[SampleResult]) -> Vec<SpeedSummary> {
-    let mut speeds: Vec<f64> = results.iter().map(|r| r.speed_rpm).collect();
+    let mut speeds: Vec<f64> = results.iter().map(|r| r.result.speed_rpm).collect();
     speeds.sort_by(f64::total_cmp);
     speeds.dedup();
     speeds
         .into_iter()
         .map(|rpm| {
-            let mut at: Vec<&SampleResult> =
-                results.iter().filter(|r| r.speed_rpm == rpm).collect();
+            let mut at: Vec<&SampleResult> = results
+                .iter()
+                .filter(|r| r.result.speed_rpm == rpm)
+                .collect();
             at.sort_by_key(|r| r.sample);
             let half = at.len().div_ceil(2);
             SpeedSummary {
                 speed_rpm: rpm,
                 samples: at.len(),
-                kv: Band::of(at.iter().map(|r| r.kv)),
-                kv_first_half: Band::of(at[..half].iter().map(|r| r.kv)),
-                min_force_n: Band::of(at.iter().map(|r| r.min_force_n)),
-                contact_loss_fraction: Band::of(at.iter().map(|r| r.contact_loss_fraction)),
-                steady_fraction: at.iter().filter(|r| r.steady).count() as f64 / at.len() as f64,
+                kv: Band::of(at.iter().map(|r| r.result.kv)),
+                kv_first_half: Band::of(at[..half].iter().map(|r| r.result.kv)),
+                min_force_n: Band::of(at.iter().map(|r| r.result.min_force_n)),
+                contact_loss_fraction: Band::of(at.iter().map(|r| r.result.contact_loss_fraction)),
+                steady_fraction: at.iter().filter(|r| r.result.steady).count() as f64
+                    / at.len() as f64,
             }
         })
         .collect()
@@ -335,7 +324,7 @@ mod tests {
         let real = |n: &str| p.params.reals.iter().find(|(k, _)| k == n).unwrap().1;
         assert_eq!(real("runout2_amplitude"), 0.5e-6 * a.pair.runout_wheel_um);
         assert_eq!(real("runout1_phase"), a.pair.runout_phase_pinion_rad);
-        assert!(a.kv > 1.0 && a.kv < 3.0, "{a:?}");
+        assert!(a.result.kv > 1.0 && a.result.kv < 3.0, "{a:?}");
         assert!(
             Study::new(&crate::case::load(None, &[]).unwrap(), 12)
                 .unwrap()

@@ -99,7 +99,7 @@ impl Window {
 }
 
 /// The Kv of one mesh at one operating point.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct KvResult {
     /// The mesh component.
     pub mesh: String,

@@ -50,7 +50,7 @@ pub fn run(a: FdSweepArgs) -> Result<(), Error> {
     let fd = FrequencyDomain::of(&plan)?;
     let results: Vec<_> = speeds.iter().map(|&rpm| fd.kv_at(rpm)).collect();
     let time_domain = match &a.kv {
-        Some(p) => super::modes::read_sweep(p)?,
+        Some(p) => super::sweep::read_csv(p)?,
         None => Vec::new(),
     };
     if let Some(p) = &a.plot {

@@ -94,38 +94,6 @@ pub fn run_modes(a: ModesArgs) -> Result<(), Error> {
     Ok(())
 }
 
-/// (speed_rpm, kv) of a `gearkv sweep --out` CSV.
-pub(crate) fn read_sweep(path: &PathBuf) -> Result<Vec<(f64, f64)>, Error> {
-    let err = |e: csv::Error| Error::Usage(format!("--kv {}: {e}", path.display()));
-    let mut r = csv::Reader::from_path(path).map_err(err)?;
-    let header = r.headers().map_err(err)?.clone();
-    let col = |name: &str| {
-        header.iter().position(|h| h == name).ok_or_else(|| {
-            Error::Usage(format!(
-                "--kv {}: no column {name} (expected a gearkv sweep --out CSV)",
-                path.display()
-            ))
-        })
-    };
-    let (s, k) = (col("speed_rpm")?, col("kv")?);
-    let mut out = Vec::new();
-    for (line, row) in r.records().enumerate() {
-        let row = row.map_err(err)?;
-        let num = |i: usize| -> Result<f64, Error> {
-            row.get(i).and_then(|v| v.parse().ok()).ok_or_else(|| {
-                Error::Usage(format!(
-                    "--kv {}:{}: not a number",
-                    path.display(),
-                    line + 2
-                ))
-            })
-        };
-        out.push((num(s)?, num(k)?));
-    }
-    out.sort_by(|a, b| a.0.total_cmp(&b.0));
-    Ok(out)
-}
-
 pub fn run_campbell(a: CampbellArgs) -> Result<(), Error> {
     if let Some(p) = &a.plot {
         crate::plot::check_plot_path(p)?;
@@ -147,7 +115,7 @@ pub fn run_campbell(a: CampbellArgs) -> Result<(), Error> {
     let orders = orders(&plan, a.harmonics);
     let crossings = crossings(&orders, &modes, a.from, a.to);
     let kv_peaks = match &a.kv {
-        Some(p) => peaks(&read_sweep(p)?),
+        Some(p) => peaks(&super::sweep::read_csv(p)?),
         None => Vec::new(),
     };
     if let Some(p) = &a.plot {

@@ -80,14 +80,14 @@ fn write_csv(path: &Path, results: &[SampleResult]) -> Result<(), Error> {
         let p = &r.pair;
         let mut row = vec![
             r.sample.to_string(),
-            r.speed_rpm.to_string(),
-            r.kv.to_string(),
-            r.max_force_n.to_string(),
-            r.min_force_n.to_string(),
-            r.static_force_n.to_string(),
-            r.contact_loss_fraction.to_string(),
-            r.dte_amplitude_m.to_string(),
-            r.steady.to_string(),
+            r.result.speed_rpm.to_string(),
+            r.result.kv.to_string(),
+            r.result.max_force_n.to_string(),
+            r.result.min_force_n.to_string(),
+            r.result.static_force_n.to_string(),
+            r.result.contact_loss_fraction.to_string(),
+            r.result.dte_amplitude_m.to_string(),
+            r.result.steady.to_string(),
             p.seed.to_string(),
         ];
         row.extend(
@@ -166,7 +166,7 @@ pub fn run(a: MonteCarloArgs) -> Result<(), Error> {
             a.samples, case.case.case.name, case.case.material.iso1328_grade, a.seed
         );
         if speeds.len() == 1 {
-            let kv: Vec<f64> = results.iter().map(|r| r.kv).collect();
+            let kv: Vec<f64> = results.iter().map(|r| r.result.kv).collect();
             crate::plot::histogram(p, &title, "dynamic factor Kv (1)", &kv, &summary[0].kv)?;
         } else {
             crate::plot::band_over_speed(p, &title, &summary)?;
@@ -190,7 +190,7 @@ pub fn run(a: MonteCarloArgs) -> Result<(), Error> {
         );
         print_table(&summary);
     }
-    let unsteady = results.iter().filter(|r| !r.steady).count();
+    let unsteady = results.iter().filter(|r| !r.result.steady).count();
     if unsteady > 0 {
         eprintln!("gearkv: warning: {unsteady} of {} runs did not reach a steady state within simulation.max_time_s; their Kv is from the last window", results.len());
     }

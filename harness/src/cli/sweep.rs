@@ -93,6 +93,38 @@ fn write_csv(path: &PathBuf, results: &[KvResult]) -> Result<(), Error> {
     w.flush().map_err(|e| Error::io(path, e))
 }
 
+/// (speed_rpm, kv) of a CSV [`write_csv`] wrote (read by campbell and fdsweep `--kv`).
+pub(crate) fn read_csv(path: &PathBuf) -> Result<Vec<(f64, f64)>, Error> {
+    let err = |e: csv::Error| Error::Usage(format!("--kv {}: {e}", path.display()));
+    let mut r = csv::Reader::from_path(path).map_err(err)?;
+    let header = r.headers().map_err(err)?.clone();
+    let col = |name: &str| {
+        header.iter().position(|h| h == name).ok_or_else(|| {
+            Error::Usage(format!(
+                "--kv {}: no column {name} (expected a gearkv sweep --out CSV)",
+                path.display()
+            ))
+        })
+    };
+    let (s, k) = (col("speed_rpm")?, col("kv")?);
+    let mut out = Vec::new();
+    for (line, row) in r.records().enumerate() {
+        let row = row.map_err(err)?;
+        let num = |i: usize| -> Result<f64, Error> {
+            row.get(i).and_then(|v| v.parse().ok()).ok_or_else(|| {
+                Error::Usage(format!(
+                    "--kv {}:{}: not a number",
+                    path.display(),
+                    line + 2
+                ))
+            })
+        };
+        out.push((num(s)?, num(k)?));
+    }
+    out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    Ok(out)
+}
+
 pub fn run(a: SweepArgs) -> Result<(), Error> {
     check_output(&a.out, "--out")?;
     if let Some(p) = &a.plot {
