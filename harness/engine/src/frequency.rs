@@ -25,8 +25,11 @@ use model_description::gearmesh as g;
 /// One mesh's excitation, from its component's start values.
 #[derive(Debug, Clone)]
 struct MeshExcitation {
-    /// The spring of this mesh in the train.
-    spring: usize,
+    /// Its line of action in the free degrees of freedom: stretch = g·φ, m/rad.
+    g: DVector<f64>,
+    /// Mean stiffness N/m and damping N·s/m.
+    stiffness: f64,
+    damping: f64,
     static_force_n: f64,
     /// Mesh frequency per rad/s of the first mesh's pinion, Hz·s/rad.
     mesh_hz_per_w1: f64,
@@ -37,11 +40,13 @@ struct MeshExcitation {
 
 /// The frequency-domain Kv of every mesh of a plan, at any speed.
 pub struct FrequencyDomain {
-    train: LinearTrain,
+    /// The train's stiffness N·m/rad, damping N·m·s/rad and inertias kg·m² on its free
+    /// degrees of freedom (prescribed motions held), from which Z(ω) = K + iωC − ω²M.
+    stiffness: DMatrix<f64>,
+    damping: DMatrix<f64>,
+    inertia: DVector<f64>,
     meshes: Vec<MeshExcitation>,
     names: Vec<String>,
-    /// The first mesh's pinion speed of the plan, rad/s.
-    w1_plan: f64,
 }
 
 /// The frequency-domain result of one mesh at one speed.
@@ -54,20 +59,24 @@ pub struct FrequencyKv {
     pub min_force_n: f64,
 }
 
+/// X_n = cos[n] − i·sin[n] of the start values of the arrays `cos` and `sin` (so that
+/// Re(X_n·e^{inψ}) is the series' term), as many as are set.
 fn harmonics(
     start: &std::collections::BTreeMap<String, Value>,
-    cos: &str,
-    sin: &str,
+    cos: model_description::VarRef,
+    sin: model_description::VarRef,
 ) -> Vec<Complex<f64>> {
-    let get = |name: String| match start.get(&name) {
-        Some(Value::Real(x)) => *x,
-        _ => 0.0,
+    let get = |array: model_description::VarRef, i: u32| match start
+        .get(&g::VARIABLES[array.index].element_name(i))
+    {
+        Some(Value::Real(x)) => Some(*x),
+        _ => None,
     };
-    (1..)
-        .take_while(|n| {
-            start.contains_key(&format!("{cos}[{n}]")) || start.contains_key(&format!("{sin}[{n}]"))
+    (0..cos.count)
+        .map_while(|i| match (get(cos, i), get(sin, i)) {
+            (None, None) => None,
+            (c, s) => Some(Complex::new(c.unwrap_or(0.0), -s.unwrap_or(0.0))),
         })
-        .map(|n| Complex::new(get(format!("{cos}[{n}]")), -get(format!("{sin}[{n}]"))))
         .collect()
 }
 
@@ -79,31 +88,51 @@ impl FrequencyDomain {
             .meshes
             .first()
             .ok_or_else(|| Error::Plan(vec!["the plan meters no mesh".into()]))?;
+        let free: Vec<usize> = (0..train.dofs.len())
+            .filter(|&i| train.inertia_kg_m2[i].is_finite())
+            .collect();
+        let at = |dof: usize| free.iter().position(|&f| f == dof);
+        let n = free.len();
+        // A spring's direction in the free coordinates: stretch = ca·φa − cb·φb.
+        let direction = |s: &crate::modal::Spring| {
+            let mut g = DVector::zeros(n);
+            for (d, c) in [(s.a, s.ca), (s.b, -s.cb)] {
+                if let Some(r) = at(d) {
+                    g[r] += c;
+                }
+            }
+            g
+        };
+        let (mut stiffness, mut damping) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+        for s in &train.springs {
+            let g = direction(s);
+            stiffness += &g * g.transpose() * s.stiffness;
+            damping += &g * g.transpose() * s.damping;
+        }
         let mut meshes = Vec::new();
         for m in &plan.meshes {
             let c = plan
                 .component(&m.component)
                 .ok_or_else(|| Error::Plan(vec![format!("no component {}", m.component)]))?;
-            let spring = train
-                .springs
-                .iter()
-                .position(|s| s.name == format!("{}.mesh", m.component))
-                .ok_or_else(|| {
-                    Error::Plan(vec![format!("{}: not a mesh of the train", m.component)])
-                })?;
+            let spring = train.mesh_spring(&m.component).ok_or_else(|| {
+                Error::Plan(vec![format!("{}: not a mesh of the train", m.component)])
+            })?;
             meshes.push(MeshExcitation {
-                spring,
+                g: direction(spring),
+                stiffness: spring.stiffness,
+                damping: spring.damping,
                 static_force_n: m.static_force_n,
                 mesh_hz_per_w1: m.mesh_frequency_hz / first.w1_rad_s,
-                te: harmonics(&c.start, g::TE_COS.name, g::TE_SIN.name),
-                k: harmonics(&c.start, g::K_COS.name, g::K_SIN.name),
+                te: harmonics(&c.start, g::TE_COS, g::TE_SIN),
+                k: harmonics(&c.start, g::K_COS, g::K_SIN),
             });
         }
         Ok(Self {
-            train,
+            stiffness,
+            damping,
+            inertia: DVector::from_iterator(n, free.iter().map(|&d| train.inertia_kg_m2[d])),
             names: plan.meshes.iter().map(|m| m.component.clone()).collect(),
             meshes,
-            w1_plan: first.w1_rad_s,
         })
     }
 
@@ -116,47 +145,20 @@ impl FrequencyDomain {
         q: Complex<f64>,
         e: Complex<f64>,
     ) -> Vec<Complex<f64>> {
-        let t = &self.train;
-        let free: Vec<usize> = (0..t.dofs.len())
-            .filter(|&i| t.inertia_kg_m2[i].is_finite())
-            .collect();
-        let index = |dof: usize| free.iter().position(|&f| f == dof);
-        let n = free.len();
         let i = Complex::new(0.0, 1.0);
-        let mut z = DMatrix::<Complex<f64>>::zeros(n, n);
-        for (r, &p) in free.iter().enumerate() {
-            z[(r, r)] -= Complex::from(omega * omega * t.inertia_kg_m2[p]);
-        }
-        for s in &t.springs {
-            let kc = Complex::from(s.stiffness) + i * omega * s.damping;
-            for (x, cx) in [(s.a, s.ca), (s.b, -s.cb)] {
-                for (y, cy) in [(s.a, s.ca), (s.b, -s.cb)] {
-                    if let (Some(rx), Some(ry)) = (index(x), index(y)) {
-                        z[(rx, ry)] += kc * cx * cy;
-                    }
-                }
-            }
-        }
-        let src_spring = &t.springs[self.meshes[src].spring];
-        let mut rhs = DVector::<Complex<f64>>::zeros(n);
-        for (d, c) in [
-            (src_spring.a, src_spring.ca),
-            (src_spring.b, -src_spring.cb),
-        ] {
-            if let Some(r) = index(d) {
-                rhs[r] += q * c;
-            }
-        }
+        let complex = |m: &DMatrix<f64>| m.map(Complex::from);
+        let z = complex(&self.stiffness) + complex(&self.damping) * (i * omega)
+            - DMatrix::from_diagonal(&self.inertia.map(|j| Complex::from(omega * omega * j)));
+        let rhs = self.meshes[src].g.map(|x| q * x);
+        let n = rhs.len();
         let phi = z.lu().solve(&rhs).unwrap_or_else(|| DVector::zeros(n));
-        let angle = |d: usize| index(d).map_or(Complex::from(0.0), |r| phi[r]);
         self.meshes
             .iter()
             .enumerate()
             .map(|(m, mesh)| {
-                let s = &t.springs[mesh.spring];
-                let stretch = angle(s.a) * s.ca - angle(s.b) * s.cb;
+                let stretch = mesh.g.map(Complex::from).dot(&phi);
                 let own = if m == src { e } else { Complex::from(0.0) };
-                (Complex::from(s.stiffness) + i * omega * s.damping) * (stretch - own)
+                (Complex::from(mesh.stiffness) + i * omega * mesh.damping) * (stretch - own)
             })
             .collect()
     }
@@ -171,16 +173,15 @@ impl FrequencyDomain {
         let mut own: Vec<Vec<Complex<f64>>> = vec![Vec::new(); count];
         let mut other = vec![0.0; count];
         for (src, mesh) in self.meshes.iter().enumerate() {
-            let spring = &self.train.springs[mesh.spring];
-            let delta0 = mesh.static_force_n / spring.stiffness;
+            let delta0 = mesh.static_force_n / mesh.stiffness;
             let wm = 2.0 * std::f64::consts::PI * mesh.mesh_hz_per_w1 * w1;
             let orders = mesh.te.len().max(mesh.k.len());
             for n in 1..=orders {
                 let e = mesh.te.get(n - 1).copied().unwrap_or_default();
                 let kn = mesh.k.get(n - 1).copied().unwrap_or_default();
                 let omega = n as f64 * wm;
-                let q = (Complex::from(spring.stiffness) + i * omega * spring.damping) * e
-                    - kn * delta0;
+                let q =
+                    (Complex::from(mesh.stiffness) + i * omega * mesh.damping) * e - kn * delta0;
                 let f = self.response(src, omega, q, e);
                 for (m, fm) in f.into_iter().enumerate() {
                     if m == src {
@@ -214,16 +215,11 @@ impl FrequencyDomain {
                 FrequencyKv {
                     mesh: self.names[m].clone(),
                     speed_rpm: rpm,
-                    kv: if f0 < 0.0 { lo / f0 } else { hi / f0 },
+                    kv: crate::observe::kv_on_loaded_flank(hi, lo, f0).0,
                     max_force_n: hi,
                     min_force_n: lo,
                 }
             })
             .collect()
-    }
-
-    /// The plan's own speed, r/min.
-    pub fn plan_speed_rpm(&self) -> f64 {
-        self.w1_plan * 30.0 / std::f64::consts::PI
     }
 }

@@ -163,7 +163,7 @@ impl LinearTrain {
                 });
             };
         for (a, b, rb1, rb2, km, c) in meshes {
-            let name = format!("{}.mesh", a.rsplit_once('.').map_or(a.as_str(), |x| x.0));
+            let name = mesh_spring_name(a.rsplit_once('.').map_or(a.as_str(), |x| x.0));
             spring(name, at[&a], at[&b], (rb1, rb2), (km, c), &mut k);
         }
         let feeding = |to: String| -> Option<usize> {
@@ -250,6 +250,13 @@ impl LinearTrain {
         })
     }
 
+    /// The mesh spring of GearMesh component `component`.
+    pub fn mesh_spring(&self, component: &str) -> Option<&Spring> {
+        self.springs
+            .iter()
+            .find(|s| s.name == mesh_spring_name(component))
+    }
+
     /// Natural frequencies of the free (undamped) train with prescribed motions held, Hz,
     /// ascending; rigid-body modes (0 Hz) left out.
     pub fn natural_frequencies_hz(&self) -> Vec<f64> {
@@ -300,6 +307,11 @@ impl LinearTrain {
         modes.sort_by(|x, y| x.frequency_hz.total_cmp(&y.frequency_hz));
         modes
     }
+}
+
+/// The name of a GearMesh component's mesh spring in the train.
+fn mesh_spring_name(component: &str) -> String {
+    format!("{component}.mesh")
 }
 
 /// Refuses a plan whose step is too long for an explicit shaft coupling (ω_c·h >

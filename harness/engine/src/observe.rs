@@ -80,21 +80,25 @@ impl Window {
     /// `static_force_n` signed), the fraction of the window out of contact on that flank, and
     /// which flank it is.
     pub fn on_loaded_flank(&self, static_force_n: f64) -> (f64, f64, Flank) {
-        if static_force_n < 0.0 {
+        let (kv, flank) = kv_on_loaded_flank(self.max_force_n, self.min_force_n, static_force_n);
+        let loss = match flank {
             // 1 − (back-contact time)/span: the step sums' round-off can leave −1e-12; a
             // fraction of time is not negative.
-            (
-                self.min_force_n / static_force_n,
-                (1.0 - self.back_contact_fraction).max(0.0),
-                Flank::Back,
-            )
-        } else {
-            (
-                self.max_force_n / static_force_n,
-                self.contact_loss_fraction,
-                Flank::Drive,
-            )
-        }
+            Flank::Back => (1.0 - self.back_contact_fraction).max(0.0),
+            Flank::Drive => self.contact_loss_fraction,
+        };
+        (kv, loss, flank)
+    }
+}
+
+/// Kv on the loaded flank, the largest force magnitude on it over the static force's, from
+/// the largest and smallest mesh force (N) and the signed static force (N): the drive flank
+/// for a positive static force, the back flank (coast) for a negative one.
+pub fn kv_on_loaded_flank(max_force_n: f64, min_force_n: f64, static_force_n: f64) -> (f64, Flank) {
+    if static_force_n < 0.0 {
+        (min_force_n / static_force_n, Flank::Back)
+    } else {
+        (max_force_n / static_force_n, Flank::Drive)
     }
 }
 
