@@ -258,12 +258,17 @@ fn serial() -> std::sync::MutexGuard<'static, ()> {
     UNPACKING.lock().unwrap_or_else(|e| e.into_inner())
 }
 
+/// This process's unpacking folders in the shared temp folder. A folder another (dead)
+/// process left behind is not counted: opening an FMU reaps it, which would change the count.
 fn tmp_dirs() -> usize {
+    let me = std::process::id().to_string();
     std::fs::read_dir(std::env::temp_dir())
         .unwrap()
+        .flatten()
+        .filter(|e| e.file_name().to_string_lossy().starts_with("fmi2-import-"))
         .filter(|e| {
-            e.as_ref()
-                .is_ok_and(|e| e.file_name().to_string_lossy().starts_with("fmi2-import-"))
+            std::fs::read_to_string(e.path().join(".fmi2-import-owner"))
+                .is_ok_and(|owner| owner.trim() == me)
         })
         .count()
 }
