@@ -6,5 +6,5 @@ fn main() {
         .file("csrc/logger.c")
         .warnings(true)
         .extra_warnings(true)
-        .compile("fmi2_import_logger");
+        .compile("fmi_import_logger");
 }

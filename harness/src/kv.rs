@@ -168,7 +168,7 @@ pub fn check_budget(plan: &Plan, sim: &Simulation) -> Result<(), Error> {
 
 /// Kv of every mesh of `plan` with `fmu` as each mesh.
 pub fn kv_of_plan(
-    fmu: &fmi2_import::Fmu,
+    fmu: &fmi_import::Fmu,
     plan: Plan,
     sim: &Simulation,
     progress: &mut PointProgress,
@@ -183,7 +183,7 @@ pub fn kv_of_plan(
 /// Kv of every mesh of `case` (a pair or a train) at stage 1's pinion speed `rpm`, with the
 /// plan that was run.
 pub fn kv_case(
-    fmu: &fmi2_import::Fmu,
+    fmu: &fmi_import::Fmu,
     case: &LoadedCase,
     rpm: f64,
     progress: &mut PointProgress,
@@ -195,7 +195,7 @@ pub fn kv_case(
 
 /// Kv of `case`'s first mesh at `rpm` with `fmu`, and stage 1 resolved.
 pub fn kv_at(
-    fmu: &fmi2_import::Fmu,
+    fmu: &fmi_import::Fmu,
     case: &LoadedCase,
     rpm: f64,
 ) -> Result<(KvResult, Resolved), Error> {

@@ -34,7 +34,7 @@ pub enum Error {
     #[error("writing the FMU archive: {0}")]
     Zip(#[from] zip::result::ZipError),
     #[error(transparent)]
-    Fmi(#[from] fmi2_import::Error),
+    Fmi(#[from] fmi_import::Error),
     #[error(transparent)]
     Case(#[from] case::CaseError),
     #[error("co-simulation: {0}")]

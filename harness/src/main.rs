@@ -13,7 +13,7 @@ fn main() -> ExitCode {
     // Ctrl-C or SIGTERM: remove the folders the FMUs were unpacked into, then exit as an
     // interrupted Unix tool does (128 + SIGINT).
     let _ = ctrlc::set_handler(|| {
-        fmi2_import::remove_unpacked();
+        fmi_import::remove_unpacked();
         std::process::exit(130);
     });
     match gearkv::cli::run(gearkv::cli::Cli::parse()) {

@@ -3,7 +3,7 @@
 
 use cosim_engine::observe::Recorder;
 use cosim_engine::{Plan, System};
-use fmi2_import::Fmu;
+use fmi_import::Fmu;
 
 use crate::case::{LoadedCase, Resolved};
 use crate::plan::pair_plan;

@@ -45,7 +45,7 @@ pub fn write_fmu(spec: &FmuSpec, lib: Option<&Path>, out: &Path) -> Result<(), E
 
 /// Opens the embedded FMU of `spec`: written to a private temporary file, unpacked by the
 /// importer, and the file removed again.
-pub fn open_embedded(spec: &FmuSpec) -> Result<fmi2_import::Fmu, Error> {
+pub fn open_embedded(spec: &FmuSpec) -> Result<fmi_import::Fmu, Error> {
     let mut file = tempfile::Builder::new()
         .prefix("gearkv-")
         .suffix(".fmu")
@@ -53,16 +53,16 @@ pub fn open_embedded(spec: &FmuSpec) -> Result<fmi2_import::Fmu, Error> {
         .map_err(|e| Error::io(&std::env::temp_dir(), e))?;
     std::io::Write::write_all(&mut file, embedded_fmu(spec))
         .map_err(|e| Error::io(file.path(), e))?;
-    Ok(fmi2_import::Fmu::open(file.path())?)
+    Ok(fmi_import::Fmu::open(file.path())?)
 }
 
 /// The GearMesh FMU to run: `explicit`, else $GEARMESH_FMU, else the embedded one.
-pub fn open_gearmesh(explicit: Option<&Path>) -> Result<fmi2_import::Fmu, Error> {
+pub fn open_gearmesh(explicit: Option<&Path>) -> Result<fmi_import::Fmu, Error> {
     match explicit
         .map(Path::to_path_buf)
         .or_else(|| std::env::var_os("GEARMESH_FMU").map(PathBuf::from))
     {
-        Some(path) => Ok(fmi2_import::Fmu::open(&path)?),
+        Some(path) => Ok(fmi_import::Fmu::open(&path)?),
         None => open_embedded(&GEARMESH),
     }
 }

@@ -357,11 +357,11 @@ pub fn pair_plan(resolved: &Resolved, step_s: f64, fmu_model: &str) -> Plan {
 /// the plan sets or connects on a mesh exists in it, with the right causality. The error lists
 /// every missing one.
 pub fn check_mesh_fmu(
-    fmu: &fmi2_import::Fmu,
+    fmu: &fmi_import::Fmu,
     plan: &Plan,
     mesh_model: &str,
 ) -> Result<(), crate::Error> {
-    use fmi2_import::Causality as C;
+    use fmi_import::Causality as C;
     let md = fmu.model_description();
     let mut problems = Vec::new();
     for c in &plan.components {

@@ -95,7 +95,7 @@ impl Study {
     /// Kv of sample `sample` at `rpm` with `fmu`.
     pub fn run(
         &self,
-        fmu: &fmi2_import::Fmu,
+        fmu: &fmi_import::Fmu,
         sample: u64,
         rpm: f64,
     ) -> Result<SampleResult, Error> {
@@ -105,7 +105,7 @@ impl Study {
     /// Kv of the pair `pair` at `rpm` with `fmu`.
     pub fn run_pair(
         &self,
-        fmu: &fmi2_import::Fmu,
+        fmu: &fmi_import::Fmu,
         pair: DrawnPair,
         rpm: f64,
     ) -> Result<SampleResult, Error> {
@@ -123,7 +123,7 @@ impl Study {
     /// sample) order; `bar` advances as runs finish.
     pub fn run_all(
         &self,
-        fmu: &fmi2_import::Fmu,
+        fmu: &fmi_import::Fmu,
         samples: u64,
         speeds: &[f64],
         bar: &ProgressBar,
@@ -158,7 +158,7 @@ impl Study {
     /// and B.
     pub fn sensitivity(
         &self,
-        fmu: &fmi2_import::Fmu,
+        fmu: &fmi_import::Fmu,
         rows: u64,
         rpm: f64,
         bar: &ProgressBar,

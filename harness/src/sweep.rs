@@ -41,7 +41,7 @@ pub fn speeds(from: f64, to: f64, points: usize) -> Result<Vec<f64>, Error> {
 
 /// Independent points in parallel; `bar` advances as points finish.
 pub fn parallel(
-    fmu: &fmi2_import::Fmu,
+    fmu: &fmi_import::Fmu,
     case: &LoadedCase,
     speeds: &[f64],
     bar: &ProgressBar,
@@ -65,7 +65,7 @@ pub fn parallel(
 /// One run carried from speed to speed in the given order, ramping the drive over
 /// `ramp_revolutions` pinion revolutions between points.
 pub fn directed(
-    fmu: &fmi2_import::Fmu,
+    fmu: &fmi_import::Fmu,
     case: &LoadedCase,
     speeds: &[f64],
     ramp_revolutions: f64,

@@ -400,7 +400,7 @@ fn unpacked_dirs(tmp: &std::path::Path) -> Vec<String> {
         .unwrap()
         .filter_map(|e| {
             let n = e.ok()?.file_name().to_string_lossy().into_owned();
-            n.starts_with("fmi2-import-").then_some(n)
+            n.starts_with("fmi-import-").then_some(n)
         })
         .collect()
 }
@@ -410,10 +410,10 @@ fn unpacked_dirs(tmp: &std::path::Path) -> Vec<String> {
 #[test]
 fn interrupted_runs_leave_no_unpacked_fmus_behind() {
     let tmp = tempfile::tempdir().unwrap();
-    let stale = tmp.path().join("fmi2-import-stale");
+    let stale = tmp.path().join("fmi-import-stale");
     std::fs::create_dir(&stale).unwrap();
     // A pid above the kernel's limit: that process cannot be alive.
-    std::fs::write(stale.join(".fmi2-import-owner"), "4194304999").unwrap();
+    std::fs::write(stale.join(".fmi-import-owner"), "4194304999").unwrap();
     let mut child = Command::new(env!("CARGO_BIN_EXE_gearkv"))
         .args([
             "sweep", "--from", "20000", "--to", "60000", "--points", "40",
@@ -426,7 +426,7 @@ fn interrupted_runs_leave_no_unpacked_fmus_behind() {
     let started = std::time::Instant::now();
     while !unpacked_dirs(tmp.path())
         .iter()
-        .any(|n| n != "fmi2-import-stale")
+        .any(|n| n != "fmi-import-stale")
     {
         assert!(started.elapsed().as_secs() < 20, "no FMU was unpacked");
         std::thread::sleep(std::time::Duration::from_millis(20));

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 /// The GearMesh.fmu under test, opened: `$GEARMESH_FMU` if set (tests/run packages one), else
 /// the one built into gearkv (unpacked into a temporary folder that goes with the `Fmu`).
-pub fn open_gearmesh() -> fmi2_import::Fmu {
+pub fn open_gearmesh() -> fmi_import::Fmu {
     gearkv::package::open_gearmesh(None)
         .unwrap_or_else(|e| panic!("GearMesh.fmu for the tests: {e}"))
 }

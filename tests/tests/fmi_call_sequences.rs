@@ -9,8 +9,8 @@
 use std::ffi::CString;
 use std::ptr::null_mut;
 
-use fmi2_import::raw::{CallbackFunctions, Component, FmuStatePtr, Functions};
-use fmi2_import::{Fmu, VariableKind};
+use fmi_import::raw::{CallbackFunctions, Component, FmuStatePtr, Functions};
+use fmi_import::{Fmu, VariableKind};
 use gearmesh_fuzz::{corpus, fuzz, mutate_bytes};
 
 const OK: i32 = 0;

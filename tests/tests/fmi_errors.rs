@@ -1,7 +1,7 @@
 //! Bad input at the FMI level, through the real shared library: every case returns an error
 //! status and logs a message naming the value and what is allowed, with no crash.
 
-use fmi2_import::{Error, Fmu, Instance};
+use fmi_import::{Error, Fmu, Instance};
 use gearmesh_tests::open_gearmesh;
 
 /// The FMU's log message of a failed call.
@@ -195,12 +195,12 @@ fn an_overlong_step_is_discarded_not_hung() {
     let started = std::time::Instant::now();
     let e = inst.do_step(0.0, 10.0, true).expect_err("10 s in one step");
     assert!(message(&e).contains("max_substeps"), "{}", message(&e));
-    assert_eq!(e.status(), Some(fmi2_import::Status::Discard), "{e}");
+    assert_eq!(e.status(), Some(fmi_import::Status::Discard), "{e}");
     assert!(started.elapsed().as_secs() < 5);
     // StepFailed: the last successful time is still the start, and stepping on is refused
     // until a state is restored.
     let last = inst
-        .get_real_status(fmi2_import::StatusKind::LastSuccessfulTime)
+        .get_real_status(fmi_import::StatusKind::LastSuccessfulTime)
         .unwrap();
     assert_eq!(last, 0.0);
     assert!(inst.do_step(0.0, 1e-4, true).is_err());
@@ -256,6 +256,6 @@ fn a_non_finite_output_discards_the_step() {
     let e = inst
         .do_step(0.0, 1e-5, true)
         .expect_err("an infinite shaft torque");
-    assert_eq!(e.status(), Some(fmi2_import::Status::Discard), "{e}");
+    assert_eq!(e.status(), Some(fmi_import::Status::Discard), "{e}");
     assert!(message(&e).contains("finite"), "{}", message(&e));
 }

@@ -1,8 +1,8 @@
 //! The variable tables written by model-description read back through the importer's parser
-//! (fmi2-import): every variable with its value reference, causality, type and unit, and the
+//! (fmi-import): every variable with its value reference, causality, type and unit, and the
 //! declared output dependencies, so that importers see no algebraic loop that is not there.
 
-use fmi2_import::{Causality, ModelDescription, VariableKind};
+use fmi_import::{Causality, ModelDescription, VariableKind};
 use model_description::{write_model_description, VarType};
 
 fn round_trip(table: &model_description::VariableTable) -> ModelDescription {

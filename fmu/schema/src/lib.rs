@@ -1,5 +1,5 @@
 //! The FMI 2.0 modelDescription.xml schema as serde types, declared once: the writer
-//! (model-description) serializes them and the importer (fmi2-import) deserializes them, so the
+//! (model-description) serializes them and the importer (fmi-import) deserializes them, so the
 //! two cannot disagree on a name or a nesting. Element and attribute names are the standard's;
 //! elements are in the order of its XSD.
 

@@ -1,6 +1,6 @@
 //! The C types of the FMI 2.0 API (fmi2TypesPlatform.h for the "default" platform,
 //! fmi2FunctionTypes.h), declared once: the exporter (fmi2-slave) and the importer
-//! (fmi2-import) both use them.
+//! (fmi-import) both use them.
 
 use std::ffi::{c_char, c_int, c_uint, c_void};
 

@@ -2,8 +2,8 @@
 
 use std::any::Any;
 
-use fmi2_import::{Causality as FmiCausality, VariableKind};
-use fmi2_import::{Fmu, Instance};
+use fmi_import::{Causality as FmiCausality, VariableKind};
+use fmi_import::{Fmu, Instance};
 
 use crate::component::{Causality, Component, VarKind, Variable};
 use crate::Value;
@@ -38,7 +38,7 @@ impl FmuComponent {
         name: &str,
         t0: f64,
         rates: &[(String, String)],
-    ) -> Result<Self, fmi2_import::Error> {
+    ) -> Result<Self, fmi_import::Error> {
         let md = fmu.model_description();
         let mut vars = Vec::new();
         let mut vr = Vec::new();
@@ -129,7 +129,7 @@ impl FmuComponent {
     }
 }
 
-fn fmi(e: fmi2_import::Error) -> String {
+fn fmi(e: fmi_import::Error) -> String {
     e.to_string()
 }
 

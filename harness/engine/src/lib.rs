@@ -41,7 +41,7 @@ pub enum Error {
     Fmi {
         component: String,
         #[source]
-        source: fmi2_import::Error,
+        source: fmi_import::Error,
     },
     /// No FMU was supplied for a component's model.
     #[error("component {component}: no FMU for model {model:?} (supplied: {supplied})")]

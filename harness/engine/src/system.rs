@@ -11,7 +11,7 @@
 
 use std::collections::HashMap;
 
-use fmi2_import::Fmu;
+use fmi_import::Fmu;
 
 use crate::component::{Causality, Component};
 use crate::elements::{InProcess, Inertia, PiMotor, ShaftElement, SpeedSource, TorqueSource};

@@ -1,23 +1,23 @@
 /*
  * The fmi2CallbackLogger handed to every FMU instance. It is C-variadic (printf-like), which
  * stable Rust cannot define, so this shim formats the message with vsnprintf and forwards the
- * finished string to fmi2_import_log_sink, defined in Rust (src/log.rs).
+ * finished string to fmi_import_log_sink, defined in Rust (src/log.rs).
  */
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 
-void fmi2_import_log_sink(void *env, const char *instance_name, int status,
+void fmi_import_log_sink(void *env, const char *instance_name, int status,
                           const char *category, const char *message);
 
-void fmi2_import_logger(void *env, const char *instance_name, int status,
+void fmi_import_logger(void *env, const char *instance_name, int status,
                         const char *category, const char *message, ...) {
     char stack_buf[512];
     va_list args;
     int n;
 
     if (message == NULL) {
-        fmi2_import_log_sink(env, instance_name, status, category, "");
+        fmi_import_log_sink(env, instance_name, status, category, "");
         return;
     }
     va_start(args, message);
@@ -25,21 +25,21 @@ void fmi2_import_logger(void *env, const char *instance_name, int status,
     va_end(args);
     if (n < 0) {
         /* Bad format: pass the raw format string on rather than lose the message. */
-        fmi2_import_log_sink(env, instance_name, status, category, message);
+        fmi_import_log_sink(env, instance_name, status, category, message);
     } else if ((size_t)n < sizeof stack_buf) {
-        fmi2_import_log_sink(env, instance_name, status, category, stack_buf);
+        fmi_import_log_sink(env, instance_name, status, category, stack_buf);
     } else {
         /* Long message: format again into a buffer of the exact size. */
         char *heap_buf = malloc((size_t)n + 1);
         if (heap_buf == NULL) {
             stack_buf[sizeof stack_buf - 1] = '\0';
-            fmi2_import_log_sink(env, instance_name, status, category, stack_buf);
+            fmi_import_log_sink(env, instance_name, status, category, stack_buf);
             return;
         }
         va_start(args, message);
         vsnprintf(heap_buf, (size_t)n + 1, message, args);
         va_end(args);
-        fmi2_import_log_sink(env, instance_name, status, category, heap_buf);
+        fmi_import_log_sink(env, instance_name, status, category, heap_buf);
         free(heap_buf);
     }
 }

@@ -40,7 +40,7 @@ fn limit_error(path: &Path, entry: &str, what: String) -> Error {
     Error::Io {
         path: path.to_path_buf(),
         source: std::io::Error::other(format!(
-            "{entry}: {what} (limits: fmi2_import::ArchiveLimits, Fmu::open_with_limits)"
+            "{entry}: {what} (limits: fmi_import::ArchiveLimits, Fmu::open_with_limits)"
         )),
     }
 }

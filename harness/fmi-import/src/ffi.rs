@@ -23,7 +23,7 @@ pub type CallbackFunctions = fmi2_types::Fmi2CallbackFunctions;
 
 unsafe extern "C" {
     /// The logger of csrc/logger.c.
-    pub fn fmi2_import_logger(
+    pub fn fmi_import_logger(
         env: ComponentEnvironment,
         instance_name: Fmi2String,
         status: Fmi2Status,

@@ -140,7 +140,7 @@ impl Instance {
 
         let log = Arc::new(LogShared::default());
         let callbacks = Box::new(CallbackFunctions {
-            logger: Some(ffi::fmi2_import_logger),
+            logger: Some(ffi::fmi_import_logger),
             allocate_memory: Some(ffi::calloc),
             free_memory: Some(ffi::free),
             step_finished: None,

@@ -7,8 +7,8 @@
 //! than fmi2OK, with the FMU's log messages of that call.
 //!
 //! ```no_run
-//! # fn main() -> Result<(), fmi2_import::Error> {
-//! let fmu = fmi2_import::Fmu::open("GearMesh.fmu")?;
+//! # fn main() -> Result<(), fmi_import::Error> {
+//! let fmu = fmi_import::Fmu::open("GearMesh.fmu")?;
 //! let md = fmu.model_description();
 //! let (tau1, w1) = (md.vr("tau1")?, md.vr("w1")?);
 //! let mut inst = fmu.instantiate("mesh", false)?;

@@ -158,7 +158,7 @@ unsafe fn lossy(s: *const c_char) -> String {
 /// NUL-terminated and valid for the call.
 #[doc(hidden)]
 #[no_mangle]
-pub unsafe extern "C" fn fmi2_import_log_sink(
+pub unsafe extern "C" fn fmi_import_log_sink(
     env: *mut c_void,
     instance_name: *const c_char,
     status: c_int,
@@ -177,7 +177,7 @@ pub unsafe extern "C" fn fmi2_import_log_sink(
     };
     if env.is_null() {
         // The FMU did not pass componentEnvironment back: nowhere to store it but stderr.
-        eprintln!("fmi2-import: {}: {record}", record.instance_name);
+        eprintln!("fmi-import: {}: {record}", record.instance_name);
         return;
     }
     // SAFETY: a non-NULL env is the pointer this crate gave fmi2Instantiate, pointing into an

@@ -6,9 +6,9 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 /// Prefix of every unpacking folder in the temporary directory.
-pub(crate) const PREFIX: &str = "fmi2-import-";
+pub(crate) const PREFIX: &str = "fmi-import-";
 /// The file in an unpacking folder that names its owner process.
-const OWNER: &str = ".fmi2-import-owner";
+const OWNER: &str = ".fmi-import-owner";
 
 static LIVE: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
 

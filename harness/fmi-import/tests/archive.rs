@@ -3,7 +3,7 @@
 mod common;
 
 use common::{compile_so, dummy_fmu, zip_fmu, DUMMY_MD};
-use fmi2_import::{Error, Fmu};
+use fmi_import::{Error, Fmu};
 
 #[test]
 fn missing_file() {
@@ -265,9 +265,9 @@ fn tmp_dirs() -> usize {
     std::fs::read_dir(std::env::temp_dir())
         .unwrap()
         .flatten()
-        .filter(|e| e.file_name().to_string_lossy().starts_with("fmi2-import-"))
+        .filter(|e| e.file_name().to_string_lossy().starts_with("fmi-import-"))
         .filter(|e| {
-            std::fs::read_to_string(e.path().join(".fmi2-import-owner"))
+            std::fs::read_to_string(e.path().join(".fmi-import-owner"))
                 .is_ok_and(|owner| owner.trim() == me)
         })
         .count()
@@ -282,7 +282,7 @@ fn archives_unpack_within_their_limits() {
     let dir = tempfile::tempdir().unwrap();
     let path = fmu_with_zeros(dir.path(), 4 << 20);
     let before = tmp_dirs();
-    let small = fmi2_import::ArchiveLimits {
+    let small = fmi_import::ArchiveLimits {
         max_entry_bytes: 1 << 20,
         ..Default::default()
     };
@@ -293,7 +293,7 @@ fn archives_unpack_within_their_limits() {
         err.contains("resources/zeros.bin") && err.contains("more than 1048576 bytes"),
         "{err}"
     );
-    let total = fmi2_import::ArchiveLimits {
+    let total = fmi_import::ArchiveLimits {
         max_total_bytes: 2 << 20,
         ..Default::default()
     };
@@ -301,7 +301,7 @@ fn archives_unpack_within_their_limits() {
         .unwrap_err()
         .to_string();
     assert!(err.contains("over 2097152 bytes"), "{err}");
-    let ratio = fmi2_import::ArchiveLimits {
+    let ratio = fmi_import::ArchiveLimits {
         max_ratio: 100,
         ..Default::default()
     };
@@ -309,7 +309,7 @@ fn archives_unpack_within_their_limits() {
         .unwrap_err()
         .to_string();
     assert!(err.contains("expands") && err.contains("100×"), "{err}");
-    let md = fmi2_import::ArchiveLimits {
+    let md = fmi_import::ArchiveLimits {
         max_model_description_bytes: 100,
         ..Default::default()
     };
@@ -324,7 +324,7 @@ fn archives_unpack_within_their_limits() {
         "a refused archive left its unpacked folder"
     );
     // Within its limits it opens (zeros expand beyond the default 1000×).
-    let lenient = fmi2_import::ArchiveLimits {
+    let lenient = fmi_import::ArchiveLimits {
         max_ratio: 100_000,
         ..Default::default()
     };
@@ -361,7 +361,7 @@ fn symlink_entries_are_refused() {
 #[test]
 fn every_unknown_name_is_listed() {
     let _unpacking = serial();
-    let md = fmi2_import::ModelDescription::parse(DUMMY_MD).unwrap();
+    let md = fmi_import::ModelDescription::parse(DUMMY_MD).unwrap();
     let err = md
         .vrs(&["u", "yy", "nothing_like_it", "uu"])
         .unwrap_err()

@@ -8,7 +8,7 @@
 use std::io::Write;
 use std::path::PathBuf;
 
-use fmi2_import::{Error, Fmu, Instance};
+use fmi_import::{Error, Fmu, Instance};
 
 fn gearmesh_fmu() -> Option<PathBuf> {
     if let Some(p) = std::env::var_os("GEARMESH_FMU") {
@@ -189,7 +189,7 @@ fn gearmesh_instances_per_thread() {
 }
 
 /// Step + input/output exchange cost with the real model: run with
-/// `cargo test -p fmi2-import --release --test gearmesh_live -- --ignored --nocapture`.
+/// `cargo test -p fmi-import --release --test gearmesh_live -- --ignored --nocapture`.
 #[test]
 #[ignore = "timing, run by hand in release mode"]
 fn gearmesh_throughput() {

@@ -4,7 +4,7 @@ mod common;
 
 use std::time::Instant;
 
-use fmi2_import::{Error, Fmu, Status, StatusKind};
+use fmi_import::{Error, Fmu, Status, StatusKind};
 
 struct Fixture {
     _dir: tempfile::TempDir,
@@ -24,7 +24,7 @@ const FAIL: u32 = 3;
 const K: u32 = 4;
 const LABEL: u32 = 5;
 
-fn initialized(fmu: &Fmu, name: &str) -> fmi2_import::Instance {
+fn initialized(fmu: &Fmu, name: &str) -> fmi_import::Instance {
     let mut inst = fmu.instantiate(name, true).unwrap();
     inst.setup_experiment(Some(1e-6), 0.0, Some(1.0)).unwrap();
     inst.enter_initialization_mode().unwrap();
@@ -243,7 +243,7 @@ fn fmu_state_round_trip_and_serialization() {
     inst.do_step(0.0, 0.1, false).unwrap();
     let mut saved = inst.get_fmu_state().unwrap();
     let mut y = [0.0];
-    let run = |inst: &mut fmi2_import::Instance, y: &mut [f64; 1]| {
+    let run = |inst: &mut fmi_import::Instance, y: &mut [f64; 1]| {
         for k in 1..5 {
             inst.do_step(k as f64 * 0.1, 0.1, false).unwrap();
         }
@@ -327,7 +327,7 @@ fn only_one_instance_per_process_is_enforced() {
 }
 
 /// Per-call overhead of the safe wrapper: run with
-/// `cargo test -p fmi2-import --release --test instance -- --ignored --nocapture overhead`.
+/// `cargo test -p fmi-import --release --test instance -- --ignored --nocapture overhead`.
 #[test]
 #[ignore = "timing, run by hand in release mode"]
 fn overhead() {

@@ -4,7 +4,7 @@
 //! duplications, random bytes), return an error or a result and never panic. A failure names
 //! a file with the input, which joins the corpus as a regression test.
 
-use fmi2_import::{Fmu, ModelDescription};
+use fmi_import::{Fmu, ModelDescription};
 use gearmesh_fuzz::{cases, corpus, fuzz, mutate_bytes};
 
 #[test]

@@ -1,6 +1,6 @@
 //! modelDescription.xml parsing: a rich valid document and broken ones.
 
-use fmi2_import::{
+use fmi_import::{
     Causality, Error, Initial, ModelDescription, SimpleTypeKind, Variability, VariableKind,
 };
 

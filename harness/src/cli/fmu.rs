@@ -31,6 +31,6 @@ pub fn run(a: FmuArgs) -> Result<(), Error> {
 }
 
 /// The FMU to run: `--fmu`, else $GEARMESH_FMU, else the one built into gearkv.
-pub fn open(explicit: Option<&Path>) -> Result<fmi2_import::Fmu, Error> {
+pub fn open(explicit: Option<&Path>) -> Result<fmi_import::Fmu, Error> {
     package::open_gearmesh(explicit)
 }

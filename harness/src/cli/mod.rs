@@ -49,7 +49,7 @@ impl CaseArgs {
     pub fn load(&self) -> Result<LoadedCase, Error> {
         Ok(case::load(self.case.as_deref(), &self.set)?)
     }
-    pub fn fmu(&self) -> Result<fmi2_import::Fmu, Error> {
+    pub fn fmu(&self) -> Result<fmi_import::Fmu, Error> {
         fmu::open(self.fmu.as_deref())
     }
 }

@@ -59,7 +59,7 @@ pub fn run(a: SystemArgs) -> Result<(), Error> {
     if let Some(path) = &gearmesh {
         // Checked before anything is written: a system with another FMU would only fail later,
         // in the tool that runs it.
-        let fmu = fmi2_import::Fmu::open(path)?;
+        let fmu = fmi_import::Fmu::open(path)?;
         crate::plan::check_mesh_fmu(&fmu, &sys.plan, package::GEARMESH.identifier())?;
     }
     let fmus: FmuArchives = vec![
