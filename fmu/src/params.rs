@@ -29,6 +29,7 @@ pub fn params_input(store: &Store) -> ParamsInput {
         runout1_phase_rad: store.real(v::RUNOUT1_PHASE),
         runout2_amplitude_m: store.real(v::RUNOUT2_AMPLITUDE),
         runout2_phase_rad: store.real(v::RUNOUT2_PHASE),
+        pitch_teeth: store.integer(v::PITCH_TEETH),
         pitch_dev_m: array(store, v::PITCH_DEV),
         backlash_half_m: store.real(v::BACKLASH_HALF),
         damping_ratio: store.real(v::DAMPING_RATIO),

@@ -93,12 +93,7 @@ impl Study {
     }
 
     /// Kv of sample `sample` at `rpm` with `fmu`.
-    pub fn run(
-        &self,
-        fmu: &fmi_import::Fmu,
-        sample: u64,
-        rpm: f64,
-    ) -> Result<SampleResult, Error> {
+    pub fn run(&self, fmu: &fmi_import::Fmu, sample: u64, rpm: f64) -> Result<SampleResult, Error> {
         self.run_pair(fmu, self.pair(sample), rpm)
     }
 

@@ -111,10 +111,10 @@ crate::variables! {
         .min(0.0).max(MAX_HARMONICS as f64).start_int(0);
     /// N/m
     K_COS = VarDef::real("k_cos", "Stiffness Fourier coefficient of cos(n psi)").parameter().unit("N/m")
-        .start(0.0).array(MAX_HARMONICS);
+        .start(0.0).array(MAX_HARMONICS).sized_by("k_harmonics");
     /// N/m
     K_SIN = VarDef::real("k_sin", "Stiffness Fourier coefficient of sin(n psi)").parameter().unit("N/m")
-        .start(0.0).array(MAX_HARMONICS);
+        .start(0.0).array(MAX_HARMONICS).sized_by("k_harmonics");
 
     // ---- parameters: static transmission error e(psi) ----
     /// count
@@ -122,10 +122,10 @@ crate::variables! {
         .min(0.0).max(MAX_HARMONICS as f64).start_int(0);
     /// m
     TE_COS = VarDef::real("te_cos", "TE Fourier coefficient of cos(n psi)").parameter().unit("m")
-        .start(0.0).array(MAX_HARMONICS);
+        .start(0.0).array(MAX_HARMONICS).sized_by("te_harmonics");
     /// m
     TE_SIN = VarDef::real("te_sin", "TE Fourier coefficient of sin(n psi)").parameter().unit("m")
-        .start(0.0).array(MAX_HARMONICS);
+        .start(0.0).array(MAX_HARMONICS).sized_by("te_harmonics");
     /// m
     RUNOUT1_AMPLITUDE = VarDef::real("runout1_amplitude", "Pinion once-per-revolution TE amplitude (runout along the line of action)")
         .parameter().unit("m").min(0.0).start(0.0);
@@ -136,9 +136,12 @@ crate::variables! {
         .parameter().unit("m").min(0.0).start(0.0);
     /// rad
     RUNOUT2_PHASE = VarDef::real("runout2_phase", "Gear runout phase: e2 = A2*cos(phi1*z1/z2 + phase2)").parameter().unit("rad").start(0.0);
+    /// teeth
+    PITCH_TEETH = VarDef::integer("pitch_teeth", "Number of pinion teeth whose position deviations pitch_dev gives (0..128); teeth beyond it and beyond z1 have none")
+        .parameter().min(0.0).max(MAX_PITCH_TEETH as f64).start_int(MAX_PITCH_TEETH as i32);
     /// m
-    PITCH_DEV = VarDef::real("pitch_dev", "Position deviation of pinion tooth j along the line of action (cumulative pitch deviation); only the first z1 are used")
-        .parameter().unit("m").start(0.0).array(MAX_PITCH_TEETH);
+    PITCH_DEV = VarDef::real("pitch_dev", "Position deviation of pinion tooth j along the line of action (cumulative pitch deviation); the first min(pitch_teeth, z1) are used")
+        .parameter().unit("m").start(0.0).array(MAX_PITCH_TEETH).sized_by("pitch_teeth");
 
     // ---- parameters: backlash and damping ----
     /// m

@@ -6,6 +6,7 @@
 //! (written with quick-xml + serde). The FMU binary takes its value references from the same
 //! table, so the XML and the binary cannot disagree.
 
+pub mod fmi3;
 mod guid;
 mod table;
 mod xml;
@@ -15,6 +16,7 @@ pub mod units;
 pub mod element;
 pub mod gearmesh;
 
+pub use fmi3::write_model_description3;
 pub use guid::guid_of;
 pub use table::{
     Capabilities, Causality, DefaultExperiment, Initial, ModelInfo, Start, Unit, VarDef, VarRef,

@@ -64,6 +64,11 @@ pub struct VarDef {
     /// The inputs an output depends on directly (its `dependencies` in ModelStructure): empty
     /// for an output computed from the state alone, `None` for "all of them" (undeclared).
     pub depends_on: Option<&'static [&'static str]>,
+    /// The Integer parameter whose value is the number of this array's elements in use: in
+    /// FMI 3.0 the array's size, given by that parameter as a structural parameter
+    /// (`<Dimension valueReference=…/>`); in FMI 2.0 all `count` elements exist and the model
+    /// uses the first ones. `None`: a scalar, or an array of fixed size.
+    pub sized_by: Option<&'static str>,
 }
 
 impl VarDef {
@@ -85,6 +90,7 @@ impl VarDef {
             description,
             count: 1,
             depends_on: None,
+            sized_by: None,
         }
     }
     /// A Real variable.
@@ -151,6 +157,12 @@ impl VarDef {
     /// Declares an array of `count` elements (`name[1]` … `name[count]`).
     pub const fn array(mut self, count: u32) -> Self {
         self.count = count;
+        self
+    }
+    /// Declares that the Integer parameter `count_parameter` says how many elements of this
+    /// array are in use (see [`VarDef::sized_by`]).
+    pub const fn sized_by(mut self, count_parameter: &'static str) -> Self {
+        self.sized_by = Some(count_parameter);
         self
     }
     /// The FMI name of element `i` (0-based) of this variable.
@@ -318,6 +330,20 @@ impl VariableTable {
             first += def.count;
         }
         None
+    }
+    /// True when some array's size is given by `def` (an FMI 3.0 structural parameter).
+    pub fn is_structural(&self, def: &VarDef) -> bool {
+        self.vars.iter().any(|v| v.sized_by == Some(def.name))
+    }
+    /// The arrays whose size `def` gives.
+    pub fn sized_arrays<'a>(
+        &'a self,
+        def: &'a VarDef,
+    ) -> impl Iterator<Item = (usize, &'static VarDef)> + 'a {
+        self.vars
+            .iter()
+            .enumerate()
+            .filter(move |(_, v)| v.sized_by == Some(def.name))
     }
     /// The value reference of a scalar variable by its FMI name (e.g. `k_cos[3]`).
     pub fn vr_by_name(&self, name: &str) -> Option<u32> {

@@ -39,7 +39,7 @@ fn initial(i: Initial) -> x::Initial {
 
 /// Checks the FMI 2.0 rules that the XML schema alone does not: unique names, a start value
 /// exactly where one is required, types of start values, Real-only continuity.
-fn check(table: &VariableTable) -> Result<(), Error> {
+pub(crate) fn check(table: &VariableTable) -> Result<(), Error> {
     let fail = |reason: String| Error::Table {
         model: table.info.model_name.to_string(),
         reason,

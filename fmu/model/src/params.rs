@@ -63,6 +63,7 @@ mod name {
     pub const RUNOUT1_PHASE: &str = "runout1_phase";
     pub const RUNOUT2_AMPLITUDE: &str = "runout2_amplitude";
     pub const RUNOUT2_PHASE: &str = "runout2_phase";
+    pub const PITCH_TEETH: &str = "pitch_teeth";
     pub const PITCH_DEV: &str = "pitch_dev";
     pub const BACKLASH_HALF: &str = "backlash_half";
     pub const DAMPING_RATIO: &str = "damping_ratio";
@@ -95,6 +96,7 @@ pub const PARAMETER_NAMES: &[&str] = &[
     name::RUNOUT1_PHASE,
     name::RUNOUT2_AMPLITUDE,
     name::RUNOUT2_PHASE,
+    name::PITCH_TEETH,
     name::PITCH_DEV,
     name::SHAFT1_STIFFNESS,
     name::SHAFT1_DAMPING,
@@ -147,6 +149,9 @@ pub struct ParamsInput {
     pub runout2_amplitude_m: f64,
     /// Gear runout phase, rad.
     pub runout2_phase_rad: f64,
+    /// Number of pinion teeth whose deviations `pitch_dev_m` gives, teeth (0..=128; a
+    /// non-zero deviation beyond it is refused).
+    pub pitch_teeth: i32,
     /// Position deviation of each pinion tooth along the line of action, m (all 0: none).
     pub pitch_dev_m: Vec<f64>,
     /// Half backlash b, m.
@@ -194,6 +199,7 @@ impl Default for ParamsInput {
             runout1_phase_rad: 0.0,
             runout2_amplitude_m: 0.0,
             runout2_phase_rad: 0.0,
+            pitch_teeth: limits::MAX_PITCH_TEETH as i32,
             pitch_dev_m: vec![0.0; limits::MAX_PITCH_TEETH as usize],
             backlash_half_m: 2.5e-5,
             damping_ratio: 0.07,
@@ -279,16 +285,15 @@ fn finite(name: &str, x: f64, unit: &'static str) -> Result<f64, ParamError> {
 }
 
 fn harmonics(name: &str, n: i32) -> Result<usize, ParamError> {
-    let max = limits::MAX_HARMONICS;
+    count(name, n, limits::MAX_HARMONICS, "harmonics supported")
+}
+
+/// A count parameter in `0..=max`.
+fn count(name: &str, n: i32, max: u32, what: &str) -> Result<usize, ParamError> {
     if (0..=max as i32).contains(&n) {
         Ok(n as usize)
     } else {
-        Err(err(
-            name,
-            n,
-            "",
-            format!("must be in 0..={max} (harmonics supported)"),
-        ))
+        Err(err(name, n, "", format!("must be in 0..={max} ({what})")))
     }
 }
 
@@ -420,7 +425,22 @@ impl Params {
                 phase: finite(name::RUNOUT2_PHASE, raw.runout2_phase_rad, "rad")?,
             },
         ];
-        let pitch = pitch(&raw.pitch_dev_m, z1)?;
+        let pitch_teeth = count(
+            name::PITCH_TEETH,
+            raw.pitch_teeth,
+            limits::MAX_PITCH_TEETH,
+            "teeth whose deviations can be given",
+        )?;
+        let pitch = pitch(
+            &coefficients(
+                name::PITCH_DEV,
+                &raw.pitch_dev_m,
+                pitch_teeth,
+                name::PITCH_TEETH,
+                "m",
+            )?,
+            z1,
+        )?;
 
         let backlash_half = non_negative(name::BACKLASH_HALF, raw.backlash_half_m, "m")?;
         let equivalent_mass = equivalent_mass_kg(j1, j2, rb1, rb2);
@@ -581,6 +601,23 @@ mod tests {
         assert_eq!(
             message(&raw),
             "pitch_dev[26] = 0.000001 m: is set but the pinion has only z1 = 20 teeth"
+        );
+        let mut raw = ParamsInput {
+            pitch_teeth: 10,
+            ..ParamsInput::default()
+        };
+        raw.pitch_dev_m[11] = 1e-6;
+        assert_eq!(
+            message(&raw),
+            "pitch_dev[12] = 0.000001 m: is set but pitch_teeth = 10: raise pitch_teeth to at least 12 or set it to 0"
+        );
+        let raw = ParamsInput {
+            pitch_teeth: 129,
+            ..ParamsInput::default()
+        };
+        assert_eq!(
+            message(&raw),
+            "pitch_teeth = 129 : must be in 0..=128 (teeth whose deviations can be given)"
         );
     }
 
