@@ -1,4 +1,4 @@
-//! Builds GearMesh.fmu and Element.fmu when gearkv is built, so that the gearkv binary
+//! Builds GearMesh.fmu, GearMesh3.fmu (FMI 3.0) and Element.fmu when gearkv is built, so that the gearkv binary
 //! carries both archives (`gearkv::package::embedded`) and never runs cargo itself.
 //!
 //! The cdylibs are compiled in release mode into `<target>/fmu-build`, a cargo target folder of
@@ -52,10 +52,7 @@ fn package_all(
             source,
         })?;
         let bytes = fmu_packaging::fmu_bytes(spec, &binary)?;
-        fmu_packaging::write_atomically(
-            &out_dir.join(format!("{}.fmu", spec.identifier())),
-            &bytes,
-        )?;
+        fmu_packaging::write_atomically(&out_dir.join(spec.file_name()), &bytes)?;
     }
     Ok(())
 }

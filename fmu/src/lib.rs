@@ -11,3 +11,4 @@ pub mod params;
 pub use fmu::GearMesh;
 
 fmi2_slave::export_fmi2!(crate::GearMesh);
+fmi2_slave::export_fmi3!(crate::GearMesh);

@@ -1,33 +1,33 @@
-//! The FMUs gearkv carries: GearMesh.fmu and Element.fmu, compiled and packaged by the
+//! The FMUs gearkv carries: GearMesh.fmu, GearMesh3.fmu (FMI 3.0) and Element.fmu, compiled and packaged by the
 //! build script (harness/build.rs, with `fmu-packaging`) and embedded in the binary, so that
 //! gearkv runs from any folder, never calls cargo, and concurrent runs share nothing on disk.
 
 use std::path::{Path, PathBuf};
 
-pub use fmu_packaging::{by_name, FmuSpec, ALL, ELEMENT, GEARMESH};
+pub use fmu_packaging::{by_name, FmuSpec, ALL, ELEMENT, GEARMESH, GEARMESH3};
 
 use crate::Error;
 
 /// The packaged archives, as built with this binary.
 mod embedded {
     pub const GEARMESH: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/GearMesh.fmu"));
+    pub const GEARMESH3: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/GearMesh3.fmu"));
     pub const ELEMENT: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/Element.fmu"));
 }
 
 /// The archive of `spec` embedded in this binary.
 pub fn embedded_fmu(spec: &FmuSpec) -> &'static [u8] {
-    match spec.identifier() {
+    match spec.archive {
         "Element" => embedded::ELEMENT,
+        "GearMesh3" => embedded::GEARMESH3,
         _ => embedded::GEARMESH,
     }
 }
 
-/// The default output path of `gearkv fmu`: target/fmu/<modelIdentifier>.fmu under the current
+/// The default output path of `gearkv fmu`: target/fmu/<archive>.fmu under the current
 /// folder.
 pub fn default_fmu_path(spec: &FmuSpec) -> PathBuf {
-    Path::new("target")
-        .join("fmu")
-        .join(format!("{}.fmu", spec.identifier()))
+    Path::new("target").join("fmu").join(spec.file_name())
 }
 
 /// Writes the FMU of `spec` at `out`: the embedded archive, or with `lib` the archive of that

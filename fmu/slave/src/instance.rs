@@ -5,21 +5,27 @@ use std::ffi::CString;
 use model_description::{Causality, VarDef, VarType, Variability};
 use serde::{Deserialize, Serialize};
 
-use crate::ffi::{Fmi2CallbackFunctions, Status};
-use crate::log::{emit, Category};
+use crate::ffi::Status;
+use crate::log::{emit, Category, Logger};
 use crate::ModelError;
 use crate::{FmiError, Model, Store};
 
-/// The FMI 2.0 co-simulation states (standard, section 4.2.4).
+/// The co-simulation states (FMI 2.0 section 4.2.4; FMI 3.0 adds Configuration Mode, and calls
+/// StepComplete Step Mode).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum State {
     Instantiated,
+    /// FMI 3.0 only: structural parameters may be set.
+    ConfigurationMode,
     InitializationMode,
     StepComplete,
     StepFailed,
     Terminated,
     Error,
 }
+
+#[path = "instance3.rs"]
+mod fmi3;
 
 /// Marks live instances and FMU states, so that a stray pointer is refused, not followed far.
 pub(crate) const INSTANCE_MAGIC: u64 = 0x4745_4152_4d45_5348;
@@ -63,7 +69,7 @@ fn snapshot_magic() -> u64 {
 pub struct Instance<M: Model> {
     pub(crate) magic: u64,
     name: CString,
-    callbacks: Fmi2CallbackFunctions,
+    logger: Logger,
     log_enabled: [bool; 3],
     state: State,
     store: Store,
@@ -81,6 +87,13 @@ pub struct Instance<M: Model> {
     guid: String,
 }
 
+/// Which FMI the importer called the instance through.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Api {
+    Fmi2,
+    Fmi3,
+}
+
 /// Tolerance on matching the importer's communication point with the FMU's own time:
 /// importers accumulate steps such as 0.0099999999999999985 s differently.
 fn time_tolerance(t: f64) -> f64 {
@@ -89,11 +102,11 @@ fn time_tolerance(t: f64) -> f64 {
 
 impl<M: Model> Instance<M> {
     /// A new instance (the arguments are already checked by the C shim).
-    pub fn new(name: &str, callbacks: Fmi2CallbackFunctions, logging_on: bool) -> Self {
+    pub fn new(name: &str, logger: Logger, logging_on: bool) -> Self {
         Self {
             magic: INSTANCE_MAGIC,
             name: CString::new(name.replace('\0', " ")).unwrap_or_default(),
-            callbacks,
+            logger,
             log_enabled: [logging_on; 3],
             state: State::Instantiated,
             store: Store::from_table(&M::TABLE),
@@ -129,13 +142,26 @@ impl<M: Model> Instance<M> {
     /// that a call that did not succeed always explains itself.
     pub fn log(&self, status: Status, category: Category, message: &str) {
         if status >= Status::Discard || self.log_enabled[category.index()] {
-            emit(&self.callbacks, &self.name, status, category, message);
+            emit(&self.logger, &self.name, status, category, message);
         }
     }
 
-    /// Logs an error and returns its status.
+    /// The FMI the importer uses.
+    pub fn api(&self) -> Api {
+        match self.logger {
+            Logger::Fmi2(_) => Api::Fmi2,
+            Logger::Fmi3 { .. } => Api::Fmi3,
+        }
+    }
+
+    /// Logs an error (under the FMI 3.0 function's name for an FMI 3.0 importer) and returns
+    /// its status.
     pub fn fail(&self, error: &FmiError) -> Status {
-        self.log(error.status(), Category::Error, &error.to_string());
+        let message = match self.api() {
+            Api::Fmi2 => error.to_string(),
+            Api::Fmi3 => fmi3::rename(error.to_string()),
+        };
+        self.log(error.status(), Category::Error, &message);
         error.status()
     }
 
@@ -291,30 +317,54 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmiError> {
-        const F: &str = "fmi2GetReal";
-        self.prepare_get(F)?;
+        self.get_real_as("fmi2GetReal", vrs, out)
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmiError> {
+        self.get_integer_as("fmi2GetInteger", vrs, out)
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), FmiError> {
+        self.get_boolean_as("fmi2GetBoolean", vrs, out)
+    }
+
+    pub(crate) fn get_real_as(
+        &mut self,
+        function: &'static str,
+        vrs: &[u32],
+        out: &mut [f64],
+    ) -> Result<(), FmiError> {
+        self.prepare_get(function)?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            self.check_type(F, *vr, VarType::Real, "Real")?;
+            self.check_type(function, *vr, VarType::Real, "Real")?;
             *o = self.store.raw_real(*vr);
         }
         Ok(())
     }
 
-    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmiError> {
-        const F: &str = "fmi2GetInteger";
-        self.prepare_get(F)?;
+    pub(crate) fn get_integer_as(
+        &mut self,
+        function: &'static str,
+        vrs: &[u32],
+        out: &mut [i32],
+    ) -> Result<(), FmiError> {
+        self.prepare_get(function)?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            self.check_type(F, *vr, VarType::Integer, "Integer")?;
+            self.check_type(function, *vr, VarType::Integer, "Integer")?;
             *o = self.store.raw_integer(*vr);
         }
         Ok(())
     }
 
-    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), FmiError> {
-        const F: &str = "fmi2GetBoolean";
-        self.prepare_get(F)?;
+    pub(crate) fn get_boolean_as(
+        &mut self,
+        function: &'static str,
+        vrs: &[u32],
+        out: &mut [bool],
+    ) -> Result<(), FmiError> {
+        self.prepare_get(function)?;
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            self.check_type(F, *vr, VarType::Boolean, "Boolean")?;
+            self.check_type(function, *vr, VarType::Boolean, "Boolean")?;
             *o = self.store.raw_boolean(*vr);
         }
         Ok(())
@@ -334,13 +384,20 @@ impl<M: Model> Instance<M> {
         let (def, element) = self.lookup(vr).expect("type checked above");
         // Named only for an error: a set that passes allocates nothing.
         let name = || def.element_name(element);
+        // FMI 3.0: a structural parameter may be set in Configuration Mode (and, as fmpy and
+        // other importers do, in Instantiated), not in Initialization Mode; in Configuration
+        // Mode nothing else may be set.
+        let structural = self.api() == Api::Fmi3 && M::TABLE.is_structural(def);
         let allowed = match self.state {
+            State::ConfigurationMode => structural,
+            State::InitializationMode if structural => false,
             State::Instantiated | State::InitializationMode => def.settable_before_init(),
             State::StepComplete => def.settable_while_stepping(),
             _ => false,
         };
         if !allowed {
             let causality = match def.causality {
+                Causality::Parameter if structural => "structural parameter",
                 Causality::Parameter if def.variability == Variability::Fixed => "fixed parameter",
                 Causality::Parameter => "parameter",
                 Causality::Output => "output",
@@ -377,8 +434,9 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    const SET_STATES: [State; 3] = [
+    const SET_STATES: [State; 4] = [
         State::Instantiated,
+        State::ConfigurationMode,
         State::InitializationMode,
         State::StepComplete,
     ];
@@ -402,10 +460,26 @@ impl<M: Model> Instance<M> {
 
     /// Sets Real variables; nothing is set unless every value is acceptable.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmiError> {
-        const F: &str = "fmi2SetReal";
-        self.require(F, &Self::SET_STATES)?;
+        self.set_real_as("fmi2SetReal", vrs, values)
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmiError> {
+        self.set_integer_as("fmi2SetInteger", vrs, values)
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmiError> {
+        self.set_boolean_as("fmi2SetBoolean", vrs, values)
+    }
+
+    pub(crate) fn set_real_as(
+        &mut self,
+        function: &'static str,
+        vrs: &[u32],
+        values: &[f64],
+    ) -> Result<(), FmiError> {
+        self.require(function, &Self::SET_STATES)?;
         for (vr, v) in vrs.iter().zip(values) {
-            self.check_set(F, *vr, VarType::Real, "Real", *v)?;
+            self.check_set(function, *vr, VarType::Real, "Real", *v)?;
         }
         for (vr, v) in vrs.iter().zip(values) {
             self.store.raw_set_real(*vr, *v);
@@ -414,11 +488,15 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmiError> {
-        const F: &str = "fmi2SetInteger";
-        self.require(F, &Self::SET_STATES)?;
+    pub(crate) fn set_integer_as(
+        &mut self,
+        function: &'static str,
+        vrs: &[u32],
+        values: &[i32],
+    ) -> Result<(), FmiError> {
+        self.require(function, &Self::SET_STATES)?;
         for (vr, v) in vrs.iter().zip(values) {
-            self.check_set(F, *vr, VarType::Integer, "Integer", f64::from(*v))?;
+            self.check_set(function, *vr, VarType::Integer, "Integer", f64::from(*v))?;
         }
         for (vr, v) in vrs.iter().zip(values) {
             self.store.raw_set_integer(*vr, *v);
@@ -427,11 +505,15 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmiError> {
-        const F: &str = "fmi2SetBoolean";
-        self.require(F, &Self::SET_STATES)?;
+    pub(crate) fn set_boolean_as(
+        &mut self,
+        function: &'static str,
+        vrs: &[u32],
+        values: &[bool],
+    ) -> Result<(), FmiError> {
+        self.require(function, &Self::SET_STATES)?;
         for vr in vrs {
-            self.check_set(F, *vr, VarType::Boolean, "Boolean", 0.0)?;
+            self.check_set(function, *vr, VarType::Boolean, "Boolean", 0.0)?;
         }
         for (vr, v) in vrs.iter().zip(values) {
             self.store.raw_set_boolean(*vr, *v);

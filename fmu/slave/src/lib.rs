@@ -10,11 +10,13 @@ pub mod ffi;
 mod instance;
 mod log;
 pub mod shim;
+pub mod shim3;
 mod store;
 
 pub use error::{FmiError, ModelError};
-pub use instance::{state_checksum, Instance, State};
+pub use instance::{state_checksum, Api, Instance, State};
 pub use log::Category;
+pub use log::Logger;
 pub use store::Store;
 
 use model_description::VariableTable;
@@ -61,5 +63,16 @@ pub trait Model: Clone + Serialize + DeserializeOwned {
 macro_rules! export_fmi2 {
     ($model:ty) => {
         $crate::__export_fmi2_impl!($model);
+    };
+}
+
+/// Exports the complete FMI 3.0 API for one [`Model`] type: co-simulation, with every other
+/// entry point (model exchange, scheduled execution, event mode, clocks) present and
+/// refusing with a logged reason. It can share a cdylib with [`export_fmi2!`]: the two
+/// versions' function names differ.
+#[macro_export]
+macro_rules! export_fmi3 {
+    ($model:ty) => {
+        $crate::__export_fmi3_impl!($model);
     };
 }

@@ -2,7 +2,19 @@
 
 use std::ffi::CString;
 
+use crate::ffi::fmi3::{Fmi3InstanceEnvironment, Fmi3LogMessageCallback};
 use crate::ffi::{Fmi2CallbackFunctions, Status};
+
+/// The importer's logger: FMI 2.0's variadic callback (in its callback struct) or FMI 3.0's
+/// `logMessage` with its instance environment.
+#[derive(Clone, Copy)]
+pub enum Logger {
+    Fmi2(Fmi2CallbackFunctions),
+    Fmi3 {
+        environment: Fmi3InstanceEnvironment,
+        log_message: Fmi3LogMessageCallback,
+    },
+}
 
 /// The log categories every FMU of this layer declares (names as in its LogCategories).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -34,15 +46,39 @@ fn c_string(s: &str) -> CString {
     CString::new(s.replace('\0', " ")).unwrap_or_default()
 }
 
-/// Calls the importer's logger with the copied instance name, `componentEnvironment` passed
-/// back unchanged, and the message as the argument of a `"%s"` format (never as the format).
+/// Calls the importer's logger. FMI 2.0: with the copied instance name, `componentEnvironment`
+/// passed back unchanged, and the message as the argument of a `"%s"` format (never as the
+/// format). FMI 3.0: with the instance environment, and the instance name leading the message
+/// (its logger has no name argument).
 pub(crate) fn emit(
-    callbacks: &Fmi2CallbackFunctions,
+    logger: &Logger,
     instance_name: &CString,
     status: Status,
     category: Category,
     message: &str,
 ) {
+    let callbacks = match logger {
+        Logger::Fmi2(callbacks) => callbacks,
+        Logger::Fmi3 {
+            environment,
+            log_message: Some(log),
+        } => {
+            let category = c_string(category.name());
+            let message = c_string(&format!("{}: {message}", instance_name.to_string_lossy()));
+            // SAFETY: the importer's logMessage, called as fmi3LogMessageCallback is declared,
+            // with NUL-terminated strings that outlive the call.
+            unsafe {
+                log(
+                    *environment,
+                    status as i32,
+                    category.as_ptr(),
+                    message.as_ptr(),
+                )
+            };
+            return;
+        }
+        Logger::Fmi3 { .. } => return,
+    };
     let Some(logger) = callbacks.logger else {
         return;
     };

@@ -7,7 +7,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use crate::ffi::*;
 use crate::instance::{Snapshot, INSTANCE_MAGIC, SNAPSHOT_MAGIC};
-use crate::log::{emit, Category};
+use crate::log::{emit, Category, Logger};
 use crate::{FmiError, Instance, Model};
 
 fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
@@ -55,7 +55,7 @@ fn install_panic_hook() {
 }
 
 /// Runs `f` with panics caught (and kept off stderr, see [`install_panic_hook`]).
-fn guarded<T>(f: impl FnOnce() -> T) -> std::thread::Result<T> {
+pub(crate) fn guarded<T>(f: impl FnOnce() -> T) -> std::thread::Result<T> {
     install_panic_hook();
     let outer = IN_CALL.with(|c| c.replace(true));
     let result = catch_unwind(AssertUnwindSafe(f));
@@ -68,7 +68,7 @@ fn guarded<T>(f: impl FnOnce() -> T) -> std::thread::Result<T> {
 ///
 /// # Safety
 /// `c` must be null or a pointer returned by [`instantiate`] and not yet freed.
-unsafe fn with_instance<M: Model>(
+pub(crate) unsafe fn with_instance<M: Model>(
     c: Fmi2Component,
     function: &'static str,
     f: impl FnOnce(&mut Instance<M>) -> Result<(), FmiError>,
@@ -99,7 +99,7 @@ unsafe fn with_instance<M: Model>(
 ///
 /// # Safety
 /// A non-null `ptr` must point to `n` valid elements.
-unsafe fn slice<'a, T>(
+pub(crate) unsafe fn slice<'a, T>(
     ptr: *const T,
     n: usize,
     function: &'static str,
@@ -118,7 +118,7 @@ unsafe fn slice<'a, T>(
 /// Most values one get or set call may exchange: 16 times the model's scalar variables (a
 /// caller may repeat references, but not without bound). A larger count is refused before
 /// anything is read or allocated, so that a wild `nvr` cannot exhaust memory.
-fn checked_count<M: Model>(n: usize, function: &'static str) -> Result<usize, FmiError> {
+pub(crate) fn checked_count<M: Model>(n: usize, function: &'static str) -> Result<usize, FmiError> {
     let scalars = M::TABLE.scalar_count() as usize;
     let max = scalars.max(1).saturating_mul(16);
     if n > max {
@@ -133,11 +133,11 @@ fn checked_count<M: Model>(n: usize, function: &'static str) -> Result<usize, Fm
 }
 
 /// Largest serialized FMU state accepted, bytes.
-const MAX_SERIALIZED_STATE: usize = 64 << 20;
+pub(crate) const MAX_SERIALIZED_STATE: usize = 64 << 20;
 
 /// # Safety
 /// As [`slice`], for writing.
-unsafe fn slice_mut<'a, T>(
+pub(crate) unsafe fn slice_mut<'a, T>(
     ptr: *mut T,
     n: usize,
     function: &'static str,
@@ -155,7 +155,7 @@ unsafe fn slice_mut<'a, T>(
 
 /// # Safety
 /// A non-null `ptr` must be a NUL-terminated string.
-unsafe fn string(ptr: *const c_char) -> Option<String> {
+pub(crate) unsafe fn string(ptr: *const c_char) -> Option<String> {
     // SAFETY: by the contract above.
     (!ptr.is_null()).then(|| {
         unsafe { CStr::from_ptr(ptr) }
@@ -166,7 +166,7 @@ unsafe fn string(ptr: *const c_char) -> Option<String> {
 
 /// # Safety
 /// A non-null `ptr` must be valid for a write of `T`.
-unsafe fn write<T>(
+pub(crate) unsafe fn write<T>(
     ptr: *mut T,
     value: T,
     function: &'static str,
@@ -217,7 +217,7 @@ pub unsafe fn instantiate<M: Model>(
             )
             .unwrap_or_default();
             emit(
-                &callbacks,
+                &Logger::Fmi2(callbacks),
                 &shown,
                 Status::Error,
                 Category::Error,
@@ -245,7 +245,7 @@ pub unsafe fn instantiate<M: Model>(
             }
             None => return fail("fmuGUID is a null pointer".into()),
         }
-        let instance = Instance::<M>::new(&name, callbacks, logging_on != FMI2_FALSE);
+        let instance = Instance::<M>::new(&name, Logger::Fmi2(callbacks), logging_on != FMI2_FALSE);
         Box::into_raw(Box::new(instance)) as Fmi2Component
     });
     result.unwrap_or(std::ptr::null_mut())

@@ -95,6 +95,37 @@ pub struct Fmi2CallbackFunctions {
     pub component_environment: Fmi2ComponentEnvironment,
 }
 
+/// The C types of the FMI 3.0 API that differ from FMI 2.0's (fmi3PlatformTypes.h,
+/// fmi3FunctionTypes.h). Status codes are FMI 2.0's (fmi3OK = 0 … fmi3Fatal = 4).
+pub mod fmi3 {
+    use std::ffi::{c_char, c_int, c_void};
+
+    pub type Fmi3Instance = *mut c_void;
+    pub type Fmi3InstanceEnvironment = *mut c_void;
+    pub type Fmi3FmuState = *mut c_void;
+    pub type Fmi3ValueReference = u32;
+    /// C `bool`.
+    pub type Fmi3Boolean = bool;
+    pub type Fmi3String = *const c_char;
+    pub type Fmi3Status = c_int;
+    /// `fmi3LogMessageCallback` (not variadic).
+    pub type Fmi3LogMessageCallback =
+        Option<unsafe extern "C" fn(Fmi3InstanceEnvironment, Fmi3Status, Fmi3String, Fmi3String)>;
+    /// `fmi3IntermediateUpdateCallback` (GearMesh never calls it).
+    pub type Fmi3IntermediateUpdateCallback = Option<
+        unsafe extern "C" fn(
+            Fmi3InstanceEnvironment,
+            f64,
+            bool,
+            bool,
+            bool,
+            bool,
+            *mut bool,
+            *mut f64,
+        ),
+    >;
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

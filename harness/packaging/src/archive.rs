@@ -4,9 +4,11 @@
 use std::io::{Cursor, Write};
 use std::path::Path;
 
-use model_description::{write_model_description, Causality, Start, VarType};
+use model_description::{
+    write_model_description, write_model_description3, Causality, Start, VarType,
+};
 
-use crate::{Error, FmuSpec};
+use crate::{Error, FmiVersion, FmuSpec};
 
 /// The platform folder the binary goes into (FMI 2.0 names).
 pub const PLATFORM: &str = if cfg!(all(target_os = "linux", target_pointer_width = "64")) {
@@ -19,9 +21,27 @@ pub const PLATFORM: &str = if cfg!(all(target_os = "linux", target_pointer_width
     "linux32"
 };
 
+/// The platform folder of FMI 3.0 (`<arch>-<os>`).
+pub const PLATFORM3: &str = if cfg!(all(target_os = "linux", target_arch = "x86_64")) {
+    "x86_64-linux"
+} else if cfg!(all(target_os = "linux", target_arch = "aarch64")) {
+    "aarch64-linux"
+} else if cfg!(all(target_os = "macos", target_arch = "aarch64")) {
+    "aarch64-darwin"
+} else if cfg!(target_os = "macos") {
+    "x86_64-darwin"
+} else if cfg!(windows) {
+    "x86_64-windows"
+} else {
+    "x86-linux"
+};
+
 /// The FMU archive of `spec` with `binary` (the cdylib's bytes) for this platform.
 pub fn fmu_bytes(spec: &FmuSpec, binary: &[u8]) -> Result<Vec<u8>, Error> {
-    let xml = write_model_description(&spec.table)?;
+    let (xml, platform) = match spec.fmi {
+        FmiVersion::V2 => (write_model_description(&spec.table)?, PLATFORM),
+        FmiVersion::V3 => (write_model_description3(&spec.table)?, PLATFORM3),
+    };
     let mut zip = zip::ZipWriter::new(Cursor::new(Vec::new()));
     let options = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated);
@@ -30,7 +50,7 @@ pub fn fmu_bytes(spec: &FmuSpec, binary: &[u8]) -> Result<Vec<u8>, Error> {
     let entries: [(String, &[u8]); 3] = [
         ("modelDescription.xml".into(), xml.as_bytes()),
         (
-            format!("binaries/{PLATFORM}/{id}{}", std::env::consts::DLL_SUFFIX),
+            format!("binaries/{platform}/{id}{}", std::env::consts::DLL_SUFFIX),
             binary,
         ),
         ("documentation/index.html".into(), docs.as_bytes()),

@@ -11,8 +11,8 @@ pub mod archive;
 pub mod cargo_build;
 pub mod spec;
 
-pub use archive::{documentation_html, fmu_bytes, write_atomically, PLATFORM};
-pub use spec::{by_name, FmuSpec, ALL, ELEMENT, GEARMESH};
+pub use archive::{documentation_html, fmu_bytes, write_atomically, PLATFORM, PLATFORM3};
+pub use spec::{by_name, FmiVersion, FmuSpec, ALL, ELEMENT, GEARMESH, GEARMESH3};
 
 /// Errors of packaging.
 #[derive(Debug, thiserror::Error)]

@@ -9,10 +9,10 @@ use crate::Error;
 
 #[derive(Args)]
 pub struct FmuArgs {
-    /// Which FMU to write: gearmesh or element.
-    #[arg(long, default_value = "gearmesh", value_parser = ["gearmesh", "element"])]
+    /// Which FMU to write: gearmesh (FMI 2.0), gearmesh3 (the same model as FMI 3.0) or element.
+    #[arg(long, default_value = "gearmesh", value_parser = ["gearmesh", "gearmesh3", "element"])]
     pub model: String,
-    /// Output path of the FMU [default: target/fmu/<GearMesh|Element>.fmu under the current folder].
+    /// Output path of the FMU [default: target/fmu/<GearMesh|GearMesh3|Element>.fmu under the current folder].
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Package this prebuilt shared library instead of the binary built into gearkv.
@@ -22,7 +22,10 @@ pub struct FmuArgs {
 
 pub fn run(a: FmuArgs) -> Result<(), Error> {
     let spec = package::by_name(&a.model).ok_or_else(|| {
-        Error::Usage(format!("--model {}: expected gearmesh or element", a.model))
+        Error::Usage(format!(
+            "--model {}: expected gearmesh, gearmesh3 or element",
+            a.model
+        ))
     })?;
     let out = a.out.unwrap_or_else(|| package::default_fmu_path(spec));
     package::write_fmu(spec, a.lib.as_deref(), &out)?;

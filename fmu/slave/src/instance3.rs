@@ -1,0 +1,251 @@
+//! The FMI 3.0 calls on an [`Instance`]: value references of whole variables (an array is one
+//! variable) mapped onto the scalar store, `time`, Configuration Mode, and initialization with
+//! the experiment's times. The rules of who may set what are the FMI 2.0 layer's, with FMI
+//! 3.0's for structural parameters (see `check_set`).
+
+use model_description::fmi3::{self as v3, Type3};
+use model_description::{Start, VarRef, VarType};
+
+use super::{Instance, State};
+use crate::{FmiError, Model};
+
+/// One value slot of an FMI 3.0 get or set: `time`, or a scalar of the store.
+#[derive(Clone, Copy)]
+enum Slot {
+    Time,
+    Scalar(u32),
+}
+
+impl<M: Model> Instance<M> {
+    /// The number of elements of table variable `index` in use: an array sized by a structural
+    /// parameter has as many as that parameter says.
+    fn length3(&self, index: usize) -> u32 {
+        let def = &M::TABLE.vars[index];
+        match v3::size_parameter(&M::TABLE, def) {
+            Some(p) => {
+                let n = self.store.raw_integer(VarRef::at(M::TABLE.vars, p).vr);
+                n.clamp(0, def.count as i32) as u32
+            }
+            None => def.count,
+        }
+    }
+
+    /// The slots of FMI 3.0 variables `vrs` of type `ty`, exactly `n_values` of them.
+    fn slots(
+        &self,
+        function: &'static str,
+        vrs: &[u32],
+        ty: Type3,
+        n_values: usize,
+    ) -> Result<Vec<Slot>, FmiError> {
+        let mut slots = Vec::with_capacity(n_values);
+        for &vr in vrs {
+            if vr == v3::TIME_VR && ty == Type3::Float64 {
+                slots.push(Slot::Time);
+                continue;
+            }
+            let index = v3::variable(&M::TABLE, vr)
+                .filter(|(_, def)| v3::type3(&M::TABLE, def) == ty)
+                .map(|(i, _)| i)
+                .ok_or(FmiError::UnknownVr {
+                    function,
+                    vr,
+                    expected: ty.name(),
+                })?;
+            let first = VarRef::at(M::TABLE.vars, index).vr;
+            slots.extend((first..first + self.length3(index)).map(Slot::Scalar));
+            if slots.len() > n_values {
+                break;
+            }
+        }
+        if slots.len() != n_values {
+            return Err(FmiError::InvalidArgument {
+                function,
+                reason: format!(
+                    "nValues = {n_values}, but the {} variables given have {}{} values",
+                    vrs.len(),
+                    if slots.len() > n_values {
+                        "more than "
+                    } else {
+                        ""
+                    },
+                    slots.len()
+                ),
+            });
+        }
+        Ok(slots)
+    }
+
+    /// The scalar value references among `slots`; `time` cannot be set.
+    fn settable(function: &'static str, slots: &[Slot]) -> Result<Vec<u32>, FmiError> {
+        slots
+            .iter()
+            .map(|s| match s {
+                Slot::Scalar(vr) => Ok(*vr),
+                Slot::Time => Err(FmiError::NotSettable {
+                    function,
+                    name: "time".into(),
+                    causality: "independent".into(),
+                    state: State::Instantiated,
+                }),
+            })
+            .collect()
+    }
+
+    pub fn get_float64(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmiError> {
+        const F: &str = "fmi3GetFloat64";
+        let slots = self.slots(F, vrs, Type3::Float64, out.len())?;
+        self.prepare_get(F)?;
+        for (slot, o) in slots.iter().zip(out.iter_mut()) {
+            *o = match *slot {
+                Slot::Time => self.time,
+                Slot::Scalar(vr) => self.store.raw_real(vr),
+            };
+        }
+        Ok(())
+    }
+
+    pub fn get_int32(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmiError> {
+        const F: &str = "fmi3GetInt32";
+        let slots = self.slots(F, vrs, Type3::Int32, out.len())?;
+        let scalars = Self::settable(F, &slots)?;
+        self.get_integer_as(F, &scalars, out)
+    }
+
+    pub fn get_uint64(&mut self, vrs: &[u32], out: &mut [u64]) -> Result<(), FmiError> {
+        const F: &str = "fmi3GetUInt64";
+        let slots = self.slots(F, vrs, Type3::UInt64, out.len())?;
+        let scalars = Self::settable(F, &slots)?;
+        let mut values = vec![0; scalars.len()];
+        self.get_integer_as(F, &scalars, &mut values)?;
+        for (o, v) in out.iter_mut().zip(values) {
+            // Structural parameters are declared with min 0, so the store holds no negatives.
+            *o = v.max(0) as u64;
+        }
+        Ok(())
+    }
+
+    pub fn get_boolean3(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), FmiError> {
+        const F: &str = "fmi3GetBoolean";
+        let slots = self.slots(F, vrs, Type3::Boolean, out.len())?;
+        let scalars = Self::settable(F, &slots)?;
+        self.get_boolean_as(F, &scalars, out)
+    }
+
+    pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmiError> {
+        const F: &str = "fmi3SetFloat64";
+        let slots = self.slots(F, vrs, Type3::Float64, values.len())?;
+        let scalars = Self::settable(F, &slots)?;
+        self.set_real_as(F, &scalars, values)
+    }
+
+    pub fn set_int32(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmiError> {
+        const F: &str = "fmi3SetInt32";
+        let slots = self.slots(F, vrs, Type3::Int32, values.len())?;
+        let scalars = Self::settable(F, &slots)?;
+        self.set_integer_as(F, &scalars, values)
+    }
+
+    /// Sets structural parameters; the elements of the arrays they size that are no longer in
+    /// use go back to their start values (FMI 3.0 has no such elements, so none may linger
+    /// for the model's checks to find).
+    pub fn set_uint64(&mut self, vrs: &[u32], values: &[u64]) -> Result<(), FmiError> {
+        const F: &str = "fmi3SetUInt64";
+        let slots = self.slots(F, vrs, Type3::UInt64, values.len())?;
+        let scalars = Self::settable(F, &slots)?;
+        let mut narrow = Vec::with_capacity(values.len());
+        for (&vr, &v) in scalars.iter().zip(values) {
+            match i32::try_from(v) {
+                Ok(v) => narrow.push(v),
+                Err(_) => {
+                    let (def, _) = self.lookup(vr).expect("slots are table variables");
+                    return Err(FmiError::OutOfRange {
+                        function: F,
+                        name: def.name.into(),
+                        value: v as f64,
+                        min: def.min.unwrap_or(0.0),
+                        max: def.max.unwrap_or(f64::from(i32::MAX)),
+                    });
+                }
+            }
+        }
+        self.set_integer_as(F, &scalars, &narrow)?;
+        for &vr in &scalars {
+            let (def, _) = self.lookup(vr).expect("slots are table variables");
+            for (index, array) in M::TABLE.sized_arrays(def) {
+                let first = VarRef::at(M::TABLE.vars, index).vr;
+                for i in self.length3(index)..array.count {
+                    match (array.ty, array.start) {
+                        (VarType::Real, Start::Real(s)) => self.store.raw_set_real(first + i, s),
+                        (VarType::Integer, Start::Integer(s)) => {
+                            self.store.raw_set_integer(first + i, s)
+                        }
+                        (VarType::Boolean, Start::Boolean(s)) => {
+                            self.store.raw_set_boolean(first + i, s)
+                        }
+                        _ => {}
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    pub fn set_boolean3(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmiError> {
+        const F: &str = "fmi3SetBoolean";
+        let slots = self.slots(F, vrs, Type3::Boolean, values.len())?;
+        let scalars = Self::settable(F, &slots)?;
+        self.set_boolean_as(F, &scalars, values)
+    }
+
+    pub fn enter_configuration_mode(&mut self) -> Result<(), FmiError> {
+        self.require("fmi3EnterConfigurationMode", &[State::Instantiated])?;
+        self.state = State::ConfigurationMode;
+        Ok(())
+    }
+
+    pub fn exit_configuration_mode(&mut self) -> Result<(), FmiError> {
+        self.require("fmi3ExitConfigurationMode", &[State::ConfigurationMode])?;
+        self.state = State::Instantiated;
+        Ok(())
+    }
+
+    /// fmi3EnterInitializationMode: the experiment's times (FMI 2.0's fmi2SetupExperiment)
+    /// and the change of state in one call.
+    pub fn enter_initialization_mode3(
+        &mut self,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<(), FmiError> {
+        self.require("fmi3EnterInitializationMode", &[State::Instantiated])?;
+        self.setup_experiment(start_time, stop_time)?;
+        self.enter_initialization_mode()
+    }
+}
+
+/// FMI 2.0 function names in the layer's messages and their FMI 3.0 counterparts.
+const RENAMED: &[(&str, &str)] = &[
+    ("fmi2SetupExperiment", "fmi3EnterInitializationMode"),
+    ("fmi2EnterInitializationMode", "fmi3EnterInitializationMode"),
+    ("fmi2ExitInitializationMode", "fmi3ExitInitializationMode"),
+    ("fmi2SetDebugLogging", "fmi3SetDebugLogging"),
+    ("fmi2Terminate", "fmi3Terminate"),
+    ("fmi2Reset", "fmi3Reset"),
+    ("fmi2DoStep", "fmi3DoStep"),
+    ("fmi2GetFMUstate", "fmi3GetFMUState"),
+    ("fmi2SetFMUstate", "fmi3SetFMUState"),
+    ("fmi2FreeFMUstate", "fmi3FreeFMUState"),
+    ("fmi2SerializedFMUstateSize", "fmi3SerializedFMUStateSize"),
+    ("fmi2SerializeFMUstate", "fmi3SerializeFMUState"),
+    ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState"),
+];
+
+/// `message` with the FMI 2.0 function names the shared layer uses replaced by FMI 3.0's.
+pub(crate) fn rename(mut message: String) -> String {
+    for (from, to) in RENAMED {
+        if message.contains(from) {
+            message = message.replace(from, to);
+        }
+    }
+    message
+}
