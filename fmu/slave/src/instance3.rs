@@ -79,7 +79,7 @@ impl<M: Model> Instance<M> {
                     "nValues = {n_values}, but the {} variables given have {}{} values",
                     vrs.len(),
                     if slots.len() > n_values {
-                        "more than "
+                        "at least "
                     } else {
                         ""
                     },
