@@ -33,7 +33,7 @@ fn instance() -> Instance<GearMesh> {
         step_finished: None,
         component_environment: std::ptr::null_mut(),
     };
-    let mut inst = Instance::<GearMesh>::new("bench", callbacks, false);
+    let mut inst = Instance::<GearMesh>::new("bench", fmi2_slave::Logger::Fmi2(callbacks), false);
     inst.setup_experiment(0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
     let k = 5.0e7;

@@ -29,7 +29,8 @@ pub fn no_callbacks() -> Fmi2CallbackFunctions {
 impl Sim {
     /// An instance with the given Real, Integer and Boolean parameters, initialized at t = 0.
     pub fn new(reals: &[(&str, f64)], ints: &[(&str, i32)], bools: &[(&str, bool)]) -> Self {
-        let mut inst = Instance::<GearMesh>::new("test", no_callbacks(), false);
+        let mut inst =
+            Instance::<GearMesh>::new("test", fmi2_slave::Logger::Fmi2(no_callbacks()), false);
         inst.setup_experiment(0.0, None).unwrap();
         inst.enter_initialization_mode().unwrap();
         for (n, v) in reals {

@@ -10,10 +10,12 @@ __version__ = "0.1.0"
 
 
 def fmu_path(model: str = "gearmesh"):
-    """The path of GearMesh.fmu (model "gearmesh") or Element.fmu ("element"), written by the
-    installed gearkv, for fmpy or any other FMI tool (``$GEARMESH_FMU`` / ``$ELEMENT_FMU``
+    """The path of GearMesh.fmu (model "gearmesh", FMI 2.0), GearMesh3.fmu ("gearmesh3", the
+    same model as FMI 3.0) or Element.fmu ("element"), written by the installed gearkv, for
+    fmpy or any other FMI tool (``$GEARMESH_FMU`` / ``$GEARMESH3_FMU`` / ``$ELEMENT_FMU``
     take precedence)."""
-    from .fmus import element_fmu, gearmesh_fmu
-    if model not in ("gearmesh", "element"):
-        raise ValueError(f"model {model!r}: expected 'gearmesh' or 'element'")
-    return gearmesh_fmu() if model == "gearmesh" else element_fmu()
+    from .fmus import element_fmu, gearmesh3_fmu, gearmesh_fmu
+    finders = {"gearmesh": gearmesh_fmu, "gearmesh3": gearmesh3_fmu, "element": element_fmu}
+    if model not in finders:
+        raise ValueError(f"model {model!r}: expected 'gearmesh', 'gearmesh3' or 'element'")
+    return finders[model]()

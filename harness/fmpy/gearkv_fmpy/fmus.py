@@ -12,6 +12,12 @@ def gearmesh_fmu(explicit=None):
     return _fmu(explicit, "GEARMESH_FMU", "GearMesh", "gearmesh")
 
 
+def gearmesh3_fmu(explicit=None):
+    """`explicit`, else $GEARMESH3_FMU, else the FMI 3.0 FMU built into gearkv, written to
+    target/fmu/GearMesh3.fmu."""
+    return _fmu(explicit, "GEARMESH3_FMU", "GearMesh3", "gearmesh3")
+
+
 def element_fmu(explicit=None):
     """`explicit`, else $ELEMENT_FMU, else the FMU built into gearkv, written to
     target/fmu/Element.fmu."""
