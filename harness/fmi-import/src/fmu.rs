@@ -8,6 +8,7 @@ use std::sync::Arc;
 
 use crate::archive::{extract, read_entry, ArchiveLimits};
 use crate::ffi::Functions;
+use crate::ffi3::Functions3;
 use crate::{Error, Instance, ModelDescription};
 
 /// The `binaries/` folder of this platform.
@@ -21,6 +22,23 @@ pub const PLATFORM: &str = if cfg!(all(target_os = "linux", target_pointer_width
     "win64"
 } else {
     "win32"
+};
+
+/// The `binaries/` folder of this platform for FMI 3.0 (`<arch>-<os>`).
+pub const PLATFORM_FMI3: &str = if cfg!(all(target_arch = "x86_64", target_os = "linux")) {
+    "x86_64-linux"
+} else if cfg!(all(target_arch = "aarch64", target_os = "linux")) {
+    "aarch64-linux"
+} else if cfg!(all(target_arch = "x86", target_os = "linux")) {
+    "x86-linux"
+} else if cfg!(all(target_arch = "x86_64", target_os = "macos")) {
+    "x86_64-darwin"
+} else if cfg!(all(target_arch = "aarch64", target_os = "macos")) {
+    "aarch64-darwin"
+} else if cfg!(all(target_arch = "x86_64", windows)) {
+    "x86_64-windows"
+} else {
+    "x86-windows"
 };
 
 /// Shared library suffix of this platform.
@@ -41,9 +59,16 @@ impl Drop for Inner {
     }
 }
 
+/// The binary's functions, of the FMU's FMI version.
+pub(crate) enum Api {
+    V2(Functions),
+    V3(Functions3),
+}
+
 pub(crate) struct Inner {
-    pub(crate) fns: Functions,
+    pub(crate) api: Api,
     pub(crate) md: ModelDescription,
+    /// FMI 2.0: the `file://` URI of resources/; FMI 3.0: its absolute path, ending in '/'.
     pub(crate) resource_uri: String,
     /// Instances alive, for canBeInstantiatedOnlyOncePerProcess.
     pub(crate) live_instances: AtomicUsize,
@@ -58,8 +83,9 @@ pub(crate) struct Inner {
 impl Fmu {
     /// Unpacks the archive at `path` into a temporary directory (deleted when the `Fmu` and all
     /// its instances are gone), parses modelDescription.xml, loads
-    /// `binaries/<PLATFORM>/<modelIdentifier>.so` and resolves every FMI 2.0 co-simulation
-    /// function.
+    /// `binaries/<PLATFORM>/<modelIdentifier>.so` (FMI 2.0) or
+    /// `binaries/<PLATFORM_FMI3>/<modelIdentifier>.so` (FMI 3.0, by `fmiVersion`) and resolves
+    /// every co-simulation function of that version.
     pub fn open(path: impl AsRef<Path>) -> Result<Fmu, Error> {
         Self::open_with_limits(path, &ArchiveLimits::default())
     }
@@ -91,8 +117,10 @@ impl Fmu {
         let md = ModelDescription::parse_named(&xml, &label)?;
 
         // Fail before unpacking when there is no binary: list what the archive has instead.
+        let fmi3 = md.is_fmi3();
+        let platform = if fmi3 { PLATFORM_FMI3 } else { PLATFORM };
         let binary_entry = format!(
-            "binaries/{PLATFORM}/{}{LIB_SUFFIX}",
+            "binaries/{platform}/{}{LIB_SUFFIX}",
             md.co_simulation.model_identifier
         );
         if zip.index_for_name(&binary_entry).is_none() {
@@ -121,29 +149,49 @@ impl Fmu {
         extract(&mut zip, dir.path(), limits, path)?;
         let library_path = dir.path().join(&binary_entry);
         let resources = dir.path().join("resources");
-        let resource_uri = file_uri(&resources);
-
         let library = load_library(&library_path)?;
-        let fns = Functions::resolve(&library, &library_path)?;
-
-        // SAFETY: both functions take no arguments and return a static NUL-terminated string
-        // (FMI 2.0, 2.1.4).
-        let (version, types_platform) = unsafe {
-            (
-                c_string((fns.get_version)()),
-                c_string((fns.get_types_platform)()),
-            )
+        let (api, resource_uri, types_platform) = if fmi3 {
+            let fns = Functions3::resolve(&library, &library_path)?;
+            // SAFETY: no arguments; returns a static NUL-terminated string (FMI 3.0, 2.3.1).
+            let version = unsafe { c_string((fns.get_version)()) };
+            if !version.starts_with("3.") {
+                return Err(Error::BinaryVersion {
+                    library: library_path,
+                    function: "fmi3GetVersion",
+                    found: version,
+                    expected: "3.0",
+                });
+            }
+            let mut path = resources.to_string_lossy().into_owned();
+            if !path.ends_with('/') {
+                path.push('/');
+            }
+            // FMI 3.0 has no fmi3GetTypesPlatform: its types are fixed.
+            (Api::V3(fns), path, "default".to_string())
+        } else {
+            let fns = Functions::resolve(&library, &library_path)?;
+            // SAFETY: both functions take no arguments and return a static NUL-terminated
+            // string (FMI 2.0, 2.1.4).
+            let (version, types_platform) = unsafe {
+                (
+                    c_string((fns.get_version)()),
+                    c_string((fns.get_types_platform)()),
+                )
+            };
+            if version != "2.0" {
+                return Err(Error::BinaryVersion {
+                    library: library_path,
+                    function: "fmi2GetVersion",
+                    found: version,
+                    expected: "2.0",
+                });
+            }
+            (Api::V2(fns), file_uri(&resources), types_platform)
         };
-        if version != "2.0" {
-            return Err(Error::BinaryVersion {
-                library: library_path,
-                found: version,
-            });
-        }
 
         Ok(Fmu {
             inner: Arc::new(Inner {
-                fns,
+                api,
                 md,
                 resource_uri,
                 live_instances: AtomicUsize::new(0),
@@ -170,10 +218,41 @@ impl Fmu {
         self.inner.dir.path()
     }
 
-    /// The binary's FMI functions, unchecked (see [`crate::raw`]); valid while this `Fmu` (or
-    /// a clone or an instance of it) lives.
+    /// The binary's FMI 2.0 functions, unchecked (see [`crate::raw`]); valid while this `Fmu`
+    /// (or a clone or an instance of it) lives.
+    ///
+    /// # Panics
+    /// If the FMU is an FMI 3.0 one: use [`Fmu::try_raw_functions`] or
+    /// [`Fmu::raw_functions3`] for an FMU of either version.
     pub fn raw_functions(&self) -> &crate::raw::Functions {
-        &self.inner.fns
+        match self.try_raw_functions() {
+            Some(f) => f,
+            None => panic!(
+                "{}: raw_functions: an FMI 3.0 FMU has no FMI 2.0 functions (use raw_functions3)",
+                self.inner.archive.display()
+            ),
+        }
+    }
+
+    /// The FMI 2.0 functions, or `None` for an FMI 3.0 FMU.
+    pub fn try_raw_functions(&self) -> Option<&crate::raw::Functions> {
+        match &self.inner.api {
+            Api::V2(f) => Some(f),
+            Api::V3(_) => None,
+        }
+    }
+
+    /// The FMI 3.0 functions, unchecked, or `None` for an FMI 2.0 FMU.
+    pub fn raw_functions3(&self) -> Option<&crate::raw::fmi3::Functions3> {
+        match &self.inner.api {
+            Api::V3(f) => Some(f),
+            Api::V2(_) => None,
+        }
+    }
+
+    /// The model description's `fmiVersion`: "2.0" or "3.0".
+    pub fn fmi_version(&self) -> &str {
+        &self.inner.md.fmi_version
     }
 
     /// The loaded shared library.
@@ -181,18 +260,21 @@ impl Fmu {
         &self.inner.library_path
     }
 
-    /// The `fmuResourceLocation` passed to `fmi2Instantiate`: `file:///.../resources/`.
+    /// The `fmuResourceLocation` passed to `fmi2Instantiate`: `file:///.../resources/`; for
+    /// FMI 3.0 the `resourcePath` passed to `fmi3InstantiateCoSimulation`: `/.../resources/`.
     pub fn resource_location(&self) -> &str {
         &self.inner.resource_uri
     }
 
-    /// What `fmi2GetTypesPlatform` returned ("default" for any standard FMU).
+    /// What `fmi2GetTypesPlatform` returned ("default" for any standard FMU; always "default"
+    /// for FMI 3.0, which has no such function).
     pub fn types_platform(&self) -> &str {
         &self.inner.types_platform
     }
 
-    /// `fmi2Instantiate` as co-simulation slave, with `visible = false`. The instance keeps the
-    /// FMU alive.
+    /// `fmi2Instantiate` as co-simulation slave, with `visible = false` (FMI 3.0:
+    /// `fmi3InstantiateCoSimulation` without event mode, early return or intermediate
+    /// updates). The instance keeps the FMU alive.
     pub fn instantiate(&self, instance_name: &str, logging_on: bool) -> Result<Instance, Error> {
         Instance::new(self, instance_name, &self.inner.md.guid, logging_on)
     }

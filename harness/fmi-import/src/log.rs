@@ -33,6 +33,16 @@ impl Status {
     }
 }
 
+impl Status {
+    /// An `fmi3Status` (no Pending in FMI 3.0).
+    pub(crate) fn from_raw3(raw: c_int) -> Status {
+        match raw {
+            0..=4 => Status::from_raw(raw),
+            _ => Status::Invalid(raw),
+        }
+    }
+}
+
 impl fmt::Display for Status {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         use fmi2_types::Status as S;
@@ -46,6 +56,15 @@ impl fmt::Display for Status {
             Status::Invalid(v) => return write!(f, "invalid fmi2Status {v}"),
         };
         f.write_str(s.name())
+    }
+}
+
+/// The name of `status` in the standard of `function` (`fmi3Error` for an `fmi3*` function).
+pub(crate) fn status_name(function: &str, status: Status) -> String {
+    let name = status.to_string();
+    match (function.starts_with("fmi3"), name.strip_prefix("fmi2")) {
+        (true, Some(rest)) => format!("fmi3{rest}"),
+        _ => name,
     }
 }
 
@@ -103,7 +122,7 @@ impl LogShared {
         self.buffer.lock().unwrap_or_else(|e| e.into_inner())
     }
 
-    fn push(&self, record: LogRecord) {
+    pub(crate) fn push(&self, record: LogRecord) {
         let mut b = self.lock();
         if b.records.len() >= MAX_RECORDS {
             let n = MAX_RECORDS / 2;
@@ -184,4 +203,43 @@ pub unsafe extern "C" fn fmi_import_log_sink(
     // Arc<LogShared> that the Instance keeps alive until after fmi2FreeInstance returns.
     let shared = unsafe { &*(env as *const LogShared) };
     shared.push(record);
+}
+
+/// The `fmi3InstanceEnvironment` of an FMI 3.0 instance: its log and name (the FMI 3.0 logger
+/// is not told the instance name).
+pub(crate) struct Env3 {
+    pub(crate) log: std::sync::Arc<LogShared>,
+    pub(crate) name: String,
+}
+
+/// The `fmi3LogMessageCallback` (not variadic in FMI 3.0: the message comes formatted).
+///
+/// # Safety
+/// `env` is NULL or the `instanceEnvironment` of a live FMI 3.0 [`crate::Instance`], i.e. a
+/// pointer to the `Env3` it keeps boxed until after fmi3FreeInstance; the strings are NULL or
+/// NUL-terminated and valid for the call.
+pub(crate) unsafe extern "C" fn fmi3_log_message(
+    env: *mut c_void,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    // SAFETY: the FMU passes strings valid for this call (FMI 3.0 logMessage contract).
+    let (category, message) = unsafe { (lossy(category), lossy(message)) };
+    if env.is_null() {
+        eprintln!(
+            "fmi-import: [{}] {category}: {message}",
+            Status::from_raw3(status)
+        );
+        return;
+    }
+    // SAFETY: a non-NULL env is the pointer this crate gave fmi3InstantiateCoSimulation,
+    // to an Env3 the Instance keeps boxed until after fmi3FreeInstance returns.
+    let env = unsafe { &*(env as *const Env3) };
+    env.log.push(LogRecord {
+        instance_name: env.name.clone(),
+        status: Status::from_raw3(status),
+        category,
+        message,
+    });
 }

@@ -1,4 +1,5 @@
-//! modelDescription.xml of an FMI 2.0 FMU, parsed with quick-xml + serde.
+//! modelDescription.xml of an FMI 2.0 FMU, parsed with quick-xml + serde (FMI 3.0 documents
+//! are parsed by `model_description3` into the same types).
 //!
 //! The serde structs are the `fmi2-schema` crate's (`raw` here), which the writer of this
 //! workspace's FMUs serializes too: every attribute is optional where the schema allows it,
@@ -43,7 +44,9 @@ pub struct ModelDescription {
     pub vendor_annotation_tools: Vec<String>,
     pub variables: Vec<ScalarVariable>,
     pub model_structure: ModelStructure,
-    by_name: HashMap<String, usize>,
+    pub(crate) by_name: HashMap<String, usize>,
+    /// FMI 3.0: how the scalar view maps to the FMU's variables.
+    pub(crate) fmi3: Option<std::sync::Arc<crate::model_description3::Layout3>>,
 }
 
 /// The `<CoSimulation>` element: identifier and capability flags.
@@ -208,17 +211,34 @@ impl ModelDescription {
     /// Parses `xml`, naming it `file` in errors.
     pub(crate) fn parse_named(xml: &str, file: &str) -> Result<ModelDescription, Error> {
         let xml = xml.strip_prefix('\u{feff}').unwrap_or(xml);
-        // The version first: an FMI 1.0/3.0 document would otherwise fail with a confusing
+        // The version first: an FMI 1.0 document would otherwise fail with a confusing
         // schema error.
         let header: raw::Header = deserialize(xml, file)?;
-        if header.fmi_version.trim() != "2.0" {
-            return Err(Error::UnsupportedVersion {
+        match header.fmi_version.trim() {
+            "2.0" => {
+                let raw: raw::ModelDescription = deserialize(xml, file)?;
+                convert(raw, file)
+            }
+            "3.0" => crate::model_description3::parse(xml, file),
+            _ => Err(Error::UnsupportedVersion {
                 file: file.to_string(),
                 found: header.fmi_version,
-            });
+            }),
         }
-        let raw: raw::ModelDescription = deserialize(xml, file)?;
-        convert(raw, file)
+    }
+
+    /// Whether this is an FMI 3.0 model description (seen as scalars: see the crate docs).
+    pub fn is_fmi3(&self) -> bool {
+        self.fmi3.is_some()
+    }
+
+    /// FMI 3.0: the FMU's own value reference of the scalar `vr` of this view and its
+    /// element's 0-based row-major position in the array as declared (0 for a scalar
+    /// variable). `None` for FMI 2.0 or an unknown `vr`.
+    pub fn fmi3_value_reference(&self, vr: u32) -> Option<(u32, usize)> {
+        let l = self.fmi3.as_ref()?;
+        let s = l.scalars.get(vr as usize)?;
+        Some((l.vars[s.var].vr, s.elem))
     }
 
     /// The variable called `name`.
@@ -314,7 +334,10 @@ fn edit_distance(a: &str, b: &str) -> usize {
     prev[b.len()]
 }
 
-fn deserialize<'de, T: serde::Deserialize<'de>>(xml: &'de str, file: &str) -> Result<T, Error> {
+pub(crate) fn deserialize<'de, T: serde::Deserialize<'de>>(
+    xml: &'de str,
+    file: &str,
+) -> Result<T, Error> {
     let mut de = quick_xml::de::Deserializer::from_str(xml);
     T::deserialize(&mut de).map_err(|e| {
         let reader = de.get_ref().get_ref();
@@ -553,6 +576,7 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
         variables,
         model_structure,
         by_name,
+        fmi3: None,
     })
 }
 

@@ -68,17 +68,17 @@ fn xml_error_names_archive_and_position() {
 }
 
 #[test]
-fn fmi3_archive_is_rejected() {
+fn unknown_fmi_version_is_rejected() {
     let _unpacking = serial();
     let dir = tempfile::tempdir().unwrap();
-    let md = br#"<fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="t"><CoSimulation modelIdentifier="M"/></fmiModelDescription>"#;
-    let path = zip_fmu(dir.path(), "Three.fmu", &[("modelDescription.xml", md)]);
+    let md = br#"<fmiModelDescription fmiVersion="4.0" modelName="M" instantiationToken="t"><CoSimulation modelIdentifier="M"/></fmiModelDescription>"#;
+    let path = zip_fmu(dir.path(), "Four.fmu", &[("modelDescription.xml", md)]);
     let err = Fmu::open(&path).unwrap_err();
     assert!(
-        matches!(&err, Error::UnsupportedVersion { found, .. } if found == "3.0"),
+        matches!(&err, Error::UnsupportedVersion { found, .. } if found == "4.0"),
         "{err:?}"
     );
-    assert!(err.to_string().contains("Three.fmu"), "{err}");
+    assert!(err.to_string().contains("Four.fmu"), "{err}");
 }
 
 #[test]

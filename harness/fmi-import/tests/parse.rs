@@ -302,18 +302,48 @@ fn unknown_variable_names_the_variable_and_suggests() {
 }
 
 #[test]
-fn fmi3_is_rejected() {
+fn fmi3_parses_into_the_scalar_view() {
     let xml = r#"<?xml version="1.0"?>
 <fmiModelDescription fmiVersion="3.0" modelName="M" instantiationToken="{x}">
   <CoSimulation modelIdentifier="M"/>
-  <ModelVariables><Float64 name="x" valueReference="1"/></ModelVariables>
+  <ModelVariables>
+    <Float64 name="x" valueReference="7" causality="output"/>
+    <Float32 name="v" valueReference="1" causality="parameter" variability="fixed" start="0.5">
+      <Dimension start="2"/>
+    </Float32>
+  </ModelVariables>
+  <ModelStructure><Output valueReference="7" dependencies="1"/></ModelStructure>
 </fmiModelDescription>"#;
+    let md = ModelDescription::parse(xml).unwrap();
+    assert_eq!(md.fmi_version, "3.0");
+    assert_eq!(md.guid, "{x}");
+    let names: Vec<_> = md.variables.iter().map(|v| v.name.as_str()).collect();
+    assert_eq!(names, ["x", "v[1]", "v[2]"]);
+    assert_eq!(md.vr("v[2]").unwrap(), 2);
+    assert_eq!(md.variable("v[2]").unwrap().real_start(), Some(0.5));
+    assert_eq!(
+        md.variable("x").unwrap().variability,
+        Variability::Continuous
+    );
+    assert_eq!(
+        md.model_structure.outputs[0].dependencies.as_deref(),
+        Some(&[2, 3][..])
+    );
+}
+
+#[test]
+fn fmi4_is_rejected() {
+    let xml = r#"<fmiModelDescription fmiVersion="4.0" modelName="M" instantiationToken="{x}"/>"#;
     let err = ModelDescription::parse(xml).unwrap_err();
     assert!(
-        matches!(&err, Error::UnsupportedVersion { found, .. } if found == "3.0"),
+        matches!(&err, Error::UnsupportedVersion { found, .. } if found == "4.0"),
         "{err:?}"
     );
-    assert!(err.to_string().contains("modelDescription.xml"), "{err}");
+    let msg = err.to_string();
+    assert!(
+        msg.contains("modelDescription.xml") && msg.contains("2.0 and 3.0"),
+        "{msg}"
+    );
 }
 
 #[test]

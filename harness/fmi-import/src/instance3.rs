@@ -1,0 +1,1117 @@
+//! The FMI 3.0 implementation of [`crate::Instance`]: the FMI 2.0-style scalar calls mapped
+//! onto FMI 3.0's whole-array calls, and FMI 2.0's state machine onto FMI 3.0's.
+//!
+//! - `enter_initialization_mode` only records that initialization is due: callers set
+//!   parameters after it, and FMI 3.0 structural parameters can only be set in Configuration
+//!   Mode, entered from Instantiated. While initialization is pending, a set goes to the FMU at
+//!   once (in Instantiated), a structural parameter's wrapped in fmi3EnterConfigurationMode /
+//!   fmi3ExitConfigurationMode; the first get, `exit_initialization_mode`, `terminate` or
+//!   `get_fmu_state` calls fmi3EnterInitializationMode first, with the experiment that
+//!   `setup_experiment` recorded.
+//! - Every variable has a shadow copy of its values (from its start values, updated by every
+//!   set and get through this instance). Setting elements patches the shadow and sends the whole
+//!   array; getting fetches whole arrays into the shadows and picks the elements. A changed
+//!   structural parameter resizes the shadows of the arrays it sizes.
+
+use std::ffi::{c_char, CStr, CString};
+use std::sync::atomic::Ordering;
+use std::sync::Arc;
+
+use crate::ffi3::{Fmi3Instance, Fmi3Status, Functions3};
+use crate::fmu::Api;
+use crate::instance::{FmuState, Graveyard, StatusKind, NEXT_INSTANCE_ID};
+use crate::log::{fmi3_log_message, Env3, LogRecord, LogShared, Status};
+use crate::model_description3::{element_label, Dim3, Layout3, MAX_ELEMENTS};
+use crate::values::Values;
+use crate::{Error, Fmu, ModelDescription};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Phase {
+    Instantiated,
+    /// `enter_initialization_mode` was called; fmi3EnterInitializationMode is still due.
+    PendingInit,
+    Initialization,
+    Stepping,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+/// The shadow values and array sizes saved with an FMU state.
+#[derive(Debug, Clone)]
+pub(crate) struct Snapshot {
+    shadow: Vec<Values>,
+    dims: Vec<Vec<usize>>,
+}
+
+pub(crate) struct Instance3 {
+    instance: Fmi3Instance,
+    fns: Functions3,
+    fmu: Fmu,
+    layout: Arc<Layout3>,
+    log: Arc<LogShared>,
+    /// The FMU may use this pointer until fmi3FreeInstance: boxed, so its address is stable.
+    env: Box<Env3>,
+    phase: Phase,
+    time: f64,
+    mark: u64,
+    warnings_are_errors: bool,
+    id: u64,
+    graveyard: Graveyard,
+    experiment: (Option<f64>, f64, Option<f64>),
+    /// Per variable of the layout: its current values and dimensions.
+    shadow: Vec<Values>,
+    dims: Vec<Vec<usize>>,
+    /// Scratch: variables touched by the current call (epoch marks) and located elements.
+    touched_epoch: Vec<u32>,
+    epoch: u32,
+    located: Vec<(usize, usize)>,
+    last_successful_time: f64,
+    terminated: bool,
+}
+
+// SAFETY: as for the FMI 2.0 instance: FMI 3.0 requires only that one instance's functions are
+// not called concurrently; every FFI call takes `&mut self` and the type is not `Sync`. The
+// raw pointers point to memory of the FMU or of this instance, tied to no thread.
+unsafe impl Send for Instance3 {}
+
+impl Instance3 {
+    pub(crate) fn new(
+        fmu: &Fmu,
+        name: &str,
+        token: &str,
+        logging_on: bool,
+    ) -> Result<Instance3, Error> {
+        const F: &str = "fmi3InstantiateCoSimulation";
+        let inner = &fmu.inner;
+        let md = &inner.md;
+        let usage = |reason: &str| Error::Usage {
+            instance: name.to_string(),
+            function: F,
+            reason: reason.to_string(),
+        };
+        let fns = match &inner.api {
+            Api::V3(f) => *f,
+            Api::V2(_) => return Err(usage("not an FMI 3.0 FMU")),
+        };
+        let layout = md
+            .fmi3
+            .clone()
+            .ok_or_else(|| usage("the model description is not FMI 3.0"))?;
+        let c_name = CString::new(name).map_err(|_| usage("instance name contains NUL"))?;
+        let c_token = CString::new(token).map_err(|_| usage("instantiation token contains NUL"))?;
+        let c_resources = CString::new(inner.resource_uri.as_str())
+            .map_err(|_| usage("resource path contains NUL"))?;
+
+        if md.co_simulation.can_be_instantiated_only_once_per_process {
+            if inner
+                .live_instances
+                .compare_exchange(0, 1, Ordering::AcqRel, Ordering::Acquire)
+                .is_err()
+            {
+                return Err(Error::OnlyOneInstance {
+                    model: md.model_name.clone(),
+                });
+            }
+        } else {
+            inner.live_instances.fetch_add(1, Ordering::AcqRel);
+        }
+
+        let log = Arc::new(LogShared::default());
+        let env = Box::new(Env3 {
+            log: log.clone(),
+            name: name.to_string(),
+        });
+        let env_ptr = &*env as *const Env3 as *mut std::ffi::c_void;
+        // SAFETY: the strings are NUL-terminated and outlive the call (the FMU copies what it
+        // keeps); `env` lives in the Instance until after fmi3FreeInstance; no intermediate
+        // variables (NULL, 0) and no intermediate-update callback, as FMI 3.0 allows.
+        let instance = unsafe {
+            (fns.instantiate_co_simulation)(
+                c_name.as_ptr(),
+                c_token.as_ptr(),
+                c_resources.as_ptr(),
+                false,
+                logging_on,
+                false,
+                false,
+                std::ptr::null(),
+                0,
+                env_ptr,
+                Some(fmi3_log_message),
+                None,
+            )
+        };
+        if instance.is_null() {
+            inner.live_instances.fetch_sub(1, Ordering::AcqRel);
+            return Err(Error::Instantiate {
+                function: F,
+                model: md.model_name.clone(),
+                instance: name.to_string(),
+                guid: token.to_string(),
+                log: log.take(),
+            });
+        }
+        let mark = log.mark();
+        let (shadow, dims) = initial_values(&layout);
+        let n = layout.vars.len();
+        Ok(Instance3 {
+            instance,
+            fns,
+            fmu: fmu.clone(),
+            layout,
+            log,
+            env,
+            phase: Phase::Instantiated,
+            time: 0.0,
+            mark,
+            warnings_are_errors: true,
+            id: NEXT_INSTANCE_ID.fetch_add(1, Ordering::Relaxed),
+            graveyard: Arc::default(),
+            experiment: (None, 0.0, None),
+            shadow,
+            dims,
+            touched_epoch: vec![0; n],
+            epoch: 0,
+            located: Vec::new(),
+            last_successful_time: 0.0,
+            terminated: false,
+        })
+    }
+
+    pub fn name(&self) -> &str {
+        &self.env.name
+    }
+
+    pub fn fmu(&self) -> &Fmu {
+        &self.fmu
+    }
+
+    pub fn model_description(&self) -> &ModelDescription {
+        &self.fmu.inner.md
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    pub fn set_warnings_as_errors(&mut self, on: bool) {
+        self.warnings_are_errors = on;
+    }
+
+    pub fn log(&self) -> Vec<LogRecord> {
+        self.log.snapshot()
+    }
+
+    pub fn take_log(&self) -> Vec<LogRecord> {
+        self.log.take()
+    }
+
+    fn usage(&self, function: &'static str, reason: String) -> Error {
+        Error::Usage {
+            instance: self.env.name.clone(),
+            function,
+            reason,
+        }
+    }
+
+    fn not_in_fmi3(&self, function: &'static str, hint: &'static str) -> Error {
+        Error::NotInFmi3 {
+            instance: self.env.name.clone(),
+            function,
+            hint,
+        }
+    }
+
+    #[inline]
+    fn usable(&self, function: &'static str) -> Result<(), Error> {
+        if self.phase == Phase::Fatal {
+            Err(self.usage(function, "the instance returned fmi3Fatal before".into()))
+        } else {
+            Ok(())
+        }
+    }
+
+    #[inline]
+    fn same_len(&self, function: &'static str, vrs: usize, values: usize) -> Result<(), Error> {
+        if vrs == values {
+            Ok(())
+        } else {
+            Err(self.usage(
+                function,
+                format!("{vrs} value references but {values} values"),
+            ))
+        }
+    }
+
+    #[inline]
+    fn check(&mut self, function: &'static str, raw: Fmi3Status) -> Result<(), Error> {
+        if raw == 0 {
+            self.mark = self.log.mark();
+            Ok(())
+        } else {
+            self.failed(function, raw)
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn failed(&mut self, function: &'static str, raw: Fmi3Status) -> Result<(), Error> {
+        let status = Status::from_raw3(raw);
+        match status {
+            Status::Error => self.phase = Phase::Error,
+            Status::Fatal | Status::Invalid(_) => self.phase = Phase::Fatal,
+            _ => {}
+        }
+        let log = self.log.since(self.mark);
+        self.mark = self.log.mark();
+        if status == Status::Warning && !self.warnings_are_errors {
+            return Ok(());
+        }
+        Err(Error::Call {
+            instance: self.env.name.clone(),
+            function,
+            status,
+            time: self.time,
+            log,
+        })
+    }
+
+    /// fmi3EnterInitializationMode, if `enter_initialization_mode` left it pending.
+    fn ensure_initialization(&mut self) -> Result<(), Error> {
+        if self.phase != Phase::PendingInit {
+            return Ok(());
+        }
+        const F: &str = "fmi3EnterInitializationMode";
+        let (tol, t0, stop) = self.experiment;
+        // SAFETY: live instance, plain values.
+        let s = unsafe {
+            (self.fns.enter_initialization_mode)(
+                self.instance,
+                tol.is_some(),
+                tol.unwrap_or(0.0),
+                t0,
+                stop.is_some(),
+                stop.unwrap_or(0.0),
+            )
+        };
+        self.phase = Phase::Initialization;
+        self.check(F, s)
+    }
+
+    pub fn set_debug_logging(
+        &mut self,
+        logging_on: bool,
+        categories: &[&str],
+    ) -> Result<(), Error> {
+        const F: &str = "fmi3SetDebugLogging";
+        self.usable(F)?;
+        let owned = categories
+            .iter()
+            .map(|c| CString::new(*c))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|_| self.usage(F, "category contains NUL".into()))?;
+        let ptrs: Vec<_> = owned.iter().map(|c| c.as_ptr()).collect();
+        // SAFETY: live instance; `ptrs` holds `ptrs.len()` valid strings for the call.
+        let s = unsafe {
+            (self.fns.set_debug_logging)(self.instance, logging_on, ptrs.len(), ptrs.as_ptr())
+        };
+        self.check(F, s)
+    }
+
+    /// Records the experiment for fmi3EnterInitializationMode (FMI 3.0 has no
+    /// fmi3SetupExperiment).
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<(), Error> {
+        self.usable("fmi3EnterInitializationMode")?;
+        self.experiment = (tolerance, start_time, stop_time);
+        self.time = start_time;
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<(), Error> {
+        self.usable("fmi3EnterInitializationMode")?;
+        if self.phase == Phase::Instantiated {
+            self.phase = Phase::PendingInit;
+            Ok(())
+        } else {
+            // Out of order: let the FMU say what is wrong.
+            self.phase = Phase::PendingInit;
+            self.ensure_initialization()
+        }
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Result<(), Error> {
+        const F: &str = "fmi3ExitInitializationMode";
+        self.usable(F)?;
+        self.ensure_initialization()?;
+        // SAFETY: live instance.
+        let s = unsafe { (self.fns.exit_initialization_mode)(self.instance) };
+        if self.phase == Phase::Initialization {
+            self.phase = Phase::Stepping;
+        }
+        self.check(F, s)
+    }
+
+    pub fn terminate(&mut self) -> Result<(), Error> {
+        const F: &str = "fmi3Terminate";
+        self.usable(F)?;
+        self.ensure_initialization()?;
+        // SAFETY: live instance.
+        let s = unsafe { (self.fns.terminate)(self.instance) };
+        if matches!(self.phase, Phase::Initialization | Phase::Stepping) {
+            self.phase = Phase::Terminated;
+        }
+        self.check(F, s)
+    }
+
+    pub fn reset(&mut self) -> Result<(), Error> {
+        const F: &str = "fmi3Reset";
+        self.usable(F)?;
+        // SAFETY: live instance.
+        let s = unsafe { (self.fns.reset)(self.instance) };
+        self.phase = Phase::Instantiated;
+        self.time = 0.0;
+        self.last_successful_time = 0.0;
+        self.terminated = false;
+        let (shadow, dims) = initial_values(&self.layout);
+        self.shadow = shadow;
+        self.dims = dims;
+        self.check(F, s)
+    }
+
+    /// The variable and the element's position in its current array, for scalar `vr`.
+    fn locate(&self, function: &'static str, vr: u32) -> Result<(usize, usize), Error> {
+        let Some(s) = self.layout.scalars.get(vr as usize) else {
+            return Err(self.usage(function, format!("no variable has value reference {vr}")));
+        };
+        let var = &self.layout.vars[s.var];
+        let cur = &self.dims[s.var];
+        if *cur == var.view_dims {
+            return Ok((s.var, s.elem));
+        }
+        // Row-major indices of the element in the view's dimensions, then in the current ones.
+        let mut idx = vec![0usize; var.view_dims.len()];
+        let mut r = s.elem;
+        for k in (0..idx.len()).rev() {
+            let d = var.view_dims[k].max(1);
+            idx[k] = r % d;
+            r /= d;
+        }
+        if idx.iter().zip(cur).any(|(i, d)| i >= d) {
+            return Err(Error::BeyondArraySize {
+                instance: self.env.name.clone(),
+                function,
+                element: format!("{}[{}]", var.name, element_label(&var.view_dims, s.elem)),
+                variable: var.name.clone(),
+                size: dims_label(cur),
+            });
+        }
+        Ok((s.var, idx.iter().zip(cur).fold(0, |a, (i, d)| a * d + i)))
+    }
+
+    fn next_epoch(&mut self) -> u32 {
+        self.epoch = self.epoch.wrapping_add(1);
+        if self.epoch == 0 {
+            self.touched_epoch.iter_mut().for_each(|e| *e = 0);
+            self.epoch = 1;
+        }
+        self.epoch
+    }
+
+    /// The scalar view's name of `vr`.
+    fn scalar_name(&self, vr: u32) -> String {
+        self.fmu
+            .inner
+            .md
+            .variables
+            .get(vr as usize)
+            .map_or_else(|| vr.to_string(), |v| v.name.clone())
+    }
+
+    /// Sends variable `var`'s whole shadow to the FMU.
+    fn send(&mut self, var: usize) -> Result<(), Error> {
+        let vr = [self.layout.vars[var].vr];
+        let (inst, f) = (self.instance, &self.fns);
+        macro_rules! put {
+            ($fn:ident, $name:literal, $b:expr) => {
+                // SAFETY: live instance; one value reference and `len` values, the whole
+                // array at its current size, as fmi3Set* requires.
+                ($name, unsafe {
+                    (f.$fn)(inst, vr.as_ptr(), 1, $b.as_ptr(), $b.len())
+                })
+            };
+        }
+        let (name, s) = match &self.shadow[var] {
+            Values::F32(b) => put!(set_float32, "fmi3SetFloat32", b),
+            Values::F64(b) => put!(set_float64, "fmi3SetFloat64", b),
+            Values::I8(b) => put!(set_int8, "fmi3SetInt8", b),
+            Values::U8(b) => put!(set_uint8, "fmi3SetUInt8", b),
+            Values::I16(b) => put!(set_int16, "fmi3SetInt16", b),
+            Values::U16(b) => put!(set_uint16, "fmi3SetUInt16", b),
+            Values::I32(b) => put!(set_int32, "fmi3SetInt32", b),
+            Values::U32(b) => put!(set_uint32, "fmi3SetUInt32", b),
+            Values::I64(b) => put!(set_int64, "fmi3SetInt64", b),
+            Values::U64(b) => put!(set_uint64, "fmi3SetUInt64", b),
+            Values::Bool(b) => put!(set_boolean, "fmi3SetBoolean", b),
+            Values::Str(b) => {
+                let ptrs: Vec<*const c_char> = b.iter().map(|c| c.as_ptr()).collect();
+                put!(set_string, "fmi3SetString", ptrs)
+            }
+        };
+        self.check(name, s)
+    }
+
+    /// Fetches variable `var`'s whole array from the FMU into its shadow.
+    fn fetch(&mut self, var: usize) -> Result<(), Error> {
+        let vr = [self.layout.vars[var].vr];
+        let (inst, f) = (self.instance, self.fns);
+        macro_rules! get {
+            ($fn:ident, $name:literal, $b:expr) => {
+                // SAFETY: live instance; the buffer has room for the whole array at its
+                // current size, which is what fmi3Get* writes for one value reference.
+                ($name, unsafe {
+                    (f.$fn)(inst, vr.as_ptr(), 1, $b.as_mut_ptr(), $b.len())
+                })
+            };
+        }
+        let (name, s) = match &mut self.shadow[var] {
+            Values::F32(b) => get!(get_float32, "fmi3GetFloat32", b),
+            Values::F64(b) => get!(get_float64, "fmi3GetFloat64", b),
+            Values::I8(b) => get!(get_int8, "fmi3GetInt8", b),
+            Values::U8(b) => get!(get_uint8, "fmi3GetUInt8", b),
+            Values::I16(b) => get!(get_int16, "fmi3GetInt16", b),
+            Values::U16(b) => get!(get_uint16, "fmi3GetUInt16", b),
+            Values::I32(b) => get!(get_int32, "fmi3GetInt32", b),
+            Values::U32(b) => get!(get_uint32, "fmi3GetUInt32", b),
+            Values::I64(b) => get!(get_int64, "fmi3GetInt64", b),
+            Values::U64(b) => get!(get_uint64, "fmi3GetUInt64", b),
+            Values::Bool(b) => {
+                let r = get!(get_boolean, "fmi3GetBoolean", b);
+                // A C bool is 0 or 1; normalise anything else the FMU wrote.
+                b.iter_mut().for_each(|x| *x = u8::from(*x != 0));
+                r
+            }
+            Values::Str(b) => {
+                let mut ptrs: Vec<*const c_char> = vec![std::ptr::null(); b.len()];
+                let r = get!(get_string, "fmi3GetString", ptrs);
+                if r.1 == 0 {
+                    for (dst, p) in b.iter_mut().zip(&ptrs) {
+                        *dst = if p.is_null() {
+                            CString::default()
+                        } else {
+                            // SAFETY: on fmi3OK the FMU filled in NUL-terminated strings,
+                            // valid until its next call; copied at once.
+                            unsafe { CStr::from_ptr(*p) }.to_owned()
+                        };
+                    }
+                }
+                r
+            }
+        };
+        self.check(name, s)
+    }
+
+    /// Fetches every variable of `vrs` once and records where each element is in `located`.
+    fn get_prepare(&mut self, function: &'static str, vrs: &[u32]) -> Result<(), Error> {
+        self.usable(function)?;
+        self.ensure_initialization()?;
+        let epoch = self.next_epoch();
+        let mut located = std::mem::take(&mut self.located);
+        located.clear();
+        let result = (|| {
+            for &vr in vrs {
+                let (var, idx) = self.locate(function, vr)?;
+                located.push((var, idx));
+                if self.touched_epoch[var] != epoch {
+                    self.touched_epoch[var] = epoch;
+                    self.fetch(var)?;
+                }
+            }
+            Ok(())
+        })();
+        self.located = located;
+        result
+    }
+
+    fn wrong_type(&self, function: &'static str, vr: u32, want: &str) -> Error {
+        let var = self
+            .layout
+            .scalars
+            .get(vr as usize)
+            .map_or("?", |s| self.layout.vars[s.var].type_name);
+        self.usage(
+            function,
+            format!("{} is a {var} variable, not {want}", self.scalar_name(vr)),
+        )
+    }
+
+    /// Checks that every `vrs` is of a type `ok` accepts, before anything is sent or fetched.
+    fn check_types(
+        &self,
+        function: &'static str,
+        vrs: &[u32],
+        want: &str,
+        ok: fn(&Values) -> bool,
+    ) -> Result<(), Error> {
+        for &vr in vrs {
+            match self.layout.scalars.get(vr as usize) {
+                Some(s) if ok(&self.shadow[s.var]) => {}
+                Some(_) => return Err(self.wrong_type(function, vr, want)),
+                None => {
+                    return Err(
+                        self.usage(function, format!("no variable has value reference {vr}"))
+                    )
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Patches the shadows with `patch(values, element, k)` for each `vrs[k]` and sends the
+    /// arrays touched; structural parameters first, inside Configuration Mode, resizing the
+    /// arrays they size.
+    fn set_with(
+        &mut self,
+        function: &'static str,
+        vrs: &[u32],
+        patch: &mut dyn FnMut(&mut Values, usize, usize) -> Result<(), &'static str>,
+        show: &dyn Fn(usize) -> String,
+    ) -> Result<(), Error> {
+        self.usable(function)?;
+        let structural = |me: &Self, vr: u32| {
+            me.layout
+                .scalars
+                .get(vr as usize)
+                .is_some_and(|s| me.layout.vars[s.var].structural)
+        };
+        if vrs.iter().any(|&vr| structural(self, vr)) {
+            self.set_structural(function, vrs, patch, show)?;
+        }
+        let epoch = self.next_epoch();
+        let mut touched = Vec::new();
+        for (k, &vr) in vrs.iter().enumerate() {
+            if structural(self, vr) {
+                continue;
+            }
+            let (var, idx) = self.locate(function, vr)?;
+            if let Err(target) = patch(&mut self.shadow[var], idx, k) {
+                return Err(self.out_of_range(function, vr, show(k), target));
+            }
+            if self.touched_epoch[var] != epoch {
+                self.touched_epoch[var] = epoch;
+                touched.push(var);
+            }
+        }
+        for var in touched {
+            self.send(var)?;
+        }
+        Ok(())
+    }
+
+    fn out_of_range(
+        &self,
+        function: &'static str,
+        vr: u32,
+        value: String,
+        target: &'static str,
+    ) -> Error {
+        Error::OutOfRange {
+            instance: self.env.name.clone(),
+            function,
+            variable: self.scalar_name(vr),
+            value,
+            target,
+        }
+    }
+
+    fn set_structural(
+        &mut self,
+        function: &'static str,
+        vrs: &[u32],
+        patch: &mut dyn FnMut(&mut Values, usize, usize) -> Result<(), &'static str>,
+        show: &dyn Fn(usize) -> String,
+    ) -> Result<(), Error> {
+        if matches!(self.phase, Phase::Initialization) {
+            let vr = vrs
+                .iter()
+                .copied()
+                .find(|&vr| {
+                    self.layout
+                        .scalars
+                        .get(vr as usize)
+                        .is_some_and(|s| self.layout.vars[s.var].structural)
+                })
+                .unwrap_or_default();
+            return Err(self.usage(
+                function,
+                format!(
+                    "{} is a structural parameter, which FMI 3.0 sets only in Configuration Mode: before initialization or between steps",
+                    self.scalar_name(vr)
+                ),
+            ));
+        }
+        let mut params = Vec::new();
+        let saved_shadow = self.shadow.clone();
+        for (k, &vr) in vrs.iter().enumerate() {
+            let Some(s) = self.layout.scalars.get(vr as usize).copied() else {
+                continue;
+            };
+            if !self.layout.vars[s.var].structural {
+                continue;
+            }
+            let (var, idx) = self.locate(function, vr)?;
+            if let Err(target) = patch(&mut self.shadow[var], idx, k) {
+                self.shadow = saved_shadow;
+                return Err(self.out_of_range(function, vr, show(k), target));
+            }
+            if !params.contains(&var) {
+                params.push(var);
+            }
+        }
+        // The new sizes, checked before the FMU sees the values.
+        let mut resized = Vec::new();
+        for &p in &params {
+            for &a in &self.layout.vars[p].sizes {
+                match self.current_dims(a) {
+                    Ok(d) => resized.push((a, d)),
+                    Err(reason) => {
+                        self.shadow = saved_shadow;
+                        return Err(self.usage(function, reason));
+                    }
+                }
+            }
+        }
+        const ENTER: &str = "fmi3EnterConfigurationMode";
+        const EXIT: &str = "fmi3ExitConfigurationMode";
+        // SAFETY: live instance.
+        let s = unsafe { (self.fns.enter_configuration_mode)(self.instance) };
+        if let Err(e) = self.check(ENTER, s) {
+            self.shadow = saved_shadow;
+            return Err(e);
+        }
+        for &p in &params {
+            self.send(p)?;
+        }
+        // SAFETY: live instance, in Configuration Mode.
+        let s = unsafe { (self.fns.exit_configuration_mode)(self.instance) };
+        self.check(EXIT, s)?;
+        for (a, d) in resized {
+            let var = &self.layout.vars[a];
+            self.shadow[a] = Values::remap(&self.shadow[a], &var.start, &self.dims[a], &d);
+            self.dims[a] = d;
+        }
+        Ok(())
+    }
+
+    /// Variable `a`'s dimensions from the structural parameters' shadow values.
+    fn current_dims(&self, a: usize) -> Result<Vec<usize>, String> {
+        let var = &self.layout.vars[a];
+        let mut dims = Vec::with_capacity(var.dims.len());
+        for d in &var.dims {
+            dims.push(match *d {
+                Dim3::Fixed(n) => n,
+                Dim3::Param(p) => {
+                    let param = &self.layout.vars[p];
+                    let n = self.shadow[p].int(0).unwrap_or(0);
+                    usize::try_from(n)
+                        .ok()
+                        .filter(|&n| n <= MAX_ELEMENTS)
+                        .ok_or_else(|| {
+                            format!(
+                                "{} = {n} would size {} beyond 0..={MAX_ELEMENTS}",
+                                param.name, var.name
+                            )
+                        })?
+                }
+            });
+        }
+        match dims.iter().try_fold(1usize, |a, &d| a.checked_mul(d)) {
+            Some(n) if n <= MAX_ELEMENTS => Ok(dims),
+            _ => Err(format!(
+                "{} would have more than {MAX_ELEMENTS} elements",
+                var.name
+            )),
+        }
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Error> {
+        const F: &str = "fmi3SetFloat64";
+        self.same_len(F, vrs.len(), values.len())?;
+        self.check_types(F, vrs, "Real", |v| {
+            matches!(v, Values::F64(_) | Values::F32(_))
+        })?;
+        self.set_with(F, vrs, &mut |b, i, k| b.set_real(i, values[k]), &|k| {
+            values[k].to_string()
+        })
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Error> {
+        const F: &str = "fmi3GetFloat64";
+        self.same_len(F, vrs.len(), values.len())?;
+        self.check_types(F, vrs, "Real", |v| {
+            matches!(v, Values::F64(_) | Values::F32(_))
+        })?;
+        self.get_prepare(F, vrs)?;
+        for (out, &(var, idx)) in values.iter_mut().zip(&self.located) {
+            *out = self.shadow[var].real(idx).unwrap_or_default();
+        }
+        Ok(())
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
+        const F: &str = "fmi3SetInt32";
+        self.same_len(F, vrs.len(), values.len())?;
+        self.check_types(F, vrs, "Integer", Values::is_integer)?;
+        self.set_with(F, vrs, &mut |b, i, k| b.set_int(i, values[k]), &|k| {
+            values[k].to_string()
+        })
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Error> {
+        const F: &str = "fmi3GetInt32";
+        self.same_len(F, vrs.len(), values.len())?;
+        self.check_types(F, vrs, "Integer", Values::is_integer)?;
+        self.get_prepare(F, vrs)?;
+        for (k, &(var, idx)) in self.located.iter().enumerate() {
+            let x = self.shadow[var].int(idx).unwrap_or_default();
+            values[k] = match i32::try_from(x) {
+                Ok(x) => x,
+                Err(_) => {
+                    return Err(self.out_of_range(F, vrs[k], x.to_string(), "an Integer (i32)"))
+                }
+            };
+        }
+        Ok(())
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Error> {
+        const F: &str = "fmi3SetBoolean";
+        self.same_len(F, vrs.len(), values.len())?;
+        self.check_types(F, vrs, "Boolean", |v| matches!(v, Values::Bool(_)))?;
+        self.set_with(F, vrs, &mut |b, i, k| b.set_bool(i, values[k]), &|k| {
+            values[k].to_string()
+        })
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), Error> {
+        const F: &str = "fmi3GetBoolean";
+        self.same_len(F, vrs.len(), values.len())?;
+        self.check_types(F, vrs, "Boolean", |v| matches!(v, Values::Bool(_)))?;
+        self.get_prepare(F, vrs)?;
+        for (out, &(var, idx)) in values.iter_mut().zip(&self.located) {
+            *out = self.shadow[var].boolean(idx).unwrap_or_default();
+        }
+        Ok(())
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), Error> {
+        const F: &str = "fmi3SetString";
+        self.same_len(F, vrs.len(), values.len())?;
+        self.check_types(F, vrs, "String", |v| matches!(v, Values::Str(_)))?;
+        let owned = values
+            .iter()
+            .map(|v| CString::new(*v))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|_| self.usage(F, "string contains NUL".into()))?;
+        self.set_with(
+            F,
+            vrs,
+            &mut |b, i, k| b.set_str(i, owned[k].clone()),
+            &|k| format!("{:?}", values[k]),
+        )
+    }
+
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, Error> {
+        const F: &str = "fmi3GetString";
+        self.check_types(F, vrs, "String", |v| matches!(v, Values::Str(_)))?;
+        self.get_prepare(F, vrs)?;
+        Ok(self
+            .located
+            .iter()
+            .map(|&(var, idx)| self.shadow[var].string(idx).unwrap_or_default())
+            .collect())
+    }
+
+    pub fn set_real_input_derivatives(&mut self) -> Result<(), Error> {
+        Err(self.not_in_fmi3(
+            "fmi2SetRealInputDerivatives",
+            "canInterpolateInputs is false for FMI 3.0 FMUs",
+        ))
+    }
+
+    pub fn get_real_output_derivatives(&mut self) -> Result<(), Error> {
+        Err(self.not_in_fmi3(
+            "fmi2GetRealOutputDerivatives",
+            "its successor fmi3GetOutputDerivatives is not bound by this importer",
+        ))
+    }
+
+    pub fn get_directional_derivative(&mut self) -> Result<(), Error> {
+        Err(self.usage(
+            "fmi3GetDirectionalDerivative",
+            "not bound by this importer for FMI 3.0".into(),
+        ))
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64, no_set_fmu_state_prior: bool) -> Result<(), Error> {
+        const F: &str = "fmi3DoStep";
+        self.usable(F)?;
+        self.time = t;
+        let mark = self.mark;
+        let (mut event, mut terminate, mut early) = (0u8, 0u8, 0u8);
+        let mut last = t;
+        // SAFETY: live instance; the out-pointers are valid one-byte fmi3Booleans and an f64.
+        let s = unsafe {
+            (self.fns.do_step)(
+                self.instance,
+                t,
+                h,
+                no_set_fmu_state_prior,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut last,
+            )
+        };
+        self.last_successful_time = last;
+        self.terminated = terminate != 0;
+        self.check(F, s)?;
+        if terminate != 0 {
+            self.time = last;
+            return Err(Error::TerminateRequested {
+                instance: self.env.name.clone(),
+                time: last,
+                log: self.log.since(mark),
+            });
+        }
+        if early != 0 {
+            self.time = last;
+            return Err(self.usage(
+                F,
+                format!("returned early at t={last} although early return was not allowed"),
+            ));
+        }
+        self.time = t + h;
+        Ok(())
+    }
+
+    pub fn cancel_step(&mut self) -> Result<(), Error> {
+        Err(self.not_in_fmi3("fmi2CancelStep", "fmi3DoStep never runs asynchronously"))
+    }
+
+    pub fn get_status(&mut self, _kind: StatusKind) -> Result<Status, Error> {
+        Err(self.not_in_fmi3("fmi2GetStatus", "fmi3DoStep returns its status"))
+    }
+
+    /// `LastSuccessfulTime` from the last fmi3DoStep.
+    pub fn get_real_status(&mut self, kind: StatusKind) -> Result<f64, Error> {
+        match kind {
+            StatusKind::LastSuccessfulTime => Ok(self.last_successful_time),
+            _ => Err(self.not_in_fmi3(
+                "fmi2GetRealStatus",
+                "only LastSuccessfulTime, from fmi3DoStep, is answered",
+            )),
+        }
+    }
+
+    pub fn get_integer_status(&mut self, _kind: StatusKind) -> Result<i32, Error> {
+        Err(self.not_in_fmi3("fmi2GetIntegerStatus", ""))
+    }
+
+    /// `Terminated`: whether the last fmi3DoStep asked to terminate the simulation.
+    pub fn get_boolean_status(&mut self, kind: StatusKind) -> Result<bool, Error> {
+        match kind {
+            StatusKind::Terminated => Ok(self.terminated),
+            _ => Err(self.not_in_fmi3(
+                "fmi2GetBooleanStatus",
+                "only Terminated, from fmi3DoStep, is answered",
+            )),
+        }
+    }
+
+    pub fn get_string_status(&mut self, _kind: StatusKind) -> Result<String, Error> {
+        Err(self.not_in_fmi3("fmi2GetStringStatus", ""))
+    }
+
+    fn reap_states(&mut self) {
+        let dead = std::mem::take(&mut *self.graveyard.lock().unwrap_or_else(|e| e.into_inner()));
+        for addr in dead {
+            let mut p = addr as crate::ffi3::Fmi3FmuState;
+            // SAFETY: `p` came from this instance's fmi3GetFMUState and was not freed: its
+            // handle pushed it here exactly once, on drop. A failure is only logged.
+            let s = unsafe { (self.fns.free_fmu_state)(self.instance, &mut p) };
+            let _ = self.check("fmi3FreeFMUState", s);
+        }
+    }
+
+    fn own(&self, function: &'static str, state: &FmuState) -> Result<(), Error> {
+        if state.owner == self.id {
+            Ok(())
+        } else {
+            Err(self.usage(function, "the FMU state belongs to another instance".into()))
+        }
+    }
+
+    fn snapshot(&self) -> Box<Snapshot> {
+        Box::new(Snapshot {
+            shadow: self.shadow.clone(),
+            dims: self.dims.clone(),
+        })
+    }
+
+    pub fn get_fmu_state(&mut self) -> Result<FmuState, Error> {
+        const F: &str = "fmi3GetFMUState";
+        self.usable(F)?;
+        self.ensure_initialization()?;
+        self.reap_states();
+        let mut p: crate::ffi3::Fmi3FmuState = std::ptr::null_mut();
+        // SAFETY: live instance; a NULL `p` asks the FMU for a new state.
+        let s = unsafe { (self.fns.get_fmu_state)(self.instance, &mut p) };
+        let state = FmuState {
+            ptr: p as usize,
+            owner: self.id,
+            graveyard: self.graveyard.clone(),
+            shadow: Some(self.snapshot()),
+        };
+        self.check(F, s)?;
+        Ok(state)
+    }
+
+    pub fn update_fmu_state(&mut self, state: &mut FmuState) -> Result<(), Error> {
+        const F: &str = "fmi3GetFMUState";
+        self.usable(F)?;
+        self.own(F, state)?;
+        let mut p = state.ptr as crate::ffi3::Fmi3FmuState;
+        // SAFETY: live instance; `p` is a state of this instance, which FMI 3.0 lets the FMU
+        // update in place.
+        let s = unsafe { (self.fns.get_fmu_state)(self.instance, &mut p) };
+        state.ptr = p as usize;
+        state.shadow = Some(self.snapshot());
+        self.check(F, s)
+    }
+
+    pub fn set_fmu_state(&mut self, state: &FmuState) -> Result<(), Error> {
+        const F: &str = "fmi3SetFMUState";
+        self.usable(F)?;
+        self.own(F, state)?;
+        self.reap_states();
+        // SAFETY: live instance; `state` is a live state of this instance.
+        let s = unsafe {
+            (self.fns.set_fmu_state)(self.instance, state.ptr as crate::ffi3::Fmi3FmuState)
+        };
+        self.check(F, s)?;
+        if let Some(snap) = &state.shadow {
+            self.shadow.clone_from(&snap.shadow);
+            self.dims.clone_from(&snap.dims);
+        }
+        Ok(())
+    }
+
+    pub fn free_fmu_state(&mut self, mut state: FmuState) -> Result<(), Error> {
+        const F: &str = "fmi3FreeFMUState";
+        self.usable(F)?;
+        self.own(F, &state)?;
+        let mut p = std::mem::replace(&mut state.ptr, 0) as crate::ffi3::Fmi3FmuState;
+        // SAFETY: live instance; `p` is a live state of this instance, and zeroing the handle
+        // keeps its Drop from freeing it a second time.
+        let s = unsafe { (self.fns.free_fmu_state)(self.instance, &mut p) };
+        self.check(F, s)
+    }
+
+    pub fn serialize_fmu_state(&mut self, state: &FmuState) -> Result<Vec<u8>, Error> {
+        self.usable("fmi3SerializeFMUState")?;
+        self.own("fmi3SerializeFMUState", state)?;
+        let p = state.ptr as crate::ffi3::Fmi3FmuState;
+        let mut size = 0usize;
+        // SAFETY: live instance and state; `size` is a valid out-pointer.
+        let s = unsafe { (self.fns.serialized_fmu_state_size)(self.instance, p, &mut size) };
+        self.check("fmi3SerializedFMUStateSize", s)?;
+        let mut bytes = Vec::new();
+        bytes.try_reserve_exact(size).map_err(|_| {
+            self.usage(
+                "fmi3SerializedFMUStateSize",
+                format!("{size} bytes cannot be allocated"),
+            )
+        })?;
+        bytes.resize(size, 0u8);
+        // SAFETY: `bytes` has the `size` bytes the FMU asked for.
+        let s =
+            unsafe { (self.fns.serialize_fmu_state)(self.instance, p, bytes.as_mut_ptr(), size) };
+        self.check("fmi3SerializeFMUState", s)?;
+        Ok(bytes)
+    }
+
+    pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> Result<FmuState, Error> {
+        const F: &str = "fmi3DeserializeFMUState";
+        self.usable(F)?;
+        self.reap_states();
+        let mut p: crate::ffi3::Fmi3FmuState = std::ptr::null_mut();
+        // SAFETY: live instance; `bytes` is readable for its length; NULL `p` asks for a new
+        // state.
+        let s = unsafe {
+            (self.fns.deserialize_fmu_state)(self.instance, bytes.as_ptr(), bytes.len(), &mut p)
+        };
+        let state = FmuState {
+            ptr: p as usize,
+            owner: self.id,
+            graveyard: self.graveyard.clone(),
+            // The bytes carry no shadow: the current one stays.
+            shadow: None,
+        };
+        self.check(F, s)?;
+        Ok(state)
+    }
+}
+
+/// The shadows and dimensions right after instantiation: from the start values.
+fn initial_values(layout: &Layout3) -> (Vec<Values>, Vec<Vec<usize>>) {
+    let shadow = layout
+        .vars
+        .iter()
+        .map(|v| Values::initial(&v.start, v.view_dims.iter().product()))
+        .collect();
+    let dims = layout.vars.iter().map(|v| v.view_dims.clone()).collect();
+    (shadow, dims)
+}
+
+/// "3" or "2x3".
+fn dims_label(dims: &[usize]) -> String {
+    dims.iter()
+        .map(|d| d.to_string())
+        .collect::<Vec<_>>()
+        .join("x")
+}
+
+impl Drop for Instance3 {
+    fn drop(&mut self) {
+        if self.phase != Phase::Fatal {
+            if matches!(self.phase, Phase::Initialization | Phase::Stepping) {
+                // SAFETY: live instance; fmi3Terminate is due before freeing an initialized
+                // instance. Its status no longer matters.
+                unsafe { (self.fns.terminate)(self.instance) };
+            }
+            self.reap_states();
+            // SAFETY: live instance, freed exactly once; nothing uses it afterwards. The
+            // environment and log it may still use are fields, dropped after this body.
+            unsafe { (self.fns.free_instance)(self.instance) };
+        }
+        self.fmu.inner.live_instances.fetch_sub(1, Ordering::AcqRel);
+    }
+}
+
+impl std::fmt::Debug for Instance3 {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Instance")
+            .field("name", &self.env.name)
+            .field("model", &self.fmu.inner.md.model_name)
+            .field("fmi_version", &"3.0")
+            .field("phase", &self.phase)
+            .field("time", &self.time)
+            .finish_non_exhaustive()
+    }
+}
