@@ -8,7 +8,11 @@
 //!   each array it sizes has `<Dimension valueReference=…/>` pointing at it. Its start value is
 //!   the arrays' full length, so that the FMU starts with every element available (all zeros)
 //!   and a tool can give fewer by lowering it;
-//! - an array of fixed size has `<Dimension start=…/>`.
+//! - an array of fixed size has `<Dimension start=…/>`;
+//! - each Real input u has an input `der(u)` (value references after the table's), declared
+//!   with `derivative` = u's value reference: FMI 2.0's input derivative (fmi3SetFloat64 on
+//!   it sets the rate at which u ramps from the communication point; setting u again holds it
+//!   constant until the rate is set again).
 
 use std::fmt::Write as _;
 
@@ -50,6 +54,25 @@ pub const fn vr3(index: usize) -> u32 {
 pub fn variable(table: &VariableTable, vr: u32) -> Option<(usize, &'static VarDef)> {
     let index = (vr as usize).checked_sub(1)?;
     table.vars.get(index).map(|d| (index, d))
+}
+
+/// The input derivatives: (table position of the Real input u, value reference of `der(u)`).
+pub fn derivative_inputs(table: &VariableTable) -> impl Iterator<Item = (usize, u32)> + '_ {
+    let first = vr3(table.vars.len());
+    table
+        .vars
+        .iter()
+        .enumerate()
+        .filter(|(_, d)| d.causality == Causality::Input && d.ty == VarType::Real)
+        .enumerate()
+        .map(move |(k, (index, _))| (index, first + k as u32))
+}
+
+/// The table position of the input whose derivative `der(u)` has value reference `vr`.
+pub fn input_of_derivative(table: &VariableTable, vr: u32) -> Option<usize> {
+    derivative_inputs(table)
+        .find(|(_, d)| *d == vr)
+        .map(|(i, _)| i)
 }
 
 /// The FMI 3.0 type of `def`.
@@ -277,6 +300,16 @@ pub fn write_model_description3(table: &VariableTable) -> Result<String, Error> 
     for (i, def) in table.vars.iter().enumerate() {
         variable_element(table, i, def, &mut x);
     }
+    for (index, vr) in derivative_inputs(table) {
+        let u = &table.vars[index];
+        let _ = writeln!(
+            x,
+            "    <Float64 name=\"der({name})\" valueReference=\"{vr}\" description=\"Rate of {name} over the communication step from the point at which it is set ({unit}/s); setting {name} holds it constant again\" causality=\"input\" variability=\"continuous\" start=\"0.0\" derivative=\"{of}\"/>",
+            name = esc(u.name),
+            unit = esc(u.unit.unwrap_or("1")),
+            of = vr3(index),
+        );
+    }
     x.push_str("  </ModelVariables>\n  <ModelStructure>\n");
     for (i, def) in table.vars.iter().enumerate() {
         if def.causality == Causality::Output {
@@ -335,6 +368,11 @@ mod tests {
         )));
         assert!(xml.contains("causality=\"structuralParameter\""));
         assert!(xml.contains(&format!("instantiationToken=\"{}\"", guid_of(t))));
+        let (u, der) = derivative_inputs(t).next().unwrap();
+        assert_eq!(v::VARIABLES[u].name, "tau1");
+        assert_eq!(der, vr3(v::VARIABLES.len()));
+        assert_eq!(input_of_derivative(t, der), Some(u));
+        assert!(xml.contains(&format!("name=\"der(tau1)\" valueReference=\"{der}\"")));
     }
 
     #[test]

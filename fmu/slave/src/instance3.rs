@@ -9,11 +9,13 @@ use model_description::{Start, VarRef, VarType};
 use super::{Api, Instance, State};
 use crate::{FmiError, Model};
 
-/// One value slot of an FMI 3.0 get or set: `time`, or a scalar of the store.
+/// One value slot of an FMI 3.0 get or set: `time`, a scalar of the store, or the input
+/// derivative `der(u)` of the scalar input u.
 #[derive(Clone, Copy)]
 enum Slot {
     Time,
     Scalar(u32),
+    Derivative(u32),
 }
 
 impl<M: Model> Instance<M> {
@@ -58,6 +60,11 @@ impl<M: Model> Instance<M> {
                 slots.push(Slot::Time);
                 continue;
             }
+            if let Some(u) = v3::input_of_derivative(&M::TABLE, vr).filter(|_| ty == Type3::Float64)
+            {
+                slots.push(Slot::Derivative(VarRef::at(M::TABLE.vars, u).vr));
+                continue;
+            }
             let index = v3::variable(&M::TABLE, vr)
                 .filter(|(_, def)| v3::type3(&M::TABLE, def) == ty)
                 .map(|(i, _)| i)
@@ -90,17 +97,16 @@ impl<M: Model> Instance<M> {
         Ok(slots)
     }
 
-    /// The scalar value references among `slots`; `time` cannot be set.
+    /// The scalar value references of `slots`, which hold only scalars (the value references
+    /// were checked to be of a type that has neither `time` nor input derivatives).
     fn settable(function: &'static str, slots: &[Slot]) -> Result<Vec<u32>, FmiError> {
         slots
             .iter()
             .map(|s| match s {
                 Slot::Scalar(vr) => Ok(*vr),
-                Slot::Time => Err(FmiError::NotSettable {
+                Slot::Time | Slot::Derivative(_) => Err(FmiError::InvalidArgument {
                     function,
-                    name: "time".into(),
-                    causality: "independent".into(),
-                    state: State::Instantiated,
+                    reason: "time and input derivatives are Float64".into(),
                 }),
             })
             .collect()
@@ -114,6 +120,7 @@ impl<M: Model> Instance<M> {
             *o = match *slot {
                 Slot::Time => self.time,
                 Slot::Scalar(vr) => self.store.raw_real(vr),
+                Slot::Derivative(vr) => self.store.raw_derivative(vr),
             };
         }
         Ok(())
@@ -146,11 +153,47 @@ impl<M: Model> Instance<M> {
         self.get_boolean_as(F, &scalars, out)
     }
 
+    /// Sets Float64 variables and input derivatives: the values first, then the derivatives
+    /// (so that setting u and der(u) in one call keeps the rate); nothing is set unless every
+    /// value is acceptable.
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmiError> {
         const F: &str = "fmi3SetFloat64";
         let slots = self.slots(F, vrs, Type3::Float64, values.len())?;
-        let scalars = Self::settable(F, &slots)?;
-        self.set_real_as(F, &scalars, values)
+        let (mut scalars, mut scalar_values) = (Vec::new(), Vec::new());
+        let (mut inputs, mut rates) = (Vec::new(), Vec::new());
+        for (slot, &x) in slots.iter().zip(values) {
+            match *slot {
+                Slot::Scalar(vr) => {
+                    scalars.push(vr);
+                    scalar_values.push(x);
+                }
+                Slot::Derivative(vr) => {
+                    if !x.is_finite() {
+                        let (def, _) = self.lookup(vr).expect("slots are table variables");
+                        return Err(FmiError::NonFinite {
+                            function: F,
+                            name: format!("der({})", def.name),
+                            value: x,
+                        });
+                    }
+                    inputs.push(vr);
+                    rates.push(x);
+                }
+                Slot::Time => {
+                    return Err(FmiError::NotSettable {
+                        function: F,
+                        name: "time".into(),
+                        causality: "independent".into(),
+                        state: self.state,
+                    })
+                }
+            }
+        }
+        self.set_real_as(F, &scalars, &scalar_values)?;
+        if !inputs.is_empty() {
+            self.set_real_input_derivatives(&inputs, &vec![1; inputs.len()], &rates)?;
+        }
+        Ok(())
     }
 
     pub fn set_int32(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmiError> {
@@ -252,6 +295,7 @@ const RENAMED: &[(&str, &str)] = &[
     ("fmi2SerializedFMUstateSize", "fmi3SerializedFMUStateSize"),
     ("fmi2SerializeFMUstate", "fmi3SerializeFMUState"),
     ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState"),
+    ("fmi2SetRealInputDerivatives", "fmi3SetFloat64"),
 ];
 
 /// `message` with the FMI 2.0 function names the shared layer uses replaced by FMI 3.0's.

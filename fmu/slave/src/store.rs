@@ -88,6 +88,19 @@ impl Store {
     pub(crate) fn raw_boolean(&self, vr: u32) -> bool {
         self.booleans[vr as usize]
     }
+    /// The derivative set for input `vr` since its value was last set, else 0.
+    pub(crate) fn raw_derivative(&self, vr: u32) -> f64 {
+        if self
+            .derivative_set
+            .get(vr as usize)
+            .copied()
+            .unwrap_or(false)
+        {
+            self.derivatives[vr as usize]
+        } else {
+            0.0
+        }
+    }
     /// Setting an input's value drops its derivative: a new value without one is constant.
     pub(crate) fn raw_set_real(&mut self, vr: u32, value: f64) {
         self.reals[vr as usize] = value;

@@ -36,12 +36,13 @@ pub enum Error {
     /// A component refused a call or failed a step.
     #[error("component {component}: {message}")]
     Component { component: String, message: String },
-    /// An FMU call failed.
+    /// An FMU call failed (boxed: the importer's error is large, and this enum is returned
+    /// on every path).
     #[error("component {component}: {source}")]
     Fmi {
         component: String,
         #[source]
-        source: fmi_import::Error,
+        source: Box<fmi_import::Error>,
     },
     /// No FMU was supplied for a component's model.
     #[error("component {component}: no FMU for model {model:?} (supplied: {supplied})")]

@@ -94,7 +94,7 @@ fn instantiate(plan: &Plan, fmus: &[Fmu], t0: f64) -> Result<Vec<Box<dyn Compone
                         FmuComponent::new(fmu, &c.name, t0, rates).map_err(|source| {
                             Error::Fmi {
                                 component: c.name.clone(),
-                                source,
+                                source: Box::new(source),
                             }
                         })?,
                     )

@@ -365,7 +365,7 @@ impl Instance {
     ) -> Result<(), Error> {
         match &mut self.imp {
             Imp::V2(i) => i.set_real_input_derivatives(vrs, orders, values),
-            Imp::V3(i) => i.set_real_input_derivatives(),
+            Imp::V3(i) => i.set_real_input_derivatives(vrs, orders, values),
         }
     }
 

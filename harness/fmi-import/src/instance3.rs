@@ -837,11 +837,43 @@ impl Instance3 {
             .collect())
     }
 
-    pub fn set_real_input_derivatives(&mut self) -> Result<(), Error> {
-        Err(self.not_in_fmi3(
-            "fmi2SetRealInputDerivatives",
-            "canInterpolateInputs is false for FMI 3.0 FMUs",
-        ))
+    /// FMI 2.0's input derivatives through the inputs the FMU declares as their derivatives
+    /// (`der(u)` with `derivative` = u): first order only.
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), Error> {
+        let mut rates = Vec::with_capacity(vrs.len());
+        for (&vr, &order) in vrs.iter().zip(orders) {
+            let md = self.model_description();
+            let name = || {
+                md.variables
+                    .get(vr as usize)
+                    .map_or_else(|| format!("value reference {vr}"), |v| v.name.clone())
+            };
+            if order != 1 {
+                return Err(Error::Usage {
+                    instance: self.env.name.clone(),
+                    function: "fmi2SetRealInputDerivatives",
+                    reason: format!(
+                        "derivative order {order} of {}: an FMI 3.0 FMU takes first derivatives only (inputs declared with `derivative`)",
+                        name()
+                    ),
+                });
+            }
+            match md.input_derivative_of(vr) {
+                Some(d) => rates.push(d),
+                None => {
+                    return Err(self.not_in_fmi3(
+                        "fmi2SetRealInputDerivatives",
+                        "the FMU declares no input that is this input's derivative",
+                    ))
+                }
+            }
+        }
+        self.set_real(&rates, &values[..rates.len().min(values.len())])
     }
 
     pub fn get_real_output_derivatives(&mut self) -> Result<(), Error> {

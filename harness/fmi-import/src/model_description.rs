@@ -241,6 +241,21 @@ impl ModelDescription {
         Some((l.vars[s.var].vr, s.elem))
     }
 
+    /// FMI 3.0: the value reference (in this view) of the input declared as the derivative of
+    /// input `vr`, which carries FMI 2.0's input derivative. `None` for FMI 2.0, or when none
+    /// is declared.
+    pub fn input_derivative_of(&self, vr: u32) -> Option<u32> {
+        self.fmi3.as_ref()?;
+        let target = vr.checked_add(1)?;
+        self.variables
+            .iter()
+            .find(|v| {
+                v.causality == Causality::Input
+                    && matches!(&v.kind, VariableKind::Real(r) if r.derivative == Some(target))
+            })
+            .map(|v| v.value_reference)
+    }
+
     /// The variable called `name`.
     pub fn variable(&self, name: &str) -> Result<&ScalarVariable, Error> {
         match self.by_name.get(name) {

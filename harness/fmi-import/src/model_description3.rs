@@ -434,11 +434,12 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
     if raw.instantiation_token.trim().is_empty() {
         return Err(invalid("the instantiationToken attribute is empty".into()));
     }
-    let co_simulation = CoSimulation {
+    let mut co_simulation = CoSimulation {
         model_identifier: cs.model_identifier,
         needs_execution_tool: cs.needs_execution_tool,
         can_handle_variable_communication_step_size: cs.can_handle_variable_communication_step_size,
-        // FMI 3.0 has no fmi3SetRealInputDerivatives.
+        // FMI 3.0 has no fmi3SetRealInputDerivatives; inputs declared as derivatives of
+        // inputs take their place (set below).
         can_interpolate_inputs: false,
         max_output_derivative_order: cs.max_output_derivative_order,
         can_run_asynchronuously: false,
@@ -923,6 +924,28 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
             kind,
         });
     }
+
+    // Inputs that are derivatives of other Real inputs (`derivative` = that input) carry
+    // FMI 2.0's input derivatives: with one for every other Real input, the FMU can
+    // interpolate its inputs through this view's set_real_input_derivatives.
+    let is_input = |v: &ScalarVariable| v.causality == Causality::Input;
+    let derivative_of = |v: &ScalarVariable| match &v.kind {
+        VariableKind::Real(r) if is_input(v) => r
+            .derivative
+            .and_then(|i| variables.get((i as usize).checked_sub(1)?))
+            .filter(|u| is_input(u) && matches!(u.kind, VariableKind::Real(_))),
+        _ => None,
+    };
+    let with_rate: std::collections::HashSet<u32> = variables
+        .iter()
+        .filter_map(|v| derivative_of(v).map(|u| u.value_reference))
+        .collect();
+    co_simulation.can_interpolate_inputs = !with_rate.is_empty()
+        && variables.iter().all(|v| {
+            !(is_input(v) && matches!(v.kind, VariableKind::Real(_)))
+                || derivative_of(v).is_some()
+                || with_rate.contains(&v.value_reference)
+        });
 
     Ok(ModelDescription {
         fmi_version: raw.fmi_version.trim().to_string(),
