@@ -59,10 +59,10 @@ fn instantiate_with(name: *const c_char, token: *const c_char, event_mode: bool)
             name,
             token,
             c"/tmp/resources/".as_ptr(),
-            false,
-            false,
-            event_mode,
-            false,
+            0,
+            0,
+            u8::from(event_mode),
+            0,
             null(),
             0,
             null_mut(),
@@ -122,9 +122,7 @@ fn set_u64(c: Fmi3Instance, vrs: &[u32], values: &[u64]) -> i32 {
 
 fn enter_init(c: Fmi3Instance) -> i32 {
     // SAFETY: a live instance.
-    unsafe {
-        gearmesh_fmu::__fmi3_exports::fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0)
-    }
+    unsafe { gearmesh_fmu::__fmi3_exports::fmi3EnterInitializationMode(c, 0, 0.0, 0.0, 0, 0.0) }
 }
 
 fn free(c: Fmi3Instance) {
@@ -147,8 +145,8 @@ fn instantiation_checks_token_name_and_event_mode() {
             c"x".as_ptr(),
             t.as_ptr(),
             null(),
-            false,
-            false,
+            0,
+            0,
             null_mut(),
             Some(log_message),
         )
@@ -199,7 +197,21 @@ fn arrays_follow_their_structural_parameters() {
     // Shrinking drops the third coefficient (back to 0), growing shows it as 0.
     assert_eq!(set_u64(c, &[kh], &[2]), OK);
     assert_eq!(set_u64(c, &[kh], &[3]), OK);
+    // An fmi3Boolean is a byte: any non-zero byte is true, read back as 1.
+    let flag = [vr3(v::DAMPING_IN_BACKLASH.index)];
+    // SAFETY: arrays of the given lengths, live instance.
+    unsafe {
+        let set = gearmesh_fmu::__fmi3_exports::fmi3SetBoolean;
+        assert_eq!(set(c, flag.as_ptr(), 1, [2u8].as_ptr(), 1), OK);
+    }
     assert_eq!(enter_init(c), OK);
+    let mut b = [7u8];
+    // SAFETY: as above.
+    unsafe {
+        let get = gearmesh_fmu::__fmi3_exports::fmi3GetBoolean;
+        assert_eq!(get(c, flag.as_ptr(), 1, b.as_mut_ptr(), 1), OK);
+    }
+    assert_eq!(b, [1]);
     // Structural parameters cannot change in Initialization Mode.
     assert_eq!(set_u64(c, &[kh], &[4]), ERROR);
     assert!(logged("structural parameter"));
@@ -242,16 +254,16 @@ fn do_step_reports_time_and_flags_and_unsupported_calls_explain_themselves() {
     unsafe {
         use gearmesh_fmu::__fmi3_exports::*;
         assert_eq!(fmi3ExitInitializationMode(c), OK);
-        let (mut e, mut t, mut r, mut last) = (true, true, true, -1.0);
+        let (mut e, mut t, mut r, mut last) = (1u8, 1u8, 1u8, -1.0);
         assert_eq!(
-            fmi3DoStep(c, 0.0, 1e-4, false, &mut e, &mut t, &mut r, &mut last),
+            fmi3DoStep(c, 0.0, 1e-4, 0, &mut e, &mut t, &mut r, &mut last),
             OK
         );
-        assert!(!e && !t && !r);
+        assert_eq!((e, t, r), (0, 0, 0));
         assert_eq!(last, 1e-4);
         // A wrong communication point is refused, named in FMI 3.0 terms.
         assert_eq!(
-            fmi3DoStep(c, 5.0, 1e-4, false, &mut e, &mut t, &mut r, &mut last),
+            fmi3DoStep(c, 5.0, 1e-4, 0, &mut e, &mut t, &mut r, &mut last),
             ERROR
         );
         assert!(logged("fmi3DoStep: currentCommunicationPoint = 5 s"));
@@ -279,7 +291,7 @@ fn do_step_reports_time_and_flags_and_unsupported_calls_explain_themselves() {
             OK
         );
         assert_eq!(
-            fmi3DoStep(c, 1e-4, 1e-4, false, &mut e, &mut t, &mut r, &mut last),
+            fmi3DoStep(c, 1e-4, 1e-4, 0, &mut e, &mut t, &mut r, &mut last),
             OK
         );
         let mut restored: Fmi3FmuState = null_mut();
@@ -367,9 +379,9 @@ fn fmi3_and_fmi2_step_the_same_model() {
         for k in 0..100 {
             let t = k as f64 * h;
             assert_eq!(fmi2DoStep(c2, t, h, 1), OK);
-            let (mut e, mut s, mut r, mut last) = (false, false, false, 0.0);
+            let (mut e, mut s, mut r, mut last) = (0u8, 0u8, 0u8, 0.0);
             assert_eq!(
-                fmi3DoStep(c3, t, h, true, &mut e, &mut s, &mut r, &mut last),
+                fmi3DoStep(c3, t, h, 1, &mut e, &mut s, &mut r, &mut last),
                 OK
             );
             let mut a = [0.0; 4];

@@ -50,7 +50,7 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
         let Some(name) = name.clone() else {
             return fail("instanceName is a null pointer".into());
         };
-        if event_mode_used {
+        if event_mode_used != 0 {
             return fail(
                 "eventModeUsed = true, but the FMU declares hasEventMode=\"false\"".into(),
             );
@@ -69,7 +69,7 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
             )),
             None => return fail("instantiationToken is a null pointer".into()),
         }
-        let instance = Instance::<M>::new(&name, logger, logging_on);
+        let instance = Instance::<M>::new(&name, logger, logging_on != 0);
         Box::into_raw(Box::new(instance)) as Fmi3Instance
     });
     result.unwrap_or(std::ptr::null_mut())
@@ -142,7 +142,7 @@ pub unsafe fn set_debug_logging<M: Model>(
                     })
                 })
                 .collect::<Result<Vec<_>, _>>()?;
-            inst.set_debug_logging(on, &names)
+            inst.set_debug_logging(on != 0, &names)
         })
     }
 }
@@ -157,7 +157,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(
     stop_time_defined: Fmi3Boolean,
     stop_time: f64,
 ) -> Fmi3Status {
-    let stop = stop_time_defined.then_some(stop_time);
+    let stop = (stop_time_defined != 0).then_some(stop_time);
     // SAFETY: FMI contract.
     unsafe {
         with_instance::<M>(c, "fmi3EnterInitializationMode", |i| {
@@ -239,11 +239,59 @@ macro_rules! setter3 {
 getter3!(get_float64, "fmi3GetFloat64", f64, get_float64);
 getter3!(get_int32, "fmi3GetInt32", i32, get_int32);
 getter3!(get_uint64, "fmi3GetUInt64", u64, get_uint64);
-getter3!(get_boolean, "fmi3GetBoolean", bool, get_boolean3);
+
 setter3!(set_float64, "fmi3SetFloat64", f64, set_float64);
 setter3!(set_int32, "fmi3SetInt32", i32, set_int32);
 setter3!(set_uint64, "fmi3SetUInt64", u64, set_uint64);
-setter3!(set_boolean, "fmi3SetBoolean", bool, set_boolean3);
+
+/// # Safety
+/// FMI 3.0 contract: `nvr` value references, `n_values` values (fmi3Boolean bytes).
+pub unsafe fn get_boolean<M: Model>(
+    c: Fmi3Instance,
+    vr: *const Fmi3ValueReference,
+    nvr: usize,
+    values: *mut Fmi3Boolean,
+    n_values: usize,
+) -> Fmi3Status {
+    const F: &str = "fmi3GetBoolean";
+    // SAFETY: FMI contract: arrays of nvr and n_values elements.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            let vrs = slice(vr, checked_count::<M>(nvr, F)?, F, "valueReferences")?;
+            let out = slice_mut(values, checked_count::<M>(n_values, F)?, F, "values")?;
+            let mut tmp = vec![false; out.len()];
+            inst.get_boolean3(vrs, &mut tmp)?;
+            for (o, b) in out.iter_mut().zip(tmp) {
+                *o = Fmi3Boolean::from(b);
+            }
+            Ok(())
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 contract: `nvr` value references, `n_values` values (fmi3Boolean bytes: any
+/// non-zero byte is true).
+pub unsafe fn set_boolean<M: Model>(
+    c: Fmi3Instance,
+    vr: *const Fmi3ValueReference,
+    nvr: usize,
+    values: *const Fmi3Boolean,
+    n_values: usize,
+) -> Fmi3Status {
+    const F: &str = "fmi3SetBoolean";
+    // SAFETY: FMI contract: arrays of nvr and n_values elements.
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            let vrs = slice(vr, checked_count::<M>(nvr, F)?, F, "valueReferences")?;
+            let values: Vec<bool> = slice(values, checked_count::<M>(n_values, F)?, F, "values")?
+                .iter()
+                .map(|&b| b != 0)
+                .collect();
+            inst.set_boolean3(vrs, &values)
+        })
+    }
+}
 
 /// fmi3Get/Set of a type the FMU has no variable of (Float32, Int8, …, String, Binary, Clock):
 /// no value reference is known.
@@ -299,9 +347,9 @@ pub unsafe fn do_step<M: Model>(
             let result = inst.do_step(t, h);
             // The flags and the time are written whatever the step's outcome: after a
             // discarded step lastSuccessfulTime says where the FMU stands.
-            write(event_handling_needed, false, F, "eventHandlingNeeded")?;
-            write(terminate_simulation, false, F, "terminateSimulation")?;
-            write(early_return, false, F, "earlyReturn")?;
+            write(event_handling_needed, 0, F, "eventHandlingNeeded")?;
+            write(terminate_simulation, 0, F, "terminateSimulation")?;
+            write(early_return, 0, F, "earlyReturn")?;
             write(last_successful_time, inst.time(), F, "lastSuccessfulTime")?;
             result
         })
@@ -441,7 +489,7 @@ macro_rules! __export_fmi3_impl {
             $crate::__fmi3_values!(fmi3GetFloat64, fmi3SetFloat64, f64, get_float64, set_float64);
             $crate::__fmi3_values!(fmi3GetInt32, fmi3SetInt32, i32, get_int32, set_int32);
             $crate::__fmi3_values!(fmi3GetUInt64, fmi3SetUInt64, u64, get_uint64, set_uint64);
-            $crate::__fmi3_values!(fmi3GetBoolean, fmi3SetBoolean, bool, get_boolean, set_boolean);
+            $crate::__fmi3_values!(fmi3GetBoolean, fmi3SetBoolean, Fmi3Boolean, get_boolean, set_boolean);
             $crate::__fmi3_none!(fmi3GetFloat32, fmi3SetFloat32, f32, "Float32");
             $crate::__fmi3_none!(fmi3GetInt8, fmi3SetInt8, i8, "Int8");
             $crate::__fmi3_none!(fmi3GetUInt8, fmi3SetUInt8, u8, "UInt8");
@@ -478,7 +526,7 @@ macro_rules! __export_fmi3_impl {
                 c: Fmi3Instance,
                 vr: Vr,
                 nvr: usize,
-                _values: *mut bool,
+                _values: *mut Fmi3Boolean,
             ) -> Fmi3Status {
                 unsafe { shim3::no_variables::<M>(c, vr, nvr, "fmi3GetClock", "Clock") }
             }
@@ -487,7 +535,7 @@ macro_rules! __export_fmi3_impl {
                 c: Fmi3Instance,
                 vr: Vr,
                 nvr: usize,
-                _values: *const bool,
+                _values: *const Fmi3Boolean,
             ) -> Fmi3Status {
                 unsafe { shim3::no_variables::<M>(c, vr, nvr, "fmi3SetClock", "Clock") }
             }
@@ -557,7 +605,7 @@ macro_rules! __export_fmi3_impl {
             $crate::__fmi3_unsupported!(fmi3EnterStepMode(), shim3::NO_STEP_MODE_ENTRY);
             $crate::__fmi3_unsupported!(fmi3EvaluateDiscreteStates(), shim3::NO_EVENT_MODE);
             $crate::__fmi3_unsupported!(
-                fmi3UpdateDiscreteStates(a: *mut bool, b: *mut bool, d: *mut bool, e: *mut bool, f: *mut bool, g: *mut f64),
+                fmi3UpdateDiscreteStates(a: *mut Fmi3Boolean, b: *mut Fmi3Boolean, d: *mut Fmi3Boolean, e: *mut Fmi3Boolean, f: *mut Fmi3Boolean, g: *mut f64),
                 shim3::NO_EVENT_MODE
             );
             $crate::__fmi3_unsupported!(
@@ -618,7 +666,7 @@ macro_rules! __export_fmi3_impl {
             );
             $crate::__fmi3_unsupported!(fmi3EnterContinuousTimeMode(), shim3::NO_MODEL_EXCHANGE);
             $crate::__fmi3_unsupported!(
-                fmi3CompletedIntegratorStep(p: bool, e: *mut bool, t: *mut bool),
+                fmi3CompletedIntegratorStep(p: Fmi3Boolean, e: *mut Fmi3Boolean, t: *mut Fmi3Boolean),
                 shim3::NO_MODEL_EXCHANGE
             );
             $crate::__fmi3_unsupported!(fmi3SetTime(t: f64), shim3::NO_MODEL_EXCHANGE);

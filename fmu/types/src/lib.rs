@@ -96,7 +96,8 @@ pub struct Fmi2CallbackFunctions {
 }
 
 /// The C types of the FMI 3.0 API that differ from FMI 2.0's (fmi3PlatformTypes.h,
-/// fmi3FunctionTypes.h). Status codes are FMI 2.0's (fmi3OK = 0 … fmi3Fatal = 4).
+/// fmi3FunctionTypes.h), declared once for the exporter and the importer. Status codes are
+/// FMI 2.0's (fmi3OK = 0 … fmi3Fatal = 4).
 pub mod fmi3 {
     use std::ffi::{c_char, c_int, c_void};
 
@@ -104,26 +105,27 @@ pub mod fmi3 {
     pub type Fmi3InstanceEnvironment = *mut c_void;
     pub type Fmi3FmuState = *mut c_void;
     pub type Fmi3ValueReference = u32;
-    /// C `bool`.
-    pub type Fmi3Boolean = bool;
+    /// C `bool`, taken as its byte (0 false, anything else true), so that a byte the other
+    /// side passes is never read as a Rust `bool` it may not be.
+    pub type Fmi3Boolean = u8;
     pub type Fmi3String = *const c_char;
     pub type Fmi3Status = c_int;
     /// `fmi3LogMessageCallback` (not variadic).
-    pub type Fmi3LogMessageCallback =
-        Option<unsafe extern "C" fn(Fmi3InstanceEnvironment, Fmi3Status, Fmi3String, Fmi3String)>;
-    /// `fmi3IntermediateUpdateCallback` (GearMesh never calls it).
-    pub type Fmi3IntermediateUpdateCallback = Option<
-        unsafe extern "C" fn(
-            Fmi3InstanceEnvironment,
-            f64,
-            bool,
-            bool,
-            bool,
-            bool,
-            *mut bool,
-            *mut f64,
-        ),
-    >;
+    pub type LogMessage =
+        unsafe extern "C" fn(Fmi3InstanceEnvironment, Fmi3Status, Fmi3String, Fmi3String);
+    /// `fmi3IntermediateUpdateCallback`.
+    pub type IntermediateUpdate = unsafe extern "C" fn(
+        Fmi3InstanceEnvironment,
+        f64,
+        Fmi3Boolean,
+        Fmi3Boolean,
+        Fmi3Boolean,
+        Fmi3Boolean,
+        *mut Fmi3Boolean,
+        *mut f64,
+    );
+    pub type Fmi3LogMessageCallback = Option<LogMessage>;
+    pub type Fmi3IntermediateUpdateCallback = Option<IntermediateUpdate>;
 }
 
 #[cfg(test)]

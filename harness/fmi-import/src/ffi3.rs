@@ -5,34 +5,15 @@
 //! behind out-pointers it is a byte [`Fmi3Boolean`] (0 or 1), so that a value the FMU writes is
 //! never read as a Rust `bool`. `fmi3Status` is a C enum (an `int`) 0..=4.
 
-use std::ffi::{c_char, c_int, c_void};
+use std::ffi::c_char;
 use std::path::Path;
 
 use crate::Error;
 
-pub type Fmi3Instance = *mut c_void;
-pub type Fmi3InstanceEnvironment = *mut c_void;
-pub type Fmi3FmuState = *mut c_void;
-pub type Fmi3ValueReference = u32;
-pub type Fmi3Status = c_int;
-pub type Fmi3String = *const c_char;
-/// An `fmi3Boolean` in an array: one byte.
-pub type Fmi3Boolean = u8;
-
-/// `fmi3LogMessageCallback`.
-pub type LogMessage =
-    unsafe extern "C" fn(Fmi3InstanceEnvironment, Fmi3Status, Fmi3String, Fmi3String);
-/// `fmi3IntermediateUpdateCallback` (never given: this importer passes NULL).
-pub type IntermediateUpdate = unsafe extern "C" fn(
-    Fmi3InstanceEnvironment,
-    f64,
-    bool,
-    bool,
-    bool,
-    bool,
-    *mut Fmi3Boolean,
-    *mut f64,
-);
+pub use fmi2_types::fmi3::{
+    Fmi3Boolean, Fmi3FmuState, Fmi3Instance, Fmi3InstanceEnvironment, Fmi3Status, Fmi3String,
+    Fmi3ValueReference, IntermediateUpdate, LogMessage,
+};
 
 type InstantiateCoSimulation = unsafe extern "C" fn(
     Fmi3String,
