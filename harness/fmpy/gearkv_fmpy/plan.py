@@ -84,6 +84,11 @@ class _Component:
     def __init__(self, name: str, fmu_path: Path, start: Mapping[str, Any],
                  rates: Sequence[Sequence[str]], t0: float):
         md = read_model_description(str(fmu_path))
+        if md.fmiVersion != "2.0":
+            raise PlanError(
+                f"component {name}: {fmu_path} is an FMI {md.fmiVersion} FMU; gearkv_fmpy runs "
+                "FMI 2.0 FMUs (GearMesh.fmu). Run GearMesh3.fmu with gearkv (--fmu takes "
+                "either) or fmpy.simulate_fmu")
         self.name = name
         self.vars: list[_Var] = [
             _Var(v.name, v.valueReference, v.causality, "Integer" if v.type == "Enumeration" else v.type)

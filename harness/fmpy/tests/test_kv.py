@@ -7,6 +7,7 @@ import pytest
 from conftest import CONTACT_LOSS, REPO, run_module
 
 from gearkv_fmpy import case as cases
+from gearkv_fmpy.fmus import gearmesh3_fmu
 from gearkv_fmpy.kv import Acc, agree, kv_of_series
 from gearkv_fmpy.sweep import kv_all, kv_at
 
@@ -108,6 +109,14 @@ def test_a_file_that_is_not_an_fmu_gives_one_line_not_a_traceback(workdir):
     p, _ = run_module(["gearkv_fmpy", "kv", "--fmu", fake], workdir)
     assert p.returncode == 2, p.stderr
     assert "Traceback" not in p.stderr and p.stderr.startswith("gearkv_fmpy: error:"), p.stderr
+
+
+def test_an_fmi3_fmu_is_refused_with_what_runs_it(workdir):
+    fmu3 = gearmesh3_fmu()
+    p, _ = run_module(["gearkv_fmpy", "kv", "--fmu", fmu3], workdir)
+    assert p.returncode == 2, p.stderr
+    assert "is an FMI 3.0 FMU; gearkv_fmpy runs FMI 2.0 FMUs" in p.stderr, p.stderr
+    assert "Traceback" not in p.stderr, p.stderr
 
 
 def test_coast_is_measured_on_the_back_flank_as_gearkv_does(gearmesh_fmu, gearkv_kv):
