@@ -31,6 +31,8 @@ pub fn params_input(store: &Store) -> ParamsInput {
         runout2_phase_rad: store.real(v::RUNOUT2_PHASE),
         pitch_teeth: store.integer(v::PITCH_TEETH),
         pitch_dev_m: array(store, v::PITCH_DEV),
+        gear_pitch_teeth: store.integer(v::GEAR_PITCH_TEETH),
+        gear_pitch_dev_m: array(store, v::GEAR_PITCH_DEV),
         backlash_half_m: store.real(v::BACKLASH_HALF),
         damping_ratio: store.real(v::DAMPING_RATIO),
         mesh_damping_n_s_per_m: store.real(v::MESH_DAMPING),

@@ -23,7 +23,8 @@ pub struct Study {
     base: LoadedCase,
     pinion: ToleranceSet,
     wheel: ToleranceSet,
-    z1: u32,
+    /// Teeth of pinion and wheel, [z1, z2].
+    teeth: [u32; 2],
     transverse_pressure_angle_deg: f64,
     harmonics: usize,
     pub seed: u64,
@@ -64,7 +65,7 @@ impl Study {
             base,
             pinion,
             wheel,
-            z1: case.case.pair.z1,
+            teeth: [case.case.pair.z1, case.case.pair.z2],
             transverse_pressure_angle_deg: alpha_t,
             harmonics,
             seed,
@@ -73,7 +74,7 @@ impl Study {
 
     /// The deviations of sample `sample`.
     pub fn pair(&self, sample: u64) -> DrawnPair {
-        DrawnPair::draw(&self.pinion, &self.wheel, self.z1, self.seed, sample)
+        DrawnPair::draw(&self.pinion, &self.wheel, self.teeth, self.seed, sample)
     }
 
     /// The case of a pair with `pair`'s deviations: the study's case with that pair's TE.
@@ -89,6 +90,7 @@ impl Study {
         t.runout2_amplitude_m = te.runout2_amplitude_m;
         t.runout2_phase_rad = te.runout2_phase_rad;
         t.pitch_dev_m = te.pitch_dev_m;
+        t.gear_pitch_dev_m = te.gear_pitch_dev_m;
         Ok(c)
     }
 
@@ -174,7 +176,7 @@ impl Study {
                     _ => sources[c - 2] = rows + j,
                 }
                 let pair =
-                    DrawnPair::mixed(&self.pinion, &self.wheel, self.z1, self.seed, j, sources);
+                    DrawnPair::mixed(&self.pinion, &self.wheel, self.teeth, self.seed, j, sources);
                 let r = self.run_pair(fmu, pair, rpm).map(|r| r.result.kv);
                 bar.inc(1);
                 r

@@ -622,9 +622,9 @@ fn sensitivity_ranks_the_deviations() {
     ]);
     assert!(ok, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    assert_eq!(v["runs"], 36);
+    assert_eq!(v["runs"], 40);
     let groups = v["groups"].as_array().unwrap();
-    assert_eq!(groups.len(), 7);
+    assert_eq!(groups.len(), 8);
     let total = |name: &str| {
         groups.iter().find(|g| g["group"] == name).unwrap()["total"]
             .as_f64()
@@ -697,4 +697,34 @@ fn modes_and_campbell() {
         .contains("Kv peaks of the sweep"));
     let (ok, _, err) = gearkv(&["campbell", "--kv", "/nonexistent.csv"]);
     assert!(!ok && err.contains("/nonexistent.csv"), "{err}");
+}
+
+/// A 1 µm position deviation of one wheel tooth excites the mesh once per wheel revolution as
+/// one of a pinion tooth does once per pinion revolution: both raise the ideal pair's Kv by
+/// about as much.
+#[test]
+fn a_wheel_tooth_deviation_acts_as_a_pinion_tooths() {
+    let kv = |sets: &[String]| {
+        let mut args = vec!["kv", "--json", "--set", "te.model=none"];
+        for s in sets {
+            args.extend(["--set", s.as_str()]);
+        }
+        let (ok, out, err) = gearkv(&args);
+        assert!(ok, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        v["kv"].as_f64().unwrap()
+    };
+    let one = |teeth: usize| {
+        let mut v = vec!["0".to_string(); teeth];
+        v[0] = "1e-6".into();
+        format!("[{}]", v.join(","))
+    };
+    let ideal = kv(&[]);
+    let pinion = kv(&[format!("te.pitch_dev_m={}", one(20))]);
+    let wheel = kv(&[format!("te.gear_pitch_dev_m={}", one(26))]);
+    assert!(wheel > ideal + 0.02, "ideal {ideal}, wheel tooth {wheel}");
+    assert!(
+        (wheel - pinion).abs() < 0.01,
+        "pinion {pinion}, wheel {wheel}"
+    );
 }

@@ -142,6 +142,12 @@ crate::variables! {
     /// m
     PITCH_DEV = VarDef::real("pitch_dev", "Position deviation of pinion tooth j along the line of action (cumulative pitch deviation); the first min(pitch_teeth, z1) are used")
         .parameter().unit("m").start(0.0).array(MAX_PITCH_TEETH).sized_by("pitch_teeth");
+    /// teeth
+    GEAR_PITCH_TEETH = VarDef::integer("gear_pitch_teeth", "Number of gear teeth whose position deviations gear_pitch_dev gives (0..128); teeth beyond it and beyond z2 have none")
+        .parameter().min(0.0).max(MAX_PITCH_TEETH as f64).start_int(MAX_PITCH_TEETH as i32);
+    /// m
+    GEAR_PITCH_DEV = VarDef::real("gear_pitch_dev", "Position deviation of gear tooth j along the line of action, counted as a pinion tooth's (a pair's deviation is the sum of its two teeth's); the first min(gear_pitch_teeth, z2) are used")
+        .parameter().unit("m").start(0.0).array(MAX_PITCH_TEETH).sized_by("gear_pitch_teeth");
 
     // ---- parameters: backlash and damping ----
     /// m

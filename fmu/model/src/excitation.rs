@@ -144,6 +144,10 @@ pub struct Excitation {
     pub runout: [Runout; 2],
     /// Position deviation of each pinion tooth along the line of action, m (empty: none).
     pub pitch: Vec<f64>,
+    /// Position deviation of each gear tooth along the line of action, m (empty: none):
+    /// counted as a pinion tooth's, so that a pair's deviation is the sum of its two teeth's.
+    #[serde(default)]
+    pub gear_pitch: Vec<f64>,
 }
 
 /// e and its derivative with respect to φ1.
@@ -206,26 +210,37 @@ impl Excitation {
     #[inline]
     pub fn pinion_periodic(&self, phi1: f64) -> TeValue {
         let mut te = self.runout_te(0, phi1);
-        if !self.pitch.is_empty() {
-            // Across mesh cycle j the contact passes from tooth j to tooth j+1.
-            let z1 = f64::from(self.z1);
-            let cycles = z1 * phi1 / (2.0 * PI);
-            let j = cycles.floor();
-            let n = self.pitch.len() as i64;
-            let this = self.pitch[(j as i64).rem_euclid(n) as usize];
-            let next = self.pitch[(j as i64 + 1).rem_euclid(n) as usize];
-            let (sp, cp) = (PI * (cycles - j)).sin_cos();
-            let (e, de) = pitch_blend(this, next, z1, (cp, sp));
-            te.e += e;
-            te.de += de;
-        }
+        self.add_pitch(&self.pitch, phi1, &mut te);
         te
     }
 
-    /// The TE periodic over a gear revolution, the gear runout, at pinion angle `phi1` (rad).
+    /// The TE periodic over a gear revolution, the gear runout and the gear's pitch
+    /// deviations, at pinion angle `phi1` (rad).
     #[inline]
     pub fn gear_periodic(&self, phi1: f64) -> TeValue {
-        self.runout_te(1, phi1)
+        let mut te = self.runout_te(1, phi1);
+        self.add_pitch(&self.gear_pitch, phi1, &mut te);
+        te
+    }
+
+    /// Adds one gear's pitch deviations `pitch` (one per tooth, or none) at pinion angle
+    /// `phi1` (rad): across mesh cycle j the contact passes from that gear's tooth j to tooth
+    /// j+1 (modulo its teeth), for either gear.
+    #[inline]
+    fn add_pitch(&self, pitch: &[f64], phi1: f64, te: &mut TeValue) {
+        if pitch.is_empty() {
+            return;
+        }
+        let z1 = f64::from(self.z1);
+        let cycles = z1 * phi1 / (2.0 * PI);
+        let j = cycles.floor();
+        let n = pitch.len() as i64;
+        let this = pitch[(j as i64).rem_euclid(n) as usize];
+        let next = pitch[(j as i64 + 1).rem_euclid(n) as usize];
+        let (sp, cp) = (PI * (cycles - j)).sin_cos();
+        let (e, de) = pitch_blend(this, next, z1, (cp, sp));
+        te.e += e;
+        te.de += de;
     }
 
     /// Runout `i`'s TE at pinion angle `phi1` (rad).
@@ -271,7 +286,39 @@ pub(crate) mod tests {
                 },
             ],
             pitch: (0..20).map(|i| 1e-6 * ((i * 7) % 5) as f64).collect(),
+            gear_pitch: (0..26).map(|i| 4e-7 * ((i * 3) % 4) as f64).collect(),
         }
+    }
+
+    /// A gear tooth's deviation meets the contact once per gear revolution: in mesh cycles
+    /// j ≡ tooth (mod z2), whatever the pinion tooth.
+    #[test]
+    fn a_gear_tooth_deviation_recurs_per_gear_revolution() {
+        let mut gear_pitch = vec![0.0; 26];
+        gear_pitch[3] = 1e-6;
+        let ex = Excitation {
+            z1: 20,
+            z2: 26,
+            gear_pitch,
+            ..Excitation::default()
+        };
+        let at_cycle = |j: f64| ex.gear_periodic(2.0 * PI * j / 20.0).e;
+        for (j, e) in [
+            (3.0, 1e-6),
+            (29.0, 1e-6),
+            (55.0, 1e-6),
+            (4.0, 0.0),
+            (23.0, 0.0),
+        ] {
+            assert!(
+                (at_cycle(j) - e).abs() < 1e-15,
+                "cycle {j}: {}",
+                at_cycle(j)
+            );
+        }
+        // Halfway into the cycle leaving tooth 3 the blend is halfway down.
+        assert!((at_cycle(3.5) - 0.5e-6).abs() < 1e-15);
+        assert_eq!(ex.pinion_periodic(2.0 * PI * 3.0 / 20.0).e, 0.0);
     }
 
     #[test]

@@ -65,6 +65,8 @@ mod name {
     pub const RUNOUT2_PHASE: &str = "runout2_phase";
     pub const PITCH_TEETH: &str = "pitch_teeth";
     pub const PITCH_DEV: &str = "pitch_dev";
+    pub const GEAR_PITCH_TEETH: &str = "gear_pitch_teeth";
+    pub const GEAR_PITCH_DEV: &str = "gear_pitch_dev";
     pub const BACKLASH_HALF: &str = "backlash_half";
     pub const DAMPING_RATIO: &str = "damping_ratio";
     pub const MESH_DAMPING: &str = "mesh_damping";
@@ -98,6 +100,8 @@ pub const PARAMETER_NAMES: &[&str] = &[
     name::RUNOUT2_PHASE,
     name::PITCH_TEETH,
     name::PITCH_DEV,
+    name::GEAR_PITCH_TEETH,
+    name::GEAR_PITCH_DEV,
     name::SHAFT1_STIFFNESS,
     name::SHAFT1_DAMPING,
     name::SHAFT2_STIFFNESS,
@@ -154,6 +158,11 @@ pub struct ParamsInput {
     pub pitch_teeth: i32,
     /// Position deviation of each pinion tooth along the line of action, m (all 0: none).
     pub pitch_dev_m: Vec<f64>,
+    /// Number of gear teeth whose deviations `gear_pitch_dev_m` gives, teeth (0..=128).
+    pub gear_pitch_teeth: i32,
+    /// Position deviation of each gear tooth along the line of action, m (all 0: none),
+    /// counted as a pinion tooth's is (positive: the pair carries load earlier).
+    pub gear_pitch_dev_m: Vec<f64>,
     /// Half backlash b, m.
     pub backlash_half_m: f64,
     /// Mesh damping ratio ζ, 1 (used when `use_damping_ratio`).
@@ -201,6 +210,8 @@ impl Default for ParamsInput {
             runout2_phase_rad: 0.0,
             pitch_teeth: limits::MAX_PITCH_TEETH as i32,
             pitch_dev_m: vec![0.0; limits::MAX_PITCH_TEETH as usize],
+            gear_pitch_teeth: limits::MAX_PITCH_TEETH as i32,
+            gear_pitch_dev_m: vec![0.0; limits::MAX_PITCH_TEETH as usize],
             backlash_half_m: 2.5e-5,
             damping_ratio: 0.07,
             mesh_damping_n_s_per_m: 0.0,
@@ -338,38 +349,58 @@ fn fraction(name: &str, x: f64) -> Result<f64, ParamError> {
     }
 }
 
-/// The pinion's pitch deviations: empty when all are 0, else one per pinion tooth.
-fn pitch(array: &[f64], z1: u32) -> Result<Vec<f64>, ParamError> {
+/// One gear's pitch deviations (array `name`, of the gear `teeth_name` = `z` teeth): empty
+/// when all are 0, else one per tooth.
+fn tooth_deviations(
+    array: &[f64],
+    z: u32,
+    (name, teeth_name, gear): (&str, &str, &str),
+) -> Result<Vec<f64>, ParamError> {
     for (i, &x) in array.iter().enumerate() {
-        let name = || element(name::PITCH_DEV, i);
+        let name = || element(name, i);
         if !x.is_finite() {
             return Err(err(name(), x, "m", "must be a finite number"));
         }
-        if i >= z1 as usize && x != 0.0 {
+        if i >= z as usize && x != 0.0 {
             return Err(err(
                 name(),
                 x,
                 "m",
-                format!("is set but the pinion has only z1 = {z1} teeth"),
+                format!("is set but the {gear} has only {teeth_name} = {z} teeth"),
             ));
         }
     }
-    let given = &array[..array.len().min(z1 as usize)];
+    let given = &array[..array.len().min(z as usize)];
     if given.iter().all(|&x| x == 0.0) {
         return Ok(Vec::new());
     }
     let max = limits::MAX_PITCH_TEETH;
-    if z1 > max {
+    if z > max {
         return Err(err(
-            name::Z1,
-            z1,
+            teeth_name,
+            z,
             "teeth",
             format!("pitch deviations are supported for at most {max} teeth"),
         ));
     }
-    Ok((0..z1 as usize)
+    Ok((0..z as usize)
         .map(|i| array.get(i).copied().unwrap_or(0.0))
         .collect())
+}
+
+/// The first `teeth` (a count parameter) elements of a gear's deviation array.
+fn given_pitch(
+    array: &[f64],
+    teeth: i32,
+    (name, count_name): (&str, &str),
+) -> Result<Vec<f64>, ParamError> {
+    let n = count(
+        count_name,
+        teeth,
+        limits::MAX_PITCH_TEETH,
+        "teeth whose deviations can be given",
+    )?;
+    coefficients(name, array, n, count_name, "m")
 }
 
 impl Params {
@@ -425,21 +456,23 @@ impl Params {
                 phase: finite(name::RUNOUT2_PHASE, raw.runout2_phase_rad, "rad")?,
             },
         ];
-        let pitch_teeth = count(
-            name::PITCH_TEETH,
-            raw.pitch_teeth,
-            limits::MAX_PITCH_TEETH,
-            "teeth whose deviations can be given",
-        )?;
-        let pitch = pitch(
-            &coefficients(
-                name::PITCH_DEV,
+        let pitch = tooth_deviations(
+            &given_pitch(
                 &raw.pitch_dev_m,
-                pitch_teeth,
-                name::PITCH_TEETH,
-                "m",
+                raw.pitch_teeth,
+                (name::PITCH_DEV, name::PITCH_TEETH),
             )?,
             z1,
+            (name::PITCH_DEV, name::Z1, "pinion"),
+        )?;
+        let gear_pitch = tooth_deviations(
+            &given_pitch(
+                &raw.gear_pitch_dev_m,
+                raw.gear_pitch_teeth,
+                (name::GEAR_PITCH_DEV, name::GEAR_PITCH_TEETH),
+            )?,
+            z2,
+            (name::GEAR_PITCH_DEV, name::Z2, "gear"),
         )?;
 
         let backlash_half = non_negative(name::BACKLASH_HALF, raw.backlash_half_m, "m")?;
@@ -504,6 +537,7 @@ impl Params {
                 te,
                 runout,
                 pitch,
+                gear_pitch,
             }
             .into(),
             backlash_half,
@@ -610,6 +644,21 @@ mod tests {
         assert_eq!(
             message(&raw),
             "pitch_dev[12] = 0.000001 m: is set but pitch_teeth = 10: raise pitch_teeth to at least 12 or set it to 0"
+        );
+        let mut raw = ParamsInput::default();
+        raw.gear_pitch_dev_m[26] = 1e-6;
+        assert_eq!(
+            message(&raw),
+            "gear_pitch_dev[27] = 0.000001 m: is set but the gear has only z2 = 26 teeth"
+        );
+        let mut raw = ParamsInput {
+            gear_pitch_teeth: 5,
+            ..ParamsInput::default()
+        };
+        raw.gear_pitch_dev_m[5] = -1e-6;
+        assert_eq!(
+            message(&raw),
+            "gear_pitch_dev[6] = -0.000001 m: is set but gear_pitch_teeth = 5: raise gear_pitch_teeth to at least 6 or set it to 0"
         );
         let raw = ParamsInput {
             pitch_teeth: 129,

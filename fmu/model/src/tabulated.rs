@@ -239,9 +239,11 @@ impl Table {
             cells_per_rad: z1 * CELLS as f64 / (2.0 * PI),
             revolutions: [
                 revolution(pinion_on, ex.z1, &|phi1| ex.pinion_periodic(phi1)),
-                revolution(ex.runout[1].amplitude != 0.0, ex.z2, &|phi1| {
-                    ex.gear_periodic(phi1)
-                }),
+                revolution(
+                    ex.runout[1].amplitude != 0.0 || !ex.gear_pitch.is_empty(),
+                    ex.z2,
+                    &|phi1| ex.gear_periodic(phi1),
+                ),
             ],
         })
     }
@@ -375,6 +377,7 @@ mod tests {
                 sin: (1..=n).map(|i| 1e-7 * (i as f64 * 2.1).sin()).collect(),
             },
             pitch: (0..z1).map(|i| 1e-6 * ((i * 7) % 5) as f64).collect(),
+            gear_pitch: (0..z2).map(|i| 6e-7 * ((i * 5) % 3) as f64).collect(),
             ..crate::excitation::tests::sample()
         }
     }

@@ -82,6 +82,10 @@ pub struct TeExcitation {
     pub runout2_phase_rad: f64,
     /// Position deviation of pinion tooth j along the line of action, zero mean, m (empty: none).
     pub pitch_dev_m: Vec<f64>,
+    /// Position deviation of wheel tooth j along the line of action, zero mean, m (empty:
+    /// none), counted as a pinion tooth's (GearMesh.fmu's `gear_pitch_dev`).
+    #[serde(default)]
+    pub gear_pitch_dev_m: Vec<f64>,
 }
 
 fn non_negative(name: &'static str, v: f64) -> Result<f64> {
@@ -94,6 +98,58 @@ fn non_negative(name: &'static str, v: f64) -> Result<f64> {
             range: "[0, ∞)".into(),
         })
     }
+}
+
+/// Zero-mean position deviations along the line of action (m) of a `z`-tooth gear's teeth
+/// from its measured pitch deviations (µm on the reference circle), see
+/// [`TeExcitation::set_pitch_deviations`].
+fn positions(
+    deviations: &PitchDeviations,
+    z: u32,
+    transverse_pressure_angle_deg: f64,
+) -> Result<Vec<f64>> {
+    let values = match deviations {
+        PitchDeviations::Single(v) | PitchDeviations::Cumulative(v) => v,
+    };
+    if values.len() != z as usize || values.len() > MAX_PITCH_TEETH {
+        return Err(Error::OutOfRange {
+            name: "number of pitch deviations",
+            value: values.len() as f64,
+            range: format!("exactly the gear's {z} teeth (at most {MAX_PITCH_TEETH})"),
+        });
+    }
+    if let Some(bad) = values.iter().find(|v| !v.is_finite()) {
+        return Err(Error::OutOfRange {
+            name: "pitch deviation (µm)",
+            value: *bad,
+            range: "finite".into(),
+        });
+    }
+    if !(transverse_pressure_angle_deg > 0.0 && transverse_pressure_angle_deg < 45.0) {
+        return Err(Error::OutOfRange {
+            name: "transverse pressure angle (deg)",
+            value: transverse_pressure_angle_deg,
+            range: "(0, 45)".into(),
+        });
+    }
+    let mut position: Vec<f64> = match deviations {
+        PitchDeviations::Cumulative(v) => v.clone(),
+        PitchDeviations::Single(v) => {
+            let closure = v.iter().sum::<f64>() / v.len() as f64;
+            v.iter()
+                .scan(0.0, |pos, f| {
+                    *pos += f - closure;
+                    Some(*pos)
+                })
+                .collect()
+        }
+    };
+    let mean = position.iter().sum::<f64>() / position.len() as f64;
+    let scale = 1e-6 * transverse_pressure_angle_deg.to_radians().cos();
+    for p in &mut position {
+        *p = (*p - mean) * scale;
+    }
+    Ok(position)
 }
 
 impl TeExcitation {
@@ -114,6 +170,7 @@ impl TeExcitation {
             runout2_amplitude_m: 0.0,
             runout2_phase_rad: 0.0,
             pitch_dev_m: Vec::new(),
+            gear_pitch_dev_m: Vec::new(),
         })
     }
 
@@ -186,48 +243,19 @@ impl TeExcitation {
         z1: u32,
         transverse_pressure_angle_deg: f64,
     ) -> Result<()> {
-        let values = match deviations {
-            PitchDeviations::Single(v) | PitchDeviations::Cumulative(v) => v,
-        };
-        if values.len() != z1 as usize || values.len() > MAX_PITCH_TEETH {
-            return Err(Error::OutOfRange {
-                name: "number of pitch deviations",
-                value: values.len() as f64,
-                range: format!("exactly z1 = {z1} (at most {MAX_PITCH_TEETH})"),
-            });
-        }
-        if let Some(bad) = values.iter().find(|v| !v.is_finite()) {
-            return Err(Error::OutOfRange {
-                name: "pitch deviation (µm)",
-                value: *bad,
-                range: "finite".into(),
-            });
-        }
-        if !(transverse_pressure_angle_deg > 0.0 && transverse_pressure_angle_deg < 45.0) {
-            return Err(Error::OutOfRange {
-                name: "transverse pressure angle (deg)",
-                value: transverse_pressure_angle_deg,
-                range: "(0, 45)".into(),
-            });
-        }
-        let mut position: Vec<f64> = match deviations {
-            PitchDeviations::Cumulative(v) => v.clone(),
-            PitchDeviations::Single(v) => {
-                let closure = v.iter().sum::<f64>() / v.len() as f64;
-                v.iter()
-                    .scan(0.0, |pos, f| {
-                        *pos += f - closure;
-                        Some(*pos)
-                    })
-                    .collect()
-            }
-        };
-        let mean = position.iter().sum::<f64>() / position.len() as f64;
-        let scale = 1e-6 * transverse_pressure_angle_deg.to_radians().cos();
-        for p in &mut position {
-            *p = (*p - mean) * scale;
-        }
-        self.pitch_dev_m = position;
+        self.pitch_dev_m = positions(deviations, z1, transverse_pressure_angle_deg)?;
+        Ok(())
+    }
+
+    /// Sets the wheel's per-tooth position deviations, as [`Self::set_pitch_deviations`] does
+    /// the pinion's (one per tooth of the `z2`-tooth wheel).
+    pub fn set_wheel_pitch_deviations(
+        &mut self,
+        deviations: &PitchDeviations,
+        z2: u32,
+        transverse_pressure_angle_deg: f64,
+    ) -> Result<()> {
+        self.gear_pitch_dev_m = positions(deviations, z2, transverse_pressure_angle_deg)?;
         Ok(())
     }
 

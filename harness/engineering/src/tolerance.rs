@@ -13,9 +13,9 @@
 //! * **Profile form**: each gear's form error (same on all its teeth) is a first mesh harmonic of
 //!   amplitude ffα,i/2, with a phase uniform in [0, 2π) (the two gears' errors do not line up).
 //! * **Runout**: an eccentricity Fr,i/2 of each gear with a uniform random phase.
-//! * **Single pitch deviations** of the pinion differ from tooth to tooth, drawn independently
-//!   and closed around the gear ([`PitchDeviations::Single`]). The wheel's are not drawn:
-//!   GearMesh.fmu carries per-tooth deviations of the pinion only.
+//! * **Single pitch deviations** of each gear differ from tooth to tooth, drawn independently
+//!   and closed around that gear ([`PitchDeviations::Single`]); GearMesh.fmu adds the
+//!   deviations of the pinion tooth and of the wheel tooth in contact.
 //! * Not drawn: profile slope fHα and helix deviations (GearMesh.fmu's TE has no term for them).
 //!
 //! A pair is a pure function of (seed, sample index): each group of its deviations
@@ -58,11 +58,13 @@ pub struct DrawnPair {
     /// Single pitch deviations of the pinion's teeth, µm on the reference circle, in tooth
     /// order (closed around the gear when applied).
     pub single_pitch_pinion_um: Vec<f64>,
+    /// The same of the wheel's teeth.
+    pub single_pitch_wheel_um: Vec<f64>,
 }
 
 /// The groups of deviations that are drawn together, each from its own random stream: a
 /// variance-based sensitivity study swaps whole groups between samples.
-pub const GROUPS: [&str; 7] = [
+pub const GROUPS: [&str; 8] = [
     "base pitch, pinion",
     "base pitch, wheel",
     "profile form, pinion",
@@ -70,6 +72,7 @@ pub const GROUPS: [&str; 7] = [
     "runout, pinion",
     "runout, wheel",
     "single pitch, pinion",
+    "single pitch, wheel",
 ];
 
 /// The random stream of group `group` of sample `sample` of study `seed`.
@@ -81,15 +84,15 @@ fn stream(seed: u64, sample: u64, group: usize) -> ChaCha8Rng {
 
 impl DrawnPair {
     /// Sample `sample` of the study `seed` for a pinion of `z1` teeth with tolerances
-    /// `pinion` and a wheel with `wheel`.
+    /// `pinion` and a wheel of `z2` teeth with `wheel` (`teeth` = [z1, z2]).
     pub fn draw(
         pinion: &ToleranceSet,
         wheel: &ToleranceSet,
-        z1: u32,
+        teeth: [u32; 2],
         seed: u64,
         sample: u64,
     ) -> DrawnPair {
-        Self::mixed(pinion, wheel, z1, seed, sample, [sample; GROUPS.len()])
+        Self::mixed(pinion, wheel, teeth, seed, sample, [sample; GROUPS.len()])
     }
 
     /// A pair whose group g of deviations ([`GROUPS`]) is that of sample `sources[g]`, reported
@@ -97,7 +100,7 @@ impl DrawnPair {
     pub fn mixed(
         pinion: &ToleranceSet,
         wheel: &ToleranceSet,
-        z1: u32,
+        [z1, z2]: [u32; 2],
         seed: u64,
         sample: u64,
         sources: [u64; GROUPS.len()],
@@ -112,7 +115,7 @@ impl DrawnPair {
             x * tolerance_um / SIGMAS_PER_TOLERANCE
         };
         let phase = |rng: &mut ChaCha8Rng| rng.random_range(0.0..2.0 * PI);
-        let [bp1, bp2, pf1, pf2, ro1, ro2, sp1] = &mut rngs[..] else {
+        let [bp1, bp2, pf1, pf2, ro1, ro2, sp1, sp2] = &mut rngs[..] else {
             unreachable!("one stream per group")
         };
         DrawnPair {
@@ -130,6 +133,9 @@ impl DrawnPair {
             runout_phase_wheel_rad: phase(ro2),
             single_pitch_pinion_um: (0..z1)
                 .map(|_| normal(sp1, pinion.single_pitch_fpt_um))
+                .collect(),
+            single_pitch_wheel_um: (0..z2)
+                .map(|_| normal(sp2, wheel.single_pitch_fpt_um))
                 .collect(),
         }
     }
@@ -175,6 +181,11 @@ impl DrawnPair {
             self.single_pitch_pinion_um.len() as u32,
             transverse_pressure_angle_deg,
         )?;
+        te.set_wheel_pitch_deviations(
+            &PitchDeviations::Single(self.single_pitch_wheel_um.clone()),
+            self.single_pitch_wheel_um.len() as u32,
+            transverse_pressure_angle_deg,
+        )?;
         Ok(te)
     }
 }
@@ -193,20 +204,22 @@ mod tests {
     #[test]
     fn a_sample_depends_on_seed_and_index_only() {
         let (p, w) = tolerances();
-        let a = DrawnPair::draw(&p, &w, 20, 7, 3);
+        let a = DrawnPair::draw(&p, &w, [20, 26], 7, 3);
         // Drawn after others, or alone: the same pair.
-        let _ = DrawnPair::draw(&p, &w, 20, 7, 2);
-        assert_eq!(DrawnPair::draw(&p, &w, 20, 7, 3), a);
-        assert_ne!(DrawnPair::draw(&p, &w, 20, 7, 4), a);
-        assert_ne!(DrawnPair::draw(&p, &w, 20, 8, 3), a);
+        let _ = DrawnPair::draw(&p, &w, [20, 26], 7, 2);
+        assert_eq!(DrawnPair::draw(&p, &w, [20, 26], 7, 3), a);
+        assert_ne!(DrawnPair::draw(&p, &w, [20, 26], 7, 4), a);
+        assert_ne!(DrawnPair::draw(&p, &w, [20, 26], 8, 3), a);
         assert_eq!(a.single_pitch_pinion_um.len(), 20);
+        assert_eq!(a.single_pitch_wheel_um.len(), 26);
         // Mixing: the runout of the wheel (group 5) from sample 4, all else from sample 3.
-        let b = DrawnPair::draw(&p, &w, 20, 7, 4);
-        let m = DrawnPair::mixed(&p, &w, 20, 7, 3, [3, 3, 3, 3, 3, 4, 3]);
+        let b = DrawnPair::draw(&p, &w, [20, 26], 7, 4);
+        let m = DrawnPair::mixed(&p, &w, [20, 26], 7, 3, [3, 3, 3, 3, 3, 4, 3, 3]);
         assert_eq!(m.runout_wheel_um, b.runout_wheel_um);
         assert_eq!(m.runout_phase_wheel_rad, b.runout_phase_wheel_rad);
         assert_eq!(m.runout_pinion_um, a.runout_pinion_um);
         assert_eq!(m.single_pitch_pinion_um, a.single_pitch_pinion_um);
+        assert_eq!(m.single_pitch_wheel_um, a.single_pitch_wheel_um);
     }
 
     /// Over many pairs each deviation has the stated spread: σ = T/3, 99.73 % within T.
@@ -214,7 +227,7 @@ mod tests {
     fn deviations_have_the_stated_spread() {
         let (p, w) = tolerances();
         let pairs: Vec<DrawnPair> = (0..4000)
-            .map(|i| DrawnPair::draw(&p, &w, 20, 1, i))
+            .map(|i| DrawnPair::draw(&p, &w, [20, 26], 1, i))
             .collect();
         let sd = |f: &dyn Fn(&DrawnPair) -> f64| {
             let n = pairs.len() as f64;
@@ -231,6 +244,11 @@ mod tests {
             (pitch / (p.single_pitch_fpt_um / 3.0) - 1.0).abs() < 0.05,
             "{pitch}"
         );
+        let wheel_pitch = sd(&|q| q.single_pitch_wheel_um[25]);
+        assert!(
+            (wheel_pitch / (w.single_pitch_fpt_um / 3.0) - 1.0).abs() < 0.05,
+            "{wheel_pitch}"
+        );
         // |N(0, σ²)|: 99.73 % of the runouts within the tolerance.
         let within = pairs
             .iter()
@@ -243,11 +261,12 @@ mod tests {
     #[test]
     fn the_excitation_carries_every_drawn_deviation() {
         let (p, w) = tolerances();
-        let d = DrawnPair::draw(&p, &w, 20, 1, 0);
+        let d = DrawnPair::draw(&p, &w, [20, 26], 1, 0);
         let te = d.excitation(6, 20.0).unwrap();
         assert!((te.runout1_amplitude_m - 0.5e-6 * d.runout_pinion_um).abs() < 1e-18);
         assert_eq!(te.runout2_phase_rad, d.runout_phase_wheel_rad);
         assert_eq!(te.pitch_dev_m.len(), 20);
+        assert_eq!(te.gear_pitch_dev_m.len(), 26);
         // The sawtooth's first harmonic: −(fpb,1 − fpb,2)/π, with the sign of the difference.
         let diff = (d.base_pitch_pinion_um - d.base_pitch_wheel_um) * 1e-6;
         assert!(

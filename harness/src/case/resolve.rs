@@ -282,6 +282,7 @@ impl LoadedCase {
         );
         p.real("runout2_phase", te.runout2_phase_rad);
         p.array("pitch_dev", &te.pitch_dev_m);
+        p.array("gear_pitch_dev", &te.gear_pitch_dev_m);
 
         // Inertias.
         let [b1, b2] = c.pair.face_width_mm.widths_mm();

@@ -145,6 +145,10 @@ pub struct TeModel {
     /// Position deviation of each pinion tooth along the line of action, m.
     #[serde(default)]
     pub pitch_dev_m: Vec<f64>,
+    /// Position deviation of each wheel tooth along the line of action, m, counted as a
+    /// pinion tooth's (a pair's deviation is the sum of its two teeth's).
+    #[serde(default)]
+    pub gear_pitch_dev_m: Vec<f64>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -450,6 +454,18 @@ impl Case {
             "te.pitch_dev_m",
             te.pitch_dev_m.len() <= MAX_PITCH_TEETH as usize,
             te.pitch_dev_m.len(),
+            &format!("at most {MAX_PITCH_TEETH} teeth (GearMesh.fmu's limit)"),
+        )?;
+        require(
+            "te.gear_pitch_dev_m",
+            te.gear_pitch_dev_m.is_empty() || te.gear_pitch_dev_m.len() == self.pair.z2 as usize,
+            te.gear_pitch_dev_m.len(),
+            "needs one value per wheel tooth (z2) or none",
+        )?;
+        require(
+            "te.gear_pitch_dev_m",
+            te.gear_pitch_dev_m.len() <= MAX_PITCH_TEETH as usize,
+            te.gear_pitch_dev_m.len(),
             &format!("at most {MAX_PITCH_TEETH} teeth (GearMesh.fmu's limit)"),
         )?;
         non_negative("mesh.backlash_half_m", self.mesh.backlash_half_m)?;

@@ -47,9 +47,12 @@ pub struct MonteCarloArgs {
 fn write_csv(path: &Path, results: &[SampleResult]) -> Result<(), Error> {
     let err = |e: csv::Error| Error::Usage(format!("{}: {e}", path.display()));
     let mut w = csv::Writer::from_path(path).map_err(err)?;
-    let z1 = results
-        .first()
-        .map_or(0, |r| r.pair.single_pitch_pinion_um.len());
+    let (z1, z2) = results.first().map_or((0, 0), |r| {
+        (
+            r.pair.single_pitch_pinion_um.len(),
+            r.pair.single_pitch_wheel_um.len(),
+        )
+    });
     let mut header: Vec<String> = [
         "sample",
         "speed_rpm",
@@ -75,6 +78,7 @@ fn write_csv(path: &Path, results: &[SampleResult]) -> Result<(), Error> {
     .map(String::from)
     .to_vec();
     header.extend((1..=z1).map(|j| format!("single_pitch_pinion_{j}_um")));
+    header.extend((1..=z2).map(|j| format!("single_pitch_wheel_{j}_um")));
     w.write_record(&header).map_err(err)?;
     for r in results {
         let p = &r.pair;
@@ -105,6 +109,7 @@ fn write_csv(path: &Path, results: &[SampleResult]) -> Result<(), Error> {
             ]
             .iter()
             .chain(&p.single_pitch_pinion_um)
+            .chain(&p.single_pitch_wheel_um)
             .map(f64::to_string),
         );
         w.write_record(&row).map_err(err)?;
