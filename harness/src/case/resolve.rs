@@ -26,13 +26,25 @@ pub struct FmuParams {
     pub booleans: Vec<(String, bool)>,
 }
 
+/// GearMesh.fmu's variables, by which the parameters are named (never typed by hand).
+use model_description::gearmesh as v;
+use model_description::VarRef;
+
 impl FmuParams {
-    fn real(&mut self, name: &str, v: f64) {
-        self.reals.push((name.to_string(), v));
+    fn real(&mut self, var: VarRef, x: f64) {
+        self.reals.push((var.name.to_string(), x));
     }
-    fn array(&mut self, name: &str, values: &[f64]) {
-        for (i, v) in values.iter().enumerate() {
-            self.reals.push((format!("{name}[{}]", i + 1), *v));
+    fn integer(&mut self, var: VarRef, x: i32) {
+        self.integers.push((var.name.to_string(), x));
+    }
+    fn boolean(&mut self, var: VarRef, x: bool) {
+        self.booleans.push((var.name.to_string(), x));
+    }
+    /// The first `values.len()` elements of array `var` (its length is checked when the case
+    /// is validated).
+    fn array(&mut self, var: VarRef, values: &[f64]) {
+        for (i, x) in values.iter().enumerate() {
+            self.reals.push((format!("{}[{}]", var.name, i + 1), *x));
         }
     }
     pub fn get_real(&self, name: &str) -> Option<f64> {
@@ -181,10 +193,10 @@ impl LoadedCase {
         let static_force = t1 / rb1;
 
         let mut p = FmuParams::default();
-        p.real("rb1", rb1);
-        p.real("rb2", rb2);
-        p.integers.push(("z1".into(), z1 as i32));
-        p.integers.push(("z2".into(), z2 as i32));
+        p.real(v::RB1, rb1);
+        p.real(v::RB2, rb2);
+        p.integer(v::Z1, z1 as i32);
+        p.integer(v::Z2, z2 as i32);
 
         // Stiffness.
         let k_mean = match &c.stiffness {
@@ -212,10 +224,10 @@ impl LoadedCase {
                             engineering("stiffness", e)
                         }
                     })?;
-                p.real("k_mean", fit.k_mean_n_per_m);
-                p.integers.push(("k_harmonics".into(), *harmonics as i32));
-                p.array("k_cos", &fit.k_cos_n_per_m);
-                p.array("k_sin", &fit.k_sin_n_per_m);
+                p.real(v::K_MEAN, fit.k_mean_n_per_m);
+                p.integer(v::K_HARMONICS, *harmonics as i32);
+                p.array(v::K_COS, &fit.k_cos_n_per_m);
+                p.array(v::K_SIN, &fit.k_sin_n_per_m);
                 fit.k_mean_n_per_m
             }
             StiffnessModel::Fourier {
@@ -229,10 +241,10 @@ impl LoadedCase {
                     v.resize(n, 0.0);
                     v
                 };
-                p.real("k_mean", *k_mean_n_per_m);
-                p.integers.push(("k_harmonics".into(), n as i32));
-                p.array("k_cos", &pad(k_cos_n_per_m));
-                p.array("k_sin", &pad(k_sin_n_per_m));
+                p.real(v::K_MEAN, *k_mean_n_per_m);
+                p.integer(v::K_HARMONICS, n as i32);
+                p.array(v::K_COS, &pad(k_cos_n_per_m));
+                p.array(v::K_SIN, &pad(k_sin_n_per_m));
                 *k_mean_n_per_m
             }
         };
@@ -267,22 +279,21 @@ impl LoadedCase {
             excitation.te_cos_m.resize(n, 0.0);
             excitation.te_sin_m.resize(n, 0.0);
         }
-        p.integers
-            .push(("te_harmonics".into(), excitation.te_cos_m.len() as i32));
-        p.array("te_cos", &excitation.te_cos_m);
-        p.array("te_sin", &excitation.te_sin_m);
+        p.integer(v::TE_HARMONICS, excitation.te_cos_m.len() as i32);
+        p.array(v::TE_COS, &excitation.te_cos_m);
+        p.array(v::TE_SIN, &excitation.te_sin_m);
         p.real(
-            "runout1_amplitude",
+            v::RUNOUT1_AMPLITUDE,
             excitation.runout1_amplitude_m + te.runout1_amplitude_m,
         );
-        p.real("runout1_phase", te.runout1_phase_rad);
+        p.real(v::RUNOUT1_PHASE, te.runout1_phase_rad);
         p.real(
-            "runout2_amplitude",
+            v::RUNOUT2_AMPLITUDE,
             excitation.runout2_amplitude_m + te.runout2_amplitude_m,
         );
-        p.real("runout2_phase", te.runout2_phase_rad);
-        p.array("pitch_dev", &te.pitch_dev_m);
-        p.array("gear_pitch_dev", &te.gear_pitch_dev_m);
+        p.real(v::RUNOUT2_PHASE, te.runout2_phase_rad);
+        p.array(v::PITCH_DEV, &te.pitch_dev_m);
+        p.array(v::GEAR_PITCH_DEV, &te.gear_pitch_dev_m);
 
         // Inertias.
         let [b1, b2] = c.pair.face_width_mm.widths_mm();
@@ -310,15 +321,14 @@ impl LoadedCase {
                 (scale * blank.0, scale * blank.1)
             }
         };
-        p.real("J1", j1);
-        p.real("J2", j2);
-        p.real("backlash_half", c.mesh.backlash_half_m);
-        p.real("damping_ratio", c.mesh.damping_ratio);
-        p.booleans.push(("use_damping_ratio".into(), true));
-        p.booleans
-            .push(("damping_in_backlash".into(), c.mesh.damping_in_backlash));
-        p.real("step_fraction_mesh", c.simulation.step_fraction_mesh);
-        p.real("step_fraction_natural", c.simulation.step_fraction_natural);
+        p.real(v::J1, j1);
+        p.real(v::J2, j2);
+        p.real(v::BACKLASH_HALF, c.mesh.backlash_half_m);
+        p.real(v::DAMPING_RATIO, c.mesh.damping_ratio);
+        p.boolean(v::USE_DAMPING_RATIO, true);
+        p.boolean(v::DAMPING_IN_BACKLASH, c.mesh.damping_in_backlash);
+        p.real(v::STEP_FRACTION_MESH, c.simulation.step_fraction_mesh);
+        p.real(v::STEP_FRACTION_NATURAL, c.simulation.step_fraction_natural);
 
         let me = equivalent_mass(j1, j2);
         let fe = (k_mean / me).sqrt() / (2.0 * PI);
