@@ -1,11 +1,14 @@
 //! Cost of the potential-energy mesh stiffness for GearMesh.fmu on the rated aviation pair
 //! No. 3 (20/26, m 1.5 mm, 25°, b 3 mm; parabolic "long" tip relief Ca = Fn/(c′·b) on both
-//! gears at the rated 662 N, 24 harmonics — the built-in rated case of `gearkv kv`).
+//! gears at the rated 662 N, 24 harmonics — the built-in rated case of `gearkv kv`):
+//! the series alone (the Kv path) and with the sampled curve (`mesh_stiffness_fourier`).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use gear_engineering::geometry::{FaceWidth, GearPair};
 use gear_engineering::iso6336::stiffness::single_stiffness;
-use gear_engineering::stiffness::{mesh_stiffness_fourier, ReliefShape, StiffnessSpec, TipRelief};
+use gear_engineering::stiffness::{
+    mesh_stiffness_fourier, mesh_stiffness_series, ReliefShape, StiffnessSpec, TipRelief,
+};
 use std::hint::black_box;
 
 /// Rated static normal force, N.
@@ -36,6 +39,12 @@ fn bench(c: &mut Criterion) {
     let plain = StiffnessSpec::steel(spec.pair.clone());
     c.bench_function("mesh_stiffness_fourier rated (relief, 24 harmonics)", |b| {
         b.iter(|| mesh_stiffness_fourier(black_box(&spec), 24).unwrap())
+    });
+    c.bench_function("mesh_stiffness_series rated (relief, 24 harmonics)", |b| {
+        b.iter(|| mesh_stiffness_series(black_box(&spec), 24).unwrap())
+    });
+    c.bench_function("mesh_stiffness_series no relief (24 harmonics)", |b| {
+        b.iter(|| mesh_stiffness_series(black_box(&plain), 24).unwrap())
     });
     c.bench_function("mesh_stiffness_fourier no relief (24 harmonics)", |b| {
         b.iter(|| mesh_stiffness_fourier(black_box(&plain), 24).unwrap())

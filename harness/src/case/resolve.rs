@@ -8,7 +8,7 @@ use gear_engineering::geometry::Geometry;
 use gear_engineering::iso1328;
 use gear_engineering::iso6336::stiffness::single_stiffness;
 use gear_engineering::stiffness::{
-    mesh_stiffness_fourier, ReliefShape, StiffnessSpec, TipRelief, ToothSpec,
+    mesh_stiffness_series, ReliefShape, StiffnessSpec, TipRelief, ToothSpec,
 };
 use gear_engineering::te::{GradeDeviations, TeExcitation};
 use serde::Serialize;
@@ -204,7 +204,7 @@ impl LoadedCase {
                 let spec = self
                     .stiffness_spec(&geometry, t1, static_force)?
                     .expect("a potential-energy model");
-                let fit = mesh_stiffness_fourier(&spec, *harmonics)
+                let fit = mesh_stiffness_series(&spec, *harmonics)
                     .map_err(|e| {
                         let relief_designed = matches!(
                             &c.stiffness,

@@ -26,8 +26,21 @@
 //!   effective stiffness is the secant k_j·max(0, 1 − e_j/δ) and the mesh stiffness is F/δ.
 //!   The relief's effect is thus wholly in k(ψ) at that load: do not add it to the TE too.
 //!   Without relief the result does not depend on the load.
-//! * **Fourier series** ([`mesh_stiffness_fourier`]): least squares on uniform samples of ψ
-//!   (= the discrete Fourier projection), k(ψ) = k_mean + Σ k_cos\[n\]·cos nψ + k_sin\[n\]·sin nψ, N/m.
+//! * **Fourier series** ([`mesh_stiffness_series`]): k(ψ) = k_mean + Σ k_cos\[n\]·cos nψ +
+//!   k_sin\[n\]·sin nψ, N/m, with the exact projections k_cos\[n\] = (1/π)∫k(ψ)·cos nψ dψ etc.
+//!   over one cycle. k(ψ) jumps where a pair enters or leaves contact, so a fit to uniform
+//!   samples converges only to first order in their count (2048 samples: ~3·10⁻⁴ of k_mean).
+//!   Instead each integral is split where k is not smooth — a pair leaving contact
+//!   (x = ψ/2π = εα − j), a relief starting (e(s) is not smooth there: a kink if linear, a jump
+//!   of e″ if parabolic), and a
+//!   relieved pair's separation closing or opening (δ = e_j, located by regula falsi) — and
+//!   integrated by composite Gauss–Legendre quadrature (Davis & Rabinowitz, *Methods of
+//!   Numerical Integration*, 1984) on each smooth piece, panels at most one period of the highest
+//!   harmonic wide ([`QUADRATURE_ORDER`] nodes each). Without relief this is the single-pair
+//!   integral (1/pb)·∫₀^gα k_pair(s)·e^(−i·2πn·s/pb) ds in mesh-phase form. It converges
+//!   spectrally: ~270 evaluations for 32 harmonics reach 10⁻¹⁰ of k_mean (tests).
+//!   [`mesh_stiffness_fourier`] adds the residual and extremes over [`FOURIER_SAMPLES`]
+//!   samples of the cycle, for inspection and plots.
 //!
 //! # Compared with ISO 6336-1
 //! The mean mesh stiffness is expected within about ±25 % of ISO 6336's cγα·b (tests check
@@ -40,7 +53,7 @@
 //! Results (steel, ρf* = 0.38, no relief): aviation pair No. 3 (20/26, m 1.5 mm, 25°, b 3 mm)
 //! k_mean = 5.31·10⁷ N/m vs cγα·b = 5.25·10⁷ N/m (ratio 1.01), peak to peak 3.1·10⁷ N/m;
 //! 30/70, m 3 mm, 20°, b 50 mm: 9.85·10⁸ vs 10.8·10⁸ N/m (ratio 0.92), peak to peak 5.1·10⁸ N/m.
-//! The 32-harmonic fit leaves an RMS residual of ~3 % of the mean without relief (Gibbs ripple
+//! The 32-harmonic series leaves an RMS residual of ~3 % of the mean without relief (Gibbs ripple
 //! at the single/double-contact jumps) and ~0.1 % with a relief deeper than the deflection.
 //!
 //! # Validity
@@ -215,11 +228,11 @@ pub struct FourierStiffness {
     pub k_cos_n_per_m: Vec<f64>,
     /// k_sin[n − 1] multiplies sin nψ, N/m.
     pub k_sin_n_per_m: Vec<f64>,
-    /// RMS difference between the series and the samples it was fitted to, N/m.
+    /// RMS difference between the series and the sampled `curve`, N/m.
     pub fit_rms_n_per_m: f64,
     /// Largest sampled minus smallest sampled stiffness, N/m.
     pub peak_to_peak_n_per_m: f64,
-    /// The samples the series was fitted to.
+    /// The mesh cycle sampled at [`FOURIER_SAMPLES`] phases.
     pub curve: MeshStiffnessCurve,
 }
 
@@ -235,8 +248,35 @@ impl FourierStiffness {
     }
 }
 
-/// Samples per mesh cycle used by [`mesh_stiffness_fourier`].
+/// Fourier series of the mesh stiffness without the sampled curve ([`mesh_stiffness_series`]).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct StiffnessSeries {
+    /// k_mean, N/m.
+    pub k_mean_n_per_m: f64,
+    /// k_cos[n − 1] multiplies cos nψ, N/m.
+    pub k_cos_n_per_m: Vec<f64>,
+    /// k_sin[n − 1] multiplies sin nψ, N/m.
+    pub k_sin_n_per_m: Vec<f64>,
+}
+
+impl StiffnessSeries {
+    /// The series at mesh phase ψ (rad), N/m.
+    pub fn eval(&self, psi_rad: f64) -> f64 {
+        fourier_eval(
+            self.k_mean_n_per_m,
+            &self.k_cos_n_per_m,
+            &self.k_sin_n_per_m,
+            psi_rad,
+        )
+    }
+}
+
+/// Samples per mesh cycle of [`FourierStiffness::curve`] (and of `gearkv stiffness`).
 pub const FOURIER_SAMPLES: usize = 2048;
+
+/// Gauss–Legendre nodes per quadrature panel of [`mesh_stiffness_series`]; a panel spans at
+/// most one period of the highest harmonic (tests: coefficients converged to ~1e-12 of k_mean).
+pub const QUADRATURE_ORDER: usize = 8;
 
 /// Most harmonics GearMesh.fmu accepts (`gearmesh_model::limits`).
 pub const MAX_HARMONICS: usize = gearmesh_model::limits::MAX_HARMONICS as usize;
@@ -275,23 +315,20 @@ pub fn mesh_stiffness_curve(spec: &StiffnessSpec, samples: usize) -> Result<Mesh
     Ok(mesh.curve(samples))
 }
 
-/// Mesh stiffness as a Fourier series of `harmonics` (1…32) harmonics of the mesh phase,
-/// fitted to [`FOURIER_SAMPLES`] samples of one mesh cycle.
+/// The mesh stiffness as a Fourier series of `harmonics` (1…32) harmonics of the mesh phase,
+/// with the fit's residual and the sampled curve for inspection and plots.
+///
+/// The coefficients are [`mesh_stiffness_series`]'s; `fit_rms` and `peak_to_peak` are taken
+/// over [`FOURIER_SAMPLES`] samples of one mesh cycle (`curve`). The Kv path needs only the
+/// series: call [`mesh_stiffness_series`], which does not sample the curve.
 pub fn mesh_stiffness_fourier(spec: &StiffnessSpec, harmonics: usize) -> Result<FourierStiffness> {
-    if !(1..=MAX_HARMONICS).contains(&harmonics) {
-        return Err(Error::OutOfRange {
-            name: "stiffness harmonics",
-            value: harmonics as f64,
-            range: format!("[1, {MAX_HARMONICS}]"),
-        });
-    }
+    let series = mesh_stiffness_series(spec, harmonics)?;
     let curve = mesh_stiffness_curve(spec, FOURIER_SAMPLES)?;
-    let (mean, cos, sin) = fourier_fit(&curve.total_n_per_m, harmonics);
     let sq: f64 = curve
         .psi_rad
         .iter()
         .zip(&curve.total_n_per_m)
-        .map(|(&psi, &k)| (fourier_eval(mean, &cos, &sin, psi) - k).powi(2))
+        .map(|(&psi, &k)| (series.eval(psi) - k).powi(2))
         .sum();
     let (lo, hi) = curve
         .total_n_per_m
@@ -300,31 +337,29 @@ pub fn mesh_stiffness_fourier(spec: &StiffnessSpec, harmonics: usize) -> Result<
             (lo.min(k), hi.max(k))
         });
     Ok(FourierStiffness {
-        k_mean_n_per_m: mean,
-        k_cos_n_per_m: cos,
-        k_sin_n_per_m: sin,
+        k_mean_n_per_m: series.k_mean_n_per_m,
+        k_cos_n_per_m: series.k_cos_n_per_m,
+        k_sin_n_per_m: series.k_sin_n_per_m,
         fit_rms_n_per_m: (sq / curve.psi_rad.len() as f64).sqrt(),
         peak_to_peak_n_per_m: hi - lo,
         curve,
     })
 }
 
-/// Least-squares Fourier coefficients (mean, cos[n−1], sin[n−1]) of uniform samples over one
-/// period starting at phase 0; `harmonics` must be below half the sample count.
-pub(crate) fn fourier_fit(samples: &[f64], harmonics: usize) -> (f64, Vec<f64>, Vec<f64>) {
-    let m = samples.len() as f64;
-    let mean = samples.iter().sum::<f64>() / m;
-    let project = |n: usize, f: fn(f64) -> f64| -> f64 {
-        2.0 / m
-            * samples
-                .iter()
-                .enumerate()
-                .map(|(i, &k)| k * f(2.0 * PI * (n * i) as f64 / m))
-                .sum::<f64>()
-    };
-    let cos = (1..=harmonics).map(|n| project(n, f64::cos)).collect();
-    let sin = (1..=harmonics).map(|n| project(n, f64::sin)).collect();
-    (mean, cos, sin)
+/// The Fourier coefficients of the mesh stiffness alone (what GearMesh.fmu takes), `harmonics`
+/// (1…32) harmonics, by Gauss–Legendre quadrature over the smooth pieces of one mesh cycle
+/// (module doc, "Fourier series").
+pub fn mesh_stiffness_series(spec: &StiffnessSpec, harmonics: usize) -> Result<StiffnessSeries> {
+    if !(1..=MAX_HARMONICS).contains(&harmonics) {
+        return Err(Error::OutOfRange {
+            name: "stiffness harmonics",
+            value: harmonics as f64,
+            range: format!("[1, {MAX_HARMONICS}]"),
+        });
+    }
+    Ok(Mesh::new(spec)?
+        .fourier_quadrature(harmonics, QUADRATURE_ORDER)
+        .0)
 }
 
 pub(crate) fn fourier_eval(mean: f64, cos: &[f64], sin: &[f64], psi: f64) -> f64 {
@@ -580,6 +615,36 @@ impl Mesh {
         e
     }
 
+    /// Number of pairs in contact at mesh-cycle fraction x = ψ/2π ∈ [0, 1): pair j is at
+    /// s = (x + j)·pb and in contact while s ≤ gα, so they are the slots 0..n.
+    fn in_contact(&self, x: f64) -> usize {
+        (0..self.contact_ratio().ceil() as usize)
+            .take_while(|&j| (x + j as f64) * self.base_pitch <= self.path_length)
+            .count()
+    }
+
+    /// (k_j, e_j) of the pairs 0..n at mesh-cycle fraction x: stiffness and relief separation.
+    fn pairs_at(&self, x: f64, n: usize) -> Vec<(f64, f64)> {
+        (0..n)
+            .map(|j| {
+                let s = (x + j as f64) * self.base_pitch;
+                (self.pair_point(s).k_n_per_m, self.separation(s))
+            })
+            .collect()
+    }
+
+    /// Mesh stiffness of the pairs (k_j, e_j) sharing the load, and with relief the deflection
+    /// δ: Σ k_j without relief, else F/δ.
+    fn stiffness(&self, pairs: &[(f64, f64)]) -> (f64, Option<f64>) {
+        match self.relief {
+            None => (pairs.iter().map(|&(k, _)| k).sum(), None),
+            Some(_) => {
+                let delta = close_relief(self.load, pairs);
+                (self.load / delta, Some(delta))
+            }
+        }
+    }
+
     fn curve(&self, samples: usize) -> MeshStiffnessCurve {
         let slots = self.contact_ratio().ceil() as usize;
         let mut pairs = vec![vec![0.0; samples]; slots];
@@ -589,28 +654,18 @@ impl Mesh {
             .map(|i| 2.0 * PI * i as f64 / samples as f64)
             .collect();
         for (i, &ps) in psi.iter().enumerate() {
-            let in_contact: Vec<(usize, f64, f64)> = (0..slots)
-                .filter_map(|j| {
-                    let s = (ps / (2.0 * PI) + j as f64) * self.base_pitch;
-                    (s <= self.path_length)
-                        .then(|| (j, self.pair_point(s).k_n_per_m, self.separation(s)))
-                })
-                .collect();
-            match deflection.as_mut() {
-                None => {
-                    for &(j, k, _) in &in_contact {
-                        pairs[j][i] = k;
-                        total[i] += k;
-                    }
-                }
-                Some(d) => {
-                    let delta = close_relief(self.load, &in_contact);
-                    d[i] = delta;
-                    for &(j, k, e) in &in_contact {
-                        pairs[j][i] = k * (1.0 - e / delta).max(0.0);
-                    }
-                    total[i] = self.load / delta;
-                }
+            let x = ps / (2.0 * PI);
+            let in_contact = self.pairs_at(x, self.in_contact(x));
+            let (k, delta) = self.stiffness(&in_contact);
+            total[i] = k;
+            for (j, &(k, e)) in in_contact.iter().enumerate() {
+                pairs[j][i] = match delta {
+                    None => k,
+                    Some(delta) => k * (1.0 - e / delta).max(0.0),
+                };
+            }
+            if let (Some(d), Some(delta)) = (deflection.as_mut(), delta) {
+                d[i] = delta;
             }
         }
         MeshStiffnessCurve {
@@ -622,11 +677,167 @@ impl Mesh {
             deflection_m: deflection,
         }
     }
+
+    /// Intervals [a, b] of the mesh-cycle fraction x on which k is smooth, each with its number
+    /// of pairs in contact: cut where a pair leaves contact, where a relief starts (e is not
+    /// smooth there) and where a relieved pair's separation closes or opens (δ = e_j).
+    fn smooth_pieces(&self, harmonics: usize) -> Vec<(f64, f64, usize)> {
+        let mut events = vec![self.path_length];
+        if let Some([pinion, gear]) = self.relief {
+            if let Some((_, len, _)) = pinion {
+                events.push(self.path_length - len);
+            }
+            if let Some((_, len, _)) = gear {
+                events.push(len);
+            }
+        }
+        let mut cuts = vec![0.0, 1.0];
+        for s in events {
+            for j in 0..=self.contact_ratio().ceil() as usize {
+                let x = s / self.base_pitch - j as f64;
+                if x > CUT_TOLERANCE && x < 1.0 - CUT_TOLERANCE {
+                    cuts.push(x);
+                }
+            }
+        }
+        cuts.sort_by(f64::total_cmp);
+        cuts.dedup_by(|b, a| *b - *a < CUT_TOLERANCE);
+        let mut pieces = Vec::with_capacity(2 * cuts.len());
+        for w in cuts.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            let n = self.in_contact(0.5 * (a + b));
+            let mut inner = vec![a];
+            if self.relief.is_some() {
+                inner.extend(self.relief_changes(a, b, n, harmonics));
+            }
+            inner.push(b);
+            pieces.extend(inner.windows(2).map(|v| (v[0], v[1], n)));
+        }
+        pieces
+    }
+
+    /// Where in (a, b) a relieved pair of 0..n starts or stops carrying load (δ − e_j changes
+    /// sign), found between probes one quadrature panel apart, sorted.
+    fn relief_changes(&self, a: f64, b: f64, n: usize, harmonics: usize) -> Vec<f64> {
+        let gaps = |x: f64| -> Vec<f64> {
+            let pairs = self.pairs_at(x, n);
+            let delta = self.stiffness(&pairs).1.expect("relief");
+            pairs.iter().map(|&(_, e)| delta - e).collect()
+        };
+        let probes = ((b - a) * harmonics as f64).ceil().max(1.0) as usize;
+        let mut changes = Vec::new();
+        let (mut x0, mut g0) = (a, gaps(a));
+        for p in 1..=probes {
+            let x1 = a + (b - a) * p as f64 / probes as f64;
+            let g1 = gaps(x1);
+            for j in 0..n {
+                if (g0[j] > 0.0) != (g1[j] > 0.0) {
+                    let x = illinois(|x| gaps(x)[j], x0, g0[j], x1, g1[j]);
+                    if x > a + CUT_TOLERANCE && x < b - CUT_TOLERANCE {
+                        changes.push(x);
+                    }
+                }
+            }
+            (x0, g0) = (x1, g1);
+        }
+        changes.sort_by(f64::total_cmp);
+        changes
+    }
+
+    /// Fourier coefficients of k(ψ) by Gauss–Legendre quadrature: `order` nodes on each panel,
+    /// panels splitting the smooth pieces to at most one period of the highest harmonic.
+    /// Returns the series and the number of stiffness evaluations (nodes) it took.
+    fn fourier_quadrature(&self, harmonics: usize, order: usize) -> (StiffnessSeries, usize) {
+        let rule = gauss_legendre(order);
+        let (mut mean, mut cos, mut sin) = (0.0, vec![0.0; harmonics], vec![0.0; harmonics]);
+        let mut nodes = 0;
+        for (a, b, n) in self.smooth_pieces(harmonics) {
+            let panels = ((b - a) * harmonics as f64).ceil().max(1.0) as usize;
+            let half = 0.5 * (b - a) / panels as f64;
+            for p in 0..panels {
+                let mid = a + (2 * p + 1) as f64 * half;
+                for &(t, w) in &rule {
+                    let x = mid + half * t;
+                    let k = self.stiffness(&self.pairs_at(x, n)).0 * half * w;
+                    nodes += 1;
+                    mean += k;
+                    // cos nψ, sin nψ by rotation: (c + i·s)·e^{iψ}.
+                    let (s1, c1) = (2.0 * PI * x).sin_cos();
+                    let (mut c, mut s) = (c1, s1);
+                    for (kc, ks) in cos.iter_mut().zip(sin.iter_mut()) {
+                        *kc += 2.0 * k * c;
+                        *ks += 2.0 * k * s;
+                        (c, s) = (c * c1 - s * s1, s * c1 + c * s1);
+                    }
+                }
+            }
+        }
+        let series = StiffnessSeries {
+            k_mean_n_per_m: mean,
+            k_cos_n_per_m: cos,
+            k_sin_n_per_m: sin,
+        };
+        (series, nodes)
+    }
 }
 
-/// Deflection δ with F = Σ k_j·max(0, δ − e_j) over pairs (slot, k_j, e_j).
-fn close_relief(load: f64, pairs: &[(usize, f64, f64)]) -> f64 {
-    let mut sorted: Vec<(f64, f64)> = pairs.iter().map(|&(_, k, e)| (e, k)).collect();
+/// Mesh-cycle fractions closer than this are one cut (the breaks coincide for the "long"
+/// relief, whose starts are one base pitch from the exits).
+const CUT_TOLERANCE: f64 = 1e-12;
+
+/// Root of f in [a, b] with f(a), f(b) of opposite signs (Illinois regula falsi).
+fn illinois(f: impl Fn(f64) -> f64, mut a: f64, mut fa: f64, mut b: f64, mut fb: f64) -> f64 {
+    let mut side = 0;
+    for _ in 0..100 {
+        let c = (a * fb - b * fa) / (fb - fa);
+        let fc = f(c);
+        if fc == 0.0 || (b - a).abs() < 1e-14 {
+            return c;
+        }
+        if (fc > 0.0) == (fb > 0.0) {
+            (b, fb) = (c, fc);
+            if side == -1 {
+                fa *= 0.5;
+            }
+            side = -1;
+        } else {
+            (a, fa) = (c, fc);
+            if side == 1 {
+                fb *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    0.5 * (a + b)
+}
+
+/// Gauss–Legendre nodes and weights on [−1, 1] (Newton on the Legendre polynomial Pn).
+fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
+    (0..n)
+        .map(|i| {
+            let mut x = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+            for iteration in 0.. {
+                // p1 = Pn(x), p0 = Pn−1(x) by the three-term recurrence.
+                let (mut p0, mut p1) = (1.0, x);
+                for k in 2..=n {
+                    let k = k as f64;
+                    (p0, p1) = (p1, ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k);
+                }
+                let dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
+                let dx = p1 / dp;
+                x -= dx;
+                if dx.abs() < 1e-15 || iteration == 50 {
+                    return (x, 2.0 / ((1.0 - x * x) * dp * dp));
+                }
+            }
+            unreachable!()
+        })
+        .collect()
+}
+
+/// Deflection δ with F = Σ k_j·max(0, δ − e_j) over pairs (k_j, e_j).
+fn close_relief(load: f64, pairs: &[(f64, f64)]) -> f64 {
+    let mut sorted: Vec<(f64, f64)> = pairs.iter().map(|&(k, e)| (e, k)).collect();
     sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
     let (mut sum_k, mut sum_ke) = (0.0, 0.0);
     for (n, &(e, k)) in sorted.iter().enumerate() {

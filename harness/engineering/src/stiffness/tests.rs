@@ -96,25 +96,32 @@ fn fit_reproduces_the_samples() {
         let rel = f.fit_rms_n_per_m / f.k_mean_n_per_m;
         println!("fit RMS / mean = {rel:.4}");
         assert!(rel < limit, "{rel}");
-        // Parseval: the residual power is the sampled variance the series does not capture.
+        // Parseval: the sampled variance the least-squares fit of the samples does not capture
+        // is the least residual any series can leave on them; the quadrature's exact
+        // coefficients leave a little more (the samples' own first-order error).
         let k = &f.curve.total_n_per_m;
+        let ls = sampled_fit(&spec, FOURIER_SAMPLES, 32);
         let var = k
             .iter()
-            .map(|v| (v - f.k_mean_n_per_m).powi(2))
+            .map(|v| (v - ls.k_mean_n_per_m).powi(2))
             .sum::<f64>()
             / k.len() as f64;
-        let captured: f64 = f
+        let captured: f64 = ls
             .k_cos_n_per_m
             .iter()
-            .chain(&f.k_sin_n_per_m)
+            .chain(&ls.k_sin_n_per_m)
             .map(|a| a * a / 2.0)
             .sum();
-        assert!(((var - captured).sqrt() / f.fit_rms_n_per_m - 1.0).abs() < 1e-6);
+        let least = (var - captured).sqrt();
+        println!(
+            "  least-squares residual {least:.4e}, series' {:.4e}",
+            f.fit_rms_n_per_m
+        );
+        assert!(least <= f.fit_rms_n_per_m && f.fit_rms_n_per_m < 1.01 * least);
+        // The mean is the samples' mean to their first-order error.
+        let mean = k.iter().sum::<f64>() / FOURIER_SAMPLES as f64;
+        assert!((f.k_mean_n_per_m / mean - 1.0).abs() < 1e-3);
     }
-    // Fewer samples than harmonics need would alias; the mean is the sample mean.
-    let f = mesh_stiffness_fourier(&aviation_no3(), 4).unwrap();
-    let mean = f.curve.total_n_per_m.iter().sum::<f64>() / FOURIER_SAMPLES as f64;
-    assert_eq!(f.k_mean_n_per_m, mean);
 }
 
 #[test]
@@ -320,4 +327,165 @@ fn invalid_inputs_are_rejected_with_their_name() {
     let mut s = industrial_30_70();
     s.pair.helix_angle_deg = 10.0;
     assert!(out_of_range_name(mesh_stiffness_fourier(&s, 8)).contains("helix"));
+}
+
+/// Least-squares Fourier coefficients (mean, cos[n−1], sin[n−1]) of `samples` uniform samples
+/// of one mesh cycle from ψ = 0 (the discrete Fourier projection): the reference the
+/// quadrature replaced, converging only to first order at the contact jumps.
+fn sampled_fit(spec: &StiffnessSpec, samples: usize, harmonics: usize) -> StiffnessSeries {
+    let k = mesh_stiffness_curve(spec, samples).unwrap().total_n_per_m;
+    let m = samples as f64;
+    let project = |n: usize, f: fn(f64) -> f64| -> f64 {
+        2.0 / m
+            * k.iter()
+                .enumerate()
+                .map(|(i, &k)| k * f(2.0 * PI * ((n * i) % samples) as f64 / m))
+                .sum::<f64>()
+    };
+    StiffnessSeries {
+        k_mean_n_per_m: k.iter().sum::<f64>() / m,
+        k_cos_n_per_m: (1..=harmonics).map(|n| project(n, f64::cos)).collect(),
+        k_sin_n_per_m: (1..=harmonics).map(|n| project(n, f64::sin)).collect(),
+    }
+}
+
+/// Largest coefficient difference relative to the mean.
+fn series_error(a: &StiffnessSeries, b: &StiffnessSeries) -> f64 {
+    let d = std::iter::once(a.k_mean_n_per_m - b.k_mean_n_per_m)
+        .chain(
+            a.k_cos_n_per_m
+                .iter()
+                .zip(&b.k_cos_n_per_m)
+                .map(|(x, y)| x - y),
+        )
+        .chain(
+            a.k_sin_n_per_m
+                .iter()
+                .zip(&b.k_sin_n_per_m)
+                .map(|(x, y)| x - y),
+        )
+        .fold(0.0_f64, |m, d| m.max(d.abs()));
+    d / b.k_mean_n_per_m
+}
+
+/// Rated-like relief: parabolic, over the double-contact length, amount about the
+/// single-pair deflection (the "long" design of the harness).
+fn long_relief(mut spec: StiffnessSpec, amount_um: f64) -> StiffnessSpec {
+    let g = spec.pair.geometry().unwrap();
+    let relief = Some(TipRelief {
+        amount_um,
+        length_mm: (g.contact_ratio_transverse - 1.0) * g.transverse_base_pitch_mm,
+        shape: ReliefShape::Parabolic,
+    });
+    spec.pinion.tip_relief = relief;
+    spec.gear.tip_relief = relief;
+    spec.nominal_load_n = Some(662.0);
+    spec
+}
+
+/// A relief deeper than the deflection: each entering pair carries no load until its
+/// separation closes, so k(ψ) has kinks (δ = e_j) inside the double-contact zone, no jumps.
+fn deep_linear_relief() -> StiffnessSpec {
+    with_relief(aviation_no3(), 30.0, ReliefShape::Linear)
+}
+
+#[test]
+fn quadrature_agrees_with_a_fine_sampled_fit() {
+    // The 65536-sample fit is itself off by O(1/M) at jumps, O(1/M²) at kinks: the bounds are
+    // its error, and the 2048-sample fit the quadrature replaced is ~30× worse still.
+    for (label, spec, bound) in [
+        ("no relief (jumps)", aviation_no3(), 2e-5),
+        ("30/70 no relief", industrial_30_70(), 2e-5),
+        (
+            "parabolic 8 µm (smaller jumps)",
+            with_relief(aviation_no3(), 8.0, ReliefShape::Parabolic),
+            1e-5,
+        ),
+        ("linear 30 µm (kinks only)", deep_linear_relief(), 1e-9),
+        (
+            "long parabolic 16 µm",
+            long_relief(aviation_no3(), 16.0),
+            1e-6,
+        ),
+    ] {
+        let q = mesh_stiffness_series(&spec, 32).unwrap();
+        let fine = series_error(&q, &sampled_fit(&spec, 65536, 32));
+        let coarse = series_error(&q, &sampled_fit(&spec, FOURIER_SAMPLES, 32));
+        println!("{label}: |quadrature − 65536-sample fit| {fine:.2e}, − 2048-sample fit {coarse:.2e} (of k_mean)");
+        assert!(fine < bound, "{label}: {fine}");
+        assert!(coarse > 10.0 * fine, "{label}: {coarse} vs {fine}");
+    }
+}
+
+#[test]
+fn quadrature_converges_spectrally_with_the_node_count() {
+    // Error against 24 nodes a panel (converged to rounding) at 2, 4, 8 nodes a panel: every
+    // doubling gains orders of magnitude, and QUADRATURE_ORDER = 8 is at ~1e-10 of k_mean with
+    // ~270 stiffness evaluations for 32 harmonics (the sampled fit took 2048).
+    for (label, spec) in [
+        ("no relief", aviation_no3()),
+        ("linear 30 µm", deep_linear_relief()),
+        ("long parabolic 16 µm", long_relief(aviation_no3(), 16.0)),
+    ] {
+        let mesh = Mesh::new(&spec).unwrap();
+        let (best, _) = mesh.fourier_quadrature(32, 24);
+        let errors: Vec<(usize, f64)> = [2, 4, 8]
+            .into_iter()
+            .map(|order| {
+                let (q, nodes) = mesh.fourier_quadrature(32, order);
+                (nodes, series_error(&q, &best))
+            })
+            .collect();
+        let shown: Vec<String> = errors
+            .iter()
+            .map(|(n, e)| format!("{n} nodes {e:.1e}"))
+            .collect();
+        println!("{label}: {}", shown.join(", "));
+        for w in errors.windows(2) {
+            assert!(w[1].1 < 1e-2 * w[0].1, "{label}: {errors:?}");
+        }
+        let (nodes, err) = errors[2];
+        assert!(err < 1e-9 && nodes < 300, "{label}: {errors:?}");
+        assert_eq!(
+            mesh.fourier_quadrature(32, QUADRATURE_ORDER).0,
+            mesh_stiffness_series(&spec, 32).unwrap()
+        );
+    }
+}
+
+#[test]
+fn quadrature_cuts_where_a_relieved_pair_starts_to_carry_load() {
+    let spec = deep_linear_relief();
+    let mesh = Mesh::new(&spec).unwrap();
+    let g = spec.pair.geometry().unwrap();
+    let eps = g.contact_ratio_transverse;
+    let len = 0.4 * (eps - 1.0);
+    // Exit, both relief starts, and one closing and one opening of a separation.
+    let pieces = mesh.smooth_pieces(32);
+    assert_eq!(pieces.len(), 6, "{pieces:?}");
+    let cuts: Vec<f64> = pieces.iter().skip(1).map(|p| p.0).collect();
+    for known in [len, eps - 1.0 - len, eps - 1.0] {
+        assert!(
+            cuts.iter().any(|c| (c - known).abs() < 1e-12),
+            "{known}: {cuts:?}"
+        );
+    }
+    let found: Vec<f64> = cuts
+        .into_iter()
+        .filter(|c| {
+            [len, eps - 1.0 - len, eps - 1.0]
+                .iter()
+                .all(|k| (c - k).abs() > 1e-9)
+        })
+        .collect();
+    assert_eq!(found.len(), 2, "{found:?}");
+    for x in found {
+        let pairs = mesh.pairs_at(x, 2);
+        let delta = mesh.stiffness(&pairs).1.unwrap();
+        let gap = pairs
+            .iter()
+            .map(|&(_, e)| (delta - e).abs())
+            .fold(f64::INFINITY, f64::min);
+        assert!(gap < 1e-9 * delta, "x = {x}: gap {gap} m of δ {delta} m");
+    }
 }
