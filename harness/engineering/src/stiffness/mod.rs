@@ -65,7 +65,7 @@
 //! # For plotting (`gearkv stiffness`)
 //! [`single_pair_curve`] gives one pair along the path of contact with every compliance term;
 //! [`mesh_stiffness_curve`] (or [`FourierStiffness::curve`]) gives each pair's share and the
-//! total over one mesh cycle; [`FourierStiffness::eval`] the fitted series.
+//! total over one mesh cycle; [`FourierStiffness::eval`] the series.
 //!
 //! Units: inputs as the crate's convention (mm, µm, N, MPa = N/mm²), outputs SI (m, N/m).
 
@@ -316,7 +316,7 @@ pub fn mesh_stiffness_curve(spec: &StiffnessSpec, samples: usize) -> Result<Mesh
 }
 
 /// The mesh stiffness as a Fourier series of `harmonics` (1…32) harmonics of the mesh phase,
-/// with the fit's residual and the sampled curve for inspection and plots.
+/// with its residual on the sampled curve and the curve itself, for inspection and plots.
 ///
 /// The coefficients are [`mesh_stiffness_series`]'s; `fit_rms` and `peak_to_peak` are taken
 /// over [`FOURIER_SAMPLES`] samples of one mesh cycle (`curve`). The Kv path needs only the
