@@ -5,9 +5,12 @@
 //!   value reference `i + 1` (an array is one variable, not one per element);
 //! - Real → Float64, Boolean → Boolean, Integer → Int32, except an Integer parameter that gives
 //!   the size of arrays ([`crate::VarDef::sized_by`]): it is a UInt64 `structuralParameter`, and
-//!   each array it sizes has `<Dimension valueReference=…/>` pointing at it. Its start value is
-//!   the arrays' full length, so that the FMU starts with every element available (all zeros)
-//!   and a tool can give fewer by lowering it;
+//!   each array it sizes has `<Dimension valueReference=…/>` pointing at it. Its start value
+//!   (the table's, for both FMI versions) is the arrays' full length, so that the FMU starts
+//!   with every element available (all zeros) and a tool can give fewer by lowering it;
+//! - units come through `TypeDefinitions`: one Float64Type per unit, named after it, and
+//!   `declaredType` on the variables (as valid as a `unit` attribute, and read by importers
+//!   whose schema refuses `unit` on a variable, such as fmi-sim 0.7);
 //! - an array of fixed size has `<Dimension start=…/>`;
 //! - each Real input u has an input `der(u)` (value references after the table's), declared
 //!   with `derivative` = u's value reference: FMI 2.0's input derivative (fmi3SetFloat64 on
@@ -109,10 +112,11 @@ fn check(table: &VariableTable) -> Result<(), Error> {
         let fits = p.ty == VarType::Integer
             && p.causality == Causality::Parameter
             && p.min == Some(0.0)
-            && p.max == Some(f64::from(def.count));
+            && p.max == Some(f64::from(def.count))
+            && p.start == Start::Integer(def.count as i32);
         if !fits {
             return Err(fail(format!(
-                "{} is sized by {name}, which must be an Integer parameter with min 0 and max {}",
+                "{} is sized by {name}, which must be an Integer parameter with min 0, max and start {}",
                 def.name, def.count
             )));
         }
@@ -193,7 +197,7 @@ fn variable_element(table: &VariableTable, index: usize, def: &VarDef, out: &mut
         }
     }
     if let Some(u) = def.unit {
-        let _ = write!(out, " unit=\"{}\"", esc(u));
+        let _ = write!(out, " declaredType=\"{}\"", esc(u));
     }
     let bound = |x: f64| match def.ty {
         VarType::Real => format!("{x:?}"),
@@ -277,7 +281,15 @@ pub fn write_model_description3(table: &VariableTable) -> Result<String, Error> 
         }
         x.push_str("/></Unit>\n");
     }
-    x.push_str("  </UnitDefinitions>\n  <LogCategories>\n");
+    x.push_str("  </UnitDefinitions>\n  <TypeDefinitions>\n");
+    let mut used: Vec<&str> = table.vars.iter().filter_map(|d| d.unit).collect();
+    used.push("s"); // time
+    used.sort_unstable();
+    used.dedup();
+    for u in used {
+        let _ = writeln!(x, "    <Float64Type name=\"{0}\" unit=\"{0}\"/>", esc(u));
+    }
+    x.push_str("  </TypeDefinitions>\n  <LogCategories>\n");
     for (name, description) in info.log_categories {
         let _ = writeln!(
             x,
@@ -295,7 +307,7 @@ pub fn write_model_description3(table: &VariableTable) -> Result<String, Error> 
     x.push_str("  <ModelVariables>\n");
     let _ = writeln!(
         x,
-        "    <Float64 name=\"time\" valueReference=\"{TIME_VR}\" description=\"Simulation time\" causality=\"independent\" variability=\"continuous\" unit=\"s\"/>"
+        "    <Float64 name=\"time\" valueReference=\"{TIME_VR}\" description=\"Simulation time\" causality=\"independent\" variability=\"continuous\" declaredType=\"s\"/>"
     );
     for (i, def) in table.vars.iter().enumerate() {
         variable_element(table, i, def, &mut x);

@@ -108,7 +108,7 @@ crate::variables! {
     K_MEAN = VarDef::real("k_mean", "Mean mesh stiffness over one mesh cycle").parameter().unit("N/m").min(0.0).start(5.0e7);
     /// count
     K_HARMONICS = VarDef::integer("k_harmonics", "Number of stiffness harmonics used (0..32)").parameter()
-        .min(0.0).max(MAX_HARMONICS as f64).start_int(0);
+        .min(0.0).max(MAX_HARMONICS as f64).start_int(MAX_HARMONICS as i32);
     /// N/m
     K_COS = VarDef::real("k_cos", "Stiffness Fourier coefficient of cos(n psi)").parameter().unit("N/m")
         .start(0.0).array(MAX_HARMONICS).sized_by("k_harmonics");
@@ -119,7 +119,7 @@ crate::variables! {
     // ---- parameters: static transmission error e(psi) ----
     /// count
     TE_HARMONICS = VarDef::integer("te_harmonics", "Number of TE harmonics used (0..32)").parameter()
-        .min(0.0).max(MAX_HARMONICS as f64).start_int(0);
+        .min(0.0).max(MAX_HARMONICS as f64).start_int(MAX_HARMONICS as i32);
     /// m
     TE_COS = VarDef::real("te_cos", "TE Fourier coefficient of cos(n psi)").parameter().unit("m")
         .start(0.0).array(MAX_HARMONICS).sized_by("te_harmonics");

@@ -107,7 +107,7 @@ fn check(call: &str, status: i32) -> i32 {
 
 /// Runs `program` on `t`'s binary; true if some doStep succeeded.
 fn run(t: &Target, program: &[u8]) -> bool {
-    let f: &Functions = t.fmu.raw_functions();
+    let f: &Functions = t.fmu.raw_functions().expect("an FMI 2.0 FMU");
     let cb = CallbackFunctions {
         logger: None,
         allocate_memory: None,

@@ -46,6 +46,15 @@ impl FourierSeries {
         self.cos.len()
     }
 
+    /// Drops trailing harmonics whose coefficients are both exactly 0 (they add nothing, and
+    /// a table's start of 32 zero harmonics should cost nothing).
+    pub fn trim(&mut self) {
+        while self.cos.last() == Some(&0.0) && self.sin.last() == Some(&0.0) {
+            self.cos.pop();
+            self.sin.pop();
+        }
+    }
+
     /// The value at the phase whose harmonics are `h`.
     #[inline]
     pub fn value(&self, h: &Harmonics) -> f64 {

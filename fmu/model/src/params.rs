@@ -198,10 +198,10 @@ impl Default for ParamsInput {
             z1: 20,
             z2: 26,
             k_mean_n_per_m: 5.0e7,
-            k_harmonics: 0,
+            k_harmonics: n as i32,
             k_cos_n_per_m: vec![0.0; n],
             k_sin_n_per_m: vec![0.0; n],
-            te_harmonics: 0,
+            te_harmonics: n as i32,
             te_cos_m: vec![0.0; n],
             te_sin_m: vec![0.0; n],
             runout1_amplitude_m: 0.0,
@@ -414,7 +414,7 @@ impl Params {
         let z2 = teeth(name::Z2, raw.z2)?;
 
         let nk = harmonics(name::K_HARMONICS, raw.k_harmonics)?;
-        let stiffness = FourierSeries {
+        let mut stiffness = FourierSeries {
             mean: positive(name::K_MEAN, raw.k_mean_n_per_m, "N/m")?,
             cos: coefficients(
                 name::K_COS,
@@ -431,6 +431,7 @@ impl Params {
                 "N/m",
             )?,
         };
+        stiffness.trim();
         let (k_min, k_max) = stiffness.extrema();
         if k_min <= 0.0 {
             return Err(err(
@@ -441,11 +442,12 @@ impl Params {
             ));
         }
         let ne = harmonics(name::TE_HARMONICS, raw.te_harmonics)?;
-        let te = FourierSeries {
+        let mut te = FourierSeries {
             mean: 0.0,
             cos: coefficients(name::TE_COS, &raw.te_cos_m, ne, name::TE_HARMONICS, "m")?,
             sin: coefficients(name::TE_SIN, &raw.te_sin_m, ne, name::TE_HARMONICS, "m")?,
         };
+        te.trim();
         let runout = [
             Runout {
                 amplitude: non_negative(name::RUNOUT1_AMPLITUDE, raw.runout1_amplitude_m, "m")?,
@@ -589,7 +591,10 @@ mod tests {
 
     #[test]
     fn messages_name_the_fmu_variable_value_unit_and_range() {
-        let mut raw = ParamsInput::default();
+        let mut raw = ParamsInput {
+            k_harmonics: 0,
+            ..ParamsInput::default()
+        };
         raw.k_cos_n_per_m[2] = 1e6;
         assert_eq!(
             message(&raw),
@@ -671,17 +676,18 @@ mod tests {
     }
 
     #[test]
-    fn short_arrays_are_padded_with_zeros() {
+    fn short_arrays_are_padded_with_zeros_and_trailing_zero_harmonics_dropped() {
         let raw = ParamsInput {
             k_harmonics: 3,
-            k_cos_n_per_m: vec![1e6],
-            k_sin_n_per_m: Vec::new(),
+            k_cos_n_per_m: vec![1e6, 0.0],
+            k_sin_n_per_m: vec![0.0, 2e5],
             pitch_dev_m: vec![1e-6],
             ..ParamsInput::default()
         };
         let p = Params::new(&raw).unwrap();
-        assert_eq!(p.excitation.stiffness.cos, [1e6, 0.0, 0.0]);
-        assert_eq!(p.excitation.stiffness.sin, [0.0; 3]);
+        // Harmonic 3 is zero in both: dropped; harmonic 1's missing sine is 0.
+        assert_eq!(p.excitation.stiffness.cos, [1e6, 0.0]);
+        assert_eq!(p.excitation.stiffness.sin, [0.0, 2e5]);
         assert_eq!(p.excitation.pitch.len(), 20);
     }
 }

@@ -103,7 +103,7 @@ fn time_tolerance(t: f64) -> f64 {
 impl<M: Model> Instance<M> {
     /// A new instance (the arguments are already checked by the C shim).
     pub fn new(name: &str, logger: Logger, logging_on: bool) -> Self {
-        let mut instance = Self {
+        Self {
             magic: INSTANCE_MAGIC,
             name: CString::new(name.replace('\0', " ")).unwrap_or_default(),
             logger,
@@ -120,9 +120,7 @@ impl<M: Model> Instance<M> {
                 .map(|(_, def, element)| (def, element))
                 .collect(),
             guid: model_description::guid_of(&M::TABLE),
-        };
-        instance.apply_fmi3_starts();
-        instance
+        }
     }
 
     /// The declaration holding `vr`, with the element index.
@@ -275,7 +273,6 @@ impl<M: Model> Instance<M> {
         self.start_time = 0.0;
         self.dirty = true;
         self.inputs_changed = false;
-        self.apply_fmi3_starts();
     }
 
     const GET_STATES: [State; 5] = [

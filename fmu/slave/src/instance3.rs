@@ -6,7 +6,7 @@
 use model_description::fmi3::{self as v3, Type3};
 use model_description::{Start, VarRef, VarType};
 
-use super::{Api, Instance, State};
+use super::{Instance, State};
 use crate::{FmiError, Model};
 
 /// One value slot of an FMI 3.0 get or set: `time`, a scalar of the store, or the input
@@ -19,20 +19,6 @@ enum Slot {
 }
 
 impl<M: Model> Instance<M> {
-    /// FMI 3.0 starts each structural parameter at its arrays' full length, as its
-    /// modelDescription.xml says (FMI 2.0 keeps the table's start, the count in use).
-    pub(super) fn apply_fmi3_starts(&mut self) {
-        if self.api() != Api::Fmi3 {
-            return;
-        }
-        for (index, def) in M::TABLE.vars.iter().enumerate() {
-            if let Some(len) = M::TABLE.sized_arrays(def).map(|(_, a)| a.count).max() {
-                let vr = VarRef::at(M::TABLE.vars, index).vr;
-                self.store.raw_set_integer(vr, len as i32);
-            }
-        }
-    }
-
     /// The number of elements of table variable `index` in use: an array sized by a structural
     /// parameter has as many as that parameter says.
     fn length3(&self, index: usize) -> u32 {

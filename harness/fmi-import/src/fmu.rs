@@ -218,24 +218,10 @@ impl Fmu {
         self.inner.dir.path()
     }
 
-    /// The binary's FMI 2.0 functions, unchecked (see [`crate::raw`]); valid while this `Fmu`
-    /// (or a clone or an instance of it) lives.
-    ///
-    /// # Panics
-    /// If the FMU is an FMI 3.0 one: use [`Fmu::try_raw_functions`] or
-    /// [`Fmu::raw_functions3`] for an FMU of either version.
-    pub fn raw_functions(&self) -> &crate::raw::Functions {
-        match self.try_raw_functions() {
-            Some(f) => f,
-            None => panic!(
-                "{}: raw_functions: an FMI 3.0 FMU has no FMI 2.0 functions (use raw_functions3)",
-                self.inner.archive.display()
-            ),
-        }
-    }
-
-    /// The FMI 2.0 functions, or `None` for an FMI 3.0 FMU.
-    pub fn try_raw_functions(&self) -> Option<&crate::raw::Functions> {
+    /// The binary's FMI 2.0 functions, unchecked (see [`crate::raw`]), valid while this `Fmu`
+    /// (or a clone or an instance of it) lives; `None` for an FMI 3.0 FMU (see
+    /// [`Fmu::raw_functions3`]).
+    pub fn raw_functions(&self) -> Option<&crate::raw::Functions> {
         match &self.inner.api {
             Api::V2(f) => Some(f),
             Api::V3(_) => None,

@@ -46,7 +46,7 @@ fn scalar_view() {
         .ends_with("binaries/x86_64-linux/Dummy3.so"));
     assert!(fmu.resource_location().starts_with('/'));
     assert!(fmu.resource_location().ends_with("/resources/"));
-    assert!(fmu.try_raw_functions().is_none() && fmu.raw_functions3().is_some());
+    assert!(fmu.raw_functions().is_none() && fmu.raw_functions3().is_some());
 
     let md = fmu.model_description();
     assert!(md.is_fmi3());
