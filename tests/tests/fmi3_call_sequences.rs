@@ -241,7 +241,7 @@ fn run(t: &Target, program: &[u8]) -> bool {
                     check("fmi3SetBoolean", (f.set_boolean)(c, &vr, 1, &v, 1));
                 }
                 9 => {
-                    if p.byte() % 2 == 0 {
+                    if p.byte().is_multiple_of(2) {
                         check(
                             "fmi3EnterConfigurationMode",
                             (f.enter_configuration_mode)(c),
@@ -294,7 +294,7 @@ fn run(t: &Target, program: &[u8]) -> bool {
                     check("fmi3DeserializeFMUState", s);
                 }
                 13 => {
-                    if p.byte() % 2 == 0 {
+                    if p.byte().is_multiple_of(2) {
                         check("fmi3Reset", (f.reset)(c));
                         time = 0.0;
                     } else {
