@@ -397,7 +397,7 @@ mod tests {
         };
         let e = write_model_description3(&t).unwrap_err().to_string();
         assert!(
-            e.contains("k_cos is sized by k_harmonics") && e.contains("max 32"),
+            e.contains("k_cos is sized by k_harmonics") && e.contains("max and start 32"),
             "{e}"
         );
     }

@@ -35,16 +35,19 @@ fn invalid_parameters_are_refused_at_exit_initialization() {
         ("rb2", 0.0, "rb2"),
         ("k_mean", 0.0, "k_mean"),
         ("k_cos[1]", 6.0e7, "k(psi)"), // amplitude above the 5e7 mean: k < 0 on part of the cycle
-        ("k_cos[5]", 1.0e6, "k_harmonics"), // beyond k_harmonics = 0
-        ("te_sin[2]", 1.0e-6, "te_harmonics"),
+        ("k_cos[5]", 1.0e6, "k_harmonics"), // beyond k_harmonics = 1 (set below)
+        ("te_sin[2]", 1.0e-6, "te_harmonics"), // beyond te_harmonics = 1 (set below)
         ("pitch_dev[30]", 1.0e-6, "z1"),
     ];
     for (name, value, named) in reals {
         let mut inst = in_init(&fmu);
-        if *name == "k_cos[1]" {
-            inst.set_integer(&[md.vr("k_harmonics").unwrap()], &[1])
-                .unwrap();
-        }
+        // Both counts start at 32 (every coefficient in use): lower them so that a
+        // coefficient beyond the count is refused.
+        let counts = [
+            md.vr("k_harmonics").unwrap(),
+            md.vr("te_harmonics").unwrap(),
+        ];
+        inst.set_integer(&counts, &[1, 1]).unwrap();
         inst.set_real(&[md.vr(name).unwrap()], &[*value]).unwrap();
         let e = inst.exit_initialization_mode().expect_err(name);
         let m = message(&e);
