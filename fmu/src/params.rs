@@ -49,6 +49,8 @@ pub fn params_input(store: &Store) -> ParamsInput {
             stiffness_nm_per_rad: store.real(v::SHAFT2_STIFFNESS),
             damping_nm_s_per_rad: store.real(v::SHAFT2_DAMPING),
         },
+        // The tooth-pair-resolved law has no variables yet.
+        pair_law: None,
     }
 }
 

@@ -3,10 +3,16 @@
 //! the highest harmonic of k or e that matters ([`StepLimit`]), with the backlash contact
 //! transitions located (Illinois regula falsi on the step fraction) so that each RK4 step
 //! sees a smooth right-hand side and the scheme keeps its fourth order across the kinks.
+//! The tooth-pair-resolved law has its own sub-stepping (`pair_law`) on the same step limit,
+//! locating its own region changes (pairs taking up or losing load, entering or leaving the
+//! path).
 
 use crate::tabulated::ceil;
 use crate::{limits, Boundary, Contact, Mesh, MeshState, Params, State};
 use std::f64::consts::PI;
+
+mod pair_law;
+pub(crate) use pair_law::advance as advance_pairs;
 
 /// What acts on the pair from outside, as a function of time within the step being taken.
 pub trait Inputs {

@@ -14,13 +14,25 @@
 //! - [`Excitation`], [`Mesh`]: stiffness, TE and the mesh law with backlash;
 //! - [`TabulatedExcitation`]: the excitation tabulated over a mesh cycle for the integrator;
 //! - [`integrator`]: fixed-step RK4 with location of the backlash contact transitions;
-//! - [`GearPair`]: parameters, state and contact region together: start, step, outputs.
+//! - [`GearPair`]: parameters, state and contact region together: start, step, outputs;
+//! - [`PairMesh`]: the tooth-pair-resolved mesh law, opt-in ([`ParamsInput::pair_law`]).
+//!
+//! Two mesh laws. The *lumped* law above (the default) has one stiffness k(ψ) and one TE
+//! e(φ1), which blends the per-tooth pitch deviations across each mesh cycle. The
+//! *tooth-pair-resolved* law ([`PairMesh`]) sums the pairs on the path of contact,
+//! `F = Σ_j k_pair(σ_j)·max(0, x − e_j − e_relief(σ_j) − b) + F_back + c·ẋ`: a single-pair
+//! stiffness along the path, each pair's own deviations (pinion tooth j mod z1 with gear tooth
+//! j mod z2), tip relief as an extra separation, contact lost pair by pair; the back flanks
+//! are one contact of all pairs on the path without deviations. For ideal teeth without
+//! relief it is the lumped law with k(ψ) = Σ_j k_pair(σ_j). Its integrator locates each pair
+//! taking up or losing load and entering or leaving the path.
 
 mod excitation;
 pub mod integrator;
 pub mod limits;
 mod mesh;
 mod pair;
+mod pairs;
 mod params;
 mod ports;
 mod state;
@@ -30,8 +42,12 @@ pub use excitation::{Excitation, FourierSeries, Harmonics, Runout, TeValue};
 pub use integrator::{Inputs, StepStats};
 pub use mesh::{Contact, Mesh, MeshState};
 pub use pair::{GearPair, Outputs, Start};
+pub use pairs::{
+    Interpolation, PairMesh, PairOutputs, PairRegion, PairState, Piece, SampledCurve, MAX_PAIRS,
+};
 pub use params::{
-    damping_from_ratio, equivalent_mass_kg, ParamError, Params, ParamsInput, PARAMETER_NAMES,
+    damping_from_ratio, equivalent_mass_kg, PairLawInput, ParamError, Params, ParamsInput,
+    PAIR_LAW_PARAMETER_NAMES, PARAMETER_NAMES,
 };
 pub use ports::{Boundary, Port};
 pub use state::State;

@@ -43,6 +43,29 @@ pub const MIN_SUBSTEPS: u32 = 1;
 /// Default most internal steps in one communication step (guards against a hang), count.
 pub const MAX_SUBSTEPS_DEFAULT: u32 = 2_000_000;
 
+/// Contact ratio εα of the tooth-pair-resolved mesh law, exclusive bounds, 1: a spur mesh
+/// always has a pair in contact (εα > 1) and at most three (εα < 3).
+pub const CONTACT_RATIO_MIN: f64 = 1.0;
+pub const CONTACT_RATIO_MAX: f64 = 3.0;
+
+/// Most tooth pairs on the path of contact at once, pairs (εα < 3).
+pub const MAX_PAIRS_IN_CONTACT: usize = 3;
+
+/// Fewest samples of a curve along the path of contact (the single-pair stiffness, the tip
+/// relief), count.
+pub const MIN_PAIR_SAMPLES: u32 = 2;
+
+/// Most samples of a curve along the path of contact, count (the length of the future FMU
+/// arrays `pair_k` and `relief`).
+pub const MAX_PAIR_SAMPLES: u32 = 256;
+
+/// `allowed` text of a contact ratio out of range, "must be in (1, 3) ...".
+pub fn contact_ratio_allowed() -> String {
+    format!(
+        "must be in ({CONTACT_RATIO_MIN}, {CONTACT_RATIO_MAX}) (spur gears: 1 to 3 pairs in contact)"
+    )
+}
+
 /// `allowed` text of a step fraction out of range, "must be in [1e-4, 0.25]".
 pub fn step_fraction_allowed() -> String {
     format!("must be in [{STEP_FRACTION_MIN:e}, {STEP_FRACTION_MAX}]")

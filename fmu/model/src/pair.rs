@@ -3,7 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::integrator::{advance, Inputs, StepStats};
+use crate::integrator::{advance, advance_pairs, Inputs, StepStats};
+use crate::pairs::{PairOutputs, PairRegion};
 use crate::{Boundary, Contact, Mesh, Params, State};
 
 /// How the run starts.
@@ -40,7 +41,11 @@ impl Default for Start {
 pub struct GearPair {
     pub params: Params,
     pub state: State,
+    /// The lumped law's region; with the pair law, the one `pairs` corresponds to.
     pub region: Contact,
+    /// The pair law's region (unused by the lumped law).
+    #[serde(default)]
+    pub pairs: PairRegion,
 }
 
 /// The instantaneous quantities at the end of a step, and the step's statistics.
@@ -56,16 +61,18 @@ pub struct Outputs {
     pub w2: f64,
     /// Mesh force F, N.
     pub mesh_force: f64,
-    /// Dynamic TE x, m.
+    /// Dynamic TE x = q − e, m.
     pub dte: f64,
     /// dx/dt, m/s.
     pub dte_rate: f64,
-    /// k(ψ), N/m.
+    /// k(ψ), N/m (pair law: Σ_j k_pair(σ_j) over the pairs on the path).
     pub mesh_stiffness: f64,
-    /// Static TE e, m.
+    /// Static TE e, m (pair law: e(φ1) without the per-tooth deviations, which act per pair).
     pub te: f64,
     /// ψ = z1·φ1, rad.
     pub mesh_phase: f64,
+    /// Per-pair quantities of the pair law (None: the lumped law).
+    pub pairs: Option<PairOutputs>,
     /// Time-averaged F over the step (F itself for a step of 0 s), N.
     pub mesh_force_mean: f64,
     /// Torque the pinion's port shaft delivers to the pinion, N·m (0 without one).
@@ -96,7 +103,9 @@ impl GearPair {
             // free pair's mean speed).
             let force = tau1_n_m / p.rb1;
             let b = p.backlash_half;
-            let x = if force > 0.0 {
+            let x = if let Some(pm) = &p.pair_law {
+                pm.static_deflection(pm.cycles(phi1), force, b)
+            } else if force > 0.0 {
                 b + force / k
             } else if force < 0.0 {
                 -b + force / k
@@ -123,17 +132,30 @@ impl GearPair {
         }
         let mesh = Mesh { p };
         let m = mesh.state(&state, Contact::Drive);
-        let region = mesh.classify_moving(m.x, m.x_rate);
+        let (region, pairs) = match &p.pair_law {
+            Some(pm) => {
+                let r = pm.classify(p, &state, te);
+                (r.contact(), r)
+            }
+            None => (mesh.classify_moving(m.x, m.x_rate), PairRegion::default()),
+        };
         Ok(Self {
             params,
             state,
             region,
+            pairs,
         })
     }
 
     /// Statistics seeded with the current state at time `t` (s).
     pub fn stats_now(&self, t: f64) -> StepStats {
-        let m = Mesh { p: &self.params }.state(&self.state, self.region);
+        let p = &self.params;
+        if let Some(pm) = &p.pair_law {
+            let te = p.excitation.at(self.state.phi1_rad).1;
+            let m = pm.state(&pm.piece(&self.pairs, p), p, &self.state, te);
+            return StepStats::start(t, m.force, m.x, self.pairs.contact());
+        }
+        let m = Mesh { p }.state(&self.state, self.region);
         StepStats::start(t, m.force, m.x, self.region)
     }
 
@@ -142,7 +164,14 @@ impl GearPair {
         let mesh = Mesh { p: &self.params };
         let mut stats = self.stats_now(t);
         let (mut y, mut region) = (self.state, self.region);
-        advance(&mesh, inputs, t, h, &mut y, &mut region, &mut stats)?;
+        if let Some(pm) = &self.params.pair_law {
+            let mut pairs = self.pairs;
+            advance_pairs(&mesh, pm, inputs, t, h, &mut y, &mut pairs, &mut stats)?;
+            self.pairs = pairs;
+            region = pairs.contact();
+        } else {
+            advance(&mesh, inputs, t, h, &mut y, &mut region, &mut stats)?;
+        }
         self.state = y;
         self.region = region;
         Ok(stats)
@@ -153,7 +182,15 @@ impl GearPair {
     pub fn outputs(&self, stats: &StepStats, h: f64, b: &Boundary) -> Outputs {
         let p = &self.params;
         let mesh = Mesh { p };
-        let m = mesh.state(&self.state, self.region);
+        let mut m = mesh.state(&self.state, self.region);
+        let pairs = p.pair_law.as_ref().map(|pm| {
+            let pm_state = pm.state(&pm.piece(&self.pairs, p), p, &self.state, m.te);
+            m.k = pm_state.k_path;
+            m.x = pm_state.x;
+            m.x_rate = pm_state.x_rate;
+            m.force = pm_state.force;
+            PairOutputs::new(self.pairs, &pm_state)
+        });
         let (tau1, tau2) = mesh.torques(&self.state, b);
         let State {
             phi1_rad: phi1,
@@ -180,6 +217,7 @@ impl GearPair {
             shaft1_torque: tau1 - b.tau1_nm,
             shaft2_torque: tau2 - b.tau2_nm,
             region: self.region,
+            pairs,
             stats: *stats,
         }
     }

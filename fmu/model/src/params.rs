@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::excitation::{Excitation, FourierSeries, Runout};
 use crate::limits;
+use crate::pairs::PairMesh;
 use crate::ports::Port;
 use crate::tabulated::TabulatedExcitation;
 
@@ -77,6 +78,11 @@ mod name {
     pub const SHAFT1_DAMPING: &str = "shaft1_damping";
     pub const SHAFT2_STIFFNESS: &str = "shaft2_stiffness";
     pub const SHAFT2_DAMPING: &str = "shaft2_damping";
+    pub const PAIR_CONTACT_RATIO: &str = "pair_contact_ratio";
+    pub const PAIR_K_SAMPLES: &str = "pair_k_samples";
+    pub const PAIR_K: &str = "pair_k";
+    pub const RELIEF_SAMPLES: &str = "relief_samples";
+    pub const RELIEF: &str = "relief";
 }
 
 /// Every variable name a [`ParamError`] can carry (arrays without their `[i]`).
@@ -113,6 +119,34 @@ pub const PARAMETER_NAMES: &[&str] = &[
     name::STEP_FRACTION_NATURAL,
     name::MAX_SUBSTEPS,
 ];
+
+/// Every variable name a [`ParamError`] of the tooth-pair-resolved law ([`PairLawInput`]) can
+/// carry: not yet variables of GearMesh.fmu, so apart from [`PARAMETER_NAMES`].
+pub const PAIR_LAW_PARAMETER_NAMES: &[&str] = &[
+    name::PAIR_CONTACT_RATIO,
+    name::PAIR_K_SAMPLES,
+    name::PAIR_K,
+    name::RELIEF_SAMPLES,
+    name::RELIEF,
+];
+
+/// The tooth-pair-resolved mesh law as given ([`crate::PairMesh`], unchecked): curves
+/// sampled uniformly along the path of contact, σ_i = εα·i/(N − 1) mesh cycles after a pair's
+/// entry. Elements beyond a count must be 0, as for the other arrays.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PairLawInput {
+    /// Contact ratio εα, 1: in (1, 3).
+    pub contact_ratio: f64,
+    /// Single-pair stiffness samples given, count
+    /// ([`limits::MIN_PAIR_SAMPLES`]..=[`limits::MAX_PAIR_SAMPLES`]).
+    pub k_pair_samples: i32,
+    /// Single-pair stiffness k_pair(σ_i), N/m: ≥ 0 at the ends, > 0 inside.
+    pub k_pair_n_per_m: Vec<f64>,
+    /// Tip-relief samples given, count (0: no relief, else as `k_pair_samples`).
+    pub relief_samples: i32,
+    /// Relief e_relief(σ_i), an extra separation of the pair's flanks, m: ≥ 0.
+    pub relief_m: Vec<f64>,
+}
 
 /// The parameters as given, unchecked, in SI units; [`Params::new`] checks them. Integers stay
 /// signed so that a negative count is reported rather than wrapped. Array element `i` (from 0)
@@ -183,6 +217,12 @@ pub struct ParamsInput {
     pub shaft1: Port,
     /// The gear's shaft to its load side (stiffness 0: none).
     pub shaft2: Port,
+    /// The tooth-pair-resolved mesh law (None: the lumped law). With it the per-tooth
+    /// deviations `pitch_dev_m`, `gear_pitch_dev_m` act per pair, unblended; the stiffness
+    /// series `k_mean`, `k_cos`, `k_sin` is still checked but the force does not use it, and a
+    /// damping ratio refers to the pair law's mean stiffness.
+    #[serde(default)]
+    pub pair_law: Option<PairLawInput>,
 }
 
 impl Default for ParamsInput {
@@ -222,6 +262,7 @@ impl Default for ParamsInput {
             max_substeps: limits::MAX_SUBSTEPS_DEFAULT as i32,
             shaft1: Port::default(),
             shaft2: Port::default(),
+            pair_law: None,
         }
     }
 }
@@ -249,7 +290,8 @@ pub struct Params {
     pub damping_in_backlash: bool,
     /// Equivalent mass along the line of action, m_e = J1·J2/(J1·rb2² + J2·rb1²), kg.
     pub equivalent_mass: f64,
-    /// Smallest and largest k(ψ) over a mesh cycle, N/m.
+    /// Smallest and largest k(ψ) over a mesh cycle (with the pair law: of Σ_j k_pair(σ_j)),
+    /// N/m.
     pub stiffness_range: (f64, f64),
     /// 1
     pub step_fraction_mesh: f64,
@@ -264,6 +306,10 @@ pub struct Params {
     pub port_natural_rate: f64,
     /// Fastest damping rate of a port shaft on its gear, c/J, 1/s.
     pub port_damping_rate: f64,
+    /// The tooth-pair-resolved mesh law (None: the lumped law). It holds the per-tooth
+    /// deviations then, and the excitation only the TE series and the runouts.
+    #[serde(default)]
+    pub pair_law: Option<PairMesh>,
 }
 
 /// `name[i+1]`, the FMU's name of array element `i`.
@@ -403,6 +449,76 @@ fn given_pitch(
     coefficients(name, array, n, count_name, "m")
 }
 
+/// A sample count along the path of contact: `min..=MAX_PAIR_SAMPLES`, or 0 if `none` allows.
+fn pair_samples(name: &str, n: i32, none: bool) -> Result<usize, ParamError> {
+    let (min, max) = (limits::MIN_PAIR_SAMPLES as i32, limits::MAX_PAIR_SAMPLES);
+    if (min..=max as i32).contains(&n) || (none && n == 0) {
+        return Ok(n as usize);
+    }
+    let range = format!("{min}..={max} (samples along the path of contact)");
+    let allowed = if none {
+        format!("must be 0 (no relief) or in {range}")
+    } else {
+        format!("must be in {range}")
+    };
+    Err(err(name, n, "", allowed))
+}
+
+/// The pair law checked, with the gears' teeth and their per-tooth deviations.
+fn pair_law(
+    raw: &PairLawInput,
+    teeth: (u32, u32),
+    deviations: (Vec<f64>, Vec<f64>),
+) -> Result<PairMesh, ParamError> {
+    let eps = raw.contact_ratio;
+    if !(eps.is_finite() && eps > limits::CONTACT_RATIO_MIN && eps < limits::CONTACT_RATIO_MAX) {
+        return Err(err(
+            name::PAIR_CONTACT_RATIO,
+            eps,
+            "1",
+            limits::contact_ratio_allowed(),
+        ));
+    }
+    let nk = pair_samples(name::PAIR_K_SAMPLES, raw.k_pair_samples, false)?;
+    let k = coefficients(
+        name::PAIR_K,
+        &raw.k_pair_n_per_m,
+        nk,
+        name::PAIR_K_SAMPLES,
+        "N/m",
+    )?;
+    for (i, &x) in k.iter().enumerate() {
+        let end = i == 0 || i == nk - 1;
+        if x < 0.0 || (x == 0.0 && !end) {
+            return Err(err(
+                element(name::PAIR_K, i),
+                x,
+                "N/m",
+                "must be >= 0 at the ends of the path of contact and > 0 inside",
+            ));
+        }
+    }
+    let nr = pair_samples(name::RELIEF_SAMPLES, raw.relief_samples, true)?;
+    let relief = coefficients(name::RELIEF, &raw.relief_m, nr, name::RELIEF_SAMPLES, "m")?;
+    for (i, &x) in relief.iter().enumerate() {
+        non_negative(&element(name::RELIEF, i), x, "m")?;
+    }
+    let mesh = PairMesh::new(teeth, eps, &k, (nr > 0).then_some(&relief[..]), deviations);
+    // Inside the path the interpolated curve must stay > 0 too (its ends may be 0).
+    let inner = (1..(nk - 1) * 16)
+        .map(|i| mesh.k_pair.at(eps * i as f64 / ((nk - 1) * 16) as f64))
+        .fold(f64::INFINITY, f64::min);
+    if inner <= 0.0 || mesh.stiffness_range.0 <= 0.0 {
+        return Err(err(
+            name::PAIR_K,
+            format!("min k_pair(sigma) = {:.6e}", inner.min(mesh.stiffness_range.0)),
+            "N/m",
+            "the interpolated single-pair stiffness must stay > 0 inside the path of contact: smooth the samples",
+        ));
+    }
+    Ok(mesh)
+}
+
 impl Params {
     /// Checks every parameter (in a fixed order: the first problem found is reported).
     pub fn new(raw: &ParamsInput) -> Result<Self, ParamError> {
@@ -476,13 +592,27 @@ impl Params {
             z2,
             (name::GEAR_PITCH_DEV, name::Z2, "gear"),
         )?;
+        // With the pair law the deviations act per pair, not through the excitation.
+        let pair_law = raw
+            .pair_law
+            .as_ref()
+            .map(|l| pair_law(l, (z1, z2), (pitch.clone(), gear_pitch.clone())))
+            .transpose()?;
+        let (pitch, gear_pitch) = match pair_law {
+            Some(_) => (Vec::new(), Vec::new()),
+            None => (pitch, gear_pitch),
+        };
+        let (k_mean, stiffness_range) = match &pair_law {
+            Some(m) => (m.k_mean, m.stiffness_range),
+            None => (stiffness.mean, (k_min, k_max)),
+        };
 
         let backlash_half = non_negative(name::BACKLASH_HALF, raw.backlash_half_m, "m")?;
         let equivalent_mass = equivalent_mass_kg(j1, j2, rb1, rb2);
         let damping = if raw.use_damping_ratio {
             damping_from_ratio(
                 non_negative(name::DAMPING_RATIO, raw.damping_ratio, "1")?,
-                stiffness.mean,
+                k_mean,
                 equivalent_mass,
             )
         } else {
@@ -546,7 +676,7 @@ impl Params {
             damping,
             damping_in_backlash: raw.damping_in_backlash,
             equivalent_mass,
-            stiffness_range: (k_min, k_max),
+            stiffness_range,
             step_fraction_mesh: fraction(name::STEP_FRACTION_MESH, raw.step_fraction_mesh)?,
             step_fraction_natural: fraction(
                 name::STEP_FRACTION_NATURAL,
@@ -557,6 +687,7 @@ impl Params {
             shaft2,
             port_natural_rate,
             port_damping_rate,
+            pair_law,
         })
     }
 

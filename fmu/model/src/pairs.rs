@@ -1,0 +1,639 @@
+//! The tooth-pair-resolved mesh law, opt-in beside the lumped law of [`crate::Mesh`].
+//!
+//! Roll positions are counted in mesh cycles (base pitches): u = z1·φ1/(2π). Pair j (any
+//! integer) is pinion tooth j mod z1 meshing with gear tooth j mod z2; it is at σ_j = u − j
+//! mesh cycles after its entry and on the path of contact while 0 ≤ σ_j ≤ εα (1 < εα < 3, so
+//! one to three pairs). On the drive flanks each pair is a spring of its own:
+//!
+//! `F = Σ_j k_pair(σ_j)·max(0, x_j − b) + F_back + c·ẋ`,
+//! `x_j = x − e_j − e_relief(σ_j)`, `x = q − e(φ1)`,
+//!
+//! - k_pair(σ): the single-pair stiffness along the path (e.g. from the potential-energy
+//!   method; an input curve here), N ≥ 2 uniform samples on [0, εα] interpolated by cubic
+//!   Hermite pieces with centred-difference slopes (C¹, third order; it may jump to or from 0
+//!   at the path's ends, where a pair enters or leaves);
+//! - e_relief(σ) ≥ 0: tip relief as geometry, an extra separation along the path, sampled
+//!   likewise but interpolated shape-preserving (monotone Fritsch–Butland slopes: it stays
+//!   ≥ 0 and exactly 0 where its samples are);
+//! - e_j = pitch[j mod z1] + gear_pitch[j mod z2]: the pair's own position deviations, not
+//!   blended (the lumped law blends them across a mesh cycle only because it lumps); positive:
+//!   the flanks sit farther apart (the pair takes up load later), the sign e(φ1) has;
+//! - e(φ1): the mesh-periodic TE series and both runouts, geometry of the whole gear, added to
+//!   every pair (the tabulated excitation without the pitch deviations);
+//! - a pair whose x_j stays below b carries nothing (per-pair contact loss), whatever its
+//!   stiffness;
+//! - back flanks (a simplification, touched only when the pair rattles): every pair on the
+//!   path carries back-flank load together, `F_back = Σ_j k_pair(σ_j)·min(0, x + b)`, without
+//!   deviations or relief (both are drive-flank data);
+//! - damping c·ẋ while any flank is in contact (and inside the backlash when
+//!   `damping_in_backlash`), as the lumped law; a damping ratio refers to [`PairMesh::k_mean`].
+//!
+//! For ideal teeth without relief every x_j = x, so F = (Σ_j k_pair(σ_j))·g(x) + c·ẋ: the
+//! lumped law with k(ψ) = Σ_j k_pair(σ_j).
+//!
+//! The law is piecewise smooth: [`PairRegion`] (which pairs are on the path, which carry
+//! load, whether the back flanks touch) fixes a smooth right-hand side, and the integrator
+//! locates each change of region ([`crate::integrator`]).
+
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+use crate::excitation::TeValue;
+use crate::{limits, Contact, Params, State};
+
+/// Most pairs on the path at once.
+pub const MAX_PAIRS: usize = limits::MAX_PAIRS_IN_CONTACT;
+
+/// How a [`SampledCurve`] is interpolated between its samples.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Interpolation {
+    /// Cubic Hermite with centred-difference slopes (Catmull–Rom; second-order one-sided at
+    /// the ends): C¹, third-order accurate.
+    Smooth,
+    /// Cubic Hermite with Fritsch–Butland slopes: C¹, monotone between samples, so never
+    /// outside the range of the two samples around it.
+    ShapePreserving,
+}
+
+/// A curve on [0, span] from uniform samples, piecewise cubic; beyond the ends the end pieces
+/// extend it smoothly (the integrator's stages may look a rounding error past an end).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct SampledCurve {
+    samples: Vec<f64>,
+    span: f64,
+    /// Cells per unit of the abscissa, (N − 1)/span.
+    cells_per_unit: f64,
+    /// Per cell, the cubic in its local coordinate t ∈ [0, 1], coefficients of t⁰…t³.
+    cells: Vec<[f64; 4]>,
+}
+
+impl SampledCurve {
+    /// The curve through `samples` (at least 2) at 0, span/(N − 1), …, span.
+    pub fn new(samples: &[f64], span: f64, how: Interpolation) -> Self {
+        let n = samples.len();
+        assert!(n >= 2, "a sampled curve needs two samples");
+        let y = samples;
+        let d: Vec<f64> = y.windows(2).map(|w| w[1] - w[0]).collect();
+        // Slopes per cell width.
+        let slope = |i: usize| -> f64 {
+            match how {
+                Interpolation::Smooth if n == 2 => d[0],
+                Interpolation::Smooth if i == 0 => 0.5 * (-3.0 * y[0] + 4.0 * y[1] - y[2]),
+                Interpolation::Smooth if i == n - 1 => {
+                    0.5 * (3.0 * y[n - 1] - 4.0 * y[n - 2] + y[n - 3])
+                }
+                Interpolation::Smooth => 0.5 * (y[i + 1] - y[i - 1]),
+                Interpolation::ShapePreserving if i == 0 => d[0],
+                Interpolation::ShapePreserving if i == n - 1 => d[n - 2],
+                Interpolation::ShapePreserving => {
+                    let (a, b) = (d[i - 1], d[i]);
+                    if a * b <= 0.0 {
+                        0.0
+                    } else {
+                        2.0 * a * b / (a + b)
+                    }
+                }
+            }
+        };
+        let m: Vec<f64> = (0..n).map(slope).collect();
+        let cells = (0..n - 1)
+            .map(|i| {
+                let (m0, m1) = (m[i], m[i + 1]);
+                [y[i], m0, 3.0 * d[i] - 2.0 * m0 - m1, m0 + m1 - 2.0 * d[i]]
+            })
+            .collect();
+        Self {
+            samples: samples.to_vec(),
+            span,
+            cells_per_unit: (n - 1) as f64 / span,
+            cells,
+        }
+    }
+
+    /// The value at `s`.
+    #[inline(always)]
+    pub fn at(&self, s: f64) -> f64 {
+        let v = s * self.cells_per_unit;
+        // Truncation is ⌊v⌋ for v ≥ 0; below 0 the first cell extends the curve.
+        let i = (v.max(0.0) as usize).min(self.cells.len() - 1);
+        let t = v - i as f64;
+        let c = &self.cells[i];
+        c[0] + t * (c[1] + t * (c[2] + t * c[3]))
+    }
+
+    /// ∫₀^span of the curve.
+    pub fn integral(&self) -> f64 {
+        let h = 1.0 / self.cells_per_unit;
+        self.cells
+            .iter()
+            .map(|c| h * (c[0] + c[1] / 2.0 + c[2] / 3.0 + c[3] / 4.0))
+            .sum()
+    }
+
+    /// The samples it was built from.
+    pub fn samples(&self) -> &[f64] {
+        &self.samples
+    }
+
+    /// The abscissa's extent.
+    pub fn span(&self) -> f64 {
+        self.span
+    }
+
+    /// Smallest value on the closed interval, from 16 points per cell and the samples.
+    pub fn min(&self) -> f64 {
+        let per_cell = 16;
+        let points = self.cells.len() * per_cell;
+        (0..=points)
+            .map(|i| self.at(self.span * i as f64 / points as f64))
+            .fold(f64::INFINITY, f64::min)
+    }
+}
+
+/// The tooth-pair-resolved mesh: contact ratio, single-pair stiffness, relief, per-tooth
+/// deviations (module doc).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct PairMesh {
+    pub z1: u32,
+    pub z2: u32,
+    /// εα, 1: mesh cycles a pair spends on the path of contact.
+    pub contact_ratio: f64,
+    /// k_pair(σ), N/m, σ ∈ [0, εα] mesh cycles since the pair's entry.
+    pub k_pair: SampledCurve,
+    /// e_relief(σ), m (None: no relief).
+    pub relief: Option<SampledCurve>,
+    /// Each pinion tooth's position deviation, m (empty: none).
+    pub pitch: Vec<f64>,
+    /// Each gear tooth's position deviation, m (empty: none).
+    pub gear_pitch: Vec<f64>,
+    /// Mean over a mesh cycle of Σ_j k_pair(σ_j), which is ∫₀^εα k_pair dσ, N/m.
+    pub k_mean: f64,
+    /// Smallest and largest Σ_j k_pair(σ_j) over a mesh cycle, N/m.
+    pub stiffness_range: (f64, f64),
+    /// z1/(2π), mesh cycles per radian of pinion angle.
+    cycles_per_rad: f64,
+}
+
+/// Which pairs are on the path, which of them carry drive-flank load and whether the back
+/// flanks touch: within one region the law is smooth.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct PairRegion {
+    /// The newest pair on the path (the last to have entered), j.
+    pub newest: i64,
+    /// Pairs on the path, `newest`, `newest − 1`, …: count (1..=3).
+    pub on_path: u8,
+    /// Bit s: pair `newest − s` carries drive-flank load.
+    pub loaded: u8,
+    /// The back flanks are in contact.
+    pub back: bool,
+}
+
+impl PairRegion {
+    /// The lumped law's region this corresponds to (for the contact state and statistics):
+    /// drive if any pair carries drive-flank load, else back, else separated.
+    #[inline]
+    pub fn contact(&self) -> Contact {
+        if self.loaded != 0 {
+            Contact::Drive
+        } else if self.back {
+            Contact::Back
+        } else {
+            Contact::Separated
+        }
+    }
+
+    /// Whether pair j is on the path and carries drive-flank load.
+    pub fn carries(&self, j: i64) -> bool {
+        let s = self.newest - j;
+        (0..i64::from(self.on_path)).contains(&s) && self.loaded & (1 << s) != 0
+    }
+}
+
+/// The constants of one region: the law's parameters that are fixed while it holds.
+#[derive(Debug, Clone, Copy)]
+pub struct Piece {
+    /// The newest pair's index, as a float.
+    newest: f64,
+    on_path: usize,
+    /// e_j of each pair on the path (slot s: pair newest − s), m.
+    deviation: [f64; MAX_PAIRS],
+    loaded: u8,
+    back: bool,
+    damped: bool,
+}
+
+/// The mesh of the pair law at one state, in one region.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct PairState {
+    /// Roll position u = z1·φ1/(2π), mesh cycles.
+    pub u: f64,
+    /// Dynamic TE x = q − e(φ1), m.
+    pub x: f64,
+    /// dx/dt, m/s.
+    pub x_rate: f64,
+    /// Static TE e(φ1) (without the per-tooth deviations), m.
+    pub te: f64,
+    /// Mesh force F, N.
+    pub force: f64,
+    /// Σ k_pair(σ_j) over the pairs on the path, N/m.
+    pub k_path: f64,
+    /// Per slot s (pair newest − s): σ (mesh cycles), k_pair(σ) (N/m), e_j + e_relief(σ) (m),
+    /// x_j − b (m) and the pair's drive-flank force (N, 0 when it carries none).
+    pub sigma: [f64; MAX_PAIRS],
+    pub k: [f64; MAX_PAIRS],
+    pub separation: [f64; MAX_PAIRS],
+    pub gap: [f64; MAX_PAIRS],
+    pub pair_force: [f64; MAX_PAIRS],
+    /// The back flanks' force, N (≤ 0).
+    pub back_force: f64,
+}
+
+impl PairMesh {
+    /// The mesh of `z1`/`z2` teeth, contact ratio `contact_ratio`, single-pair stiffness
+    /// samples `k_samples` (N/m) and relief samples `relief_samples` (m, None: no relief) on
+    /// [0, εα], per-tooth deviations `pitch`, `gear_pitch` (m, one per tooth or empty). The
+    /// values are not checked here ([`crate::Params::new`] does).
+    pub fn new(
+        (z1, z2): (u32, u32),
+        contact_ratio: f64,
+        k_samples: &[f64],
+        relief_samples: Option<&[f64]>,
+        (pitch, gear_pitch): (Vec<f64>, Vec<f64>),
+    ) -> Self {
+        let k_pair = SampledCurve::new(k_samples, contact_ratio, Interpolation::Smooth);
+        let relief = relief_samples
+            .map(|r| SampledCurve::new(r, contact_ratio, Interpolation::ShapePreserving));
+        let mut mesh = Self {
+            z1,
+            z2,
+            contact_ratio,
+            k_mean: k_pair.integral(),
+            k_pair,
+            relief,
+            pitch,
+            gear_pitch,
+            stiffness_range: (0.0, 0.0),
+            cycles_per_rad: f64::from(z1) / (2.0 * PI),
+        };
+        mesh.stiffness_range = mesh.path_stiffness_range();
+        mesh
+    }
+
+    /// Σ k_pair over a mesh cycle: its extremes from 4096 points and both sides of the entry
+    /// and exit instants.
+    fn path_stiffness_range(&self) -> (f64, f64) {
+        let points = 4096;
+        let exit = self.contact_ratio.fract();
+        let tiny = 1e-9;
+        (0..points)
+            .map(|i| i as f64 / points as f64)
+            .chain([tiny, 1.0 - tiny, exit - tiny, exit + tiny])
+            .map(|u| self.stiffness_sum(u))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), k| {
+                (lo.min(k), hi.max(k))
+            })
+    }
+
+    /// Roll position u = z1·φ1/(2π) of pinion angle `phi1` (rad), mesh cycles.
+    #[inline(always)]
+    pub fn cycles(&self, phi1: f64) -> f64 {
+        phi1 * self.cycles_per_rad
+    }
+
+    /// e_j of pair `j`, m: its pinion tooth's deviation plus its gear tooth's.
+    #[inline]
+    pub fn deviation(&self, j: i64) -> f64 {
+        let of = |pitch: &[f64]| {
+            if pitch.is_empty() {
+                0.0
+            } else {
+                pitch[j.rem_euclid(pitch.len() as i64) as usize]
+            }
+        };
+        of(&self.pitch) + of(&self.gear_pitch)
+    }
+
+    /// e_relief(σ), m.
+    #[inline(always)]
+    pub fn relief_at(&self, sigma: f64) -> f64 {
+        match &self.relief {
+            Some(r) => r.at(sigma),
+            None => 0.0,
+        }
+    }
+
+    /// The pairs on the path at roll position `u`: (newest j, count). On an entry or exit
+    /// instant the pair entering in the sense of motion (`forward`: u increasing) counts and
+    /// the one leaving does not.
+    #[inline]
+    pub fn path(&self, u: f64, forward: bool) -> (i64, u8) {
+        let (newest, oldest) = if forward {
+            (u.floor(), (u - self.contact_ratio).floor() + 1.0)
+        } else {
+            (u.ceil() - 1.0, (u - self.contact_ratio).ceil())
+        };
+        (newest as i64, (newest - oldest + 1.0) as u8)
+    }
+
+    /// The path after the next change at its front (`up`: u increasing) or back: a pair
+    /// enters, the oldest leaves, or both at once (εα an integer).
+    pub fn next_path(&self, (newest, on_path): (i64, u8), up: bool) -> (i64, u8) {
+        let oldest = newest - i64::from(on_path) + 1;
+        if up {
+            let (entry, exit) = ((newest + 1) as f64, oldest as f64 + self.contact_ratio);
+            if entry < exit {
+                (newest + 1, on_path + 1)
+            } else if exit < entry {
+                (newest, on_path - 1)
+            } else {
+                (newest + 1, on_path)
+            }
+        } else {
+            let (leave, reenter) = (newest as f64, (oldest - 1) as f64 + self.contact_ratio);
+            if leave > reenter {
+                (newest - 1, on_path - 1)
+            } else if reenter > leave {
+                (newest, on_path + 1)
+            } else {
+                (newest - 1, on_path)
+            }
+        }
+    }
+
+    /// The roll positions where the path of pairs `newest..=oldest` changes: ahead (u
+    /// increasing) and behind.
+    #[inline]
+    pub fn path_events(&self, newest: i64, oldest: i64) -> (f64, f64) {
+        let ahead = ((newest + 1) as f64).min(oldest as f64 + self.contact_ratio);
+        let behind = (newest as f64).max((oldest - 1) as f64 + self.contact_ratio);
+        (ahead, behind)
+    }
+
+    /// Σ k_pair(σ_j) over the pairs on the path at `u` (moving forward), N/m.
+    pub fn stiffness_sum(&self, u: f64) -> f64 {
+        let (newest, n) = self.path(u, true);
+        (0..i64::from(n))
+            .map(|s| self.k_pair.at(u - (newest - s) as f64))
+            .sum()
+    }
+
+    /// The constants of region `r` under parameters `p`.
+    #[inline]
+    pub fn piece(&self, r: &PairRegion, p: &Params) -> Piece {
+        let mut deviation = [0.0; MAX_PAIRS];
+        for (s, d) in deviation
+            .iter_mut()
+            .enumerate()
+            .take(usize::from(r.on_path))
+        {
+            *d = self.deviation(r.newest - s as i64);
+        }
+        Piece {
+            newest: r.newest as f64,
+            on_path: usize::from(r.on_path).min(MAX_PAIRS),
+            deviation,
+            loaded: r.loaded,
+            back: r.back,
+            damped: r.loaded != 0 || r.back || p.damping_in_backlash,
+        }
+    }
+
+    /// The mesh at state `y` under the law of `piece`, the excitation's TE at y's angle `te`
+    /// (without the per-tooth deviations).
+    #[inline(always)]
+    pub fn state(&self, piece: &Piece, p: &Params, y: &State, te: TeValue) -> PairState {
+        let u = self.cycles(y.phi1_rad);
+        let x = y.q_m - te.e;
+        let x_rate = y.q_rate_m_s - te.de * y.w1_rad_s;
+        let b = p.backlash_half;
+        let mut out = PairState {
+            u,
+            x,
+            x_rate,
+            te: te.e,
+            ..PairState::default()
+        };
+        let mut elastic = 0.0;
+        for s in 0..piece.on_path {
+            let sigma = u - (piece.newest - s as f64);
+            let k = self.k_pair.at(sigma);
+            let separation = piece.deviation[s] + self.relief_at(sigma);
+            let gap = x - separation - b;
+            out.sigma[s] = sigma;
+            out.k[s] = k;
+            out.separation[s] = separation;
+            out.gap[s] = gap;
+            out.k_path += k;
+            if piece.loaded & (1 << s) != 0 {
+                out.pair_force[s] = k * gap;
+                elastic += k * gap;
+            }
+        }
+        if piece.back {
+            out.back_force = out.k_path * (x + b);
+            elastic += out.back_force;
+        }
+        out.force = elastic
+            + if piece.damped {
+                p.damping * x_rate
+            } else {
+                0.0
+            };
+        out
+    }
+
+    /// The region of state `y` (TE `te` at its angle) moving as it moves: the path in the
+    /// sense of the pinion's rotation, the pairs whose x_j exceeds b, the back flanks if
+    /// x < −b (on a boundary: the side the relative velocity enters; without backlash the
+    /// drive side at x = 0).
+    pub fn classify(&self, p: &Params, y: &State, te: TeValue) -> PairRegion {
+        let u = self.cycles(y.phi1_rad);
+        let (newest, on_path) = self.path(u, y.w1_rad_s >= 0.0);
+        let mut r = PairRegion {
+            newest,
+            on_path,
+            loaded: 0,
+            back: false,
+        };
+        let m = self.state(&self.piece(&r, p), p, y, te);
+        for s in 0..usize::from(on_path) {
+            if self.loads(m.gap[s], m.x_rate, p.backlash_half) {
+                r.loaded |= 1 << s;
+            }
+        }
+        let back_gap = m.x + p.backlash_half;
+        r.back = back_gap < 0.0 || (back_gap == 0.0 && m.x_rate < 0.0);
+        r
+    }
+
+    /// Whether a pair at x_j − b = `gap` moving at `rate` takes drive-flank load.
+    #[inline]
+    pub fn loads(&self, gap: f64, rate: f64, b: f64) -> bool {
+        gap > 0.0 || (gap == 0.0 && (rate > 0.0 || (b == 0.0 && rate == 0.0)))
+    }
+
+    /// The static deflection x (m) at roll position `u` under the mesh force `force` (N) with
+    /// half backlash `b` (m): the load sharing Σ_j k_pair(σ_j)·max(0, x − e_j − e_relief − b)
+    /// = F solved exactly (piecewise linear in x: the pairs join in order of their
+    /// separation); F < 0 loads the back flanks, x = −b + F/Σk.
+    pub fn static_deflection(&self, u: f64, force: f64, b: f64) -> f64 {
+        let (newest, n) = self.path(u, true);
+        let mut pairs: [(f64, f64); MAX_PAIRS] = [(f64::INFINITY, 0.0); MAX_PAIRS];
+        let mut k_sum = 0.0;
+        for (s, pair) in pairs.iter_mut().enumerate().take(usize::from(n)) {
+            let j = newest - s as i64;
+            let sigma = u - j as f64;
+            let k = self.k_pair.at(sigma);
+            *pair = (self.deviation(j) + self.relief_at(sigma) + b, k);
+            k_sum += k;
+        }
+        if force == 0.0 {
+            return 0.0;
+        }
+        if force < 0.0 {
+            return -b + force / k_sum;
+        }
+        let pairs = &mut pairs[..usize::from(n)];
+        pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let (mut k, mut k_threshold) = (0.0, 0.0);
+        for i in 0..pairs.len() {
+            let (threshold, ki) = pairs[i];
+            k += ki;
+            k_threshold += ki * threshold;
+            if k <= 0.0 {
+                continue;
+            }
+            let x = (force + k_threshold) / k;
+            if i + 1 == pairs.len() || x <= pairs[i + 1].0 {
+                return x;
+            }
+        }
+        f64::NAN
+    }
+}
+
+/// The quantities of the pair law at the end of a step, per pair on the path.
+#[derive(Debug, Clone, Copy)]
+pub struct PairOutputs {
+    pub region: PairRegion,
+    /// Slot s is pair `region.newest − s` (s < `region.on_path`): σ (mesh cycles since its
+    /// entry), k_pair(σ) (N/m), e_j + e_relief(σ) (m), drive-flank force (N).
+    pub sigma: [f64; MAX_PAIRS],
+    pub stiffness: [f64; MAX_PAIRS],
+    pub separation: [f64; MAX_PAIRS],
+    pub force: [f64; MAX_PAIRS],
+    /// The back flanks' force, N (≤ 0).
+    pub back_force: f64,
+}
+
+impl PairOutputs {
+    pub fn new(region: PairRegion, m: &PairState) -> Self {
+        Self {
+            region,
+            sigma: m.sigma,
+            stiffness: m.k,
+            separation: m.separation,
+            force: m.pair_force,
+            back_force: m.back_force,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn mesh(eps: f64) -> PairMesh {
+        let k: Vec<f64> = (0..33)
+            .map(|i| 3e7 * (0.7 + 0.3 * (PI * i as f64 / 32.0).sin()))
+            .collect();
+        PairMesh::new((20, 26), eps, &k, None, (Vec::new(), Vec::new()))
+    }
+
+    #[test]
+    fn smooth_curve_interpolates_samples_and_reproduces_quadratics() {
+        let f = |s: f64| 2.0 + 0.5 * s - 0.3 * s * s;
+        let samples: Vec<f64> = (0..9).map(|i| f(1.6 * i as f64 / 8.0)).collect();
+        let c = SampledCurve::new(&samples, 1.6, Interpolation::Smooth);
+        for i in 0..=160 {
+            let s = 1.6 * i as f64 / 160.0;
+            assert!(
+                (c.at(s) - f(s)).abs() < 1e-12,
+                "at {s}: {} vs {}",
+                c.at(s),
+                f(s)
+            );
+        }
+        // ∫₀^1.6 f = 3.2 + 0.64 − 0.4096.
+        assert!((c.integral() - (3.2 + 0.64 - 0.1 * 1.6f64.powi(3))).abs() < 1e-12);
+    }
+
+    #[test]
+    fn shape_preserving_curve_stays_within_its_samples() {
+        let samples = [3.0, 1.0, 0.0, 0.0, 0.0, 0.5, 2.0];
+        let c = SampledCurve::new(&samples, 1.5, Interpolation::ShapePreserving);
+        for i in 0..=600 {
+            let s = 1.5 * i as f64 / 600.0;
+            let v = c.at(s);
+            assert!((0.0..=3.0).contains(&v), "{v} at {s}");
+            if (0.5..=1.0).contains(&s) {
+                assert_eq!(v, 0.0, "flat part at {s}");
+            }
+        }
+    }
+
+    #[test]
+    fn path_counts_one_to_three_pairs_and_breaks_ties_by_the_motion() {
+        let m = mesh(1.6);
+        assert_eq!(m.path(0.3, true), (0, 2));
+        assert_eq!(m.path(0.7, true), (0, 1));
+        assert_eq!(m.path(-0.7, true), (-1, 2));
+        // On an entry instant the entering pair counts moving forward, not moving back.
+        assert_eq!(m.path(5.0, true), (5, 2));
+        assert_eq!(m.path(5.0, false), (4, 1));
+        assert_eq!(m.next_path((4, 1), true), (5, 2));
+        assert_eq!(m.next_path((5, 2), true), (5, 1));
+        assert_eq!(m.next_path((5, 1), false), (5, 2));
+        assert_eq!(m.next_path((5, 2), false), (4, 1));
+        assert_eq!(mesh(2.5).path(0.25, true), (0, 3));
+        // εα = 2: entry and exit at once.
+        assert_eq!(mesh(2.0).next_path((0, 2), true), (1, 2));
+        assert_eq!(mesh(2.0).next_path((1, 2), false), (0, 2));
+    }
+
+    #[test]
+    fn mean_stiffness_is_the_mean_of_the_path_sum() {
+        let m = mesh(1.6);
+        let n = 100_000;
+        let mean = (0..n)
+            .map(|i| m.stiffness_sum((i as f64 + 0.5) / n as f64))
+            .sum::<f64>()
+            / n as f64;
+        assert!(
+            (mean - m.k_mean).abs() < 1e-6 * m.k_mean,
+            "{mean} vs {}",
+            m.k_mean
+        );
+        let (lo, hi) = m.stiffness_range;
+        assert!(lo > 2e7 && hi < 6e7 && lo < hi, "{lo} {hi}");
+    }
+
+    #[test]
+    fn static_deflection_shares_the_load_by_separation() {
+        let mut m = mesh(1.6);
+        m.pitch = vec![0.0; 20];
+        m.pitch[3] = 2e-6;
+        // u = 3.3: pairs 3 (σ 0.3, 2 µm) and 2 (σ 1.3) on the path.
+        let u = 3.3;
+        let (k3, k2) = (m.k_pair.at(0.3), m.k_pair.at(1.3));
+        let b = 1e-5;
+        // Light load: pair 2 alone.
+        let f = 0.5 * k2 * 2e-6;
+        assert!((m.static_deflection(u, f, b) - (b + f / k2)).abs() < 1e-18);
+        // Heavy load: both, x − b = (F + k3·2 µm)/(k2 + k3).
+        let f = 600.0;
+        let x = m.static_deflection(u, f, b);
+        assert!((x - (b + (f + k3 * 2e-6) / (k2 + k3))).abs() < 1e-18);
+        assert!((m.static_deflection(u, -f, b) - (-b - f / (k2 + k3))).abs() < 1e-18);
+    }
+}
