@@ -59,6 +59,11 @@ pub const MIN_PAIR_SAMPLES: u32 = 2;
 /// arrays `pair_k` and `relief`).
 pub const MAX_PAIR_SAMPLES: u32 = 256;
 
+/// How far below 0 the interpolation of the single-pair stiffness samples may dip (where a
+/// curve falls to 0 at an end), relative to the largest sample, 1: the dip is held at 0; a
+/// deeper one means samples too coarse for their curve and is refused.
+pub const PAIR_STIFFNESS_DIP: f64 = 1e-3;
+
 /// `allowed` text of a contact ratio out of range, "must be in (1, 3) ...".
 pub fn contact_ratio_allowed() -> String {
     format!(

@@ -55,8 +55,10 @@ pub enum Interpolation {
     ShapePreserving,
 }
 
-/// A curve on [0, span] from uniform samples, piecewise cubic; beyond the ends the end pieces
-/// extend it smoothly (the integrator's stages may look a rounding error past an end).
+/// A non-negative curve on [0, span] from uniform samples, piecewise cubic, held at 0 where
+/// the cubic would dip below (a smooth curve falling to 0 at an end does, by a fraction of
+/// its scale that [`crate::Params::new`] bounds); beyond the ends the end pieces extend it
+/// (the integrator's stages may look a rounding error past an end).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct SampledCurve {
     samples: Vec<f64>,
@@ -110,7 +112,7 @@ impl SampledCurve {
         }
     }
 
-    /// The value at `s`.
+    /// The value at `s`, ≥ 0.
     #[inline(always)]
     pub fn at(&self, s: f64) -> f64 {
         let v = s * self.cells_per_unit;
@@ -118,7 +120,7 @@ impl SampledCurve {
         let i = (v.max(0.0) as usize).min(self.cells.len() - 1);
         let t = v - i as f64;
         let c = &self.cells[i];
-        c[0] + t * (c[1] + t * (c[2] + t * c[3]))
+        (c[0] + t * (c[1] + t * (c[2] + t * c[3]))).max(0.0)
     }
 
     /// ∫₀^span of the curve.
@@ -140,12 +142,16 @@ impl SampledCurve {
         self.span
     }
 
-    /// Smallest value on the closed interval, from 16 points per cell and the samples.
+    /// Smallest value on the closed interval, from 16 points per cell, of the cubics
+    /// themselves (not held at 0).
     pub fn min(&self) -> f64 {
         let per_cell = 16;
-        let points = self.cells.len() * per_cell;
-        (0..=points)
-            .map(|i| self.at(self.span * i as f64 / points as f64))
+        (0..self.cells.len())
+            .flat_map(|i| (0..=per_cell).map(move |k| (i, k as f64 / per_cell as f64)))
+            .map(|(i, t)| {
+                let c = &self.cells[i];
+                c[0] + t * (c[1] + t * (c[2] + t * c[3]))
+            })
             .fold(f64::INFINITY, f64::min)
     }
 }

@@ -504,16 +504,24 @@ fn pair_law(
         non_negative(&element(name::RELIEF, i), x, "m")?;
     }
     let mesh = PairMesh::new(teeth, eps, &k, (nr > 0).then_some(&relief[..]), deviations);
-    // Inside the path the interpolated curve must stay > 0 too (its ends may be 0).
-    let inner = (1..(nk - 1) * 16)
-        .map(|i| mesh.k_pair.at(eps * i as f64 / ((nk - 1) * 16) as f64))
-        .fold(f64::INFINITY, f64::min);
-    if inner <= 0.0 || mesh.stiffness_range.0 <= 0.0 {
+    // The interpolated curve may dip below 0 where it falls to 0 at an end (it is held at 0
+    // there), by a little; the sum of the pairs on the path must stay > 0.
+    let scale = k.iter().fold(0.0, |m: f64, &x| m.max(x));
+    let dip = mesh.k_pair.min();
+    if dip < -limits::PAIR_STIFFNESS_DIP * scale {
         return Err(err(
             name::PAIR_K,
-            format!("min k_pair(sigma) = {:.6e}", inner.min(mesh.stiffness_range.0)),
+            format!("min k_pair(sigma) = {dip:.6e}"),
             "N/m",
-            "the interpolated single-pair stiffness must stay > 0 inside the path of contact: smooth the samples",
+            format!("the interpolated single-pair stiffness dips below 0 by more than {} of the largest sample: smooth the samples", limits::PAIR_STIFFNESS_DIP),
+        ));
+    }
+    if mesh.stiffness_range.0 <= 0.0 {
+        return Err(err(
+            name::PAIR_K,
+            format!("min sum of k_pair = {:.6e}", mesh.stiffness_range.0),
+            "N/m",
+            "the mesh stiffness (the pairs on the path) must stay > 0",
         ));
     }
     Ok(mesh)

@@ -78,6 +78,7 @@ fn state_in(mesh: &Mesh, pm: &PairMesh, r: &PairRegion, y: &State) -> PairState 
 }
 
 /// [`super::advance`] under the pair law, the region being `region`.
+#[allow(clippy::too_many_arguments)]
 pub fn advance(
     mesh: &Mesh,
     pm: &PairMesh,
@@ -266,7 +267,10 @@ fn apply(pm: &PairMesh, region: &mut PairRegion, event: Event, m: &PairState, b:
     }
 }
 
-/// [`super::illinois`] stopping once |g| ≤ `tol` (on the far side of the bracket).
+/// The root in (0, 1] of a function with `g(0) = g0`, `g(1) = g1` of opposite signs, by the
+/// Illinois variant of regula falsi as [`super::illinois`], stopping once |g| ≤ `tol` at the
+/// point reached, whichever side of the root it lies on (the caller then takes the region
+/// change there: the state sits on the boundary within `tol`).
 #[inline]
 fn locate(g0: f64, g1: f64, tol: f64, g: impl Fn(f64) -> f64) -> f64 {
     let (mut a, mut ga, mut b, mut gb) = (0.0, g0, 1.0, g1);
@@ -280,7 +284,7 @@ fn locate(g0: f64, g1: f64, tol: f64, g: impl Fn(f64) -> f64) -> f64 {
     for _ in 0..60 {
         let c = (a * gb - b * ga) / (gb - ga);
         let gc = g(c);
-        if gc == 0.0 || (b - a) < 1e-12 {
+        if gc.abs() <= tol || (b - a) < 1e-12 {
             return c;
         }
         if gc.signum() == gb.signum() {
@@ -297,9 +301,6 @@ fn locate(g0: f64, g1: f64, tol: f64, g: impl Fn(f64) -> f64) -> f64 {
                 gb *= 0.5;
             }
             side = -1;
-        }
-        if gc.abs() <= tol {
-            return b;
         }
     }
     b
