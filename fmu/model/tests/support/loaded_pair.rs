@@ -11,6 +11,11 @@ pub const TAU2: f64 = 9.0 * 0.017673 / 0.0135946;
 
 /// The parameters at `nk` stiffness and `ne` TE harmonics with both step fractions `fraction`.
 pub fn params(nk: usize, ne: usize, fraction: f64) -> Params {
+    Params::new(&input(nk, ne, fraction)).unwrap()
+}
+
+/// [`params`] as given, unchecked.
+pub fn input(nk: usize, ne: usize, fraction: f64) -> ParamsInput {
     let k = 5.0e7;
     let mut raw = ParamsInput {
         j1_kg_m2: 5.7e-6,
@@ -38,7 +43,7 @@ pub fn params(nk: usize, ne: usize, fraction: f64) -> Params {
     for (j, p) in raw.pitch_dev_m.iter_mut().take(20).enumerate() {
         *p = 1.0e-6 * ((j * 7) % 5) as f64 - 2.0e-6;
     }
-    Params::new(&raw).unwrap()
+    raw
 }
 
 /// The pair started at speed in equilibrium under `TAU1`.
