@@ -205,6 +205,73 @@ fn ideal_teeth_without_relief_agree_with_the_lumped_law() {
     assert!(dx < allowed * deflection, "DTE differs by {dx:.3e} m");
 }
 
+/// Ideal teeth rattling: near the mesh resonance with 10 µm of TE and 5 µm of half backlash the mesh loses contact and
+/// hits the back flanks every cycle; both laws lose contact and hit back at the same instants
+/// (the pair law locates every pair's loss at once, and the back flanks of all pairs) and
+/// follow the same trajectory over 4 ms (impacts amplify differences, so a short run).
+#[test]
+fn ideal_teeth_rattling_agree_with_the_lumped_law() {
+    let mut lumped = rated_input();
+    lumped.k_harmonics = 2;
+    lumped.k_cos_n_per_m[0] = 0.1 * K;
+    lumped.k_sin_n_per_m[1] = 0.03 * K;
+    lumped.te_cos_m[0] = 1e-5;
+    lumped.backlash_half_m = 5e-6;
+    let pairs = ParamsInput {
+        pair_law: Some(pair_law(&sampled(129, k_pair_summing_to_lumped), &[])),
+        ..lumped.clone()
+    };
+    let (lumped, pairs) = (Params::new(&lumped).unwrap(), Params::new(&pairs).unwrap());
+    let wn = (K / lumped.equivalent_mass).sqrt();
+    let start_at = Start {
+        w1_rad_s: wn / 20.0,
+        ..Start::default()
+    };
+    let tau = (TAU1, TAU1 * RB2 / RB1);
+    let record = |params: Params| {
+        let mut pair = start(params, start_at);
+        let mut out = Vec::new();
+        run(&mut pair, tau, 2e-5, 200, |_, _, o| {
+            out.push((
+                o.mesh_force,
+                o.dte,
+                o.stats.contact_losses,
+                o.stats.back_impacts,
+            ));
+        });
+        out
+    };
+    let (a, b) = (record(lumped), record(pairs));
+    let count = |r: &[(f64, f64, u32, u32)]| r.iter().fold((0, 0), |(l, i), s| (l + s.2, i + s.3));
+    let f_static = TAU1 / RB1;
+    let df = a
+        .iter()
+        .zip(&b)
+        .map(|(x, y)| (x.0 - y.0).abs())
+        .fold(0.0, f64::max)
+        / f_static;
+    let dx = a
+        .iter()
+        .zip(&b)
+        .map(|(x, y)| (x.1 - y.1).abs())
+        .fold(0.0, f64::max);
+    let x_scale = a.iter().map(|s| s.1.abs()).fold(0.0, f64::max);
+    println!(
+        "rattling: contact losses, back impacts lumped {:?}, pair law {:?}; max |dF| {df:.2e} F_static, max |dx| {dx:.2e} m of {x_scale:.2e} m",
+        count(&a),
+        count(&b)
+    );
+    assert!(
+        count(&a).0 > 5 && count(&a).1 > 5,
+        "rattles: {:?}",
+        count(&a)
+    );
+    assert_eq!(count(&a), count(&b));
+    // The stiffness interpolation's 1.7e-5 of k, amplified by the impacts: a few times 1e-5.
+    assert!(df < 2e-4, "force differs by {df:.3e} of F_static");
+    assert!(dx < 2e-5 * x_scale, "DTE differs by {dx:.3e} m");
+}
+
 /// The loaded static TE of the pair law at roll position `u` under mesh force `f`, solved
 /// independently of the model's own solver: bisection on δ of Σ_j k_pair(σ_j)·max(0,
 /// δ − e_j − e_relief(σ_j) − b) = F over the pairs j with 0 ≤ u − j ≤ εα.

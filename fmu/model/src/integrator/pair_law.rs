@@ -267,18 +267,18 @@ fn apply(pm: &PairMesh, region: &mut PairRegion, event: Event, m: &PairState, b:
     }
 }
 
-/// The root in (0, 1] of a function with `g(0) = g0`, `g(1) = g1` of opposite signs, by the
-/// Illinois variant of regula falsi as [`super::illinois`], stopping once |g| ≤ `tol` at the
-/// point reached, whichever side of the root it lies on (the caller then takes the region
+/// The root in [0, 1] of a function with `g(0) = g0`, `g(1) = g1` (g1 past the boundary), by
+/// the Illinois variant of regula falsi as [`super::illinois`], stopping once |g| ≤ `tol` at
+/// the point reached, whichever side of the root it lies on (the caller then takes the region
 /// change there: the state sits on the boundary within `tol`).
 #[inline]
 fn locate(g0: f64, g1: f64, tol: f64, g: impl Fn(f64) -> f64) -> f64 {
     let (mut a, mut ga, mut b, mut gb) = (0.0, g0, 1.0, g1);
-    if ga == 0.0 {
+    // Only crossed events are located (g1 on the new side): g0 there too means the change
+    // is due at once (an event simultaneous with the one just taken: with ideal teeth every
+    // pair loses contact together).
+    if ga == 0.0 || ga.signum() == gb.signum() {
         return 0.0;
-    }
-    if ga.signum() == gb.signum() {
-        return 1.0;
     }
     let mut side = 0i8;
     for _ in 0..60 {
