@@ -87,14 +87,14 @@ impl Model for GearMesh {
             .as_mut()
             .ok_or_else(|| ModelError::StepFailed("the model is not initialized".into()))?;
         let inputs = BoundaryInputs::read(store, t);
-        let saved = (pair.state, pair.region);
+        let saved = (pair.state, pair.region, pair.pairs);
         let stats = pair.step(&inputs, t, h).map_err(ModelError::StepFailed)?;
         let end = inputs.boundary(t + h);
         let out = pair.outputs(&stats, h, &end);
         // Every output is checked, not only the state (an extreme far-end input can make a
         // port torque infinite); the step is then undone and discarded.
         if let Some((name, x)) = non_finite(&out) {
-            (pair.state, pair.region) = saved;
+            (pair.state, pair.region, pair.pairs) = saved;
             return Err(ModelError::StepFailed(format!(
                 "output {name} = {x} at t = {} s is not finite: an input or parameter is extreme",
                 t + h

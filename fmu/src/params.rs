@@ -1,7 +1,7 @@
 //! The FMU's variables read into the model's plain inputs (checked by `Params::new`).
 
 use fmi2_slave::Store;
-use gearmesh_model::{Boundary, ParamsInput, Port, Start};
+use gearmesh_model::{Boundary, PairLawInput, ParamsInput, Port, Start};
 use model_description::gearmesh as v;
 use model_description::VarRef;
 
@@ -50,7 +50,13 @@ pub fn params_input(store: &Store) -> ParamsInput {
             damping_nm_s_per_rad: store.real(v::SHAFT2_DAMPING),
         },
         // The tooth-pair-resolved law has no variables yet.
-        pair_law: None,
+        pair_law: store.boolean(v::PAIR_LAW).then(|| PairLawInput {
+            contact_ratio: store.real(v::PAIR_CONTACT_RATIO),
+            k_pair_samples: store.integer(v::PAIR_K_SAMPLES),
+            k_pair_n_per_m: array(store, v::PAIR_K),
+            relief_samples: store.integer(v::RELIEF_SAMPLES),
+            relief_m: array(store, v::RELIEF),
+        }),
     }
 }
 

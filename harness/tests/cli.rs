@@ -728,3 +728,71 @@ fn a_wheel_tooth_deviation_acts_as_a_pinion_tooths() {
         "pinion {pinion}, wheel {wheel}"
     );
 }
+
+/// `mesh.law = "pairs"` (the tooth-pair-resolved law) against the lumped law on the rated pair
+/// without tip relief and with ideal teeth: the same physics, the lumped k(ψ) a 32-harmonic
+/// series of the pairs' sum (its Gibbs ripple at the contact jumps is the difference); with
+/// a Fourier stiffness the pair law is refused, naming the key; a tolerance study runs it.
+#[test]
+fn the_pair_law_agrees_with_the_lumped_law_and_is_refused_without_its_curve() {
+    let dir = tempfile::tempdir().unwrap();
+    let rated = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/cases/aviation_no3_rated.toml"
+    ))
+    .unwrap();
+    let no_relief: String = rated
+        .lines()
+        .filter(|l| !l.starts_with("tip_relief_design"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let case = dir.path().join("no_relief.toml");
+    std::fs::write(&case, no_relief).unwrap();
+    let kv = |law: &str| {
+        let (ok, out, err) = gearkv(&[
+            "kv",
+            "--json",
+            "--case",
+            case.to_str().unwrap(),
+            "--set",
+            "te.model=none",
+            "--set",
+            "stiffness.harmonics=32",
+            "--set",
+            &format!("mesh.law={law}"),
+        ]);
+        assert!(ok, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        v["kv"].as_f64().unwrap()
+    };
+    let (lumped, pairs) = (kv("lumped"), kv("pairs"));
+    assert!(lumped > 2.0, "without relief the pair rattles: {lumped}");
+    assert!(
+        ((pairs - lumped) / lumped).abs() < 0.01,
+        "lumped {lumped}, pairs {pairs}"
+    );
+    let fourier = concat!(env!("CARGO_MANIFEST_DIR"), "/cases/multibody_55_75.toml");
+    let (ok, _, err) = gearkv(&["kv", "--case", fourier, "--set", "mesh.law=pairs"]);
+    assert!(
+        !ok && err.contains("mesh.law") && err.contains("potential_energy"),
+        "{err}"
+    );
+    let median = |law: &str| {
+        let (ok, out, err) = gearkv(&[
+            "montecarlo",
+            "--samples",
+            "4",
+            "--json",
+            "--set",
+            &format!("mesh.law={law}"),
+        ]);
+        assert!(ok, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        v.to_string()
+    };
+    assert_ne!(
+        median("pairs"),
+        median("lumped"),
+        "the study runs the law it is given"
+    );
+}

@@ -15,7 +15,7 @@ use gearmesh_model::limits::{
 };
 
 /// The model's limits (defined in `gearmesh_model::limits`), re-exported for the table's users.
-pub use gearmesh_model::limits::{MAX_HARMONICS, MAX_PITCH_TEETH};
+pub use gearmesh_model::limits::{MAX_HARMONICS, MAX_PAIR_SAMPLES, MAX_PITCH_TEETH};
 
 const UNITS: &[Unit] = &[
     units::RAD,
@@ -149,6 +149,26 @@ crate::variables! {
     GEAR_PITCH_DEV = VarDef::real("gear_pitch_dev", "Position deviation of gear tooth j along the line of action, counted as a pinion tooth's (a pair's deviation is the sum of its two teeth's); the first min(gear_pitch_teeth, z2) are used")
         .parameter().unit("m").start(0.0).array(MAX_PITCH_TEETH).sized_by("gear_pitch_teeth");
 
+    // ---- parameters: the tooth-pair-resolved mesh law (optional) ----
+    /// flag
+    PAIR_LAW = VarDef::boolean("pair_law", "Mesh law resolved per tooth pair (true): F = sum over the pairs in contact of k_pair(sigma)*g(x - e_pair - relief(sigma)), each pair with its own pitch deviations and contact loss; false: the lumped k(psi) law")
+        .parameter().start_bool(false);
+    /// 1
+    PAIR_CONTACT_RATIO = VarDef::real("pair_contact_ratio", "Transverse contact ratio epsilon_alpha of the pair law (1 < epsilon_alpha < 3): a pair is on the path of contact for that many mesh cycles")
+        .parameter().min(1.0).max(3.0).start(1.6);
+    /// count
+    PAIR_K_SAMPLES = VarDef::integer("pair_k_samples", "Number of single-pair stiffness samples pair_k given (2..256 with the pair law)")
+        .parameter().min(0.0).max(MAX_PAIR_SAMPLES as f64).start_int(MAX_PAIR_SAMPLES as i32);
+    /// N/m
+    PAIR_K = VarDef::real("pair_k", "Single-pair stiffness at sigma_i = epsilon_alpha*i/(n-1) mesh cycles after the pair enters contact (uniform along the path of contact), n = pair_k_samples")
+        .parameter().unit("N/m").start(0.0).array(MAX_PAIR_SAMPLES).sized_by("pair_k_samples");
+    /// count
+    RELIEF_SAMPLES = VarDef::integer("relief_samples", "Number of relief samples given (0: no relief, else 2..256)")
+        .parameter().min(0.0).max(MAX_PAIR_SAMPLES as f64).start_int(MAX_PAIR_SAMPLES as i32);
+    /// m
+    RELIEF = VarDef::real("relief", "Tip relief of both gears as a separation the pair must close before it carries load, at the same uniform positions along the path as pair_k, n = relief_samples")
+        .parameter().unit("m").start(0.0).array(MAX_PAIR_SAMPLES).sized_by("relief_samples");
+
     // ---- parameters: backlash and damping ----
     /// m
     BACKLASH_HALF = VarDef::real("backlash_half", "Half the backlash along the line of action, b").parameter()
@@ -269,7 +289,8 @@ mod tests {
     /// Every name the model's parameter errors carry is a variable of this table.
     #[test]
     fn parameter_error_names_are_variables() {
-        for name in gearmesh_model::PARAMETER_NAMES {
+        let pair_law = gearmesh_model::PAIR_LAW_PARAMETER_NAMES;
+        for name in gearmesh_model::PARAMETER_NAMES.iter().chain(pair_law) {
             assert!(VARIABLES.iter().any(|d| d.name == *name), "{name}");
         }
     }

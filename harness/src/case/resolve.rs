@@ -8,13 +8,13 @@ use gear_engineering::geometry::Geometry;
 use gear_engineering::iso1328;
 use gear_engineering::iso6336::stiffness::single_stiffness;
 use gear_engineering::stiffness::{
-    mesh_stiffness_series, ReliefShape, StiffnessSpec, TipRelief, ToothSpec,
+    mesh_stiffness_series, pair_law_curves, ReliefShape, StiffnessSpec, TipRelief, ToothSpec,
 };
 use gear_engineering::te::{GradeDeviations, TeExcitation};
 use serde::Serialize;
 
 use super::{
-    Case, CaseError, DriveKind, InertiaSpec, LoadKind, LoadedCase, ReliefDesign, Start,
+    Case, CaseError, DriveKind, InertiaSpec, LoadKind, LoadedCase, MeshLaw, ReliefDesign, Start,
     StiffnessModel, TeSource,
 };
 
@@ -25,6 +25,11 @@ pub struct FmuParams {
     pub integers: Vec<(String, i32)>,
     pub booleans: Vec<(String, bool)>,
 }
+
+/// Points of the single-pair stiffness and relief curves along the path of contact given to
+/// the pair law: the curves are smooth inside the path (relief starts are kinks the cubic
+/// rounds over one interval, 1/64 of the path).
+const PAIR_LAW_POINTS: usize = 65;
 
 /// GearMesh.fmu's variables, by which the parameters are named (never typed by hand).
 use model_description::gearmesh as v;
@@ -128,9 +133,11 @@ fn locate_key(text: &str, key: &str) -> bool {
 impl LoadedCase {
     /// The same case with its mesh stiffness given as the Fourier series it resolves to, so
     /// that runs at many speeds or with many TEs do not repeat the potential-energy
-    /// computation (which depends on neither). A train's stages keep their own cases.
+    /// computation (which depends on neither). A train's stages keep their own cases, and
+    /// the tooth-pair law keeps its potential-energy model (its single-pair curve comes from it).
     pub fn with_frozen_stiffness(&self) -> Result<LoadedCase, CaseError> {
         if !self.case.stage.is_empty()
+            || self.case.mesh.law == MeshLaw::Pairs
             || matches!(self.case.stiffness, StiffnessModel::Fourier { .. })
         {
             return Ok(self.clone());
@@ -228,6 +235,16 @@ impl LoadedCase {
                 p.integer(v::K_HARMONICS, *harmonics as i32);
                 p.array(v::K_COS, &fit.k_cos_n_per_m);
                 p.array(v::K_SIN, &fit.k_sin_n_per_m);
+                if c.mesh.law == MeshLaw::Pairs {
+                    let curves = pair_law_curves(&spec, PAIR_LAW_POINTS)
+                        .map_err(|e| engineering("stiffness", e))?;
+                    p.boolean(v::PAIR_LAW, true);
+                    p.real(v::PAIR_CONTACT_RATIO, curves.contact_ratio);
+                    p.integer(v::PAIR_K_SAMPLES, PAIR_LAW_POINTS as i32);
+                    p.array(v::PAIR_K, &curves.k_pair_n_per_m);
+                    p.integer(v::RELIEF_SAMPLES, PAIR_LAW_POINTS as i32);
+                    p.array(v::RELIEF, &curves.relief_m);
+                }
                 fit.k_mean_n_per_m
             }
             StiffnessModel::Fourier {

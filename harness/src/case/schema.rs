@@ -169,6 +169,21 @@ pub struct MeshSpec {
     /// Damping also inside the backlash gap (the seed thesis's eq. 9).
     #[serde(default = "yes")]
     pub damping_in_backlash: bool,
+    /// The mesh law: `lumped` (one k(ψ) and one TE for the whole mesh, the default) or `pairs`
+    /// (resolved per tooth pair: each pair's stiffness along its path, its own pitch
+    /// deviations and contact loss, tip relief as geometry; needs the potential-energy
+    /// stiffness model, from which the single-pair curve comes).
+    #[serde(default)]
+    pub law: MeshLaw,
+}
+
+/// GearMesh's mesh law (`mesh.law`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MeshLaw {
+    #[default]
+    Lumped,
+    Pairs,
 }
 
 fn yes() -> bool {
@@ -469,6 +484,13 @@ impl Case {
             &format!("at most {MAX_PITCH_TEETH} teeth (GearMesh.fmu's limit)"),
         )?;
         non_negative("mesh.backlash_half_m", self.mesh.backlash_half_m)?;
+        require(
+            "mesh.law",
+            self.mesh.law == MeshLaw::Lumped
+                || matches!(self.stiffness, StiffnessModel::PotentialEnergy { .. }),
+            "\"pairs\"",
+            "needs stiffness.model = \"potential_energy\" (the single-pair stiffness comes from it)",
+        )?;
         require(
             "mesh.damping_ratio",
             (0.0..=1.0).contains(&self.mesh.damping_ratio),

@@ -302,6 +302,39 @@ pub fn single_pair_curve(spec: &StiffnessSpec, points: usize) -> Result<SinglePa
     })
 }
 
+/// What GearMesh's tooth-pair-resolved law takes of a pair: the single-pair stiffness and the
+/// relief separation at the same equally spaced positions along the path of contact.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct PairLawCurves {
+    /// Transverse contact ratio εα.
+    pub contact_ratio: f64,
+    /// Single-pair stiffness k_pair(s_i) at s_i = gα·i/(N − 1) from A, N/m (no relief: the
+    /// relief is geometry in that law).
+    pub k_pair_n_per_m: Vec<f64>,
+    /// The tip reliefs' separation e(s_i) of both gears, m (all 0 without relief).
+    pub relief_m: Vec<f64>,
+}
+
+/// [`PairLawCurves`] at `points` (≥ 2) positions from A to E.
+pub fn pair_law_curves(spec: &StiffnessSpec, points: usize) -> Result<PairLawCurves> {
+    let mesh = Mesh::new(spec)?;
+    if points < 2 {
+        return Err(Error::OutOfRange {
+            name: "points along the path of contact",
+            value: points as f64,
+            range: "[2, ∞)".into(),
+        });
+    }
+    let s = |i: usize| mesh.path_length * i as f64 / (points - 1) as f64;
+    Ok(PairLawCurves {
+        contact_ratio: mesh.contact_ratio(),
+        k_pair_n_per_m: (0..points)
+            .map(|i| mesh.pair_point(s(i)).k_n_per_m)
+            .collect(),
+        relief_m: (0..points).map(|i| mesh.separation(s(i))).collect(),
+    })
+}
+
 /// Mesh stiffness at `samples` (≥ 8) equally spaced mesh phases over one mesh cycle.
 pub fn mesh_stiffness_curve(spec: &StiffnessSpec, samples: usize) -> Result<MeshStiffnessCurve> {
     let mesh = Mesh::new(spec)?;
