@@ -195,7 +195,7 @@ pub struct ParamsInput {
     /// Number of gear teeth whose deviations `gear_pitch_dev_m` gives, teeth (0..=128).
     pub gear_pitch_teeth: i32,
     /// Position deviation of each gear tooth along the line of action, m (all 0: none),
-    /// counted as a pinion tooth's is (positive: the pair carries load earlier).
+    /// counted as a pinion tooth's is (positive adds to the TE: the pair carries load later).
     pub gear_pitch_dev_m: Vec<f64>,
     /// Half backlash b, m.
     pub backlash_half_m: f64,
