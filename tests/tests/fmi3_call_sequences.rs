@@ -9,7 +9,7 @@
 use std::ptr::null_mut;
 
 use fmi_import::raw::fmi3::{Fmi3FmuState, Fmi3Instance, Functions3};
-use gearmesh_fuzz::{corpus, fuzz, mutate_bytes};
+use gearmesh_fuzz::{corpus, fuzz, mutate_bytes, Program};
 use model_description::fmi3::{self as v3, Type3};
 use model_description::gearmesh::TABLE;
 
@@ -33,37 +33,12 @@ const REALS: [f64; 12] = [
 const UINTS: [u64; 10] = [0, 1, 2, 24, 32, 33, 128, 129, 1 << 40, u64::MAX];
 const COUNTS: [usize; 9] = [0, 1, 2, 3, 20, 24, 32, 64, 128];
 
-struct Program<'a> {
-    bytes: &'a [u8],
-    at: usize,
-}
-
-impl Program<'_> {
-    fn byte(&mut self) -> u8 {
-        let b = self.bytes.get(self.at).copied().unwrap_or(0);
-        self.at += 1;
-        b
-    }
-    fn done(&self) -> bool {
-        self.at >= self.bytes.len()
-    }
-    fn real(&mut self) -> f64 {
-        REALS[usize::from(self.byte()) % REALS.len()]
-    }
-    /// A value reference of `vrs`, or now and then one the FMU lacks.
-    fn vr(&mut self, vrs: &[u32]) -> u32 {
-        match self.byte() {
-            b @ 250..=255 => u32::MAX - u32::from(b),
-            b => vrs[usize::from(b) % vrs.len()],
-        }
-    }
-    /// How many values go with `vrs`: one per variable (right for scalars), or a count that
-    /// fits an array now and then, or not.
-    fn count(&mut self, vrs: usize) -> usize {
-        match self.byte() % 3 {
-            0 => vrs,
-            _ => COUNTS[usize::from(self.byte()) % COUNTS.len()],
-        }
+/// How many values go with `n` value references: one per variable (right for scalars), or a
+/// count that fits an array now and then, or not.
+fn count(p: &mut Program, n: usize) -> usize {
+    match p.byte() % 3 {
+        0 => n,
+        _ => p.pick(&COUNTS),
     }
 }
 
@@ -102,10 +77,7 @@ struct Target {
 /// Runs `program`; true if some doStep succeeded.
 fn run(t: &Target, program: &[u8]) -> bool {
     let f = &t.f;
-    let mut p = Program {
-        bytes: program,
-        at: 0,
-    };
+    let mut p = Program::new(program);
     let mut c: Fmi3Instance = null_mut();
     let mut states: [Fmi3FmuState; 3] = [null_mut(); 3];
     let mut serialized: Vec<u8> = Vec::new();
@@ -153,7 +125,7 @@ fn run(t: &Target, program: &[u8]) -> bool {
                 }
                 1 => {
                     let flags = p.byte();
-                    let (tol, start, stop) = (p.real(), p.real(), p.real());
+                    let (tol, start, stop) = (p.pick(&REALS), p.pick(&REALS), p.pick(&REALS));
                     let s = (f.enter_initialization_mode)(
                         c,
                         flags & 1 != 0,
@@ -174,8 +146,12 @@ fn run(t: &Target, program: &[u8]) -> bool {
                 }
                 3 => {
                     let b = p.byte();
-                    let h = if b.is_multiple_of(2) { 2e-5 } else { p.real() };
-                    let at = if b % 8 == 7 { p.real() } else { time };
+                    let h = if b.is_multiple_of(2) {
+                        2e-5
+                    } else {
+                        p.pick(&REALS)
+                    };
+                    let at = if b % 8 == 7 { p.pick(&REALS) } else { time };
                     let (mut e, mut term, mut early, mut last) = (2u8, 2u8, 2u8, f64::NAN);
                     let s = (f.do_step)(
                         c,
@@ -210,9 +186,9 @@ fn run(t: &Target, program: &[u8]) -> bool {
                 4 | 5 => {
                     let n = usize::from(p.byte() % 3) + 1;
                     let vrs: Vec<u32> = (0..n).map(|_| p.vr(&t.float64)).collect();
-                    let m = p.count(n);
+                    let m = count(&mut p, n);
                     if op == 4 {
-                        let xs: Vec<f64> = (0..m).map(|_| p.real()).collect();
+                        let xs: Vec<f64> = (0..m).map(|_| p.pick(&REALS)).collect();
                         let s = (f.set_float64)(c, vrs.as_ptr(), n, xs.as_ptr(), m);
                         check("fmi3SetFloat64", s);
                     } else {
@@ -230,7 +206,7 @@ fn run(t: &Target, program: &[u8]) -> bool {
                 }
                 7 => {
                     let vr = p.vr(&t.uint64);
-                    let v = UINTS[usize::from(p.byte()) % UINTS.len()];
+                    let v = p.pick(&UINTS);
                     check("fmi3SetUInt64", (f.set_uint64)(c, &vr, 1, &v, 1));
                     let mut back = 0u64;
                     check("fmi3GetUInt64", (f.get_uint64)(c, &vr, 1, &mut back, 1));

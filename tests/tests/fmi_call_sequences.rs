@@ -11,7 +11,7 @@ use std::ptr::null_mut;
 
 use fmi_import::raw::{CallbackFunctions, Component, FmuStatePtr, Functions};
 use fmi_import::{Fmu, VariableKind};
-use gearmesh_fuzz::{corpus, fuzz, mutate_bytes};
+use gearmesh_fuzz::{corpus, fuzz, mutate_bytes, Program};
 
 const OK: i32 = 0;
 const FATAL: i32 = 4;
@@ -36,38 +36,6 @@ const REALS: [f64; 16] = [
     -2e-5,
 ];
 const INTEGERS: [i32; 10] = [0, 1, -1, 2, 24, 32, 33, 1000, i32::MAX, i32::MIN];
-
-/// The program being read: its bytes, then zeros.
-struct Program<'a> {
-    bytes: &'a [u8],
-    at: usize,
-}
-
-impl Program<'_> {
-    fn byte(&mut self) -> u8 {
-        let b = self.bytes.get(self.at).copied().unwrap_or(0);
-        self.at += 1;
-        b
-    }
-    fn done(&self) -> bool {
-        self.at >= self.bytes.len()
-    }
-    fn real(&mut self) -> f64 {
-        REALS[usize::from(self.byte()) % REALS.len()]
-    }
-    fn integer(&mut self) -> i32 {
-        INTEGERS[usize::from(self.byte()) % INTEGERS.len()]
-    }
-    /// A value reference of `vrs` (the FMU's, of one type), or now and then one it lacks.
-    fn vr(&mut self, vrs: &[u32]) -> u32 {
-        let b = self.byte();
-        match b {
-            250..=255 => u32::MAX - u32::from(b),
-            _ if vrs.is_empty() => u32::from(b),
-            _ => vrs[usize::from(b) % vrs.len()],
-        }
-    }
-}
 
 /// One FMU's binary and what a program needs of its model description.
 struct Target {
@@ -115,10 +83,7 @@ fn run(t: &Target, program: &[u8]) -> bool {
         step_finished: None,
         component_environment: null_mut(),
     };
-    let mut p = Program {
-        bytes: program,
-        at: 0,
-    };
+    let mut p = Program::new(program);
     let mut c: Component = null_mut();
     let mut states: [FmuStatePtr; 4] = [null_mut(); 4];
     let mut serialized: Vec<u8> = Vec::new();
@@ -168,7 +133,7 @@ fn run(t: &Target, program: &[u8]) -> bool {
                 }
                 1 => {
                     let flags = p.byte();
-                    let (tol, start, stop) = (p.real(), p.real(), p.real());
+                    let (tol, start, stop) = (p.pick(&REALS), p.pick(&REALS), p.pick(&REALS));
                     let s = (f.setup_experiment)(
                         c,
                         i32::from(flags & 1),
@@ -195,8 +160,12 @@ fn run(t: &Target, program: &[u8]) -> bool {
                 }
                 4 => {
                     let b = p.byte();
-                    let h = if b.is_multiple_of(2) { 2e-5 } else { p.real() };
-                    let at = if b % 8 == 7 { p.real() } else { time };
+                    let h = if b.is_multiple_of(2) {
+                        2e-5
+                    } else {
+                        p.pick(&REALS)
+                    };
+                    let at = if b % 8 == 7 { p.pick(&REALS) } else { time };
                     let s = check("fmi2DoStep", (f.do_step)(c, at, h, i32::from(b & 16 != 0)));
                     if s == OK {
                         stepped = true;
@@ -213,7 +182,7 @@ fn run(t: &Target, program: &[u8]) -> bool {
                 5 => {
                     let n = usize::from(p.byte() % 3) + 1;
                     let vrs: Vec<u32> = (0..n).map(|_| p.vr(&t.reals)).collect();
-                    let xs: Vec<f64> = (0..n).map(|_| p.real()).collect();
+                    let xs: Vec<f64> = (0..n).map(|_| p.pick(&REALS)).collect();
                     check("fmi2SetReal", (f.set_real)(c, vrs.as_ptr(), n, xs.as_ptr()));
                 }
                 6 => {
@@ -232,7 +201,7 @@ fn run(t: &Target, program: &[u8]) -> bool {
                 }
                 7 => {
                     let vr = p.vr(&t.integers);
-                    let v = p.integer();
+                    let v = p.pick(&INTEGERS);
                     check("fmi2SetInteger", (f.set_integer)(c, &vr, 1, &v));
                 }
                 8 => {
@@ -307,7 +276,7 @@ fn run(t: &Target, program: &[u8]) -> bool {
                 16 => {
                     let vr = p.vr(&t.reals);
                     let order = i32::from(p.byte() % 4);
-                    let v = p.real();
+                    let v = p.pick(&REALS);
                     check(
                         "fmi2SetRealInputDerivatives",
                         (f.set_real_input_derivatives)(c, &vr, 1, &order, &v),

@@ -30,6 +30,42 @@ impl Rng {
 
 /// One to four edits of `seed`: a bit flipped, a truncation, a chunk duplicated, a random byte
 /// inserted, a byte removed.
+/// A fuzz input read as a program, byte by byte (then zeros): the FMI call-sequence targets'
+/// reader.
+pub struct Program<'a> {
+    bytes: &'a [u8],
+    at: usize,
+}
+
+impl<'a> Program<'a> {
+    pub fn new(bytes: &'a [u8]) -> Self {
+        Self { bytes, at: 0 }
+    }
+    /// The next byte, or 0 past the end.
+    pub fn byte(&mut self) -> u8 {
+        let b = self.bytes.get(self.at).copied().unwrap_or(0);
+        self.at += 1;
+        b
+    }
+    /// True once every byte is read.
+    pub fn done(&self) -> bool {
+        self.at >= self.bytes.len()
+    }
+    /// One of `values`, chosen by the next byte.
+    pub fn pick<T: Copy>(&mut self, values: &[T]) -> T {
+        values[usize::from(self.byte()) % values.len()]
+    }
+    /// A value reference of `vrs`, or now and then (bytes 250–255, or no `vrs`) one the FMU
+    /// lacks.
+    pub fn vr(&mut self, vrs: &[u32]) -> u32 {
+        match self.byte() {
+            b @ 250..=255 => u32::MAX - u32::from(b),
+            b if vrs.is_empty() => u32::from(b),
+            b => vrs[usize::from(b) % vrs.len()],
+        }
+    }
+}
+
 pub fn mutate_bytes(rng: &mut Rng, seed: &[u8]) -> Vec<u8> {
     let mut b = seed.to_vec();
     for _ in 0..1 + rng.below(4) {
