@@ -2,6 +2,7 @@
 //! outputs back into it.
 
 use fmi2_slave::{Model, ModelError, Store};
+use gearmesh_model::limits::MAX_PAIRS_IN_CONTACT;
 use gearmesh_model::{GearPair, Outputs, Params};
 use model_description::gearmesh as v;
 use model_description::{VarRef, VariableTable};
@@ -53,12 +54,42 @@ fn write_outputs(store: &mut Store, o: &Outputs) {
     store.set_integer(v::CONTACT_LOSSES, stats.contact_losses as i32);
     store.set_integer(v::BACK_IMPACTS, stats.back_impacts as i32);
     store.set_integer(v::SUBSTEPS, stats.substeps.min(i32::MAX as u64) as i32);
+    let (on_path, sigma, force) = pair_outputs(o);
+    store.set_integer(v::PAIRS_ON_PATH, on_path);
+    for i in 0..v::PAIR_FORCE.count {
+        store.set_real_at(v::PAIR_SIGMA, i, sigma[i as usize]);
+        store.set_real_at(v::PAIR_FORCE, i, force[i as usize]);
+    }
+}
+
+/// The pair law's outputs: pairs on the path, and each slot's σ and force (zeros beyond the
+/// pairs on the path, and with the lumped law).
+fn pair_outputs(
+    o: &Outputs,
+) -> (
+    i32,
+    [f64; MAX_PAIRS_IN_CONTACT],
+    [f64; MAX_PAIRS_IN_CONTACT],
+) {
+    let Some(p) = &o.pairs else {
+        return (0, [0.0; MAX_PAIRS_IN_CONTACT], [0.0; MAX_PAIRS_IN_CONTACT]);
+    };
+    let n = usize::from(p.region.on_path).min(MAX_PAIRS_IN_CONTACT);
+    let keep =
+        |a: &[f64; MAX_PAIRS_IN_CONTACT]| std::array::from_fn(|i| if i < n { a[i] } else { 0.0 });
+    (n as i32, keep(&p.sigma), keep(&p.force))
 }
 
 /// The first output that is not a finite number, by its FMU name.
 fn non_finite(o: &Outputs) -> Option<(&'static str, f64)> {
+    let (_, sigma, force) = pair_outputs(o);
+    let pairs = sigma
+        .into_iter()
+        .map(|x| (v::PAIR_SIGMA, x))
+        .chain(force.into_iter().map(|x| (v::PAIR_FORCE, x)));
     real_outputs(o)
         .into_iter()
+        .chain(pairs)
         .find(|(_, x)| !x.is_finite())
         .map(|(var, x)| (v::VARIABLES[var.index].name, x))
 }

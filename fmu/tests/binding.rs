@@ -73,3 +73,44 @@ fn fmu_run_is_the_bare_pair_run() {
         assert_eq!(sim.get_int("substeps"), o.stats.substeps as i32);
     }
 }
+
+/// The pair law through the FMI layer: a constant single-pair stiffness along a path of
+/// εα = 1.5 mesh cycles, no relief, balanced torques from static equilibrium a quarter into a
+/// mesh cycle (two pairs on the path), rolling. The outputs say how many pairs are on the
+/// path, where they are and what each carries: the pairs' forces add up to the static load.
+#[test]
+fn the_pair_law_reports_each_pair() {
+    let n = 9;
+    let mut reals: Vec<(String, f64)> = (1..=n).map(|i| (format!("pair_k[{i}]"), 2.5e7)).collect();
+    reals.push(("pair_contact_ratio".into(), 1.5));
+    reals.push((
+        "phi1_start".into(),
+        0.25 * 2.0 * std::f64::consts::PI / 20.0,
+    ));
+    reals.push(("w1_start".into(), 100.0));
+    let named: Vec<(&str, f64)> = reals.iter().map(|(k, x)| (k.as_str(), *x)).collect();
+    let (tau1, tau2) = (9.0, 9.0 * RB2 / RB1);
+    let mut sim = Sim::new(
+        &[named.as_slice(), &[("tau1", tau1)]].concat(),
+        &[("pair_k_samples", n), ("relief_samples", 0)],
+        &[("pair_law", true)],
+    );
+    sim.set("tau2", tau2);
+    sim.step(1e-6);
+    let on_path = sim.get_int("pairs_on_path");
+    assert_eq!(on_path, 2);
+    let forces: f64 = (1..=3).map(|i| sim.get(&format!("pair_force[{i}]"))).sum();
+    assert!(
+        (forces - tau1 / RB1).abs() < 1e-3 * tau1 / RB1,
+        "pairs carry {forces} N, the load is {} N",
+        tau1 / RB1
+    );
+    assert_eq!(
+        sim.get("pair_force[3]"),
+        0.0,
+        "at most two pairs with εα = 1.5"
+    );
+    let sigma = [sim.get("pair_sigma[1]"), sim.get("pair_sigma[2]")];
+    assert!((sigma[0] - 0.25).abs() < 0.01, "{sigma:?}");
+    assert!((sigma[1] - sigma[0] - 1.0).abs() < 1e-9, "{sigma:?}");
+}

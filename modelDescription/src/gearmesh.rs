@@ -10,8 +10,8 @@
 use crate::units;
 use crate::{Capabilities, DefaultExperiment, ModelInfo, Unit, VarDef, VariableTable};
 use gearmesh_model::limits::{
-    MAX_SUBSTEPS_DEFAULT, MIN_SUBSTEPS, MIN_TEETH, STEP_FRACTION_MAX, STEP_FRACTION_MESH_DEFAULT,
-    STEP_FRACTION_MIN, STEP_FRACTION_NATURAL_DEFAULT,
+    MAX_PAIRS_IN_CONTACT, MAX_SUBSTEPS_DEFAULT, MIN_SUBSTEPS, MIN_TEETH, STEP_FRACTION_MAX,
+    STEP_FRACTION_MESH_DEFAULT, STEP_FRACTION_MIN, STEP_FRACTION_NATURAL_DEFAULT,
 };
 
 /// The model's limits (defined in `gearmesh_model::limits`), re-exported for the table's users.
@@ -237,6 +237,16 @@ crate::variables! {
     /// N·m
     SHAFT2_TORQUE = VarDef::real("shaft2_torque", "Torque the gear delivers into its shaft (to the load or the next stage); 0 without a shaft")
         .output().unit("N.m").depends_on(&["phi2_load", "w2_load"]);
+
+    // ---- outputs of the tooth-pair law (0 with the lumped law) ----
+    /// count
+    PAIRS_ON_PATH = VarDef::integer("pairs_on_path", "Tooth pairs on the path of contact at the end of the step (pair law; 0 with the lumped law)").output();
+    /// 1 (mesh cycles)
+    PAIR_SIGMA = VarDef::real("pair_sigma", "Roll position of each pair on the path, in mesh cycles since it entered contact; element 1 the pair that entered last (pair law; 0 where no pair)")
+        .output().array(MAX_PAIRS_IN_CONTACT as u32);
+    /// N
+    PAIR_FORCE = VarDef::real("pair_force", "Drive-flank force each pair on the path carries, in the order of pair_sigma (pair law; 0 where no pair or unloaded)")
+        .output().unit("N").array(MAX_PAIRS_IN_CONTACT as u32);
 }
 
 /// The complete declaration of GearMesh.fmu.
@@ -300,10 +310,11 @@ mod tests {
         let xml = crate::write_model_description(&TABLE).unwrap();
         assert!(xml.contains("fmiVersion=\"2.0\""));
         assert!(xml.contains("name=\"k_cos[32]\""));
-        let outputs = VARIABLES
+        let outputs: u32 = VARIABLES
             .iter()
             .filter(|v| v.causality == crate::Causality::Output)
-            .count();
+            .map(|v| v.count)
+            .sum();
         let section = xml
             .split("<Outputs>")
             .nth(1)
@@ -311,7 +322,7 @@ mod tests {
             .split("</Outputs>")
             .next()
             .unwrap();
-        assert_eq!(section.matches("<Unknown").count(), outputs);
+        assert_eq!(section.matches("<Unknown").count(), outputs as usize);
     }
 
     #[test]

@@ -72,6 +72,10 @@ impl Store {
     pub fn boolean(&self, var: VarRef) -> bool {
         self.booleans[var.vr as usize]
     }
+    /// Sets element `i` (0-based) of the Real array `var`.
+    pub fn set_real_at(&mut self, var: VarRef, i: u32, value: f64) {
+        self.reals[var.element(i) as usize] = value;
+    }
     pub fn set_real(&mut self, var: VarRef, value: f64) {
         self.reals[var.vr as usize] = value;
     }
