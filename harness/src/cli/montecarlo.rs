@@ -117,20 +117,34 @@ fn write_csv(path: &Path, results: &[SampleResult]) -> Result<(), Error> {
     w.flush().map_err(|e| Error::io(path, e))
 }
 
+/// The per-speed table; the Δ(N/2) columns are how far each percentile moved between the
+/// first half of the samples and all of them (the convergence with N).
 fn print_table(summary: &[SpeedSummary]) {
     println!(
-        "{:>10} {:>7} {:>8} {:>8} {:>8} {:>11} {:>12} {:>10}",
-        "speed_rpm", "samples", "Kv p05", "median", "p95", "Δmed(N/2)", "min F p05", "loss p95"
+        "{:>10} {:>7} {:>8} {:>8} {:>8} {:>11} {:>11} {:>11} {:>12} {:>10}",
+        "speed_rpm",
+        "samples",
+        "Kv p05",
+        "median",
+        "p95",
+        "Δp05(N/2)",
+        "Δmed(N/2)",
+        "Δp95(N/2)",
+        "min F p05",
+        "loss p95"
     );
     for s in summary {
+        let (kv, half) = (&s.kv, &s.kv_first_half);
         println!(
-            "{:>10.1} {:>7} {:>8.4} {:>8.4} {:>8.4} {:>11.4} {:>10.2} N {:>10.4}",
+            "{:>10.1} {:>7} {:>8.4} {:>8.4} {:>8.4} {:>11.4} {:>11.4} {:>11.4} {:>10.2} N {:>10.4}",
             s.speed_rpm,
             s.samples,
-            s.kv.p05,
-            s.kv.median,
-            s.kv.p95,
-            s.kv.median - s.kv_first_half.median,
+            kv.p05,
+            kv.median,
+            kv.p95,
+            kv.p05 - half.p05,
+            kv.median - half.median,
+            kv.p95 - half.p95,
             s.min_force_n.p05,
             s.contact_loss_fraction.p95
         );
