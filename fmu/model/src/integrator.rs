@@ -262,7 +262,24 @@ pub fn advance(
     region: &mut Contact,
     stats: &mut StepStats,
 ) -> Result<(), String> {
-    let p = mesh.p;
+    sub_steps(mesh.p, t, h, y, stats, |now, dt, y, force, stats| {
+        substep(mesh, inputs, now, dt, y, region, force, stats)
+    })
+}
+
+/// The communication step from `t` over `h` s as internal steps no longer than the step limit
+/// allows, each taken by `substep(t, dt, y, force, stats)` from the mesh force at its start
+/// (returning the force at its end), for either mesh law. Errors on a step that would need
+/// more than `max_substeps` internal steps, before or while taking them, or on a state that
+/// becomes non-finite.
+fn sub_steps(
+    p: &Params,
+    t: f64,
+    h: f64,
+    y: &mut State,
+    stats: &mut StepStats,
+    mut substep: impl FnMut(f64, f64, &mut State, f64, &mut StepStats) -> f64,
+) -> Result<(), String> {
     let limit = StepLimit::new(p);
     let estimate = limit.steps(h, y.w1_rad_s);
     if estimate > p.max_substeps as f64 {
@@ -273,14 +290,14 @@ pub fn advance(
     }
     let t_end = t + h;
     let mut now = t;
-    // The last sample is the force at (now, y) in `region`, which each internal step's first
-    // stage needs: kept from the step before rather than evaluated again.
+    // The last sample is the force at (now, y), which each internal step's first stage
+    // needs: kept from the step before rather than evaluated again.
     let mut force = stats.window[2].1;
     while now < t_end {
         let remaining = t_end - now;
         let n = limit.steps(remaining, y.w1_rad_s);
         let dt = if n <= 1.0 { remaining } else { remaining / n };
-        force = substep(mesh, inputs, now, dt, y, region, force, stats);
+        force = substep(now, dt, y, force, stats);
         now = if n <= 1.0 { t_end } else { now + dt };
         stats.substeps += 1;
         if stats.substeps > p.max_substeps {

@@ -12,7 +12,7 @@
 //! The lumped law's code is not involved: [`crate::GearPair::step`] chooses once per
 //! communication step.
 
-use super::{account, Inputs, StepLimit, StepStats, MAX_EVENTS_PER_SUBSTEP};
+use super::{account, Inputs, StepStats, MAX_EVENTS_PER_SUBSTEP};
 use crate::pairs::{PairMesh, PairRegion, PairState, Piece};
 use crate::{Contact, Mesh, State};
 
@@ -89,38 +89,9 @@ pub fn advance(
     region: &mut PairRegion,
     stats: &mut StepStats,
 ) -> Result<(), String> {
-    let p = mesh.p;
-    let limit = StepLimit::new(p);
-    let estimate = limit.steps(h, y.w1_rad_s);
-    if estimate > p.max_substeps as f64 {
-        return Err(format!(
-            "communication step {h} s needs about {estimate:.0} internal steps, more than max_substeps = {}: use a shorter communication step or raise max_substeps",
-            p.max_substeps
-        ));
-    }
-    let t_end = t + h;
-    let mut now = t;
-    let mut force = stats.window[2].1;
-    while now < t_end {
-        let remaining = t_end - now;
-        let n = limit.steps(remaining, y.w1_rad_s);
-        let dt = if n <= 1.0 { remaining } else { remaining / n };
-        force = substep(mesh, pm, inputs, now, dt, y, region, force, stats);
-        now = if n <= 1.0 { t_end } else { now + dt };
-        stats.substeps += 1;
-        if stats.substeps > p.max_substeps {
-            return Err(format!(
-                "more than max_substeps = {} internal steps in one communication step",
-                p.max_substeps
-            ));
-        }
-        if !y.is_finite() {
-            return Err(format!(
-                "the state became non-finite at t = {now} s ({y}): a parameter or input is extreme or the internal step too coarse"
-            ));
-        }
-    }
-    Ok(())
+    super::sub_steps(mesh.p, t, h, y, stats, |now, dt, y, force, stats| {
+        substep(mesh, pm, inputs, now, dt, y, region, force, stats)
+    })
 }
 
 /// One internal step of `dt` s, split at every change of region inside it, from the mesh
