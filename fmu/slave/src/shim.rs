@@ -209,22 +209,9 @@ pub unsafe fn instantiate<M: Model>(
     let result = guarded(|| {
         // SAFETY: the importer passes NUL-terminated strings or null.
         let name = unsafe { string(instance_name) };
-        let fail = |message: String| {
-            let shown = CString::new(
-                name.clone()
-                    .unwrap_or_else(|| M::TABLE.info.model_name.into())
-                    .replace('\0', " "),
-            )
-            .unwrap_or_default();
-            emit(
-                &Logger::Fmi2(callbacks),
-                &shown,
-                Status::Error,
-                Category::Error,
-                &format!("fmi2Instantiate: {message}"),
-            );
-            std::ptr::null_mut()
-        };
+        let logger = Logger::Fmi2(callbacks);
+        let fail =
+            |message: String| refuse::<M>(&logger, name.as_deref(), "fmi2Instantiate", &message);
         let Some(name) = name.clone() else {
             return fail("instanceName is a null pointer".into());
         };
@@ -275,22 +262,61 @@ pub unsafe fn set_debug_logging<M: Model>(
     n: usize,
     categories: *const Fmi2String,
 ) -> Fmi2Status {
-    const F: &str = "fmi2SetDebugLogging";
+    // SAFETY: FMI contract.
+    unsafe { debug_logging::<M>(c, "fmi2SetDebugLogging", on != FMI2_FALSE, n, categories) }
+}
+
+/// fmi2SetDebugLogging and fmi3SetDebugLogging: `n` category names (C strings), each checked.
+///
+/// # Safety
+/// FMI contract: `categories` holds `n` NUL-terminated strings.
+pub(crate) unsafe fn debug_logging<M: Model>(
+    c: Fmi2Component,
+    function: &'static str,
+    on: bool,
+    n: usize,
+    categories: *const *const c_char,
+) -> Fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        with_instance::<M>(c, F, |inst| {
-            let names = slice(categories, checked_count::<M>(n, F)?, F, "categories")?
-                .iter()
-                .map(|p| {
-                    string(*p).ok_or(FmiError::NullPointer {
-                        function: F,
-                        argument: "categories[i]",
-                    })
+        with_instance::<M>(c, function, |inst| {
+            let names = slice(
+                categories,
+                checked_count::<M>(n, function)?,
+                function,
+                "categories",
+            )?
+            .iter()
+            .map(|p| {
+                string(*p).ok_or(FmiError::NullPointer {
+                    function,
+                    argument: "categories[i]",
                 })
-                .collect::<Result<Vec<_>, _>>()?;
-            inst.set_debug_logging(on != FMI2_FALSE, &names)
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+            inst.set_debug_logging(on, &names)
         })
     }
+}
+
+/// Logs, through `logger` and under the instance name (or the model's), why `function` made
+/// no instance, and returns null.
+pub(crate) fn refuse<M: Model>(
+    logger: &Logger,
+    name: Option<&str>,
+    function: &str,
+    message: &str,
+) -> *mut c_void {
+    let shown = CString::new(name.unwrap_or(M::TABLE.info.model_name).replace('\0', " "))
+        .unwrap_or_default();
+    emit(
+        logger,
+        &shown,
+        Status::Error,
+        Category::Error,
+        &format!("{function}: {message}"),
+    );
+    std::ptr::null_mut()
 }
 
 /// # Safety

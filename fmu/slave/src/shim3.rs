@@ -6,9 +6,10 @@
 use std::ffi::c_char;
 
 use crate::ffi::fmi3::*;
-use crate::ffi::Status;
-use crate::log::{emit, Category, Logger};
-use crate::shim::{checked_count, guarded, slice, slice_mut, string, with_instance, write};
+use crate::log::Logger;
+use crate::shim::{
+    checked_count, debug_logging, guarded, refuse, slice, slice_mut, string, with_instance, write,
+};
 use crate::{FmiError, Instance, Model};
 
 pub fn get_version() -> *const c_char {
@@ -75,25 +76,6 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
     result.unwrap_or(std::ptr::null_mut())
 }
 
-/// Logs why an instance was not created and returns null.
-fn refuse<M: Model>(
-    logger: &Logger,
-    name: Option<&str>,
-    function: &str,
-    message: &str,
-) -> Fmi3Instance {
-    let shown = std::ffi::CString::new(name.unwrap_or(M::TABLE.info.model_name).replace('\0', " "))
-        .unwrap_or_default();
-    emit(
-        logger,
-        &shown,
-        Status::Error,
-        Category::Error,
-        &format!("{function}: {message}"),
-    );
-    std::ptr::null_mut()
-}
-
 /// Model exchange and scheduled execution: not provided; logs why and returns null.
 ///
 /// # Safety
@@ -129,22 +111,8 @@ pub unsafe fn set_debug_logging<M: Model>(
     n: usize,
     categories: *const Fmi3String,
 ) -> Fmi3Status {
-    const F: &str = "fmi3SetDebugLogging";
     // SAFETY: FMI contract.
-    unsafe {
-        with_instance::<M>(c, F, |inst| {
-            let names = slice(categories, checked_count::<M>(n, F)?, F, "categories")?
-                .iter()
-                .map(|p| {
-                    string(*p).ok_or(FmiError::NullPointer {
-                        function: F,
-                        argument: "categories[i]",
-                    })
-                })
-                .collect::<Result<Vec<_>, _>>()?;
-            inst.set_debug_logging(on != 0, &names)
-        })
-    }
+    unsafe { debug_logging::<M>(c, "fmi3SetDebugLogging", on != 0, n, categories) }
 }
 
 /// # Safety
