@@ -32,6 +32,66 @@ impl StatusKind {
 
 pub(crate) static NEXT_INSTANCE_ID: AtomicU64 = AtomicU64::new(1);
 
+/// What a call that did not return OK leaves the instance in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Fallout {
+    /// A warning (or discard): the instance goes on.
+    None,
+    /// fmiXError: only reset, free and getters are allowed.
+    Error,
+    /// fmiXFatal (or a status the standard does not define): nothing may be called any more.
+    Fatal,
+}
+
+/// A call of `function` on `instance` returned `status` (not OK), for either FMI version:
+/// the log records since `mark` go with the error (and the mark moves on), a warning is an
+/// error only with `warnings_are_errors`. Returns what the instance is left in, and the result.
+pub(crate) fn failed_call(
+    log: &crate::log::LogShared,
+    mark: &mut u64,
+    warnings_are_errors: bool,
+    (instance, function, time): (&str, &'static str, f64),
+    status: Status,
+) -> (Fallout, Result<(), Error>) {
+    let fallout = match status {
+        Status::Error => Fallout::Error,
+        Status::Fatal | Status::Invalid(_) => Fallout::Fatal,
+        _ => Fallout::None,
+    };
+    let records = log.since(*mark);
+    *mark = log.mark();
+    if status == Status::Warning && !warnings_are_errors {
+        return (fallout, Ok(()));
+    }
+    let error = Error::Call {
+        instance: instance.to_string(),
+        function,
+        status,
+        time,
+        log: records,
+    };
+    (fallout, Err(error))
+}
+
+/// Refuses `vrs` value references with a different number of `values`.
+#[inline]
+pub(crate) fn same_len(
+    instance: &str,
+    function: &'static str,
+    vrs: usize,
+    values: usize,
+) -> Result<(), Error> {
+    if vrs == values {
+        Ok(())
+    } else {
+        Err(Error::Usage {
+            instance: instance.to_string(),
+            function,
+            reason: format!("{vrs} value references but {values} values"),
+        })
+    }
+}
+
 /// FMU states dropped by their owners, waiting for their instance to free them: freeing needs
 /// the component, which only the (single-threaded) instance may touch.
 pub(crate) type Graveyard = Arc<Mutex<Vec<usize>>>;

@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use crate::ffi::{self, CallbackFunctions, Component, Fmi2Status, Functions, FMI2_FALSE};
 use crate::fmu::Api;
-use crate::instance::{FmuState, Graveyard, StatusKind, NEXT_INSTANCE_ID};
+use crate::instance::{failed_call, Fallout, FmuState, Graveyard, StatusKind, NEXT_INSTANCE_ID};
 use crate::log::{LogRecord, LogShared, Status};
 use crate::{Error, Fmu, ModelDescription};
 
@@ -197,14 +197,7 @@ impl Instance2 {
 
     #[inline]
     fn same_len(&self, function: &'static str, vrs: usize, values: usize) -> Result<(), Error> {
-        if vrs == values {
-            Ok(())
-        } else {
-            Err(self.usage(
-                function,
-                format!("{vrs} value references but {values} values"),
-            ))
-        }
+        crate::instance::same_len(&self.name, function, vrs, values)
     }
 
     #[inline]
@@ -220,24 +213,19 @@ impl Instance2 {
     #[cold]
     #[inline(never)]
     fn failed(&mut self, function: &'static str, raw: Fmi2Status) -> Result<(), Error> {
-        let status = Status::from_raw(raw);
-        match status {
-            Status::Error => self.phase = Phase::Error,
-            Status::Fatal | Status::Invalid(_) => self.phase = Phase::Fatal,
-            _ => {}
+        let (fallout, result) = failed_call(
+            &self.log,
+            &mut self.mark,
+            self.warnings_are_errors,
+            (&self.name, function, self.time),
+            Status::from_raw(raw),
+        );
+        match fallout {
+            Fallout::Error => self.phase = Phase::Error,
+            Fallout::Fatal => self.phase = Phase::Fatal,
+            Fallout::None => {}
         }
-        let log = self.log.since(self.mark);
-        self.mark = self.log.mark();
-        if status == Status::Warning && !self.warnings_are_errors {
-            return Ok(());
-        }
-        Err(Error::Call {
-            instance: self.name.clone(),
-            function,
-            status,
-            time: self.time,
-            log,
-        })
+        result
     }
 
     /// `fmi2SetDebugLogging`; empty `categories` means all.

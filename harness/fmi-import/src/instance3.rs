@@ -19,7 +19,7 @@ use std::sync::Arc;
 
 use crate::ffi3::{Fmi3Instance, Fmi3Status, Functions3};
 use crate::fmu::Api;
-use crate::instance::{FmuState, Graveyard, StatusKind, NEXT_INSTANCE_ID};
+use crate::instance::{failed_call, Fallout, FmuState, Graveyard, StatusKind, NEXT_INSTANCE_ID};
 use crate::log::{fmi3_log_message, Env3, LogRecord, LogShared, Status};
 use crate::model_description3::{element_label, Dim3, Layout3, MAX_ELEMENTS};
 use crate::values::Values;
@@ -234,14 +234,7 @@ impl Instance3 {
 
     #[inline]
     fn same_len(&self, function: &'static str, vrs: usize, values: usize) -> Result<(), Error> {
-        if vrs == values {
-            Ok(())
-        } else {
-            Err(self.usage(
-                function,
-                format!("{vrs} value references but {values} values"),
-            ))
-        }
+        crate::instance::same_len(&self.env.name, function, vrs, values)
     }
 
     #[inline]
@@ -257,24 +250,19 @@ impl Instance3 {
     #[cold]
     #[inline(never)]
     fn failed(&mut self, function: &'static str, raw: Fmi3Status) -> Result<(), Error> {
-        let status = Status::from_raw3(raw);
-        match status {
-            Status::Error => self.phase = Phase::Error,
-            Status::Fatal | Status::Invalid(_) => self.phase = Phase::Fatal,
-            _ => {}
+        let (fallout, result) = failed_call(
+            &self.log,
+            &mut self.mark,
+            self.warnings_are_errors,
+            (&self.env.name, function, self.time),
+            Status::from_raw3(raw),
+        );
+        match fallout {
+            Fallout::Error => self.phase = Phase::Error,
+            Fallout::Fatal => self.phase = Phase::Fatal,
+            Fallout::None => {}
         }
-        let log = self.log.since(self.mark);
-        self.mark = self.log.mark();
-        if status == Status::Warning && !self.warnings_are_errors {
-            return Ok(());
-        }
-        Err(Error::Call {
-            instance: self.env.name.clone(),
-            function,
-            status,
-            time: self.time,
-            log,
-        })
+        result
     }
 
     /// fmi3EnterInitializationMode, if `enter_initialization_mode` left it pending.
