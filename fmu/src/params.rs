@@ -2,8 +2,8 @@
 
 use fmi2_slave::Store;
 use gearmesh_model::{
-    Bearing, Boundary, FrictionInput, PairLawInput, ParamsInput, Port, Start, SupportMotion,
-    SupportsInput,
+    Bearing, Boundary, FrictionInput, ImpactInput, PairLawInput, ParamsInput, Port, Start,
+    SupportMotion, SupportsInput,
 };
 use model_description::gearmesh as v;
 use model_description::VarRef;
@@ -61,6 +61,13 @@ pub fn params_input(store: &Store) -> ParamsInput {
             relief_m: array(store, v::RELIEF),
             entry_extension: store.real(v::PAIR_ENTRY_EXTENSION),
             exit_extension: store.real(v::PAIR_EXIT_EXTENSION),
+            impact: store.boolean(v::IMPACT_LAW).then(|| ImpactInput {
+                stiffness: store.real(v::IMPACT_STIFFNESS),
+                exponent: store.real(v::IMPACT_EXPONENT),
+                damping_n_s_per_m: store.real(v::IMPACT_DAMPING),
+                depth_m: store.real(v::IMPACT_DEPTH),
+                penetration_max_m: store.real(v::IMPACT_PENETRATION_MAX),
+            }),
         }),
         supports: store.boolean(v::LATERAL).then(|| SupportsInput {
             mass1_kg: store.real(v::M1),

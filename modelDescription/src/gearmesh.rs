@@ -10,8 +10,9 @@
 use crate::units;
 use crate::{Capabilities, DefaultExperiment, ModelInfo, Unit, VarDef, VariableTable};
 use gearmesh_model::limits::{
-    MAX_PAIRS_IN_CONTACT, MAX_SUBSTEPS_DEFAULT, MIN_SUBSTEPS, MIN_TEETH, STEP_FRACTION_MAX,
-    STEP_FRACTION_MESH_DEFAULT, STEP_FRACTION_MIN, STEP_FRACTION_NATURAL_DEFAULT,
+    IMPACT_EXPONENT_MAX, IMPACT_EXPONENT_MIN, MAX_PAIRS_IN_CONTACT, MAX_SUBSTEPS_DEFAULT,
+    MIN_SUBSTEPS, MIN_TEETH, STEP_FRACTION_MAX, STEP_FRACTION_MESH_DEFAULT, STEP_FRACTION_MIN,
+    STEP_FRACTION_NATURAL_DEFAULT,
 };
 
 /// The model's limits (defined in `gearmesh_model::limits`), re-exported for the table's users.
@@ -177,6 +178,24 @@ crate::variables! {
     /// 1 (mesh cycles)
     PAIR_EXIT_EXTENSION = VarDef::real("pair_exit_extension", "Mesh cycles the pair law's path extends after its nominal end E (prolonged contact at the pinion's tip corner)")
         .parameter().min(0.0).max(PATH_EXTENSION_MAX).start(0.0);
+    /// flag
+    IMPACT_LAW = VarDef::boolean("impact_law", "With pair_law: each tooth pair touches through the impact contact of the seed's ADAMS model (rigid teeth), F_pair = max(0, impact_stiffness*d^impact_exponent + impact_damping*STEP(d, 0, 0, impact_depth, 1)*dd/dt) at penetration d, instead of pair_k*d; pair_k then carries no force")
+        .parameter().start_bool(false);
+    /// N/m^impact_exponent
+    IMPACT_STIFFNESS = VarDef::real("impact_stiffness", "Impact law: contact stiffness K, the force at 1 m of penetration, in N/m^impact_exponent (e.g. Hertz 4/3*sqrt(R)*E*)")
+        .parameter().min(0.0).start(0.0);
+    /// 1
+    IMPACT_EXPONENT = VarDef::real("impact_exponent", "Impact law: force exponent e (1 to 4)")
+        .parameter().min(IMPACT_EXPONENT_MIN).max(IMPACT_EXPONENT_MAX).start(1.5);
+    /// N·s/m
+    IMPACT_DAMPING = VarDef::real("impact_damping", "Impact law: the contact damping reached at the penetration impact_depth, c_max")
+        .parameter().unit("N.s/m").min(0.0).start(0.0);
+    /// m
+    IMPACT_DEPTH = VarDef::real("impact_depth", "Impact law: the penetration over which the contact damping ramps from 0 to impact_damping (ADAMS's penetration depth)")
+        .parameter().unit("m").min(0.0).start(1.0e-4);
+    /// m
+    IMPACT_PENETRATION_MAX = VarDef::real("impact_penetration_max", "Impact law: the largest penetration of a pair the internal step is sized for; a step ending with a deeper pair fails with an error")
+        .parameter().unit("m").min(0.0).start(1.0e-4);
 
     // ---- parameters: backlash and damping ----
     /// m

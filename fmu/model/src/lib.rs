@@ -15,7 +15,9 @@
 //! - [`TabulatedExcitation`]: the excitation tabulated over a mesh cycle for the integrator;
 //! - [`integrator`]: fixed-step RK4 with location of the backlash contact transitions;
 //! - [`GearPair`]: parameters, state and contact region together: start, step, outputs;
-//! - [`PairMesh`]: the tooth-pair-resolved mesh law, opt-in ([`ParamsInput::pair_law`]).
+//! - [`PairMesh`]: the tooth-pair-resolved mesh law, opt-in ([`ParamsInput::pair_law`]);
+//! - [`Impact`]: the seed's ADAMS impact contact as the pair law's per-pair force, opt-in
+//!   ([`PairLawInput::impact`]).
 //!
 //! Two mesh laws. The *lumped* law above (the default) has one stiffness k(ψ) and one TE
 //! e(φ1), which blends the per-tooth pitch deviations across each mesh cycle. The
@@ -28,6 +30,7 @@
 //! taking up or losing load and entering or leaving the path.
 
 mod excitation;
+mod impact;
 pub mod integrator;
 pub mod limits;
 mod mesh;
@@ -40,6 +43,7 @@ mod supports;
 mod tabulated;
 
 pub use excitation::{Excitation, FourierSeries, Harmonics, Runout, TeValue};
+pub use impact::{Impact, ImpactInput};
 pub use integrator::{Inputs, StepStats};
 pub use mesh::{Contact, Mesh, MeshState};
 pub use pair::{GearPair, Outputs, Start};

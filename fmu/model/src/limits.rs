@@ -73,6 +73,12 @@ pub const MAX_PAIR_SAMPLES: u32 = 256;
 /// deflection (the aviation pair: 100 µm at 0.25 cycles).
 pub const PATH_EXTENSION_MAX: f64 = 1.0;
 
+/// The impact law's force exponent e, 1: at least 1 (below, the contact stiffness e·K·δ^(e−1)
+/// is infinite at first touch) and at most 4 (ADAMS's usual range for metal contact is 1.5–2.5;
+/// seed 000 takes 1.5, seed 001 2.5).
+pub const IMPACT_EXPONENT_MIN: f64 = 1.0;
+pub const IMPACT_EXPONENT_MAX: f64 = 4.0;
+
 /// How far below 0 the interpolation of the single-pair stiffness samples may dip (where a
 /// curve falls to 0 at an end), relative to the largest sample, 1: the dip is held at 0; a
 /// deeper one means samples too coarse for their curve and is refused.

@@ -224,6 +224,23 @@ impl GearPair {
         if let Some(pm) = &self.params.pair_law {
             let mut pairs = self.pairs;
             advance_pairs(&mesh, pm, inputs, t, h, y, &mut pairs, &mut stats)?;
+            if let Some(law) = &pm.impact {
+                // The step was sized for penetrations up to penetration_max: a deeper pair
+                // means the step limit no longer holds.
+                let te = self.params.excitation.at(y.phi1_rad).1;
+                let m = pm.state(&pm.piece(&pairs, &self.params), &self.params, y, te);
+                let deepest = m.gap[..usize::from(pairs.on_path)]
+                    .iter()
+                    .chain(&m.back_gap[..usize::from(pairs.on_path)])
+                    .fold(0.0_f64, |a, &g| a.max(g));
+                if deepest > law.penetration_max_m {
+                    return Err(format!(
+                        "a tooth pair penetrates {deepest:.4e} m at t = {:.6e} s, deeper than impact_penetration_max = {:.4e} m, for which the internal step is sized: raise impact_penetration_max",
+                        t + h,
+                        law.penetration_max_m
+                    ));
+                }
+            }
             self.pairs = pairs;
             region = pairs.contact();
         } else {

@@ -32,7 +32,11 @@
 //!   flanks would overlap at A already touches before it (its tip corners' separation is in
 //!   `e_relief` there) and its force is continuous in roll angle;
 //! - damping c·ẋ while any flank is in contact (and inside the backlash when
-//!   `damping_in_backlash`), as the lumped law; a damping ratio refers to [`PairMesh::k_mean`].
+//!   `damping_in_backlash`), as the lumped law; a damping ratio refers to [`PairMesh::k_mean`];
+//! - the impact law ([`PairMesh::impact`], [`crate::Impact`]): each pair's force is the ADAMS
+//!   IMPACT force of its penetration x_j − b instead of k_pair(σ_j)·(x_j − b), with its own
+//!   damping on the penetration rate; k_pair then only names the path (the paths, separations,
+//!   deviations, relief and tip corners are the same).
 //!
 //! For ideal teeth without relief every x_j = x, so F = (Σ_j k_pair(σ_j))·g(x) + c·ẋ: the
 //! lumped law with k(ψ) = Σ_j k_pair(σ_j).
@@ -45,6 +49,7 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 use crate::excitation::TeValue;
+use crate::impact::Impact;
 use crate::state::Translations;
 use crate::{limits, Contact, Params, State};
 
@@ -137,6 +142,19 @@ impl SampledCurve {
         let t = v - i as f64;
         let c = &self.cells[i];
         (c[0] + t * (c[1] + t * (c[2] + t * c[3]))).max(0.0)
+    }
+
+    /// d/ds of the curve at `s` (of the cubic; 0 where the value is held at 0).
+    #[inline]
+    pub fn derivative_at(&self, s: f64) -> f64 {
+        let v = (s - self.start) * self.cells_per_unit;
+        let i = (v.max(0.0) as usize).min(self.cells.len() - 1);
+        let t = v - i as f64;
+        let c = &self.cells[i];
+        if c[0] + t * (c[1] + t * (c[2] + t * c[3])) <= 0.0 {
+            return 0.0;
+        }
+        (c[1] + t * (2.0 * c[2] + t * 3.0 * c[3])) * self.cells_per_unit
     }
 
     /// ∫ of the curve over its whole extent.
@@ -238,6 +256,10 @@ pub struct PairMesh {
     /// Smallest Σ_j k_pair(σ_j) over a mesh cycle on the nominal path, and largest on the
     /// extended one (a bound of what the pairs that can touch add up to), N/m.
     pub stiffness_range: (f64, f64),
+    /// The impact-contact law (None: each pair is the linear spring k_pair(σ)): rigid teeth
+    /// touching through the ADAMS IMPACT force ([`crate::impact`]).
+    #[serde(default)]
+    pub impact: Option<Impact>,
     /// z1/(2π), mesh cycles per radian of pinion angle.
     cycles_per_rad: f64,
 }
@@ -370,6 +392,7 @@ impl PairMesh {
             profile: Vec::new(),
             gear_profile: Vec::new(),
             stiffness_range: (0.0, 0.0),
+            impact: None,
             cycles_per_rad: f64::from(z1) / (2.0 * PI),
         };
         mesh.stiffness_range = mesh.path_stiffness_range();
@@ -397,6 +420,26 @@ impl PairMesh {
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (kn, ke)| {
                 (lo.min(kn), hi.max(ke))
             })
+    }
+
+    /// The same mesh whose pairs touch through the impact law `impact`. Its stiffness range
+    /// (what the step limit takes) is the tangent at the penetration the step is sized for, of
+    /// one pair and of the most pairs the path holds.
+    pub fn with_impact(mut self, impact: Impact) -> Self {
+        let one = impact.tangent(impact.penetration_max_m);
+        let most = (self.path_span().ceil() as usize).min(MAX_PAIRS) as f64;
+        self.stiffness_range = (one, most * one);
+        self.impact = Some(impact);
+        self
+    }
+
+    /// The largest damping the pairs' contacts can add (the impact law at the penetration the
+    /// step is sized for, on the most pairs the path holds), N·s/m; 0 on the linear law.
+    pub fn contact_damping_bound(&self) -> f64 {
+        self.impact.map_or(0.0, |i| {
+            let most = (self.path_span().ceil() as usize).min(MAX_PAIRS) as f64;
+            most * i.damping(i.penetration_max_m)
+        })
     }
 
     /// Mesh cycles from a pair's first possible contact to its last: εα plus the extensions.
@@ -479,6 +522,26 @@ impl PairMesh {
         match &self.relief {
             Some(r) => r.at(sigma),
             None => 0.0,
+        }
+    }
+
+    /// d e_relief/dσ, m per mesh cycle.
+    #[inline]
+    fn relief_slope_at(&self, sigma: f64) -> f64 {
+        match &self.relief {
+            Some(r) => r.derivative_at(sigma),
+            None => 0.0,
+        }
+    }
+
+    /// d/dσ of a slope deviation's separation `slope`·(σ/εα − 1/2), m per mesh cycle (0
+    /// beyond the nominal path, where it is held).
+    #[inline]
+    fn slope_rate_at(&self, slope: f64, sigma: f64) -> f64 {
+        if slope == 0.0 || !(0.0..=self.contact_ratio).contains(&sigma) {
+            0.0
+        } else {
+            slope / self.contact_ratio
         }
     }
 
@@ -592,29 +655,45 @@ impl PairMesh {
             te: te.e,
             ..PairState::default()
         };
+        // dσ/dt, mesh cycles per second: the rate at which the separations move.
+        let roll_rate = self.cycles_per_rad * y.w1_rad_s;
         let mut elastic = 0.0;
         for s in 0..piece.on_path {
             let sigma = u - (piece.newest - s as f64);
-            let k = self.k_pair.at(sigma);
             let relief = self.relief_at(sigma);
             let separation = piece.deviation[s] + self.slope_at(piece.slope[s], sigma) + relief;
             let gap = x - separation - b;
+            // The back flank: the same k and relief, no deviations (`back_separation`).
+            let back_gap = -x - b - relief;
+            let (k, drive, back) = match &self.impact {
+                None => {
+                    let k = self.k_pair.at(sigma);
+                    (k, k * gap, -k * back_gap)
+                }
+                Some(law) => {
+                    let relief_rate = self.relief_slope_at(sigma) * roll_rate;
+                    let separation_rate =
+                        relief_rate + self.slope_rate_at(piece.slope[s], sigma) * roll_rate;
+                    (
+                        law.tangent(gap) + law.tangent(back_gap),
+                        law.force(gap, x_rate - separation_rate),
+                        -law.force(back_gap, -x_rate - relief_rate),
+                    )
+                }
+            };
             out.sigma[s] = sigma;
             out.k[s] = k;
             out.separation[s] = separation;
             out.gap[s] = gap;
             out.k_path += k;
             if piece.loaded & (1 << s) != 0 {
-                out.pair_force[s] = k * gap;
-                elastic += k * gap;
+                out.pair_force[s] = drive;
+                elastic += drive;
             }
-            // The back flank: the same k and relief, no deviations (`back_separation`).
-            let back_gap = -x - b - relief;
             out.back_gap[s] = back_gap;
             if piece.back & (1 << s) != 0 {
-                let f = -k * back_gap;
-                out.back_force += f;
-                elastic += f;
+                out.back_force += back;
+                elastic += back;
             }
         }
         out.force = elastic
@@ -669,29 +748,61 @@ impl PairMesh {
     /// `force` (N, drive flank) with half backlash `b` (m): Σ k_pair(σ_j) over the pairs that
     /// carry load at the static deflection, N/m.
     pub fn loaded_stiffness(&self, u: f64, force: f64, b: f64) -> f64 {
+        self.loaded_pairs(u, force, b)
+            .map(|(j, penetration)| match &self.impact {
+                None => self.k_pair.at(u - j as f64),
+                Some(law) => law.tangent(penetration),
+            })
+            .sum()
+    }
+
+    /// The contact damping of the loaded mesh at `u` under `force` (N) with half backlash `b`
+    /// (m): Σ of the impact law's damping at each loaded pair's static penetration, N·s/m (0
+    /// on the linear law, whose damping is the mesh's c).
+    pub fn loaded_damping(&self, u: f64, force: f64, b: f64) -> f64 {
+        match &self.impact {
+            None => 0.0,
+            Some(law) => self
+                .loaded_pairs(u, force, b)
+                .map(|(_, penetration)| law.damping(penetration))
+                .sum(),
+        }
+    }
+
+    /// The pairs carrying load at the static deflection under `force` (N, F < 0: the back
+    /// flanks) at `u`: (j, penetration beyond its separation and b, m).
+    fn loaded_pairs(&self, u: f64, force: f64, b: f64) -> impl Iterator<Item = (i64, f64)> + '_ {
         let x = self.static_deflection(u, force, b);
         let (newest, n) = self.path(u, true);
-        (0..i64::from(n))
-            .map(|s| newest - s)
-            .filter(|&j| {
-                let sigma = u - j as f64;
-                if force >= 0.0 {
-                    x > self.separation(j, sigma) + b
-                } else {
-                    -x > self.back_separation(sigma) + b
-                }
-            })
-            .map(|j| self.k_pair.at(u - j as f64))
-            .sum()
+        (0..i64::from(n)).filter_map(move |s| {
+            let j = newest - s;
+            let sigma = u - j as f64;
+            let penetration = if force >= 0.0 {
+                x - self.separation(j, sigma) - b
+            } else {
+                -x - self.back_separation(sigma) - b
+            };
+            (penetration > 0.0).then_some((j, penetration))
+        })
     }
 
     /// The mean over one mesh cycle (from u = 0, 512 points: the jumps where a pair enters or
     /// leaves are resolved to 1/512 of a cycle) of [`Self::loaded_stiffness`], N/m: the stiffness the linearised train takes for this law, in which a relieved pair
     /// that does not yet touch adds nothing (without relief, the mean of Σ k_pair).
     pub fn mean_loaded_stiffness(&self, force: f64, b: f64) -> f64 {
+        Self::cycle_mean(|u| self.loaded_stiffness(u, force, b))
+    }
+
+    /// The mean over one mesh cycle of [`Self::loaded_damping`], N·s/m.
+    pub fn mean_loaded_damping(&self, force: f64, b: f64) -> f64 {
+        Self::cycle_mean(|u| self.loaded_damping(u, force, b))
+    }
+
+    /// The mean of `f(u)` over one mesh cycle from u = 0, from 512 midpoints.
+    fn cycle_mean(f: impl Fn(f64) -> f64) -> f64 {
         let points = 512;
         (0..points)
-            .map(|i| self.loaded_stiffness((i as f64 + 0.5) / points as f64, force, b))
+            .map(|i| f((i as f64 + 0.5) / points as f64))
             .sum::<f64>()
             / points as f64
     }
@@ -722,6 +833,10 @@ impl PairMesh {
         let pairs = &mut pairs[..usize::from(n)];
         pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
         let load = force.abs();
+        if let Some(law) = &self.impact {
+            let x = impact_deflection(law, pairs, load);
+            return if back { -x } else { x };
+        }
         let (mut k, mut k_threshold) = (0.0, 0.0);
         for i in 0..pairs.len() {
             let (threshold, ki) = pairs[i];
@@ -737,6 +852,29 @@ impl PairMesh {
         }
         f64::NAN
     }
+}
+
+/// The x at which Σ_j K·max(0, x − t_j)^e = `load` over the pairs' thresholds t_j
+/// (`pairs` sorted by threshold), by bisection (the sum is continuous and increasing): it
+/// lies between the lowest threshold and that plus the penetration one pair would need.
+fn impact_deflection(law: &Impact, pairs: &[(f64, f64)], load: f64) -> f64 {
+    let Some(&(lowest, _)) = pairs.first() else {
+        return f64::NAN;
+    };
+    let carried = |x: f64| -> f64 { pairs.iter().map(|&(t, _)| law.force(x - t, 0.0)).sum() };
+    let (mut lo, mut hi) = (lowest, lowest + law.penetration(load));
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if carried(mid) < load {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
 }
 
 /// The quantities of the pair law at the end of a step, per pair on the path.

@@ -140,6 +140,11 @@ pub const PAIR_LAW_PARAMETER_NAMES: &[&str] = &[
     name::RELIEF,
     name::PAIR_ENTRY_EXTENSION,
     name::PAIR_EXIT_EXTENSION,
+    crate::impact::name::STIFFNESS,
+    crate::impact::name::EXPONENT,
+    crate::impact::name::DAMPING,
+    crate::impact::name::DEPTH,
+    crate::impact::name::PENETRATION_MAX,
 ];
 
 /// The tooth-pair-resolved mesh law as given ([`crate::PairMesh`], unchecked): curves
@@ -166,6 +171,10 @@ pub struct PairLawInput {
     /// pinion's tip corner), ≥ 0.
     #[serde(default)]
     pub exit_extension: f64,
+    /// The impact-contact law of the seed's ADAMS model (None: each pair is the linear spring
+    /// k_pair(σ)); k_pair is then still checked but carries no force.
+    #[serde(default)]
+    pub impact: Option<crate::ImpactInput>,
 }
 
 /// The parameters as given, unchecked, in SI units; [`Params::new`] checks them. Integers stay
@@ -610,7 +619,10 @@ fn pair_law(
             "the mesh stiffness (the pairs on the path) must stay > 0",
         ));
     }
-    Ok(mesh)
+    match &raw.impact {
+        None => Ok(mesh),
+        Some(i) => Ok(mesh.with_impact(crate::Impact::new(i)?)),
+    }
 }
 
 impl Params {
@@ -851,9 +863,19 @@ impl Params {
     /// The fastest damping rate of the mesh damper (and of the bearings' dampers), 1/s.
     pub fn damping_rate_max(&self) -> f64 {
         match &self.supports {
-            None => self.damping / self.equivalent_mass,
-            Some(s) => self.damping * self.mesh_mobility(s) + s.rates().1,
+            None => self.mesh_damping_max() / self.equivalent_mass,
+            Some(s) => self.mesh_damping_max() * self.mesh_mobility(s) + s.rates().1,
         }
+    }
+
+    /// The largest damping along the line of action: the mesh's c plus what the pairs'
+    /// contacts can add (the impact law), N·s/m.
+    fn mesh_damping_max(&self) -> f64 {
+        self.damping
+            + self
+                .pair_law
+                .as_ref()
+                .map_or(0.0, PairMesh::contact_damping_bound)
     }
 
     /// The mesh spring's mobility with the gears on supports `s`: Σ c²/m over its degrees of

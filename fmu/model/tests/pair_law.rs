@@ -51,6 +51,7 @@ fn pair_law(k: &[f64], relief: &[f64]) -> PairLawInput {
         relief_m: relief.to_vec(),
         entry_extension: 0.0,
         exit_extension: 0.0,
+        impact: None,
     }
 }
 
@@ -323,6 +324,7 @@ fn corner_law(relief_m: f64) -> PairLawInput {
     PairLawInput {
         entry_extension: ext,
         exit_extension: ext,
+        impact: None,
         ..pair_law(&k, &r)
     }
 }
@@ -382,8 +384,20 @@ fn quasi_static_run_under(law: PairLawInput, dev: (f64, f64)) -> (f64, f64, f64,
     let u0 = pm.cycles(pair.state.phi1_rad);
     let slope = steepest_slope(&pm, b, f, u0, cycles);
     // At least one pair carries load: the loaded stiffness is at least the single pair's least.
-    let k_min = pm.k_pair.min();
-    let tol = 2.0 * pair.params.damping * u_dot * slope / k_min + 5e-11;
+    // On the impact law the least is one pair carrying all of F (Σ F_j^(1/3) is least
+    // there), and the damping adds the contacts' own: no pair penetrates deeper than one
+    // carrying all of F, and at most 3 are on the path.
+    let (k_min, c) = match &pm.impact {
+        None => (pm.k_pair.min(), pair.params.damping),
+        Some(law) => {
+            let deepest = law.penetration(f);
+            (
+                law.tangent(deepest),
+                pair.params.damping + 3.0 * law.damping(deepest),
+            )
+        }
+    };
+    let tol = 2.0 * c * u_dot * slope / k_min + 5e-11;
     let (mut worst, mut worst_u, mut imprint) = (0.0f64, 0.0, 0.0f64);
     let mut tooth_loaded_at = None;
     // Tooth 5's are the only deviations.
@@ -489,6 +503,52 @@ fn premature_contact_follows_the_quasi_static_load_sharing() {
         "{:e}",
         jump(&extended)
     );
+}
+
+/// The impact law (the seed's ADAMS contact: rigid teeth, K·δ^1.5 with the STEP damping of
+/// 5e4 N·s/m over 0.1 mm) with the same proud tooth and tip corners: the dynamic TE follows the
+/// independent quasi-static load sharing Σ_j K·max(0, δ − s_j − b)^1.5 = F, pair 5 touches
+/// before its nominal entry, and the static TE is continuous there. K = 1.39e10 N/m^1.5 is the
+/// aviation pair's (Hertz from the pitch radii, seed 000 eq. 12): 13 µm for one pair under the
+/// 662 N of the test.
+#[test]
+fn the_impact_law_follows_the_quasi_static_load_sharing_with_premature_contact() {
+    let impact = gearmesh_model::ImpactInput {
+        stiffness: 1.39e10,
+        exponent: 1.5,
+        damping_n_s_per_m: 5.0e4,
+        depth_m: 1e-4,
+        penetration_max_m: 5e-5,
+    };
+    let law = PairLawInput {
+        impact: Some(impact),
+        ..corner_law(2e-6)
+    };
+    let dev = (-6e-6, 0.0);
+    let (worst, tol, imprint, loaded_at) = quasi_static_run_under(law.clone(), dev);
+    assert_follows_quasi_static(worst, tol, imprint, "deviation");
+    let at = loaded_at.expect("pair 5 carried load");
+    assert!(
+        at > 5.0 - CORNER_EXTENSION && at < 4.999,
+        "pair 5 must touch before its nominal entry u = 5: loaded from u = {at}"
+    );
+    let pm = low_speed_pair_under(Some(law), dev, 2.0)
+        .params
+        .pair_law
+        .clone()
+        .unwrap();
+    let (b, f) = (1e-5, TAU1 / RB1);
+    let jump = (static_te(&pm, b, 5.0 + 1e-9, f) - static_te(&pm, b, 5.0 - 1e-9, f)).abs();
+    assert!(jump < 1e-12, "static TE jumps by {jump:e} m at u = 5");
+    // The model's own static solve and linearisation agree with the independent one.
+    for u in [4.6, 5.1, 5.5, 6.2] {
+        let own = pm.static_deflection(u, f, b);
+        let independent = static_te(&pm, b, u, f);
+        assert!(
+            (own - independent).abs() < 1e-12,
+            "u = {u}: {own:e} against {independent:e}"
+        );
+    }
 }
 
 /// The same with a 4 µm profile slope deviation of pinion tooth 5 instead (its flank 2 µm low

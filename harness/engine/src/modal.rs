@@ -124,12 +124,12 @@ fn real(
 /// about its static state under `force_n` (N): the model's own `PairMesh` from its start values
 /// (single-pair stiffness, relief, contact ratio; ideal teeth), the mean over a mesh cycle of
 /// the loaded pairs' stiffness, and the mean of Σ k_pair that GearMesh's damping ratio refers
-/// to, N/m.
+/// to, N/m; and on the impact law the mean of the loaded contacts' damping, N·s/m (else 0).
 fn pair_law_mean(
     start: &std::collections::BTreeMap<String, Value>,
     component: &str,
     force_n: f64,
-) -> Result<(f64, f64), Error> {
+) -> Result<(f64, f64, f64), Error> {
     let array = |count: VarRef, var: VarRef| -> Vec<f64> {
         let n = match start.get(count.name) {
             Some(Value::Integer(n)) => (*n).clamp(0, i64::from(var.count)) as u32,
@@ -165,8 +165,27 @@ fn pair_law_mean(
         (relief.len() >= 2).then_some(relief.as_slice()),
         (Vec::new(), Vec::new()),
     );
+    let mesh = match start.get(g::IMPACT_LAW.name) {
+        Some(Value::Boolean(true)) => {
+            let r = |v: VarRef| real(start, v.name, component);
+            let law = gearmesh_model::Impact::new(&gearmesh_model::ImpactInput {
+                stiffness: r(g::IMPACT_STIFFNESS)?,
+                exponent: r(g::IMPACT_EXPONENT)?,
+                damping_n_s_per_m: r(g::IMPACT_DAMPING)?,
+                depth_m: r(g::IMPACT_DEPTH)?,
+                penetration_max_m: r(g::IMPACT_PENETRATION_MAX)?,
+            })
+            .map_err(|e| Error::Plan(vec![format!("{component}.{e}")]))?;
+            mesh.with_impact(law)
+        }
+        _ => mesh,
+    };
     let b = real(start, g::BACKLASH_HALF.name, component).unwrap_or(0.0);
-    Ok((mesh.mean_loaded_stiffness(force_n, b), mesh.k_mean))
+    Ok((
+        mesh.mean_loaded_stiffness(force_n, b),
+        mesh.k_mean,
+        mesh.mean_loaded_damping(force_n, b),
+    ))
 }
 
 impl LinearTrain {
@@ -220,7 +239,7 @@ impl LinearTrain {
                         r(g::RB1.name)?,
                         r(g::RB2.name)?,
                     );
-                    let (km, km_damping) = match c.start.get(g::PAIR_LAW.name) {
+                    let (km, km_damping, c_contact) = match c.start.get(g::PAIR_LAW.name) {
                         Some(Value::Boolean(true)) => {
                             let force = plan
                                 .meshes
@@ -232,18 +251,20 @@ impl LinearTrain {
                         }
                         _ => {
                             let k = r(g::K_MEAN.name)?;
-                            (k, k)
+                            (k, k, 0.0)
                         }
                     };
                     // The mesh damping as GearMesh computes it from its parameters.
-                    let c_mesh = match c.start.get(g::USE_DAMPING_RATIO.name) {
-                        Some(Value::Boolean(false)) => r(g::MESH_DAMPING.name).unwrap_or(0.0),
-                        _ => gearmesh_model::damping_from_ratio(
-                            r(g::DAMPING_RATIO.name)?,
-                            km_damping,
-                            gearmesh_model::equivalent_mass_kg(j1, j2, rb1, rb2),
-                        ),
-                    };
+                    // (plus, on the impact law, its contacts' damping linearised likewise).
+                    let c_mesh = c_contact
+                        + match c.start.get(g::USE_DAMPING_RATIO.name) {
+                            Some(Value::Boolean(false)) => r(g::MESH_DAMPING.name).unwrap_or(0.0),
+                            _ => gearmesh_model::damping_from_ratio(
+                                r(g::DAMPING_RATIO.name)?,
+                                km_damping,
+                                gearmesh_model::equivalent_mass_kg(j1, j2, rb1, rb2),
+                            ),
+                        };
                     let mut terms = vec![(p(g::PHI1.name), rb1), (p(g::PHI2.name), -rb2)];
                     if let Some(Value::Boolean(true)) = c.start.get(g::LATERAL.name) {
                         // Each gear's translations on its bearing; the mesh spring stretches

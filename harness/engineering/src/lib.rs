@@ -7,6 +7,7 @@
 //! Every formula returns [`Error`] outside its validity rather than a number.
 
 pub mod agma2001;
+pub mod contact;
 pub mod error;
 pub mod geometry;
 pub mod iso1328;

@@ -37,7 +37,7 @@ pub(super) fn tolerance_sets(
 /// per-tooth profile slopes, so its pairs carry none (no output shows a deviation that did
 /// not act).
 fn acting(mut pair: DrawnPair, law: MeshLaw) -> DrawnPair {
-    if law != MeshLaw::Pairs {
+    if !law.per_pair() {
         pair.profile_slope_pinion_um.clear();
         pair.profile_slope_wheel_um.clear();
     }
@@ -135,7 +135,7 @@ impl PairDraws {
     /// Whether group `group` of [`GROUPS`] acts on this pair: the profile slopes only on the
     /// pair law.
     pub fn applies(&self, group: usize) -> bool {
-        self.law == MeshLaw::Pairs || !gear_engineering::tolerance::SLOPE_GROUPS.contains(&group)
+        self.law.per_pair() || !gear_engineering::tolerance::SLOPE_GROUPS.contains(&group)
     }
 
     /// Sample `sample` of the design, inspected.

@@ -163,7 +163,7 @@ impl LoadedCase {
     /// the tooth-pair law keeps its potential-energy model (its single-pair curve comes from it).
     pub fn with_frozen_stiffness(&self) -> Result<LoadedCase, CaseError> {
         if !self.case.stage.is_empty()
-            || self.case.mesh.law == MeshLaw::Pairs
+            || self.case.mesh.law.per_pair()
             || matches!(self.case.stiffness, StiffnessModel::Fourier { .. })
         {
             return Ok(self.clone());
@@ -264,7 +264,7 @@ impl LoadedCase {
                 p.integer(v::K_HARMONICS, *harmonics as i32);
                 p.array(v::K_COS, &fit.k_cos_n_per_m);
                 p.array(v::K_SIN, &fit.k_sin_n_per_m);
-                if c.mesh.law == MeshLaw::Pairs {
+                if c.mesh.law.per_pair() {
                     let curves = if c.mesh.corner_contact {
                         pair_law_curves_with_corners(
                             &spec,
@@ -396,8 +396,12 @@ impl LoadedCase {
         p.real(v::J2, j2);
         p.real(v::BACKLASH_HALF, c.mesh.backlash_half_m);
         p.real(v::DAMPING_RATIO, c.mesh.damping_ratio);
-        p.boolean(v::USE_DAMPING_RATIO, true);
+        // The impact law's contact is all the mesh damping there is (`set_impact`).
+        p.boolean(v::USE_DAMPING_RATIO, c.mesh.law != MeshLaw::Impact);
         p.boolean(v::DAMPING_IN_BACKLASH, c.mesh.damping_in_backlash);
+        if c.mesh.law == MeshLaw::Impact {
+            self.set_impact(&mut p, &geometry, static_force)?;
+        }
         p.real(v::STEP_FRACTION_MESH, c.simulation.step_fraction_mesh);
         p.real(v::STEP_FRACTION_NATURAL, c.simulation.step_fraction_natural);
         p.real(v::HELIX_ANGLE_BASE, c.pair.base_helix_angle_rad());
@@ -454,7 +458,7 @@ impl LoadedCase {
             let alpha_w = geometry.working_pressure_angle_deg.to_radians();
             let approach_mm = (ra2 * ra2 - rb2_mm * rb2_mm).sqrt() - rb2_mm * alpha_w.tan();
             p.real(v::FRICTION_COEFFICIENT, f.coefficient);
-            if c.mesh.law != MeshLaw::Pairs {
+            if !c.mesh.law.per_pair() {
                 // (The pair law has set the contact ratio of its own path.)
                 p.real(v::PAIR_CONTACT_RATIO, geometry.contact_ratio_transverse);
             }
@@ -506,6 +510,44 @@ impl LoadedCase {
         };
         self.set_mesh_mode(&mut resolved, target_hz)?;
         Ok(resolved)
+    }
+
+    /// The impact law's parameters (`mesh.impact`) in SI: K from Hertz (seed 000 eq. 12) on the
+    /// working pitch radii unless given, the internal step sized for `penetration_bound` times
+    /// one pair's static penetration under `static_force` (N). The contact is all the mesh
+    /// damping there is, as in the seed's ADAMS model: the mesh's own c is 0.
+    fn set_impact(
+        &self,
+        p: &mut FmuParams,
+        geometry: &Geometry,
+        static_force: f64,
+    ) -> Result<(), CaseError> {
+        let (c, i) = (&self.case, &self.case.mesh.impact);
+        let alpha_w = geometry.working_pressure_angle_deg.to_radians();
+        let pitch_radius = |base_diameter_mm: f64| 0.5 * base_diameter_mm / alpha_w.cos();
+        let k_mm = match i.stiffness_n_per_mm_e {
+            Some(k) => k,
+            None => gear_engineering::contact::impact_stiffness_n_per_mm1_5(
+                [
+                    pitch_radius(geometry.pinion.base_diameter_mm),
+                    pitch_radius(geometry.wheel.base_diameter_mm),
+                ],
+                [c.material.youngs_modulus_mpa; 2],
+                [c.material.poisson_ratio; 2],
+            )
+            .map_err(|e| self.error("mesh.impact", e.to_string()))?,
+        };
+        // N/mm^e to N/m^e.
+        let k = k_mm * 1e3f64.powf(i.exponent);
+        let single = (static_force.abs() / k).powf(1.0 / i.exponent);
+        p.boolean(v::IMPACT_LAW, true);
+        p.real(v::IMPACT_STIFFNESS, k);
+        p.real(v::IMPACT_EXPONENT, i.exponent);
+        p.real(v::IMPACT_DAMPING, i.damping_n_s_per_mm * 1e3);
+        p.real(v::IMPACT_DEPTH, i.penetration_depth_mm * 1e-3);
+        p.real(v::IMPACT_PENETRATION_MAX, i.penetration_bound * single);
+        p.real(v::MESH_DAMPING, 0.0);
+        Ok(())
     }
 
     /// Sets the pair's mesh natural frequency fe (and N = fm/fe) to the mesh mode of its

@@ -307,6 +307,60 @@ pub struct MeshSpec {
     /// path only, a pair whose deviation exceeds its relief entering with a force step.
     #[serde(default = "yes")]
     pub corner_contact: bool,
+    /// The impact contact of `law = "impact"` (its defaults are the seed's ADAMS model).
+    #[serde(default)]
+    pub impact: ImpactSpec,
+}
+
+/// The impact-contact law (`mesh.law = "impact"`): rigid teeth touching through the ADAMS
+/// IMPACT force per pair, K·δ^e plus a damping ramped in over the penetration depth (seed
+/// 000 §3 and its table of contact parameters). Defaults: that table.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ImpactSpec {
+    /// K, N/mm^e (ADAMS units); None: Hertz 4/3·√R·E* from the pitch radii and the material
+    /// (seed 000 eq. 12, `gear_engineering::contact`).
+    #[serde(default)]
+    pub stiffness_n_per_mm_e: Option<f64>,
+    /// Force exponent e, 1 (seed 000: 1.5).
+    #[serde(default = "impact_exponent")]
+    pub exponent: f64,
+    /// Largest contact damping c_max, N·s/mm (seed 000: 50).
+    #[serde(default = "impact_damping")]
+    pub damping_n_s_per_mm: f64,
+    /// Penetration over which the damping ramps up to c_max, mm (seed 000: 0.1).
+    #[serde(default = "impact_depth")]
+    pub penetration_depth_mm: f64,
+    /// The deepest pair penetration the FMU's internal step is sized for, as a multiple of a
+    /// single pair's static penetration under the nominal load (numerics, not physics: a
+    /// deeper pair stops the run with an error naming this key).
+    #[serde(default = "impact_penetration_bound")]
+    pub penetration_bound: f64,
+}
+
+fn impact_exponent() -> f64 {
+    1.5
+}
+fn impact_damping() -> f64 {
+    50.0
+}
+fn impact_depth() -> f64 {
+    0.1
+}
+fn impact_penetration_bound() -> f64 {
+    2.5
+}
+
+impl Default for ImpactSpec {
+    fn default() -> Self {
+        Self {
+            stiffness_n_per_mm_e: None,
+            exponent: impact_exponent(),
+            damping_n_s_per_mm: impact_damping(),
+            penetration_depth_mm: impact_depth(),
+            penetration_bound: impact_penetration_bound(),
+        }
+    }
 }
 
 /// GearMesh's mesh law (`mesh.law`).
@@ -316,6 +370,24 @@ pub enum MeshLaw {
     #[default]
     Lumped,
     Pairs,
+    /// The pair law's paths with the seed's ADAMS impact contact per pair ([`ImpactSpec`]).
+    Impact,
+}
+
+impl MeshLaw {
+    /// Whether the law is resolved per tooth pair (the pair law and the impact law).
+    pub fn per_pair(self) -> bool {
+        matches!(self, MeshLaw::Pairs | MeshLaw::Impact)
+    }
+
+    /// Its name in case files.
+    pub fn name(self) -> &'static str {
+        match self {
+            MeshLaw::Lumped => "lumped",
+            MeshLaw::Pairs => "pairs",
+            MeshLaw::Impact => "impact",
+        }
+    }
 }
 
 fn yes() -> bool {
@@ -763,7 +835,7 @@ impl Case {
             )?;
             require(
                 key,
-                v.iter().all(|&x| x == 0.0) || self.mesh.law == MeshLaw::Pairs,
+                v.iter().all(|&x| x == 0.0) || self.mesh.law.per_pair(),
                 "given",
                 "a per-tooth profile deviation needs mesh.law = \"pairs\" (the lumped law has one k(psi) and TE for the whole mesh)",
             )?;
@@ -773,13 +845,13 @@ impl Case {
             "mesh.law",
             self.mesh.law == MeshLaw::Lumped
                 || matches!(self.stiffness, StiffnessModel::PotentialEnergy { .. }),
-            "\"pairs\"",
-            "needs stiffness.model = \"potential_energy\" (the single-pair stiffness comes from it)",
+            format!("\"{}\"", self.mesh.law.name()),
+            "needs stiffness.model = \"potential_energy\" (the single-pair stiffness and the path come from it)",
         )?;
         require(
             "mesh.law",
             self.mesh.law == MeshLaw::Lumped || self.pair.helix_angle_deg == 0.0,
-            "\"pairs\"",
+            format!("\"{}\"", self.mesh.law.name()),
             &format!(
                 "the tooth-pair-resolved law is for spur pairs only, and pair.helix_angle_deg = {}: a helical pair's contact lines span several roll positions across the face, so one single-pair curve along the path does not describe a tooth pair; use mesh.law = \"lumped\" (the helical k(ψ) by the thin-slice model)",
                 self.pair.helix_angle_deg
@@ -791,6 +863,36 @@ impl Case {
             self.mesh.damping_ratio,
             "must be in [0, 1]",
         )?;
+        if self.mesh.law == MeshLaw::Impact {
+            let i = &self.mesh.impact;
+            if let Some(k) = i.stiffness_n_per_mm_e {
+                positive("mesh.impact.stiffness_n_per_mm_e", k)?;
+            }
+            let (lo, hi) = (
+                gearmesh_model::limits::IMPACT_EXPONENT_MIN,
+                gearmesh_model::limits::IMPACT_EXPONENT_MAX,
+            );
+            require(
+                "mesh.impact.exponent",
+                (lo..=hi).contains(&i.exponent),
+                i.exponent,
+                &format!("must be in [{lo}, {hi}]"),
+            )?;
+            require(
+                "mesh.impact.exponent",
+                i.stiffness_n_per_mm_e.is_some() || i.exponent == 1.5,
+                i.exponent,
+                "Hertz's K = 4/3·sqrt(R)·E* (the default stiffness) is for the exponent 1.5: give mesh.impact.stiffness_n_per_mm_e with another exponent",
+            )?;
+            non_negative("mesh.impact.damping_n_s_per_mm", i.damping_n_s_per_mm)?;
+            positive("mesh.impact.penetration_depth_mm", i.penetration_depth_mm)?;
+            require(
+                "mesh.impact.penetration_bound",
+                i.penetration_bound.is_finite() && i.penetration_bound >= 1.0,
+                i.penetration_bound,
+                "must be >= 1 (a multiple of one pair's static penetration)",
+            )?;
+        }
         match &self.inertia {
             InertiaSpec::Given { j1_kg_m2, j2_kg_m2 } => {
                 positive("inertia.j1_kg_m2", *j1_kg_m2)?;

@@ -51,10 +51,7 @@ fn cpu_seconds() -> f64 {
 
 /// The mesh law of a loaded case, as the case file spells it.
 fn law_name(case: &LoadedCase) -> &'static str {
-    match case.case.mesh.law {
-        MeshLaw::Lumped => "lumped",
-        MeshLaw::Pairs => "pairs",
-    }
+    case.case.mesh.law.name()
 }
 
 pub fn run(a: BenchArgs) -> Result<(), Error> {

@@ -5,7 +5,8 @@ use gearmesh_model::PairMesh;
 
 /// The loaded static TE of the pair law at roll position `u` (mesh cycles) under mesh force
 /// `f` (N) with half backlash `b` (m), solved independently of the model's own solver:
-/// bisection on δ of Σ_j k_pair(σ_j)·max(0, δ − s_j(σ_j) − b) = F over the pairs j (s_j: the
+/// bisection on δ of Σ_j k_pair(σ_j)·max(0, δ − s_j(σ_j) − b) = F (on the impact law
+/// Σ_j K·max(0, δ − s_j − b)^e = F) over the pairs j (s_j: the
 /// pair's position and profile deviations and the relief, `PairMesh::separation`)
 /// with −entry ≤ u − j ≤ εα + exit (the path extended where tip corners touch); m.
 pub fn static_te(pm: &PairMesh, b: f64, u: f64, f: f64) -> f64 {
@@ -19,10 +20,15 @@ pub fn static_te(pm: &PairMesh, b: f64, u: f64, f: f64) -> f64 {
             (pm.k_pair.at(sigma), pm.separation(j, sigma) + b)
         })
         .collect();
+    // Each pair's force at overlap d − s: the linear spring, or the impact law's K·(d − s)^e.
+    let pair_force = |k: f64, overlap: f64| match &pm.impact {
+        None => k * overlap.max(0.0),
+        Some(law) => law.stiffness * overlap.max(0.0).powf(law.exponent),
+    };
     let load = |d: f64| {
         pairs
             .iter()
-            .map(|&(k, s)| k * (d - s).max(0.0))
+            .map(|&(k, s)| pair_force(k, d - s))
             .sum::<f64>()
     };
     let (mut lo, mut hi) = (-1e-3, 1e-3);
