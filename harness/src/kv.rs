@@ -278,6 +278,19 @@ fn kv_of_mesh(
     Ok((r, train))
 }
 
+/// Pairs `gearkv kv` draws beside a drawn pair: about 0.4 CPU-s each on the rated case, so a
+/// few seconds on two cores; its 5 % and 95 % points are interpolated between two pairs each
+/// (`gearkv montecarlo` for more).
+pub const DEFAULT_POPULATION: u64 = 40;
+
+/// The seed's ADAMS Kv of aviation pair No.3 at its rated speed (shared seed 000 §3: "a
+/// dynamic factor of approximately 1.22"): rigid ideal involutes.
+pub const SEED_ADAMS_KV: f64 = 1.22;
+
+/// The seed's own grade-5 formula for pair No.3, as its table gives it (shared seed 000 §5,
+/// table of Kv against speed for No.3): (speed r/min, Kv).
+pub const SEED_FORMULA_KV: (f64, f64) = (54_000.0, 1.5636);
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1402,3 +1402,46 @@ fn set_reaches_every_stage_of_a_train() {
         assert!(words.iter().all(|w| err.contains(w)), "{set}: {err}");
     }
 }
+
+/// The main command on the built-in case (a drawn grade-5 pair) also prints ideal teeth and a
+/// population of the same study, and where the seed's 1.22 and 1.5636 fall: the ideal-teeth
+/// figure is the Kv of `--set te.model=none`, the population's band brackets its median, and
+/// `--population 0` leaves the block out.
+#[test]
+fn kv_places_the_drawn_pair_among_ideal_teeth_and_its_population() {
+    let (ok, out, err) = gearkv(&["kv", "--population", "8"]);
+    assert!(ok, "{err}");
+    let line = |start: &str| {
+        out.lines()
+            .find(|l| l.starts_with(start))
+            .unwrap_or_else(|| panic!("no line {start:?} in {out}"))
+            .to_string()
+    };
+    let number_after = |l: &str, key: &str| -> f64 {
+        let rest = &l[l.find(key).unwrap_or_else(|| panic!("{key:?} in {l}")) + key.len()..];
+        rest.trim_start()
+            .split(|c: char| !(c.is_ascii_digit() || c == '.'))
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    let ideal = number_after(&line("ideal teeth"), "Kv");
+    let (ok, json, err) = gearkv(&["kv", "--json", "--set", "te.model=none"]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert!(
+        (ideal - v["kv"].as_f64().unwrap()).abs() < 1e-4,
+        "{ideal} vs {json}"
+    );
+    let band = line("grade 5 population");
+    let (median, p05) = (number_after(&band, "median"), number_after(&band, "%"));
+    assert!(
+        p05 <= median && band.contains("8 inspected pairs"),
+        "{band}"
+    );
+    assert!(line("seed's figures").contains("ADAMS 1.22"), "{out}");
+    let (ok, out, err) = gearkv(&["kv", "--population", "0"]);
+    assert!(ok, "{err}");
+    assert!(!out.contains("ideal teeth"), "{out}");
+}

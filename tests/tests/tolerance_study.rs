@@ -40,6 +40,15 @@ fn the_rated_case_s_grade_5_pairs() {
         .all(|r| !acceptance.rejected.iter().any(|x| x.sample == r.sample)));
     assert_eq!(s.steady_fraction, 1.0, "every pair reaches a steady state");
     assert!(s.kv.p05 < s.kv.median && s.kv.median < s.kv.p95);
+    // `gearkv kv`'s population beside the built-in pair: the first accepted pairs of the same
+    // study (independent draws: a smaller study's pairs are this one's first).
+    let mut by_sample: Vec<&SampleResult> = runs.iter().collect();
+    by_sample.sort_by_key(|r| r.sample);
+    let first = gearkv::study::Band::of(
+        by_sample[..gearkv::kv::DEFAULT_POPULATION as usize]
+            .iter()
+            .map(|r| r.result.kv),
+    );
     check(
         "rated_tolerance",
         "Kv of 100 accepted pairs of the rated case made to ISO 1328-1:2013 class 5 at Cp 1.33 (gearkv montecarlo --samples 100 --seed 1)",
@@ -48,6 +57,9 @@ fn the_rated_case_s_grade_5_pairs() {
             figure("kv_p05", s.kv.p05, "1", 5e-4),
             figure("kv_p95", s.kv.p95, "1", 5e-4),
             figure("kv_median_first_50", s.kv_first_half.median, "1", 5e-4),
+            figure("kv_median_kv_command", first.median, "1", 5e-4),
+            figure("kv_p05_kv_command", first.p05, "1", 5e-4),
+            figure("kv_p95_kv_command", first.p95, "1", 5e-4),
             figure("min_force_p05_n", s.min_force_n.p05, "N", 5e-4),
             figure(
                 "rejected_pairs",

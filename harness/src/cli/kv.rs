@@ -3,6 +3,7 @@
 use clap::Args;
 
 use super::CaseArgs;
+use crate::kv::{DEFAULT_POPULATION, SEED_ADAMS_KV, SEED_FORMULA_KV};
 use crate::Error;
 
 #[derive(Args)]
@@ -18,6 +19,12 @@ pub struct KvArgs {
     /// Print the result as JSON.
     #[arg(long)]
     pub json: bool,
+    /// With a case whose teeth are one pair drawn from a tolerance study (te.model =
+    /// "tolerance_sample", the built-in case), also run ideal teeth and this many pairs of the
+    /// same study (its seed) at the same speed, and place the seed's figures among them
+    /// (0: neither; text output only).
+    #[arg(long, default_value_t = DEFAULT_POPULATION, value_name = "PAIRS")]
+    pub population: u64,
 }
 
 pub fn run(a: KvArgs) -> Result<(), Error> {
@@ -78,6 +85,16 @@ pub fn run(a: KvArgs) -> Result<(), Error> {
             }
         );
     }
+    if !a.json && a.population > 0 && results.len() == 1 {
+        if let Some(sample) = case
+            .case
+            .te
+            .sample
+            .filter(|_| case.case.te.model == crate::case::TeSource::ToleranceSample)
+        {
+            print_population(&a, &case, &fmu, rpm, sample.seed)?;
+        }
+    }
     for r in &results {
         if !r.steady {
             return Err(Error::Usage(format!(
@@ -86,6 +103,57 @@ pub fn run(a: KvArgs) -> Result<(), Error> {
             )));
         }
     }
+    Ok(())
+}
+
+/// Ideal teeth and `a.population` pairs of the study seed `seed` at `rpm`, beside the drawn
+/// pair just printed, with where the seed's ADAMS and formula figures fall among them.
+fn print_population(
+    a: &KvArgs,
+    case: &crate::case::LoadedCase,
+    fmu: &fmi_import::Fmu,
+    rpm: f64,
+    seed: u64,
+) -> Result<(), Error> {
+    let mut ideal_args = a.case.set.clone();
+    ideal_args.push("te.model=none".into());
+    let ideal = crate::case::load(a.case.case.as_deref(), &ideal_args)?;
+    let ideal = crate::kv::kv_at(fmu, &ideal, rpm)?.0;
+    println!(
+        "ideal teeth               Kv {:.4}   (te.model = none, the seed's ADAMS setting)",
+        ideal.kv
+    );
+    let design = crate::study::Design::new(seed, a.population, Default::default())?;
+    let study = crate::study::Study::new(case, design)?;
+    let bar = super::progress(
+        study.acceptance.accepted.len() as u64,
+        "pairs of the population",
+        false,
+    );
+    let results = study.run_all(fmu, &[rpm], &bar)?;
+    bar.finish_and_clear();
+    let kv: Vec<f64> = results.iter().map(|r| r.result.kv).collect();
+    let band = crate::study::Band::of(kv.iter().copied());
+    let share_at_or_below =
+        |x: f64| 100.0 * kv.iter().filter(|&&k| k <= x).count() as f64 / kv.len().max(1) as f64;
+    let c = &case.case.material;
+    println!(
+        "{:<26}Kv median {:.4}, 5-95 % {:.4}-{:.4}   ({} inspected pairs of study seed {seed}, {} rejected; more: gearkv montecarlo --seed {seed} --samples N)",
+        format!("grade {} population", c.iso1328_grade),
+        band.median,
+        band.p05,
+        band.p95,
+        kv.len(),
+        study.acceptance.rejected.len(),
+    );
+    println!(
+        "seed's figures            ADAMS {SEED_ADAMS_KV}: ideal teeth {} it, {:.0} % of the pairs at or below it; grade-5 formula {} at {:.0} r/min: {:.0} % of the pairs at or below it",
+        if ideal.kv <= SEED_ADAMS_KV { "at or below" } else { "above" },
+        share_at_or_below(SEED_ADAMS_KV),
+        SEED_FORMULA_KV.1,
+        SEED_FORMULA_KV.0,
+        share_at_or_below(SEED_FORMULA_KV.1)
+    );
     Ok(())
 }
 
