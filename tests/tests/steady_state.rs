@@ -183,6 +183,12 @@ fn jobs() -> Vec<Job> {
             run: Run::Point(RATED, &[Some(("lumped_law", "kv_worst_case"))]),
         },
         Job {
+            label: "the seed's ADAMS contact (impact law)",
+            file: Some("aviation_no3_adams.toml"),
+            set: &[],
+            run: Run::Point(RATED, &[Some(("adams_impact", "kv_rated"))]),
+        },
+        Job {
             label: "two-stage demo",
             file: Some("two_stage_demo.toml"),
             set: &[],
