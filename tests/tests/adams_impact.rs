@@ -6,16 +6,13 @@
 //! asserted to be 1.22.
 
 use gearkv::case;
-use gearkv::kv::kv_at;
+use gearkv::kv::{kv_at, SEED_ADAMS_KV};
 use gearmesh_tests::reference::{check, figure};
 use gearmesh_tests::{case_path, open_gearmesh};
 use model_description::gearmesh as v;
 
 /// The seed's rated speed of pair No.3, r/min.
 const RATED_RPM: f64 = 54_600.0;
-
-/// The seed's ADAMS result at the rated speed.
-const SEED_ADAMS_KV: f64 = 1.22;
 
 fn adams(sets: &[&str]) -> case::LoadedCase {
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();

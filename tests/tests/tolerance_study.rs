@@ -134,7 +134,10 @@ fn a_thousand_pairs_fix_the_percentiles_between_seeds() {
         (1, median_pair.sample, Sampling::Random),
         "the built-in case's te.sample is not the median pair of the 1,000-pair study"
     );
-    let below = ka.iter().filter(|k| **k <= 1.22).count();
+    let below = ka
+        .iter()
+        .filter(|k| **k <= gearkv::kv::SEED_ADAMS_KV)
+        .count();
     println!(
         "pairs at or below the seed's 1.22: {below} of 1000; lowest Kv {:.4}",
         ka[0]

@@ -15,7 +15,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::limits;
-use crate::params::{err, positive, ParamError};
+use crate::params::{err, non_negative, positive, ParamError};
 
 /// The names errors give these parameters: GearMesh.fmu's variable names.
 pub(crate) mod name {
@@ -75,19 +75,10 @@ impl Impact {
                 ),
             ));
         }
-        let c = raw.damping_n_s_per_m;
-        if !(c.is_finite() && c >= 0.0) {
-            return Err(err(
-                name::DAMPING,
-                c,
-                "N/(m/s)",
-                "must be a finite number >= 0",
-            ));
-        }
         Ok(Self {
             stiffness: positive(name::STIFFNESS, raw.stiffness, "N/m^e")?,
             exponent: e,
-            damping_n_s_per_m: c,
+            damping_n_s_per_m: non_negative(name::DAMPING, raw.damping_n_s_per_m, "N.s/m")?,
             depth_m: positive(name::DEPTH, raw.depth_m, "m")?,
             penetration_max_m: positive(name::PENETRATION_MAX, raw.penetration_max_m, "m")?,
         })

@@ -133,24 +133,26 @@ impl SampledCurve {
         }
     }
 
-    /// The value at `s`, ≥ 0.
+    /// The cell that holds `s` and the local coordinate t of `s` in it.
     #[inline(always)]
-    pub fn at(&self, s: f64) -> f64 {
+    fn cell(&self, s: f64) -> (&[f64; 4], f64) {
         let v = (s - self.start) * self.cells_per_unit;
         // Truncation is ⌊v⌋ for v ≥ 0; below 0 the first cell extends the curve.
         let i = (v.max(0.0) as usize).min(self.cells.len() - 1);
-        let t = v - i as f64;
-        let c = &self.cells[i];
+        (&self.cells[i], v - i as f64)
+    }
+
+    /// The value at `s`, ≥ 0.
+    #[inline(always)]
+    pub fn at(&self, s: f64) -> f64 {
+        let (c, t) = self.cell(s);
         (c[0] + t * (c[1] + t * (c[2] + t * c[3]))).max(0.0)
     }
 
     /// d/ds of the curve at `s` (of the cubic; 0 where the value is held at 0).
     #[inline]
     pub fn derivative_at(&self, s: f64) -> f64 {
-        let v = (s - self.start) * self.cells_per_unit;
-        let i = (v.max(0.0) as usize).min(self.cells.len() - 1);
-        let t = v - i as f64;
-        let c = &self.cells[i];
+        let (c, t) = self.cell(s);
         if c[0] + t * (c[1] + t * (c[2] + t * c[3])) <= 0.0 {
             return 0.0;
         }
@@ -427,8 +429,7 @@ impl PairMesh {
     /// one pair and of the most pairs the path holds.
     pub fn with_impact(mut self, impact: Impact) -> Self {
         let one = impact.tangent(impact.penetration_max_m);
-        let most = (self.path_span().ceil() as usize).min(MAX_PAIRS) as f64;
-        self.stiffness_range = (one, most * one);
+        self.stiffness_range = (one, self.most_pairs_on_path() * one);
         self.impact = Some(impact);
         self
     }
@@ -437,9 +438,13 @@ impl PairMesh {
     /// step is sized for, on the most pairs the path holds), N·s/m; 0 on the linear law.
     pub fn contact_damping_bound(&self) -> f64 {
         self.impact.map_or(0.0, |i| {
-            let most = (self.path_span().ceil() as usize).min(MAX_PAIRS) as f64;
-            most * i.damping(i.penetration_max_m)
+            self.most_pairs_on_path() * i.damping(i.penetration_max_m)
         })
+    }
+
+    /// The most pairs the (extended) path holds at once, as a float.
+    fn most_pairs_on_path(&self) -> f64 {
+        (self.path_span().ceil() as usize).min(MAX_PAIRS) as f64
     }
 
     /// Mesh cycles from a pair's first possible contact to its last: εα plus the extensions.

@@ -225,10 +225,15 @@ pub mod y1995 {
         scaled(grade, 0.3 * (m + 0.4 * d.sqrt()) + 4.0)
     }
 
+    /// Fp of grade 5, unrounded, at the range means m and d, µm.
+    fn fp_grade5_um(m: f64, d: f64) -> f64 {
+        0.3 * m + 1.25 * d.sqrt() + 7.0
+    }
+
     /// Total cumulative pitch deviation Fp, µm: grade 5: 0.3m + 1.25√d + 7.
     pub fn total_cumulative_pitch_fp_um(grade: u8, module_mm: f64, d_mm: f64) -> Result<f64> {
         let (m, d) = (mean_m(module_mm)?, mean_d(d_mm)?);
-        scaled(grade, 0.3 * m + 1.25 * d.sqrt() + 7.0)
+        scaled(grade, fp_grade5_um(m, d))
     }
 
     /// Total profile deviation Fα, µm: grade 5: 3.2√m + 0.22√d + 0.7.
@@ -259,7 +264,7 @@ pub mod y1995 {
     /// Source: ISO 1328-2:1997 Annex B from memory, not the project reference — informative only.
     pub fn runout_fr_um(grade: u8, module_mm: f64, d_mm: f64) -> Result<f64> {
         let (m, d) = (mean_m(module_mm)?, mean_d(d_mm)?);
-        scaled(grade, 0.8 * (0.3 * m + 1.25 * d.sqrt() + 7.0))
+        scaled(grade, 0.8 * fp_grade5_um(m, d))
     }
 }
 
