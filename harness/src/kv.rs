@@ -198,6 +198,14 @@ pub fn check_budget(plan: &Plan, sim: &Simulation, settle: &Settling) -> Result<
     Ok(())
 }
 
+/// Whether a Kv point of `case` at stage 1's pinion speed `rpm` passes [`check_budget`]
+/// (can reach a verdict within the case's `max_time_s`), found without running it.
+pub fn within_budget(case: &LoadedCase, rpm: f64) -> Result<bool, Error> {
+    let (plan, _) = crate::plan::case_plan(case, rpm, crate::package::GEARMESH.identifier())?;
+    let settle = settling(&plan)?;
+    Ok(check_budget(&plan, &case.case.simulation, &settle).is_ok())
+}
+
 /// Kv of every mesh of `plan` with `fmu` as each mesh.
 pub fn kv_of_plan(
     fmu: &fmi_import::Fmu,

@@ -9,6 +9,7 @@ pub mod master;
 pub mod package;
 pub mod plan;
 pub mod plot;
+pub mod report;
 pub mod sample_table;
 pub mod sensitivity;
 pub mod spectrum;
@@ -49,6 +50,13 @@ pub enum Error {
     Engineering(#[from] gear_engineering::Error),
     #[error("plotting {}: {message}", path.display())]
     Plot { path: PathBuf, message: String },
+    /// A `gearkv report` section whose command failed.
+    #[error("report section {section}: `{command}` failed: {message}")]
+    Report {
+        section: String,
+        command: String,
+        message: String,
+    },
 }
 
 impl Error {

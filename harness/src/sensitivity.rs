@@ -9,6 +9,20 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 
+/// Fewest rows of the Saltelli scheme the estimators take (the bootstrap needs a spread of
+/// rows; 64 or more give useful indices).
+pub const MIN_ROWS: u64 = 4;
+
+/// Refuses fewer than [`MIN_ROWS`] rows, naming the `--rows` value.
+pub fn check_rows(rows: u64) -> Result<(), crate::Error> {
+    if rows < MIN_ROWS {
+        return Err(crate::Error::Usage(format!(
+            "--rows {rows}: the estimators need at least {MIN_ROWS} rows (64 or more for useful indices)"
+        )));
+    }
+    Ok(())
+}
+
 /// Sobol indices of one group of inputs.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Indices {

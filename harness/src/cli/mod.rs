@@ -10,6 +10,7 @@ mod modes;
 mod montecarlo;
 mod params;
 mod rate;
+mod report;
 mod run;
 mod sensitivity;
 mod stiffness;
@@ -90,6 +91,9 @@ pub enum Command {
     Stiffness(stiffness::StiffnessArgs),
     /// The shipped case files, which --case NAME finds from any folder.
     Cases(cases::CasesArgs),
+    /// One self-contained HTML page for a case: Kv and the standards, sweep, modes, Campbell,
+    /// stiffness, spectrum, and for a tolerance study the histogram and the Sobol indices
+    Report(report::ReportArgs),
 }
 
 /// Runs the parsed command line.
@@ -111,6 +115,7 @@ pub fn run(cli: Cli) -> Result<(), Error> {
         Command::Params(a) => params::run(a),
         Command::System(a) => system::run(a),
         Command::Cases(a) => cases::run(a),
+        Command::Report(a) => report::run(a),
     }
 }
 

@@ -43,12 +43,7 @@ pub fn run(a: SensitivityArgs) -> Result<(), Error> {
     if let Some(p) = &a.plot {
         crate::plot::check_plot_path(p)?;
     }
-    if a.rows < 4 {
-        return Err(Error::Usage(format!(
-            "--rows {}: the estimators need at least 4 rows (64 or more for useful indices)",
-            a.rows
-        )));
-    }
+    crate::sensitivity::check_rows(a.rows)?;
     let case = a.case.load()?;
     let rpm = super::speed_of(a.speed, &case)?;
     let study = Study::new(&case, Design::new(a.seed, a.rows, a.sampling)?)?;
