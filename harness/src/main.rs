@@ -10,10 +10,13 @@ fn main() -> ExitCode {
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
-    // Ctrl-C or SIGTERM: remove the folders the FMUs were unpacked into, then exit as an
-    // interrupted Unix tool does (128 + SIGINT).
+    // Ctrl-C or SIGTERM: remove the folders the FMUs were unpacked into, an embedded archive
+    // being unpacked and a report's scratch folder, then exit as an interrupted Unix tool does
+    // (128 + SIGINT).
     let _ = ctrlc::set_handler(|| {
         fmi_import::remove_unpacked();
+        gearkv::package::remove_temporary_archives();
+        gearkv::report::remove_scratch();
         std::process::exit(130);
     });
     match gearkv::cli::run(gearkv::cli::Cli::parse()) {

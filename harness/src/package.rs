@@ -43,6 +43,19 @@ pub fn write_fmu(spec: &FmuSpec, lib: Option<&Path>, out: &Path) -> Result<(), E
     Ok(fmu_packaging::write_atomically(out, &bytes)?)
 }
 
+/// The temporary archives being unpacked now (for [`remove_temporary_archives`]).
+static TEMPORARY: std::sync::Mutex<Vec<PathBuf>> = std::sync::Mutex::new(Vec::new());
+
+/// Removes the temporary archives [`open_embedded`] is unpacking now: for the signal handler,
+/// which exits without running destructors.
+pub fn remove_temporary_archives() {
+    if let Ok(files) = TEMPORARY.lock() {
+        for f in files.iter() {
+            let _ = std::fs::remove_file(f);
+        }
+    }
+}
+
 /// Opens the embedded FMU of `spec`: written to a private temporary file, unpacked by the
 /// importer, and the file removed again.
 pub fn open_embedded(spec: &FmuSpec) -> Result<fmi_import::Fmu, Error> {
@@ -51,9 +64,17 @@ pub fn open_embedded(spec: &FmuSpec) -> Result<fmi_import::Fmu, Error> {
         .suffix(".fmu")
         .tempfile()
         .map_err(|e| Error::io(&std::env::temp_dir(), e))?;
-    std::io::Write::write_all(&mut file, embedded_fmu(spec))
-        .map_err(|e| Error::io(file.path(), e))?;
-    Ok(fmi_import::Fmu::open(file.path())?)
+    let path = file.path().to_path_buf();
+    if let Ok(mut files) = TEMPORARY.lock() {
+        files.push(path.clone());
+    }
+    let opened = std::io::Write::write_all(&mut file, embedded_fmu(spec))
+        .map_err(|e| Error::io(&path, e))
+        .and_then(|()| Ok(fmi_import::Fmu::open(&path)?));
+    if let Ok(mut files) = TEMPORARY.lock() {
+        files.retain(|f| f != &path);
+    }
+    opened
 }
 
 /// The GearMesh FMU to run: `explicit`, else $GEARMESH_FMU, else the embedded one.

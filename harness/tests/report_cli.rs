@@ -196,3 +196,51 @@ fn bad_report_arguments_are_refused_before_anything_runs_and_a_failed_section_is
     assert!(!out.exists(), "no page is written when a section fails");
     assert_eq!(entries(tmp.path()), Vec::<String>::new(), "no scratch left");
 }
+
+/// SIGTERM (or Ctrl-C) during a report stops the running section's command and leaves no
+/// scratch folder and no unpacked FMU behind.
+#[test]
+fn an_interrupted_report_leaves_nothing_behind() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("r.html");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_gearkv"))
+        .args(["report", "--out", out.to_str().unwrap(), "--points", "40"])
+        .env("TMPDIR", tmp.path())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let started = std::time::Instant::now();
+    // A section's command runs: its FMU unpacked in TMPDIR beside the report's scratch folder.
+    while !entries(tmp.path())
+        .iter()
+        .any(|n| n.starts_with("fmi-import-"))
+        || !entries(tmp.path())
+            .iter()
+            .any(|n| n.starts_with("gearkv-report"))
+    {
+        assert!(
+            started.elapsed().as_secs() < 60,
+            "{:?}",
+            entries(tmp.path())
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let status = Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let exit = child.wait().unwrap();
+    assert_eq!(exit.code(), Some(130), "{exit:?}");
+    // The section's command ends on its own SIGTERM and removes its unpacked FMUs.
+    while !entries(tmp.path()).is_empty() {
+        assert!(
+            started.elapsed().as_secs() < 60,
+            "left: {:?}",
+            entries(tmp.path())
+        );
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    assert!(!out.exists());
+}

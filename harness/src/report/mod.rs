@@ -16,7 +16,7 @@ mod sections;
 use std::path::{Path, PathBuf};
 
 pub use html::{escape, Page, Section};
-pub use runner::{Arg, Ran, Runner};
+pub use runner::{remove_scratch, Arg, Ran, Runner};
 
 use crate::case::{LoadedCase, TeSource};
 use crate::Error;

@@ -1,7 +1,8 @@
 //! Runs a report section's gearkv command as a child process and collects what it wrote.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Stdio};
+use std::sync::Mutex;
 
 use crate::Error;
 
@@ -44,6 +45,30 @@ pub struct Runner {
     dir: tempfile::TempDir,
 }
 
+/// The scratch folders of the runners alive in this process (for [`remove_scratch`]).
+static SCRATCH: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// The process ids of the section commands running now (for [`remove_scratch`]).
+static CHILDREN: Mutex<Vec<u32>> = Mutex::new(Vec::new());
+
+/// Stops the running section command (SIGTERM, on which it removes its own unpacked FMUs)
+/// and removes every report scratch folder of this process: for the Ctrl-C and SIGTERM
+/// handler, which exits without running destructors.
+pub fn remove_scratch() {
+    if let Ok(pids) = CHILDREN.lock() {
+        for pid in pids.iter() {
+            let _ = Command::new("kill")
+                .args(["-TERM", &pid.to_string()])
+                .status();
+        }
+    }
+    if let Ok(dirs) = SCRATCH.lock() {
+        for d in dirs.iter() {
+            let _ = std::fs::remove_dir_all(d);
+        }
+    }
+}
+
 /// Quotes `arg` for a POSIX shell when it needs it.
 fn quoted(arg: &str) -> String {
     let plain = !arg.is_empty()
@@ -63,6 +88,9 @@ impl Runner {
             .prefix("gearkv-report")
             .tempdir()
             .map_err(|e| Error::io(&std::env::temp_dir(), e))?;
+        if let Ok(mut dirs) = SCRATCH.lock() {
+            dirs.push(dir.path().to_path_buf());
+        }
         Ok(Runner {
             exe: exe.to_path_buf(),
             case_args,
@@ -103,10 +131,21 @@ impl Runner {
             .chain(shown.iter().map(|a| quoted(a)))
             .collect::<Vec<_>>()
             .join(" ");
-        let output = Command::new(&self.exe)
+        let child = Command::new(&self.exe)
             .args(&real)
-            .output()
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
             .map_err(|e| Error::io(&self.exe, e))?;
+        let pid = child.id();
+        if let Ok(mut pids) = CHILDREN.lock() {
+            pids.push(pid);
+        }
+        let output = child.wait_with_output();
+        if let Ok(mut pids) = CHILDREN.lock() {
+            pids.retain(|p| *p != pid);
+        }
+        let output = output.map_err(|e| Error::io(&self.exe, e))?;
         let stderr = String::from_utf8_lossy(&output.stderr);
         if !output.status.success() {
             let message: Vec<&str> = stderr
@@ -139,6 +178,14 @@ impl Runner {
     pub fn read(&self, name: &str) -> Result<String, Error> {
         let p = self.path(name);
         std::fs::read_to_string(&p).map_err(|e| Error::io(&p, e))
+    }
+}
+
+impl Drop for Runner {
+    fn drop(&mut self) {
+        if let Ok(mut dirs) = SCRATCH.lock() {
+            dirs.retain(|d| d != self.dir.path());
+        }
     }
 }
 
