@@ -103,12 +103,12 @@ fn fraction(x: f64, max_q: u64) -> Option<(u64, u64)> {
 }
 
 /// Each frequency of `hz` (all > 0) as a whole multiple Ns of their greatest common divisor,
-/// if every Ns ≤ [`MAX_COMMON_ORDER`]; None if they are not commensurate within it.
-fn common_orders(hz: &[f64]) -> Option<Vec<u64>> {
+/// if every Ns ≤ `max`; None if they are not commensurate within it.
+pub(crate) fn common_orders(hz: &[f64], max: u64) -> Option<Vec<u64>> {
     let first = *hz.first()?;
     let fractions: Vec<(u64, u64)> = hz
         .iter()
-        .map(|&f| fraction(f / first, MAX_COMMON_ORDER))
+        .map(|&f| fraction(f / first, max))
         .collect::<Option<_>>()?;
     let mut lcm = 1u64;
     for &(_, q) in &fractions {
@@ -120,7 +120,7 @@ fn common_orders(hz: &[f64]) -> Option<Vec<u64>> {
         .collect::<Option<_>>()?;
     let common = orders.iter().fold(0, |g, &n| gcd(g, n));
     let orders: Vec<u64> = orders.iter().map(|n| n / common).collect();
-    (orders.iter().all(|&n| (1..=MAX_COMMON_ORDER).contains(&n))).then_some(orders)
+    (orders.iter().all(|&n| (1..=max).contains(&n))).then_some(orders)
 }
 
 /// gs(ψ) = Σn Re(A_n·e^{inψ}) of the harmonics `a` (n = 1…) on [`TABLE`] points of a cycle.
@@ -259,7 +259,7 @@ impl FrequencyDomain {
         }
         let hz: Vec<f64> = meshes.iter().map(|m| m.mesh_hz_per_w1.abs()).collect();
         let orders = if hz.iter().all(|&f| f > 0.0 && f.is_finite()) {
-            common_orders(&hz)
+            common_orders(&hz, MAX_COMMON_ORDER)
         } else {
             None
         };
@@ -402,15 +402,24 @@ mod tests {
     fn mesh_frequencies_are_multiples_of_the_common_one() {
         // The EV gearbox: 22/65 then a 27-tooth pinion: 22 and 22·27/65 input orders.
         assert_eq!(
-            common_orders(&[22.0, 22.0 * 27.0 / 65.0]),
+            common_orders(&[22.0, 22.0 * 27.0 / 65.0], MAX_COMMON_ORDER),
             Some(vec![65, 27])
         );
         // 30/70 then 50/75: 30 and 30·50/70.
-        assert_eq!(common_orders(&[30.0, 30.0 * 50.0 / 70.0]), Some(vec![7, 5]));
-        assert_eq!(common_orders(&[18_200.0]), Some(vec![1]));
+        assert_eq!(
+            common_orders(&[30.0, 30.0 * 50.0 / 70.0], MAX_COMMON_ORDER),
+            Some(vec![7, 5])
+        );
+        assert_eq!(common_orders(&[18_200.0], MAX_COMMON_ORDER), Some(vec![1]));
         // Incommensurate within the limit.
-        assert_eq!(common_orders(&[1.0, std::f64::consts::SQRT_2]), None);
-        assert_eq!(common_orders(&[1.0, 1.0 + 1.0 / 2053.0]), None);
+        assert_eq!(
+            common_orders(&[1.0, std::f64::consts::SQRT_2], MAX_COMMON_ORDER),
+            None
+        );
+        assert_eq!(
+            common_orders(&[1.0, 1.0 + 1.0 / 2053.0], MAX_COMMON_ORDER),
+            None
+        );
     }
 
     #[test]

@@ -9,13 +9,16 @@
 //!   rates);
 //! - [`observe`]: observers of a running system — a [`observe::Recorder`] and a Kv meter per
 //!   mesh ([`observe::KvMeter`]), with steady-state detection;
-//! - [`modal`]: natural frequencies of the plan's linearised torsional train (nalgebra).
+//! - [`modal`]: natural frequencies of the plan's linearised torsional train (nalgebra);
+//! - [`floquet`]: its stability with the mesh stiffness varying over the mesh cycle
+//!   (Floquet multipliers: parametric resonances).
 //!
 //! Adding a component type touches [`plan::Kind`] and [`elements`]; adding a mesh or a shaft to
 //! a train touches only the plan.
 
 pub mod component;
 pub mod elements;
+pub mod floquet;
 pub mod fmu;
 pub mod frequency;
 pub mod modal;

@@ -130,6 +130,20 @@ fn pair_law_mean(
     component: &str,
     force_n: f64,
 ) -> Result<(f64, f64, f64), Error> {
+    let (mesh, b) = pair_mesh(start, component)?;
+    Ok((
+        mesh.mean_loaded_stiffness(force_n, b),
+        mesh.k_mean,
+        mesh.mean_loaded_damping(force_n, b),
+    ))
+}
+
+/// The model's own `PairMesh` of a GearMesh component on the pair law, from its start values
+/// (ideal teeth), and its half backlash, m.
+fn pair_mesh(
+    start: &std::collections::BTreeMap<String, Value>,
+    component: &str,
+) -> Result<(gearmesh_model::PairMesh, f64), Error> {
     let array = |count: VarRef, var: VarRef| -> Vec<f64> {
         let n = match start.get(count.name) {
             Some(Value::Integer(n)) => (*n).clamp(0, i64::from(var.count)) as u32,
@@ -181,11 +195,65 @@ fn pair_law_mean(
         _ => mesh.with_face_mismatch(extension(g::FACE_MISMATCH.name)),
     };
     let b = real(start, g::BACKLASH_HALF.name, component).unwrap_or(0.0);
-    Ok((
-        mesh.mean_loaded_stiffness(force_n, b),
-        mesh.k_mean,
-        mesh.mean_loaded_damping(force_n, b),
-    ))
+    Ok((mesh, b))
+}
+
+/// Samples of a mesh cycle: at the midpoints (i + ½)/[`CYCLE_SAMPLES`] of the roll position,
+/// the points the pair law's cycle means are taken at, so that the samples' mean is the
+/// train's mean mesh stiffness.
+pub const CYCLE_SAMPLES: usize = 512;
+
+/// The static mesh force of GearMesh component `c` in `plan`, N: its metered mesh's, else
+/// the pinion torque over rb1.
+fn static_force_n(plan: &Plan, c: &crate::plan::ComponentPlan) -> Result<f64, Error> {
+    let rb1 = real(&c.start, g::RB1.name, &c.name)?;
+    Ok(plan
+        .meshes
+        .iter()
+        .find(|m| m.component == c.name)
+        .map(|m| m.static_force_n)
+        .unwrap_or_else(|| real(&c.start, g::TAU1.name, &c.name).unwrap_or(0.0) / rb1))
+}
+
+/// The mesh stiffness of GearMesh component `component` over one mesh cycle, linearised about
+/// its static state, at the [`CYCLE_SAMPLES`] midpoints, N/m: on the pair law the loaded
+/// pairs' tangent stiffness at the static deflection under the static mesh force (its mean
+/// is the train's mesh spring), else the Fourier series k_mean + Σ k_cos[n]·cos nψ +
+/// k_sin[n]·sin nψ of the start values (ψ = 2π × the roll position).
+pub fn mesh_stiffness_cycle(plan: &Plan, component: &str) -> Result<Vec<f64>, Error> {
+    let c = plan
+        .component(component)
+        .ok_or_else(|| Error::Plan(vec![format!("no component {component}")]))?;
+    let at = |i: usize| (i as f64 + 0.5) / CYCLE_SAMPLES as f64;
+    if let Some(Value::Boolean(true)) = c.start.get(g::PAIR_LAW.name) {
+        let force = static_force_n(plan, c)?;
+        let (mesh, b) = pair_mesh(&c.start, component)?;
+        return Ok((0..CYCLE_SAMPLES)
+            .map(|i| mesh.loaded_stiffness(at(i), force, b))
+            .collect());
+    }
+    let k_mean = real(&c.start, g::K_MEAN.name, component)?;
+    let term = |array: VarRef, n: u32| match c.start.get(&g::VARIABLES[array.index].element_name(n))
+    {
+        Some(Value::Real(x)) => *x,
+        _ => 0.0,
+    };
+    let harmonics = match c.start.get(g::K_HARMONICS.name) {
+        Some(Value::Integer(n)) => (*n).clamp(0, i64::from(g::K_COS.count)) as u32,
+        _ => g::K_COS.count,
+    };
+    Ok((0..CYCLE_SAMPLES)
+        .map(|i| {
+            let psi = 2.0 * std::f64::consts::PI * at(i);
+            k_mean
+                + (0..harmonics)
+                    .map(|n| {
+                        let x = f64::from(n + 1) * psi;
+                        term(g::K_COS, n) * x.cos() + term(g::K_SIN, n) * x.sin()
+                    })
+                    .sum::<f64>()
+        })
+        .collect())
 }
 
 impl LinearTrain {
@@ -241,13 +309,7 @@ impl LinearTrain {
                     );
                     let (km, km_damping, c_contact) = match c.start.get(g::PAIR_LAW.name) {
                         Some(Value::Boolean(true)) => {
-                            let force = plan
-                                .meshes
-                                .iter()
-                                .find(|m| m.component == c.name)
-                                .map(|m| m.static_force_n)
-                                .unwrap_or_else(|| r(g::TAU1.name).unwrap_or(0.0) / rb1);
-                            pair_law_mean(&c.start, &c.name, force)?
+                            pair_law_mean(&c.start, &c.name, static_force_n(plan, c)?)?
                         }
                         _ => {
                             let k = r(g::K_MEAN.name)?;
