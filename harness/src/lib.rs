@@ -13,6 +13,7 @@ pub mod report;
 pub mod sample_table;
 pub mod sensitivity;
 pub mod spectrum;
+pub mod stability;
 pub mod standards;
 pub mod study;
 pub mod sweep;

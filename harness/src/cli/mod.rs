@@ -13,6 +13,7 @@ mod rate;
 mod report;
 mod run;
 mod sensitivity;
+mod stability;
 mod stiffness;
 mod sweep;
 mod system;
@@ -94,6 +95,9 @@ pub enum Command {
     /// One self-contained HTML page for a case: Kv and the standards, sweep, modes, Campbell,
     /// stiffness, spectrum, and for a tolerance study the histogram and the Sobol indices
     Report(report::ReportArgs),
+    /// Floquet stability of the linearised train over speed × mesh damping ratio: the
+    /// parametric resonances a sweep can step over
+    Stability(stability::StabilityArgs),
 }
 
 /// Runs the parsed command line.
@@ -116,6 +120,7 @@ pub fn run(cli: Cli) -> Result<(), Error> {
         Command::System(a) => system::run(a),
         Command::Cases(a) => cases::run(a),
         Command::Report(a) => report::run(a),
+        Command::Stability(a) => stability::run(a),
     }
 }
 
