@@ -106,3 +106,88 @@ fn a_train_has_one_row_at_its_own_damping() {
     assert_eq!(v["rows"].as_array().unwrap().len(), 1);
     assert_eq!(v["rows"][0]["max_modulus"].as_array().unwrap().len(), 5);
 }
+
+/// The time-marched nonlinear model agrees with the linear map: ideal teeth at ζ 0.03 give a
+/// large Kv at the middle of the map's unstable band and an ordinary one just outside it on
+/// both sides.
+#[test]
+fn the_time_marched_kv_jumps_inside_the_unstable_band_only() {
+    let set = ["--set", "te.model=none", "--set", "mesh.damping_ratio=0.03"];
+    let mut args = vec![
+        "stability",
+        "--from",
+        "40000",
+        "--to",
+        "65000",
+        "--points",
+        "101",
+        "--zeta",
+        "0.03",
+        "--json",
+    ];
+    args.extend(set);
+    let (ok, out, err) = gearkv(&args);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let band = &v["rows"][0]["unstable_bands"][0];
+    let (from, to) = (
+        band["from_rpm"].as_f64().unwrap(),
+        band["to_rpm"].as_f64().unwrap(),
+    );
+    let kv = |rpm: f64| {
+        let speed = format!("{rpm:.0}");
+        let mut a = vec!["kv", "--json", "--population", "0", "--speed", &speed];
+        a.extend(set);
+        let (ok, out, err) = gearkv(&a);
+        assert!(ok, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        v["kv"].as_f64().unwrap()
+    };
+    let width = to - from;
+    let inside = kv(0.5 * (from + to));
+    let below = kv(from - 0.25 * width);
+    let above = kv(to + 0.25 * width);
+    assert!(
+        inside > 1.4 * below.max(above),
+        "band {from:.0}–{to:.0}: Kv {inside:.4} inside, {below:.4} below, {above:.4} above"
+    );
+}
+
+/// The tongue moves with the calibrated mesh mode (`inertia.natural_frequency_hz`).
+#[test]
+fn the_tongue_moves_with_the_calibrated_mesh_mode() {
+    let band_of = |fe: &str| {
+        let set = format!("inertia.natural_frequency_hz={fe}");
+        let (ok, out, err) = gearkv(&[
+            "stability",
+            "--from",
+            "40000",
+            "--to",
+            "70000",
+            "--points",
+            "121",
+            "--zeta",
+            "0.01",
+            "--set",
+            &set,
+            "--json",
+        ]);
+        assert!(ok, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let b = &v["rows"][0]["unstable_bands"][0];
+        (
+            v["twice_mode_rpm"].as_f64().unwrap(),
+            0.5 * (b["from_rpm"].as_f64().unwrap() + b["to_rpm"].as_f64().unwrap()),
+        )
+    };
+    let (twice, centre) = band_of("9002.7");
+    let (twice_up, centre_up) = band_of("9903");
+    assert!(
+        (twice_up / twice - 1.1).abs() < 0.01,
+        "{twice} → {twice_up}"
+    );
+    assert!(
+        (centre_up / centre - 1.1).abs() < 0.03,
+        "{centre} → {centre_up}"
+    );
+}
