@@ -57,7 +57,7 @@ fn the_built_in_case_gives_every_section_self_contained_with_the_commands_figure
         stdout.is_empty(),
         "the report prints nothing on stdout: {stdout}"
     );
-    assert!(err.contains("wrote") && err.contains("[9/9]"), "{err}");
+    assert!(err.contains("wrote") && err.contains("[10/10]"), "{err}");
     // The scratch folder of the sections' files is gone; only the page is left.
     assert_eq!(entries(tmp.path()), ["report.html"]);
     let html = std::fs::read_to_string(&out).unwrap();
@@ -70,13 +70,14 @@ fn the_built_in_case_gives_every_section_self_contained_with_the_commands_figure
             "sweep",
             "modes",
             "campbell",
+            "stability",
             "stiffness",
             "spectrum",
             "study",
             "sobol"
         ]
     );
-    assert_eq!(html.matches("<figure><svg").count(), 6, "six figures");
+    assert_eq!(html.matches("<figure><svg").count(), 7, "seven figures");
     // Nothing is fetched when the page is viewed (SVG's xmlns is a name, not a fetch).
     for fetch in ["<script", "<link", " src=", "url(", "@import", "<img"] {
         assert!(!html.contains(fetch), "{fetch} in the page");
@@ -88,6 +89,7 @@ fn the_built_in_case_gives_every_section_self_contained_with_the_commands_figure
         "gearkv sweep --from 5460 --to 70980 --points 4 --out sweep.csv --plot sweep.svg --json",
         "gearkv modes --json",
         "gearkv campbell --from 5460 --to 70980 --kv sweep.csv --plot campbell.svg --json",
+        "gearkv stability --from 5460 --to 70980 --points 8 --plot stability.svg --json",
         "gearkv stiffness --plot stiffness.svg",
         "gearkv run --plot run.svg",
         "gearkv montecarlo --samples 6 --seed 1 --plot histogram.svg --json",

@@ -24,9 +24,9 @@ CHROMIUM_ARGS = [
     "--disable-component-update",
     "--disable-sync",
 ]
-SECTIONS = ["case", "kv", "standards", "sweep", "modes", "campbell", "stiffness",
-            "spectrum", "study", "sobol"]
-FIGURES = ["sweep", "campbell", "stiffness", "spectrum", "study", "sobol"]
+SECTIONS = ["case", "kv", "standards", "sweep", "modes", "campbell", "stability",
+            "stiffness", "spectrum", "study", "sobol"]
+FIGURES = ["sweep", "campbell", "stability", "stiffness", "spectrum", "study", "sobol"]
 
 
 def _gearkv() -> str:

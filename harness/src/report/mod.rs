@@ -1,6 +1,7 @@
 //! `gearkv report`: one self-contained HTML page for a case — the case and its sources, Kv at
 //! the operating point beside ISO 6336-1 and AGMA, the sweep with the standards overlaid, the
-//! modes with their strain-energy shares, the Campbell diagram, the mesh stiffness, the time
+//! modes with their strain-energy shares, the Campbell diagram, the Floquet stability map, the
+//! mesh stiffness, the time
 //! series and spectrum, and for a tolerance study the Kv histogram and the Sobol indices.
 //!
 //! Every section is made by the gearkv command a user would type for it (`kv --json`,
@@ -119,7 +120,7 @@ pub fn write(
         to_rpm: to,
         points: options.points,
     };
-    let steps = 7 + if study.is_some() { 2 } else { 0 };
+    let steps = 8 + if study.is_some() { 2 } else { 0 };
     let progress = sections::Progress::new(steps);
     // Run in the order that fails soonest on a bad case (the operating point first), laid
     // out in the reading order below.
@@ -128,6 +129,7 @@ pub fn write(
     let sweep = sections::sweep(&runner, &progress, &range)?;
     let modes = sections::modes(&runner, &progress)?;
     let campbell = sections::campbell(&runner, &progress, &range)?;
+    let stability = sections::stability(&runner, &progress, &range)?;
     let stiffness = sections::stiffness(&runner, &progress)?;
     let time_series = sections::time_series(&runner, &progress)?;
     let study = match study {
@@ -161,6 +163,7 @@ pub fn write(
     page.push(sweep);
     page.push(modes);
     page.push(campbell);
+    page.push(stability);
     page.push(stiffness);
     page.push(time_series);
     if let Some(study) = study {

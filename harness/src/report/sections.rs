@@ -488,6 +488,80 @@ pub fn campbell(runner: &Runner, progress: &Progress, range: &Range) -> Result<S
     Ok(s)
 }
 
+/// Speeds of the stability map per speed of the report's sweep: the map is cheap for a pair
+/// (milliseconds a speed) and resolves bands narrower than the sweep's spacing; a train's
+/// common period makes it about a second a speed.
+const STABILITY_POINTS_PER_SWEEP_POINT: usize = 2;
+
+/// The Floquet stability map: parametric resonances over speed × mesh damping ratio.
+pub fn stability(runner: &Runner, progress: &Progress, range: &Range) -> Result<Section, Error> {
+    progress.step("the Floquet stability map");
+    let mut args = range.args();
+    args.extend([
+        "--points".into(),
+        (STABILITY_POINTS_PER_SWEEP_POINT * range.points).to_string().into(),
+        "--plot".into(),
+        Arg::File("stability.svg"),
+        "--json".into(),
+    ]);
+    let ran = runner.run("stability map", "stability", false, &args)?;
+    let doc = json(&ran)?;
+    let mut s = Section::new("stability", "Parametric stability");
+    let op = &doc["operating_point"];
+    let modulus = num(&op["floquet"], "max_modulus");
+    s.text(&format!(
+        "Floquet multipliers of the linearised train with each mesh's stiffness varying over its cycle: where the largest |μ| exceeds 1 the mesh is parametrically unstable (principal resonance at fm = 2·fe, {} r/min). At the operating point ({} r/min, ζ {}) the largest |μ| is {}: {}.",
+        fixed(num(&doc, "twice_mode_rpm"), 0),
+        fixed(num(op, "speed_rpm"), 0),
+        num(op, "damping_ratio"),
+        fixed(modulus, 4),
+        if modulus < 1.0 {
+            "stable"
+        } else {
+            "unstable, a parametric resonance bounded only by the mesh's nonlinearity"
+        }
+    ));
+    s.figure(
+        &runner.read("stability.svg")?,
+        "Unstable (largest |μ| ≥ 1) and stable points over pinion speed and mesh damping ratio, with the operating point and the speeds of fm = 2·fe and fm = fe.",
+    );
+    let rows: Vec<Vec<String>> = doc["rows"]
+        .as_array()
+        .map(|rows| {
+            rows.iter()
+                .map(|r| {
+                    let bands: Vec<String> = r["unstable_bands"]
+                        .as_array()
+                        .map(|b| {
+                            b.iter()
+                                .map(|b| {
+                                    format!(
+                                        "{}–{} (|μ| {})",
+                                        fixed(num(b, "from_rpm"), 0),
+                                        fixed(num(b, "to_rpm"), 0),
+                                        fixed(num(b, "max_modulus"), 4)
+                                    )
+                                })
+                                .collect()
+                        })
+                        .unwrap_or_default();
+                    vec![
+                        format!("{}", num(r, "damping_ratio")),
+                        if bands.is_empty() {
+                            "none".into()
+                        } else {
+                            bands.join(", ")
+                        },
+                    ]
+                })
+                .collect()
+        })
+        .unwrap_or_default();
+    s.table(&["ζ", "unstable speed bands (r/min)"], &rows, &[1]);
+    provenance(&mut s, &ran);
+    Ok(s)
+}
+
 /// The mesh stiffness over one mesh cycle.
 pub fn stiffness(runner: &Runner, progress: &Progress) -> Result<Section, Error> {
     progress.step("the mesh stiffness");
