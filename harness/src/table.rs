@@ -54,6 +54,68 @@ pub fn format_of(path: &Path) -> &'static str {
     }
 }
 
+/// The columns `names` of the table at `path` ([`Table::write`]'s formats: Parquet for a
+/// `.parquet` file, else CSV) as numbers, one `Vec` per row in `names`' order; the error names
+/// the missing column, or the row (1-based, after the header) whose value is not a number.
+pub fn read_columns(path: &Path, names: &[&str]) -> Result<Vec<Vec<f64>>, String> {
+    if is_parquet(path) {
+        use parquet::file::reader::{FileReader, SerializedFileReader};
+        use parquet::record::Field;
+        let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
+        let reader = SerializedFileReader::new(file).map_err(|e| e.to_string())?;
+        let schema = reader.metadata().file_metadata().schema_descr_ptr();
+        let at = names
+            .iter()
+            .map(|n| {
+                (0..schema.num_columns())
+                    .find(|&i| schema.column(i).name() == *n)
+                    .ok_or_else(|| format!("no column {n}"))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let rows = reader.get_row_iter(None).map_err(|e| e.to_string())?;
+        return rows
+            .enumerate()
+            .map(|(line, row)| {
+                let row = row.map_err(|e| e.to_string())?;
+                let fields: Vec<&Field> = row.get_column_iter().map(|(_, f)| f).collect();
+                at.iter()
+                    .zip(names)
+                    .map(|(&i, n)| match fields.get(i) {
+                        Some(Field::Double(x)) => Ok(*x),
+                        Some(Field::Long(x)) => Ok(*x as f64),
+                        _ => Err(format!("row {}: {n} is not a number", line + 1)),
+                    })
+                    .collect()
+            })
+            .collect();
+    }
+    let mut r = csv::Reader::from_path(path).map_err(|e| e.to_string())?;
+    let header = r.headers().map_err(|e| e.to_string())?.clone();
+    let at = names
+        .iter()
+        .map(|n| {
+            header
+                .iter()
+                .position(|h| h == *n)
+                .ok_or_else(|| format!("no column {n}"))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    r.records()
+        .enumerate()
+        .map(|(line, row)| {
+            let row = row.map_err(|e| e.to_string())?;
+            at.iter()
+                .zip(names)
+                .map(|(&i, n)| {
+                    row.get(i)
+                        .and_then(|v| v.parse().ok())
+                        .ok_or_else(|| format!("row {}: {n} is not a number", line + 1))
+                })
+                .collect()
+        })
+        .collect()
+}
+
 impl Table {
     /// A table of real numbers: `columns` and rows of as many values.
     pub fn reals(columns: Vec<String>, rows: impl IntoIterator<Item = Vec<f64>>) -> Table {
@@ -255,6 +317,16 @@ mod tests {
                 "{sample: 1, kv: 1.5, steady: false, sampling: \"lhs\", pitch_3: null}"
             ]
         );
+        for path in [&pq, &csv] {
+            assert_eq!(
+                read_columns(path, &["kv", "sample"]).unwrap(),
+                [vec![1.25, 0.0], vec![1.5, 1.0]]
+            );
+            let e = read_columns(path, &["kv", "pitch_3"]).unwrap_err();
+            assert!(e.contains("row 2: pitch_3 is not a number"), "{e}");
+            let e = read_columns(path, &["speed_rpm"]).unwrap_err();
+            assert_eq!(e, "no column speed_rpm");
+        }
         let mut mixed = table();
         mixed.rows[1][1] = Cell::Int(2);
         let e = mixed.write(&pq).unwrap_err().to_string();

@@ -784,6 +784,33 @@ fn modes_and_campbell() {
         .contains("Kv peaks of the sweep"));
     let (ok, _, err) = gearkv(&["campbell", "--kv", "/nonexistent.csv"]);
     assert!(!ok && err.contains("/nonexistent.csv"), "{err}");
+    // A sweep written as Parquet is read as its CSV twin is.
+    let (pq, csv) = (dir.path().join("s.parquet"), dir.path().join("s.csv"));
+    for out in [&pq, &csv] {
+        let (ok, _, err) = gearkv(&[
+            "sweep",
+            "--from",
+            "20000",
+            "--to",
+            "30000",
+            "--points",
+            "3",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(ok, "{err}");
+    }
+    let peaks = |kv: &std::path::Path| {
+        let (ok, out, err) = gearkv(&["campbell", "--json", "--kv", kv.to_str().unwrap()]);
+        assert!(ok, "{err}");
+        serde_json::from_str::<serde_json::Value>(&out).unwrap()["kv_peaks"].clone()
+    };
+    assert_eq!(peaks(&pq), peaks(&csv));
+    let (ok, _, err) = gearkv(&["campbell", "--kv", svg.to_str().unwrap()]);
+    assert!(
+        !ok && err.contains("expected a gearkv sweep --out table"),
+        "{err}"
+    );
 }
 
 /// One calibration, one fe: `gearkv kv` prints the mesh natural frequency once, and that figure

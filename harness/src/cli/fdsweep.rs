@@ -25,7 +25,7 @@ pub struct FdSweepArgs {
     /// Number of speeds, evenly spaced.
     #[arg(long, default_value_t = 400)]
     pub points: usize,
-    /// A time-domain sweep's CSV (`gearkv sweep --out`) to draw beside it; repeatable, one
+    /// A time-domain sweep's table (`gearkv sweep --out`, CSV or Parquet) to draw beside it; repeatable, one
     /// per mesh in mesh order (`gearkv sweep --mesh K --out`).
     #[arg(long)]
     pub kv: Vec<PathBuf>,
@@ -86,7 +86,7 @@ pub fn run(a: FdSweepArgs) -> Result<(), Error> {
     let results: Vec<_> = speeds.iter().map(|&rpm| fd.kv_at(rpm)).collect();
     let time_domain =
         a.kv.iter()
-            .map(super::sweep::read_csv)
+            .map(super::sweep::read_sweep)
             .collect::<Result<Vec<_>, _>>()?;
     if let Some(p) = &a.plot {
         let mut series: Vec<Series> = plan

@@ -33,7 +33,7 @@ pub struct CampbellArgs {
     /// Harmonics of each mesh frequency drawn.
     #[arg(long, default_value_t = 3)]
     pub harmonics: u32,
-    /// A sweep's CSV (`gearkv sweep --out`): its Kv peaks are marked on the diagram.
+    /// A sweep's table (`gearkv sweep --out`, CSV or Parquet): its Kv peaks are marked on the diagram.
     #[arg(long)]
     pub kv: Option<PathBuf>,
     /// The diagram (SVG).
@@ -147,7 +147,7 @@ pub fn run_campbell(a: CampbellArgs) -> Result<(), Error> {
     let orders = orders(&plan, a.harmonics);
     let crossings = crossings(&orders, &modes, a.from, a.to);
     let kv_peaks = match &a.kv {
-        Some(p) => peaks(&super::sweep::read_csv(p)?),
+        Some(p) => peaks(&super::sweep::read_sweep(p)?),
         None => Vec::new(),
     };
     if let Some(p) = &a.plot {

@@ -114,34 +114,16 @@ fn sweep_table(results: &[KvResult], vs: &[Vec<KvResult>]) -> Table {
     Table { columns, rows }
 }
 
-/// (speed_rpm, kv) of a CSV [`sweep_table`] wrote (read by campbell and fdsweep `--kv`).
-pub(crate) fn read_csv(path: &PathBuf) -> Result<Vec<(f64, f64)>, Error> {
-    let err = |e: csv::Error| Error::Usage(format!("--kv {}: {e}", path.display()));
-    let mut r = csv::Reader::from_path(path).map_err(err)?;
-    let header = r.headers().map_err(err)?.clone();
-    let col = |name: &str| {
-        header.iter().position(|h| h == name).ok_or_else(|| {
-            Error::Usage(format!(
-                "--kv {}: no column {name} (expected a gearkv sweep --out CSV)",
-                path.display()
-            ))
-        })
-    };
-    let (s, k) = (col("speed_rpm")?, col("kv")?);
-    let mut out = Vec::new();
-    for (line, row) in r.records().enumerate() {
-        let row = row.map_err(err)?;
-        let num = |i: usize| -> Result<f64, Error> {
-            row.get(i).and_then(|v| v.parse().ok()).ok_or_else(|| {
-                Error::Usage(format!(
-                    "--kv {}:{}: not a number",
-                    path.display(),
-                    line + 2
-                ))
-            })
-        };
-        out.push((num(s)?, num(k)?));
-    }
+/// (speed_rpm, kv) of a sweep table [`sweep_table`] wrote, CSV or Parquet (read by campbell
+/// and fdsweep `--kv`), in speed order.
+pub(crate) fn read_sweep(path: &PathBuf) -> Result<Vec<(f64, f64)>, Error> {
+    let rows = table::read_columns(path, &["speed_rpm", "kv"]).map_err(|e| {
+        Error::Usage(format!(
+            "--kv {}: {e} (expected a gearkv sweep --out table, CSV or Parquet)",
+            path.display()
+        ))
+    })?;
+    let mut out: Vec<(f64, f64)> = rows.into_iter().map(|r| (r[0], r[1])).collect();
     out.sort_by(|a, b| a.0.total_cmp(&b.0));
     Ok(out)
 }

@@ -499,7 +499,9 @@ pub fn stability(runner: &Runner, progress: &Progress, range: &Range) -> Result<
     let mut args = range.args();
     args.extend([
         "--points".into(),
-        (STABILITY_POINTS_PER_SWEEP_POINT * range.points).to_string().into(),
+        (STABILITY_POINTS_PER_SWEEP_POINT * range.points)
+            .to_string()
+            .into(),
         "--plot".into(),
         Arg::File("stability.svg"),
         "--json".into(),
