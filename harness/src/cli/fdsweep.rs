@@ -86,7 +86,7 @@ pub fn run(a: FdSweepArgs) -> Result<(), Error> {
     let results: Vec<_> = speeds.iter().map(|&rpm| fd.kv_at(rpm)).collect();
     let time_domain =
         a.kv.iter()
-            .map(super::sweep::read_sweep)
+            .map(|p| super::sweep::read_sweep(p))
             .collect::<Result<Vec<_>, _>>()?;
     if let Some(p) = &a.plot {
         let mut series: Vec<Series> = plan

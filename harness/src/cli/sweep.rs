@@ -116,7 +116,7 @@ fn sweep_table(results: &[KvResult], vs: &[Vec<KvResult>]) -> Table {
 
 /// (speed_rpm, kv) of a sweep table [`sweep_table`] wrote, CSV or Parquet (read by campbell
 /// and fdsweep `--kv`), in speed order.
-pub(crate) fn read_sweep(path: &PathBuf) -> Result<Vec<(f64, f64)>, Error> {
+pub(crate) fn read_sweep(path: &std::path::Path) -> Result<Vec<(f64, f64)>, Error> {
     let rows = table::read_columns(path, &["speed_rpm", "kv"]).map_err(|e| {
         Error::Usage(format!(
             "--kv {}: {e} (expected a gearkv sweep --out table, CSV or Parquet)",
