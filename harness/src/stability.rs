@@ -41,6 +41,8 @@ pub struct Map {
     pub mesh_mode_hz: Option<f64>,
     pub twice_mode_rpm: Option<f64>,
     pub mode_rpm: Option<f64>,
+    /// The multipliers of the case as given at its operating speed.
+    pub operating: Floquet,
 }
 
 /// The unstable bands of `points` (in speed order).
@@ -80,7 +82,7 @@ pub fn train(case: &LoadedCase) -> Result<(PeriodicTrain, cosim_engine::Plan), E
 }
 
 /// The map over `speeds_rpm` of each case of `rows` (ζ, the case with that damping ratio);
-/// the mesh mode from `reference` (the case as given).
+/// the mesh mode and the operating point's multipliers from `reference` (the case as given).
 pub fn map(
     reference: &LoadedCase,
     rows: &[(f64, LoadedCase)],
@@ -101,7 +103,9 @@ pub fn map(
             })
         })
         .collect::<Result<Vec<_>, Error>>()?;
-    let (_, plan) = train(reference)?;
+    let (reference_train, plan) = train(reference)?;
+    let operating = reference_train
+        .at(reference.case.operating.pinion_speed_rpm * std::f64::consts::PI / 30.0)?;
     let linear = cosim_engine::modal::LinearTrain::of(&plan)?;
     let first = plan.meshes.first();
     let fe = first.and_then(|m| linear.mesh_mode(&m.component).map(|m| m.frequency_hz));
@@ -120,6 +124,7 @@ pub fn map(
         twice_mode_rpm: at(2.0),
         mode_rpm: at(1.0),
         rows,
+        operating,
     })
 }
 

@@ -17,6 +17,11 @@ use crate::master::{case_plan, start};
 use crate::Error;
 
 /// The speeds of a sweep, r/min, ascending.
+/// A speed range by default (the report's sweep and Campbell diagram, `gearkv stability`), as
+/// fractions of the case's operating speed: a tenth of it up to 30 % above, where the sub- and
+/// supercritical ranges of a high-speed pair and the margin above its rated point lie.
+pub const DEFAULT_RANGE_FRACTION: (f64, f64) = (0.1, 1.3);
+
 pub fn speeds(from: f64, to: f64, points: usize) -> Result<Vec<f64>, Error> {
     if !(from.is_finite() && to.is_finite() && from > 0.0 && to >= from) {
         return Err(Error::Usage(format!(

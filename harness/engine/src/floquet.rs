@@ -18,9 +18,8 @@ use nalgebra::{Complex, DMatrix, DVector, SymmetricEigen};
 use serde::Serialize;
 
 use crate::modal::{mesh_stiffness_cycle, LinearTrain};
-use crate::plan::{Plan, Value};
+use crate::plan::Plan;
 use crate::Error;
-use model_description::gearmesh as g;
 
 /// Fewest RK4 steps per cycle of the fastest mesh: the stiffness table's resolution
 /// ([`crate::modal::CYCLE_SAMPLES`]).
@@ -170,19 +169,9 @@ impl PeriodicTrain {
             .meshes
             .first()
             .ok_or_else(|| Error::Plan(vec!["the plan meters no mesh".into()]))?;
-        let free: Vec<usize> = (0..train.dofs.len())
-            .filter(|&i| train.inertia_kg_m2[i].is_finite())
-            .collect();
+        let free = train.free_dofs();
         let n = free.len();
-        let direction = |s: &crate::modal::Spring| {
-            let mut g = DVector::zeros(n);
-            for &(d, c) in &s.terms {
-                if let Some(r) = free.iter().position(|&f| f == d) {
-                    g[r] += c;
-                }
-            }
-            g
-        };
+        let direction = |s: &crate::modal::Spring| LinearTrain::direction(s, &free);
         let mesh_springs: Vec<Option<&str>> = train
             .springs
             .iter()
@@ -214,10 +203,7 @@ impl PeriodicTrain {
             let c = plan
                 .component(&m.component)
                 .ok_or_else(|| Error::Plan(vec![format!("no component {}", m.component)]))?;
-            let phi1_start = match c.start.get(g::PHI1_START.name) {
-                Some(Value::Real(x)) => *x,
-                _ => 0.0,
-            };
+            let phi1_start = crate::modal::pinion_start_angle(c);
             meshes.push(PeriodicMesh {
                 name: m.component.clone(),
                 g: direction(spring),

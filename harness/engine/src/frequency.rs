@@ -207,21 +207,9 @@ impl FrequencyDomain {
             .meshes
             .first()
             .ok_or_else(|| Error::Plan(vec!["the plan meters no mesh".into()]))?;
-        let free: Vec<usize> = (0..train.dofs.len())
-            .filter(|&i| train.inertia_kg_m2[i].is_finite())
-            .collect();
-        let at = |dof: usize| free.iter().position(|&f| f == dof);
+        let free = train.free_dofs();
         let n = free.len();
-        // A spring's direction in the free coordinates: stretch = Σ c·u.
-        let direction = |s: &crate::modal::Spring| {
-            let mut g = DVector::zeros(n);
-            for &(d, c) in &s.terms {
-                if let Some(r) = at(d) {
-                    g[r] += c;
-                }
-            }
-            g
-        };
+        let direction = |s: &crate::modal::Spring| LinearTrain::direction(s, &free);
         let (mut stiffness, mut damping) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
         for s in &train.springs {
             let g = direction(s);
@@ -242,10 +230,7 @@ impl FrequencyDomain {
                     m.component, spring.stiffness, m.static_force_n
                 )]));
             }
-            let phi1_start = match c.start.get(g::PHI1_START.name) {
-                Some(Value::Real(x)) => *x,
-                _ => 0.0,
-            };
+            let phi1_start = crate::modal::pinion_start_angle(c);
             meshes.push(MeshExcitation {
                 g: direction(spring),
                 phase_rad: f64::from(m.z1) * phi1_start,

@@ -6,7 +6,7 @@
 
 use std::collections::HashMap;
 
-use nalgebra::{DMatrix, SymmetricEigen};
+use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
 use crate::plan::{Kind, Plan, Value, ELEMENT_FMU};
 use crate::Error;
@@ -232,28 +232,34 @@ pub fn mesh_stiffness_cycle(plan: &Plan, component: &str) -> Result<Vec<f64>, Er
             .map(|i| mesh.loaded_stiffness(at(i), force, b))
             .collect());
     }
-    let k_mean = real(&c.start, g::K_MEAN.name, component)?;
-    let term = |array: VarRef, n: u32| match c.start.get(&g::VARIABLES[array.index].element_name(n))
-    {
-        Some(Value::Real(x)) => *x,
-        _ => 0.0,
-    };
     let harmonics = match c.start.get(g::K_HARMONICS.name) {
         Some(Value::Integer(n)) => (*n).clamp(0, i64::from(g::K_COS.count)) as u32,
         _ => g::K_COS.count,
     };
+    let coefficient =
+        |array: VarRef, n: u32| match c.start.get(&g::VARIABLES[array.index].element_name(n)) {
+            Some(Value::Real(x)) => *x,
+            _ => 0.0,
+        };
+    let series = gearmesh_model::FourierSeries {
+        mean: real(&c.start, g::K_MEAN.name, component)?,
+        cos: (0..harmonics).map(|n| coefficient(g::K_COS, n)).collect(),
+        sin: (0..harmonics).map(|n| coefficient(g::K_SIN, n)).collect(),
+    };
     Ok((0..CYCLE_SAMPLES)
         .map(|i| {
             let psi = 2.0 * std::f64::consts::PI * at(i);
-            k_mean
-                + (0..harmonics)
-                    .map(|n| {
-                        let x = f64::from(n + 1) * psi;
-                        term(g::K_COS, n) * x.cos() + term(g::K_SIN, n) * x.sin()
-                    })
-                    .sum::<f64>()
+            series.value(&gearmesh_model::Harmonics::new(psi, harmonics as usize))
         })
         .collect())
+}
+
+/// The pinion's start angle φ1(0) of a GearMesh component, rad (0 when not set).
+pub fn pinion_start_angle(c: &crate::plan::ComponentPlan) -> f64 {
+    match c.start.get(g::PHI1_START.name) {
+        Some(Value::Real(x)) => *x,
+        _ => 0.0,
+    }
 }
 
 impl LinearTrain {
@@ -516,6 +522,25 @@ impl LinearTrain {
         })
     }
 
+    /// The free degrees of freedom (finite inertia; a prescribed motion is held), in order.
+    pub fn free_dofs(&self) -> Vec<usize> {
+        (0..self.dofs.len())
+            .filter(|&i| self.inertia_kg_m2[i].is_finite())
+            .collect()
+    }
+
+    /// `spring`'s direction in the coordinates `free` ([`Self::free_dofs`]): its stretch is
+    /// g·q; terms on a held degree of freedom drop out.
+    pub fn direction(spring: &Spring, free: &[usize]) -> DVector<f64> {
+        let mut g = DVector::zeros(free.len());
+        for &(d, c) in &spring.terms {
+            if let Some(r) = free.iter().position(|&f| f == d) {
+                g[r] += c;
+            }
+        }
+        g
+    }
+
     /// The mesh spring of GearMesh component `component`.
     pub fn mesh_spring(&self, component: &str) -> Option<&Spring> {
         self.springs
@@ -549,9 +574,7 @@ impl LinearTrain {
     /// The free degrees of freedom and the eigen-decomposition of the mass-normalised
     /// stiffness M^-½ K M^-½ over them (symmetric), with the largest eigenvalue.
     fn eigen(&self) -> Option<(Vec<usize>, SymmetricEigen<f64, nalgebra::Dyn>, f64)> {
-        let free: Vec<usize> = (0..self.dofs.len())
-            .filter(|&i| self.inertia_kg_m2[i].is_finite())
-            .collect();
+        let free = self.free_dofs();
         let m = free.len();
         if m == 0 {
             return None;
@@ -626,9 +649,7 @@ impl LinearTrain {
     ///
     /// [`grounds`]: LinearTrain::grounds
     pub fn decays(&self, below_hz: f64) -> Result<Vec<Decay>, Error> {
-        let free: Vec<usize> = (0..self.dofs.len())
-            .filter(|&i| self.inertia_kg_m2[i].is_finite())
-            .collect();
+        let free = self.free_dofs();
         let m = free.len();
         if m == 0 || below_hz <= 0.0 {
             return Ok(Vec::new());

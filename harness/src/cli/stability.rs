@@ -45,8 +45,9 @@ pub fn run(a: StabilityArgs) -> Result<(), Error> {
     let case = a.case.load()?;
     let operating = case.case.operating.pinion_speed_rpm;
     let own = case.case.mesh.damping_ratio;
-    let from = a.from.unwrap_or((0.1 * operating).round());
-    let to = a.to.unwrap_or((1.3 * operating).round());
+    let fraction = crate::sweep::DEFAULT_RANGE_FRACTION;
+    let from = a.from.unwrap_or((fraction.0 * operating).round());
+    let to = a.to.unwrap_or((fraction.1 * operating).round());
     let speeds = crate::sweep::speeds(from, to, a.points)?;
     if !case.case.stage.is_empty() && !a.zeta.is_empty() {
         return Err(Error::Usage(
@@ -81,8 +82,7 @@ pub fn run(a: StabilityArgs) -> Result<(), Error> {
         })
         .collect::<Result<Vec<_>, Error>>()?;
     let map = stability::map(&case, &rows, &speeds)?;
-    let (train, _) = stability::train(&case)?;
-    let at_operating = train.at(operating * std::f64::consts::PI / 30.0)?;
+    let at_operating = &map.operating;
     if let Some(p) = &a.plot {
         plot(p, &case.case.case.name, &map, (operating, own))?;
         super::wrote("the stability map (SVG)", p);

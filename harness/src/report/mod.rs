@@ -22,10 +22,7 @@ pub use runner::{remove_scratch, Arg, Ran, Runner};
 use crate::case::{LoadedCase, TeSource};
 use crate::Error;
 
-/// Speeds of the report's sweep and Campbell diagram by default, as fractions of the case's
-/// operating speed (a tenth of it up to 30 % above, where the sub- and supercritical ranges
-/// of a high-speed pair and the margin above its rated point lie).
-pub const DEFAULT_RANGE_FRACTION: (f64, f64) = (0.1, 1.3);
+pub use crate::sweep::DEFAULT_RANGE_FRACTION;
 
 /// Pairs of the tolerance study's histogram by default (`--samples`).
 pub const DEFAULT_SAMPLES: u64 = 100;

@@ -29,6 +29,8 @@ impl From<String> for Arg {
 /// What a command gave.
 #[derive(Debug)]
 pub struct Ran {
+    /// The report section it made.
+    pub section: String,
     /// The command line as a user types it (files by their names).
     pub command: String,
     pub stdout: String,
@@ -159,6 +161,7 @@ impl Runner {
             });
         }
         Ok(Ran {
+            section: section.into(),
             command: shown,
             stdout: String::from_utf8_lossy(&output.stdout).into_owned(),
             warnings: stderr

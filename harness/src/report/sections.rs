@@ -48,7 +48,7 @@ impl Progress {
 /// The command's JSON document.
 fn json(ran: &Ran) -> Result<Value, Error> {
     serde_json::from_str(&ran.stdout).map_err(|e| Error::Report {
-        section: "json".into(),
+        section: ran.section.clone(),
         command: ran.command.clone(),
         message: format!("its output is not the JSON document expected: {e}"),
     })
