@@ -3,6 +3,7 @@
 
 pub use cosim_engine::observe::{hunting_revolutions, window_revolutions, Flank, KvResult, Window};
 use cosim_engine::observe::{run_to_steady, settling, KvMeter, Settling, SteadyRule};
+use cosim_engine::shooting::{Orbit, Settings, Shooting};
 use cosim_engine::{Plan, System};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
@@ -232,6 +233,38 @@ pub fn kv_case(
     let (plan, _) = case_plan(fmu, case, rpm)?;
     let r = kv_of_plan(fmu, plan.clone(), &case.case.simulation, progress)?;
     Ok((r, plan))
+}
+
+/// How a Kv point finds its steady state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Steady {
+    /// Time-march until consecutive windows agree (`[simulation]`'s rule).
+    March,
+    /// Newton on the period map: the periodic orbit itself (`cosim_engine::shooting`).
+    Shooting,
+}
+
+/// The periodic orbit of `case` at stage 1's pinion speed `rpm` (its Kv per mesh in
+/// `Orbit::kv`), with the plan it was computed on. The warm-up is the case's `min_time_s`.
+pub fn kv_shooting(
+    fmu: &fmi_import::Fmu,
+    case: &LoadedCase,
+    rpm: f64,
+    subharmonic: u32,
+) -> Result<(Orbit, Plan), Error> {
+    let (plan, _) = case_plan(fmu, case, rpm)?;
+    let sim = &case.case.simulation;
+    let rule = rule_with(sim, &settling(&plan)?);
+    let settings = Settings {
+        warmup_s: sim.min_time_s,
+        budget_s: sim.max_time_s,
+        subharmonic,
+        ..Settings::default()
+    };
+    let fmus = std::slice::from_ref(fmu);
+    let shooting = Shooting::new(&plan, fmus, settings)?;
+    let plan = shooting.plan().clone();
+    Ok((shooting.solve(&rule)?, plan))
 }
 
 /// Kv of `case`'s first mesh at `rpm` with `fmu`, and stage 1 resolved.

@@ -1646,3 +1646,44 @@ fn table_outputs_follow_their_extension() {
         .unwrap()
         .starts_with("psi_rad,"));
 }
+
+/// `gearkv kv --steady shooting`: the orbit's figures in the JSON beside the Kv, which is the
+/// time-marched one's within the case's tolerance; the cases it cannot shoot are refused
+/// with the component and the reason.
+#[test]
+fn kv_by_shooting() {
+    let (ok, out, err) = gearkv(&["kv", "--steady", "shooting", "--json"]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    let o = &v["shooting"];
+    for key in [
+        "period_s",
+        "step_s",
+        "residual",
+        "growth_rate_per_s",
+        "simulated_s",
+    ] {
+        assert!(o[key].is_number(), "{key} missing in {out}");
+    }
+    assert_eq!(o["stable"], true);
+    assert!(o["multiplier_moduli"]
+        .as_array()
+        .is_some_and(|m| !m.is_empty()));
+    // The period: 13 pinion revolutions at 54,600 r/min (the drawn pair's hunting period).
+    let period = o["period_s"].as_f64().unwrap();
+    assert!((period - 13.0 * 60.0 / 54_600.0).abs() < 1e-12, "{period}");
+    let (ok, marched, err) = gearkv(&["kv", "--json"]);
+    assert!(ok, "{err}");
+    let marched: serde_json::Value = serde_json::from_str(&marched).unwrap();
+    let (a, b) = (v["kv"].as_f64().unwrap(), marched["kv"].as_f64().unwrap());
+    assert!((a / b - 1.0).abs() < 5e-3, "shooting {a}, marched {b}");
+    let (ok, _, err) = gearkv(&["kv", "--case", "ev_gearbox", "--steady", "shooting"]);
+    assert!(!ok);
+    assert!(err.contains("mesh1") && err.contains("lateral"), "{err}");
+    let (ok, _, err) = gearkv(&["kv", "--steady", "shooting", "--subharmonic", "0"]);
+    assert!(!ok);
+    assert!(
+        err.contains("subharmonic") && err.contains("1 or more"),
+        "{err}"
+    );
+}

@@ -197,6 +197,10 @@ impl PiMotor {
         (self.kp_nm_s_per_rad * (self.speed.value(t) - y[1]) + self.ki_nm_per_rad * y[2])
             .clamp(-self.torque_limit_nm, self.torque_limit_nm)
     }
+    /// The state [angle rad, speed rad/s, ∫(ω_ref − ω) dt rad], as `start` takes it.
+    pub fn state(&self) -> [f64; 3] {
+        self.state
+    }
     /// Replaces the speed target by a STEP ramp from the current target to `w` over `ramp_s`.
     pub fn retarget(&mut self, w: f64, ramp_s: f64) {
         self.speed = StepRamp {
@@ -300,6 +304,10 @@ impl Inertia {
             t: 0.0,
             input: Ramped::default(),
         }
+    }
+    /// The state [angle rad, speed rad/s], as `start` takes it.
+    pub fn state(&self) -> [f64; 2] {
+        self.state
     }
 }
 

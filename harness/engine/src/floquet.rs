@@ -98,6 +98,25 @@ pub struct Floquet {
     pub steps: usize,
 }
 
+/// |μ| of every eigenvalue of the monodromy matrix `monodromy` (its Floquet multipliers),
+/// largest first.
+pub(crate) fn moduli(monodromy: DMatrix<f64>) -> Result<Vec<f64>, Error> {
+    let eigenvalues: Vec<Complex<f64>> =
+        nalgebra::linalg::Schur::try_new(monodromy, 1e-14, 100_000)
+            .ok_or_else(|| {
+                Error::Plan(vec![
+                    "the Floquet multipliers: the eigenvalue iteration did not converge".into(),
+                ])
+            })?
+            .complex_eigenvalues()
+            .iter()
+            .copied()
+            .collect();
+    let mut moduli: Vec<f64> = eigenvalues.iter().map(|l| l.norm()).collect();
+    moduli.sort_by(|a, b| b.total_cmp(a));
+    Ok(moduli)
+}
+
 impl Floquet {
     pub fn stable(&self) -> bool {
         self.max_modulus < 1.0
@@ -281,19 +300,7 @@ impl PeriodicTrain {
         let mut monodromy = DMatrix::<f64>::zeros(2 * n, 2 * n);
         monodromy.view_mut((0, 0), (n, 2 * n)).copy_from(&q);
         monodromy.view_mut((n, 0), (n, 2 * n)).copy_from(&v);
-        let eigenvalues: Vec<Complex<f64>> =
-            nalgebra::linalg::Schur::try_new(monodromy, 1e-14, 100_000)
-                .ok_or_else(|| {
-                    Error::Plan(vec![
-                        "the Floquet multipliers: the eigenvalue iteration did not converge".into(),
-                    ])
-                })?
-                .complex_eigenvalues()
-                .iter()
-                .copied()
-                .collect();
-        let mut moduli: Vec<f64> = eigenvalues.iter().map(|l| l.norm()).collect();
-        moduli.sort_by(|a, b| b.total_cmp(a));
+        let moduli = moduli(monodromy)?;
         let max_modulus = moduli[0];
         Ok(Floquet {
             speed_rpm: w1_rad_s * 30.0 / std::f64::consts::PI,

@@ -24,6 +24,7 @@ pub mod frequency;
 pub mod modal;
 pub mod observe;
 pub mod plan;
+pub mod shooting;
 pub mod system;
 
 pub use component::{Causality, Component, VarKind, Variable};

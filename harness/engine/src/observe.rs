@@ -302,20 +302,31 @@ pub struct KvMeter {
 impl KvMeter {
     /// A meter of `mesh` in `sys`, with windows per `rule`.
     pub fn new(sys: &mut System, mesh: &MeshMeterPlan, rule: &SteadyRule) -> Result<Self, Error> {
-        let paths: Vec<String> = METERED
-            .iter()
-            .map(|v| format!("{}.{v}", mesh.component))
-            .collect();
-        let handles = sys.handles(&paths)?;
         let revolution = 2.0 * std::f64::consts::PI / mesh.w1_rad_s.abs();
         let revs = window_revolutions(rule.window_revolutions, mesh.z1, mesh.z2);
         let steps_per_window = ((f64::from(revs) * revolution) / sys.step_size())
             .round()
             .max(1.0) as usize;
+        Self::with_window(sys, mesh, rule, steps_per_window)
+    }
+
+    /// A meter of `mesh` whose windows are `steps_per_window` communication steps (one
+    /// period of a periodic orbit, `crate::shooting`), otherwise per `rule`.
+    pub fn with_window(
+        sys: &mut System,
+        mesh: &MeshMeterPlan,
+        rule: &SteadyRule,
+        steps_per_window: usize,
+    ) -> Result<Self, Error> {
+        let paths: Vec<String> = METERED
+            .iter()
+            .map(|v| format!("{}.{v}", mesh.component))
+            .collect();
+        let handles = sys.handles(&paths)?;
         Ok(Self {
             mesh: mesh.clone(),
             handles,
-            steps_per_window,
+            steps_per_window: steps_per_window.max(1),
             acc: Acc::new(sys.time()),
             last: None,
             current: None,

@@ -306,6 +306,63 @@ impl System {
         self.slots[h.comp].cur[h.pos]
     }
 
+    /// The outputs whose value one step ago the next step reads (as the backward-difference
+    /// rate of an input fed by a component later in the plan order that declares no
+    /// derivative), as "component.variable": with the components' states, the whole state of
+    /// the stepped system ([`System::history`]).
+    pub fn history_paths(&self) -> Vec<String> {
+        self.history_sources()
+            .into_iter()
+            .map(|(src, pos)| {
+                let var = self.slots[src].read[pos];
+                format!(
+                    "{}.{}",
+                    self.plan.components[src].name,
+                    self.comps[src].variables()[var].name
+                )
+            })
+            .collect()
+    }
+
+    /// (component, read position) of each output of [`System::history_paths`], once each.
+    fn history_sources(&self) -> Vec<(usize, usize)> {
+        let mut out: Vec<(usize, usize)> = Vec::new();
+        for (dst, slot) in self.slots.iter().enumerate() {
+            for l in &slot.links {
+                if l.src >= dst && l.rate_pos.is_none() && !out.contains(&(l.src, l.src_pos)) {
+                    out.push((l.src, l.src_pos));
+                }
+            }
+        }
+        out
+    }
+
+    /// The values of [`System::history_paths`] one communication step ago.
+    pub fn history(&self) -> Vec<f64> {
+        self.history_sources()
+            .into_iter()
+            .map(|(c, p)| self.slots[c].prev[p])
+            .collect()
+    }
+
+    /// Sets the values of [`System::history_paths`] one step ago, as if the system had been
+    /// stepped to now: what restarting a periodic orbit from its state needs.
+    pub fn set_history(&mut self, values: &[f64]) -> Result<(), Error> {
+        let sources = self.history_sources();
+        if values.len() != sources.len() {
+            return Err(Error::Plan(vec![format!(
+                "{} history values given, the system has {}",
+                values.len(),
+                sources.len()
+            )]));
+        }
+        for ((c, p), &v) in sources.into_iter().zip(values) {
+            self.slots[c].prev[p] = v;
+        }
+        self.stepped = true;
+        Ok(())
+    }
+
     /// The component named `name`, for type-specific calls.
     pub fn component_mut(&mut self, name: &str) -> Option<&mut dyn Component> {
         let i = self.plan.components.iter().position(|c| c.name == name)?;

@@ -3,7 +3,7 @@
 use clap::Args;
 
 use super::CaseArgs;
-use crate::kv::{DEFAULT_POPULATION, SEED_ADAMS_KV, SEED_FORMULA_KV};
+use crate::kv::{Steady, DEFAULT_POPULATION, SEED_ADAMS_KV, SEED_FORMULA_KV};
 use crate::Error;
 
 #[derive(Args)]
@@ -25,12 +25,27 @@ pub struct KvArgs {
     /// (0: neither; text output only).
     #[arg(long, default_value_t = DEFAULT_POPULATION, value_name = "PAIRS")]
     pub population: u64,
+    /// How the steady state is found: `march` time-marches until consecutive windows agree;
+    /// `shooting` solves for the periodic orbit (Newton on the period map) and gives its
+    /// Floquet multipliers too.
+    #[arg(long, value_enum, default_value = "march")]
+    pub steady: Steady,
+    /// With --steady shooting: look for an orbit of this many periods of the excitation (a
+    /// subharmonic response, period k·T).
+    #[arg(long, default_value_t = 1, value_name = "K")]
+    pub subharmonic: u32,
 }
 
 pub fn run(a: KvArgs) -> Result<(), Error> {
     let mut a = a;
     if let Some(w) = a.max_wall {
         a.case.set.push(format!("simulation.max_wall_s={w}"));
+    }
+    if a.subharmonic != 1 && a.steady == Steady::March {
+        return Err(Error::Usage(format!(
+            "--subharmonic {} needs --steady shooting (time marching finds whatever orbit the run settles on)",
+            a.subharmonic
+        )));
     }
     let case = a.case.load()?;
     let rpm = super::speed_of(a.speed, &case)?;
@@ -40,7 +55,16 @@ pub fn run(a: KvArgs) -> Result<(), Error> {
         std::time::Duration::from_secs(1),
         indicatif::ProgressDrawTarget::stderr(),
     );
-    let (results, plan) = crate::kv::kv_case(&fmu, &case, rpm, &mut progress)?;
+    let (results, plan, orbit) = match a.steady {
+        Steady::March => {
+            let (r, p) = crate::kv::kv_case(&fmu, &case, rpm, &mut progress)?;
+            (r, p, None)
+        }
+        Steady::Shooting => {
+            let (orbit, p) = crate::kv::kv_shooting(&fmu, &case, rpm, a.subharmonic)?;
+            (orbit.kv.clone(), p, Some(orbit))
+        }
+    };
     let train = cosim_engine::modal::LinearTrain::of(&plan)?;
     let modes = train.natural_frequencies_hz();
     // Each mesh's mode is its fe, printed with the mesh; the other modes on their own line.
@@ -57,6 +81,11 @@ pub fn run(a: KvArgs) -> Result<(), Error> {
             serde_json::json!({ "meshes": results })
         };
         v["natural_frequencies_hz"] = modes.clone().into();
+        if let Some(o) = &orbit {
+            let mut o = serde_json::to_value(o).expect("serializable");
+            o.as_object_mut().expect("an object").remove("kv");
+            v["shooting"] = o;
+        }
         super::print_json(&plan.name, v);
     } else {
         println!("case                      {}", plan.name);
@@ -65,6 +94,9 @@ pub fn run(a: KvArgs) -> Result<(), Error> {
                 println!("-- {}", r.mesh);
             }
             print_result(r);
+        }
+        if let Some(o) = &orbit {
+            print_orbit(o);
         }
         let shown: Vec<String> = modes
             .iter()
@@ -85,7 +117,7 @@ pub fn run(a: KvArgs) -> Result<(), Error> {
             }
         );
     }
-    if !a.json && a.population > 0 && results.len() == 1 {
+    if !a.json && a.population > 0 && results.len() == 1 && orbit.is_none() {
         if let Some(sample) = case
             .case
             .te
@@ -194,5 +226,25 @@ fn print_result(r: &crate::kv::KvResult) {
         r.window_s,
         r.window_start_s,
         r.simulated_s
+    );
+}
+
+fn print_orbit(o: &cosim_engine::shooting::Orbit) {
+    println!(
+        "periodic orbit            T = {:.6e} s ({} steps of {:.4e} s), {} unknowns, {} Newton steps, {} Jacobians, residual {:.1e} of the swing",
+        o.period_s,
+        o.steps_per_period,
+        o.step_s,
+        o.unknowns.len(),
+        o.iterations,
+        o.jacobians,
+        o.residual
+    );
+    println!(
+        "Floquet multipliers       largest |mu| {:.5}: the orbit is {} ({} periods run, {:.4} s simulated)",
+        o.multiplier_moduli.first().copied().unwrap_or(0.0),
+        if o.stable { "stable" } else { "UNSTABLE: time marching would leave it" },
+        o.periods_run,
+        o.simulated_s
     );
 }
