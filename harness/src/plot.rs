@@ -878,6 +878,65 @@ pub fn campbell(
     )
 }
 
+/// The branch of periodic orbits of a continuation (`gearkv sweep --continuation`): Kv of
+/// mesh `mesh` against speed along the branch, stable parts solid, unstable parts dashed, the
+/// folds as points. Writes SVG.
+pub fn continuation(
+    path: &Path,
+    b: &cosim_engine::continuation::Branch,
+    mesh: usize,
+    title: &str,
+) -> Result<(), Error> {
+    let blue = RGBColor(31, 119, 180);
+    let red = RGBColor(214, 39, 40);
+    // Runs of equal stability, each ending on the first point of the next so that the curve
+    // is continuous.
+    let mut runs: Vec<(bool, Vec<(f64, f64)>)> = Vec::new();
+    for p in &b.points {
+        let xy = (p.speed_rpm, p.kv[mesh]);
+        match runs.last_mut() {
+            Some((stable, pts)) if *stable == p.stable => pts.push(xy),
+            Some((_, pts)) => {
+                pts.push(xy);
+                runs.push((p.stable, vec![xy]));
+            }
+            None => runs.push((p.stable, vec![xy])),
+        }
+    }
+    let (mut stable_seen, mut unstable_seen) = (false, false);
+    let mut series: Vec<Series> = runs
+        .into_iter()
+        .map(|(stable, pts)| {
+            let first = if stable { !stable_seen } else { !unstable_seen };
+            if stable {
+                stable_seen = true;
+            } else {
+                unstable_seen = true;
+            }
+            let label = match (first, stable) {
+                (false, _) => String::new(),
+                (true, true) => "stable orbit".to_string(),
+                (true, false) => "unstable orbit".to_string(),
+            };
+            let style = if stable {
+                Style::Line(2)
+            } else {
+                Style::Dashed(2)
+            };
+            Series::new(label, pts, blue, style)
+        })
+        .collect();
+    if !b.folds.is_empty() {
+        series.push(Series::new(
+            "fold",
+            b.folds.iter().map(|f| (f.speed_rpm, f.kv[mesh])).collect(),
+            red,
+            Style::Points(5),
+        ));
+    }
+    xy_plot(path, title, "pinion speed (r/min)", "Kv", &series)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -145,3 +145,47 @@ pub fn directed(
     sys.finish()?;
     Ok(out)
 }
+
+/// The branch of periodic orbits of `case` from `from_rpm` up to `to_rpm` by continuation
+/// over speed (`cosim_engine::continuation`): stable and unstable parts and the folds between
+/// them, at most `max_points` points.
+pub fn continuation(
+    fmu: &fmi_import::Fmu,
+    case: &crate::case::LoadedCase,
+    from_rpm: f64,
+    to_rpm: f64,
+    max_points: usize,
+) -> Result<cosim_engine::continuation::Branch, Error> {
+    let sim = &case.case.simulation;
+    let (first, _) = crate::master::case_plan(fmu, case, from_rpm)?;
+    let rule = crate::kv::steady_rule(sim, &first)?;
+    let plan_at = |rpm: f64| {
+        crate::master::case_plan(fmu, case, rpm)
+            .map(|p| p.0)
+            .map_err(|e| {
+                cosim_engine::Error::Plan(vec![format!("the plan at {rpm:.2} r/min: {e}")])
+            })
+    };
+    let settings = cosim_engine::shooting::Settings {
+        warmup_s: sim.min_time_s,
+        budget_s: sim.max_time_s,
+        ..Default::default()
+    };
+    let range = cosim_engine::continuation::Range {
+        from_rpm,
+        to_rpm,
+        max_points,
+        max_step_fraction: CONTINUATION_MAX_STEP,
+    };
+    Ok(cosim_engine::continuation::over_speed(
+        &plan_at,
+        std::slice::from_ref(fmu),
+        settings,
+        &rule,
+        &range,
+    )?)
+}
+
+/// The largest step of a continuation along the speed axis, as a fraction of the first speed:
+/// 0.5 %, fine enough that a Kv peak is drawn by several points.
+pub const CONTINUATION_MAX_STEP: f64 = 0.005;

@@ -1687,3 +1687,54 @@ fn kv_by_shooting() {
         "{err}"
     );
 }
+
+/// `gearkv sweep --continuation`: the branch as JSON and as a table, every point with its
+/// stability; the flags that do not apply are refused.
+#[test]
+fn sweep_by_continuation() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("branch.csv");
+    let (ok, json, err) = gearkv(&[
+        "sweep",
+        "--continuation",
+        "--from",
+        "54000",
+        "--to",
+        "56000",
+        "--points",
+        "3",
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&json).expect("JSON");
+    let points = v["points"].as_array().unwrap();
+    assert_eq!(points.len(), 3, "{json}");
+    for p in points {
+        assert!(p["speed_rpm"].as_f64().unwrap() >= 54_000.0);
+        assert!(p["kv"][0].as_f64().unwrap() > 1.0);
+        assert!(p["stable"].is_boolean() && p["max_multiplier"].is_number());
+    }
+    let table = std::fs::read_to_string(&out).unwrap();
+    assert!(
+        table.starts_with("speed_rpm,kv,stable,max_multiplier"),
+        "{table}"
+    );
+    assert_eq!(table.lines().count(), 4);
+    let (ok, _, err) = gearkv(&[
+        "sweep",
+        "--continuation",
+        "--from",
+        "54000",
+        "--to",
+        "56000",
+        "--direction",
+        "up",
+    ]);
+    assert!(!ok);
+    assert!(
+        err.contains("--continuation") && err.contains("--direction"),
+        "{err}"
+    );
+}

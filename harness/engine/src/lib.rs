@@ -17,6 +17,7 @@
 //! a train touches only the plan.
 
 pub mod component;
+pub mod continuation;
 pub mod elements;
 pub mod floquet;
 pub mod fmu;

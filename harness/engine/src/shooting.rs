@@ -77,6 +77,9 @@ pub struct Settings {
     /// The orbit's period in excitation periods: 1, or k for a subharmonic orbit of period
     /// k·T.
     pub subharmonic: u32,
+    /// (excitation periods per map period, steps per map period) held along a branch of
+    /// continuation (None: chosen from the plan's step).
+    pub fixed_period: Option<(usize, usize)>,
 }
 
 impl Default for Settings {
@@ -87,6 +90,7 @@ impl Default for Settings {
             max_iterations: 30,
             budget_s: 1.0,
             subharmonic: 1,
+            fixed_period: None,
         }
     }
 }
@@ -127,6 +131,20 @@ pub struct Orbit {
     pub kv: Vec<KvResult>,
 }
 
+/// A converged fixed point of the period map.
+#[derive(Debug, Clone)]
+pub(crate) struct Fixed {
+    /// The state, and P of it.
+    pub z: Vec<f64>,
+    pub pz: Vec<f64>,
+    /// Each unknown's swing over the first period (the scale of the residual).
+    pub scale: Vec<f64>,
+    /// Largest residual over the swing.
+    pub residual: f64,
+    pub iterations: usize,
+    pub jacobians: usize,
+}
+
 /// Where an unknown is read from and written to.
 #[derive(Debug, Clone)]
 enum Slot {
@@ -145,6 +163,23 @@ struct Unknown {
     slot: Slot,
     /// The rigid rotation rate of an angle, rad/s (0 for anything else).
     drift_rad_s: f64,
+    /// The rigid rotation rate of a speed, rad/s (0 for anything else): its value on the
+    /// rigidly turning train.
+    nominal_rad_s: f64,
+}
+
+/// The angle output whose rate the speed output `path` is ("c.w1" → "c.phi1", "c.w" →
+/// "c.phi"), None for another output.
+fn angle_of(path: &str) -> Option<String> {
+    let (c, v) = path.rsplit_once('.')?;
+    let angle = match v {
+        "w" => "phi".to_string(),
+        _ => format!(
+            "phi{}",
+            v.strip_prefix('w').filter(|d| d.parse::<u32>().is_ok())?
+        ),
+    };
+    Some(format!("{c}.{angle}"))
 }
 
 /// The mesh cycles after which the excitation of GearMesh component `c` (z1, z2 teeth)
@@ -315,8 +350,11 @@ impl<'a> Shooting<'a> {
                 p / steps_over(p) >= plan.step_s * (1.0 - STEP_CHANGE)
             })
             .unwrap_or(1);
+        let (multiple, steps) = settings.fixed_period.unwrap_or((
+            multiple,
+            steps_over(excitation_s * multiple as f64) as usize,
+        ));
         let period_s = excitation_s * multiple as f64;
-        let steps = steps_over(period_s) as usize;
         warm.step_s = period_s / steps as f64;
         let mut base = warm.clone();
         for c in &mut base.components {
@@ -328,11 +366,13 @@ impl<'a> Shooting<'a> {
         // Each angle's rigid rotation: the train's rigid-body motion, scaled to the first
         // mesh's pinion speed.
         let rates = rigid_rates(&warm)?;
+        let rate = |path: &str| rates.iter().find(|(p, _)| p == path).map_or(0.0, |r| r.1);
         let mut unknowns: Vec<Unknown> = states
             .into_iter()
             .map(|(component, name, slot)| Unknown {
                 component,
-                drift_rad_s: rates.iter().find(|(p, _)| *p == name).map_or(0.0, |r| r.1),
+                drift_rad_s: rate(&name),
+                nominal_rad_s: angle_of(&name).map_or(0.0, |a| rate(&a)),
                 name,
                 slot,
             })
@@ -346,7 +386,8 @@ impl<'a> Shooting<'a> {
                 .expect("a history path names its component");
             unknowns.push(Unknown {
                 component,
-                drift_rad_s: rates.iter().find(|(p, _)| *p == path).map_or(0.0, |r| r.1),
+                drift_rad_s: rate(&path),
+                nominal_rad_s: angle_of(&path).map_or(0.0, |a| rate(&a)),
                 name: format!("history of {path}"),
                 slot: Slot::History(k),
             });
@@ -374,9 +415,26 @@ impl<'a> Shooting<'a> {
         })
     }
 
-    /// The train's period, s.
+    /// The period of the map, s.
     pub fn period_s(&self) -> f64 {
         self.period_s
+    }
+
+    /// (excitation periods, communication steps) per period of the map.
+    pub fn period_steps(&self) -> (usize, usize) {
+        (self.excitation_periods, self.steps)
+    }
+
+    /// Each unknown's value on the rigidly turning train (a speed's rotation rate, 0 for the
+    /// others): what scales with the speed alone.
+    pub fn nominal(&self) -> Vec<f64> {
+        self.unknowns.iter().map(|u| u.nominal_rad_s).collect()
+    }
+
+    /// Whether the train is autonomous (no prescribed motion: a phase condition holds the
+    /// first pinion's angle).
+    pub fn autonomous(&self) -> bool {
+        self.pinned.is_some()
     }
 
     /// The plan the orbit is computed on (ramps held, the step dividing the period).
@@ -478,7 +536,7 @@ impl<'a> Shooting<'a> {
     }
 
     /// P(z), and each unknown's swing over the period when `swing` is asked for.
-    fn map(&mut self, z: &[f64], swing: bool) -> Result<(Vec<f64>, Vec<f64>), Error> {
+    pub(crate) fn map(&mut self, z: &[f64], swing: bool) -> Result<(Vec<f64>, Vec<f64>), Error> {
         let mut sys = self.system_at(z)?;
         let n = self.unknowns.len();
         let (mut lo, mut hi) = (vec![f64::INFINITY; n], vec![f64::NEG_INFINITY; n]);
@@ -503,7 +561,12 @@ impl<'a> Shooting<'a> {
 
     /// The forward-difference Jacobian of P at `z` (P(z) = `pz` given), in the scaled
     /// coordinates z/`scale`.
-    fn jacobian(&mut self, z: &[f64], pz: &[f64], scale: &[f64]) -> Result<DMatrix<f64>, Error> {
+    pub(crate) fn jacobian(
+        &mut self,
+        z: &[f64],
+        pz: &[f64],
+        scale: &[f64],
+    ) -> Result<DMatrix<f64>, Error> {
         let n = z.len();
         let mut j = DMatrix::zeros(n, n);
         for k in 0..n {
@@ -524,11 +587,7 @@ impl<'a> Shooting<'a> {
 
     /// Newton from `z`: the fixed point, P of it, the scale, the residual, the Newton steps
     /// and Jacobians taken; or why it stalled.
-    #[allow(clippy::type_complexity)]
-    fn newton(
-        &mut self,
-        mut z: Vec<f64>,
-    ) -> Result<Result<(Vec<f64>, Vec<f64>, Vec<f64>, f64, usize, usize), String>, Error> {
+    fn newton(&mut self, mut z: Vec<f64>) -> Result<Result<Fixed, String>, Error> {
         let n = z.len();
         let (mut pz, swing) = self.map(&z, true)?;
         let scale: Vec<f64> = swing
@@ -605,21 +664,28 @@ impl<'a> Shooting<'a> {
                 }
             }
         }
-        Ok(Ok((z, pz, scale, err, iterations, jacobians)))
+        Ok(Ok(Fixed {
+            z,
+            pz,
+            scale,
+            residual: err,
+            iterations,
+            jacobians,
+        }))
     }
 
-    /// The periodic orbit and its Kv per mesh, with `rule`'s tolerance for the meters.
-    pub fn solve(mut self, rule: &SteadyRule) -> Result<Orbit, Error> {
-        // Warm-up: the plan's own start, time-marched over whole periods; where Newton stalls
-        // (a start outside the orbit's basin, contact events changing within the step), the
-        // march goes on over as many periods again, within the budget.
+    /// The fixed point from the plan's own start: time-marched over whole periods (the
+    /// warm-up), then Newton; where Newton stalls (a start outside the orbit's basin, contact
+    /// events changing within the step), the march goes on over as many periods again,
+    /// within the budget.
+    pub(crate) fn converge(&mut self) -> Result<Fixed, Error> {
         let mut sys = System::new(self.warm.clone(), self.fmus)?;
         let mut periods = ((self.settings.warmup_s / self.period_s).ceil() as usize).max(1);
         let mut z = self.march(&mut sys, periods, |_, _| {}, false)?;
         sys.finish()?;
-        let (z, pz, scale, err, iterations, mut jacobians) = loop {
+        loop {
             match self.newton(z.clone())? {
-                Ok(done) => break done,
+                Ok(done) => return Ok(done),
                 Err(why) => {
                     let spent = self.periods_run as f64 * self.period_s;
                     if spent + periods as f64 * self.period_s > self.settings.budget_s {
@@ -634,17 +700,18 @@ impl<'a> Shooting<'a> {
                     periods *= 2;
                 }
             }
-        };
-        // The monodromy matrix at the fixed point, and the Kv over one period of the orbit.
-        let monodromy = self.jacobian(&z, &pz, &scale)?;
-        jacobians += 1;
-        let moduli = crate::floquet::moduli(monodromy)?;
-        let autonomous = self.pinned.is_some();
-        // An autonomous train's neutral multiplier (a shift along the orbit) is not a growth.
+        }
+    }
+
+    /// |μ| of the multipliers of the monodromy matrix `j` (largest first), the largest that
+    /// is not an autonomous train's neutral one (a shift along the orbit), and whether that
+    /// is below 1.
+    pub(crate) fn stability(&self, j: DMatrix<f64>) -> Result<(Vec<f64>, f64, bool), Error> {
+        let moduli = crate::floquet::moduli(j)?;
         let neutral = moduli
             .iter()
             .enumerate()
-            .filter(|(_, m)| autonomous && (**m - 1.0).abs() < 1e-3)
+            .filter(|(_, m)| self.pinned.is_some() && (**m - 1.0).abs() < 1e-3)
             .min_by(|a, b| (a.1 - 1.0).abs().total_cmp(&(b.1 - 1.0).abs()))
             .map(|(i, _)| i);
         let largest = moduli
@@ -653,8 +720,16 @@ impl<'a> Shooting<'a> {
             .filter(|(i, _)| Some(*i) != neutral)
             .map(|(_, m)| *m)
             .fold(0.0, f64::max);
-        let stable = largest < 1.0;
-        let mut sys = self.system_at(&z)?;
+        Ok((moduli, largest, largest < 1.0))
+    }
+
+    /// The Kv of each mesh over one period from state `z`, meters per `rule`.
+    pub(crate) fn kv_over_period(
+        &mut self,
+        z: &[f64],
+        rule: &SteadyRule,
+    ) -> Result<Vec<KvResult>, Error> {
+        let mut sys = self.system_at(z)?;
         let mut meters = self
             .warm
             .meshes
@@ -673,15 +748,29 @@ impl<'a> Shooting<'a> {
             false,
         )?;
         sys.finish()?;
-        let simulated_s = self.periods_run as f64 * self.period_s;
-        let kv = meters
+        let simulated_s = self.simulated_s();
+        Ok(meters
             .iter()
             .map(|m| {
                 let mut r = m.result(simulated_s).expect("one whole window");
                 r.steady = true;
                 r
             })
-            .collect();
+            .collect())
+    }
+
+    /// Simulated time over all runs so far, s.
+    pub(crate) fn simulated_s(&self) -> f64 {
+        self.periods_run as f64 * self.period_s
+    }
+
+    /// The periodic orbit and its Kv per mesh, with `rule`'s tolerance for the meters.
+    pub fn solve(mut self, rule: &SteadyRule) -> Result<Orbit, Error> {
+        let f = self.converge()?;
+        // The monodromy matrix at the fixed point, and the Kv over one period of the orbit.
+        let monodromy = self.jacobian(&f.z, &f.pz, &f.scale)?;
+        let (moduli, largest, stable) = self.stability(monodromy)?;
+        let kv = self.kv_over_period(&f.z, rule)?;
         Ok(Orbit {
             period_s: self.period_s,
             excitation_periods: self.excitation_periods,
@@ -689,11 +778,11 @@ impl<'a> Shooting<'a> {
             steps_per_period: self.steps,
             step_s: self.warm.step_s,
             unknowns: self.unknowns.iter().map(|u| u.name.clone()).collect(),
-            iterations,
-            jacobians,
+            iterations: f.iterations,
+            jacobians: f.jacobians + 1,
             periods_run: self.periods_run,
-            simulated_s,
-            residual: err,
+            simulated_s: self.simulated_s(),
+            residual: f.residual,
             multiplier_moduli: moduli,
             stable,
             kv,

@@ -65,6 +65,11 @@ pub struct SweepArgs {
     /// … and the JSON `variants`.
     #[arg(long, value_name = "KEY=VALUE[;KEY=VALUE...]")]
     pub vs: Vec<String>,
+    /// Follow the periodic orbit from --from up to --to by pseudo-arclength continuation
+    /// (shooting): stable and unstable branches, and the folds where the response jumps;
+    /// --points is then the most points of the branch [default 400].
+    #[arg(long)]
+    pub continuation: bool,
 }
 
 /// The sweep as a table (CSV or Parquet by `--out`'s extension): one row per speed, each
@@ -138,6 +143,9 @@ pub fn run(a: SweepArgs) -> Result<(), Error> {
         a.case.set.push(format!("simulation.max_wall_s={w}"));
     }
     let case = a.case.load()?;
+    if a.continuation {
+        return continuation(&a, &case);
+    }
     let mut list = sweep::speeds(a.from, a.to, a.points)?;
     if a.direction == Some(Direction::Down) {
         list.reverse();
@@ -278,5 +286,103 @@ pub fn run(a: SweepArgs) -> Result<(), Error> {
             results.len() * (1 + vs.len())
         );
     }
+    Ok(())
+}
+
+/// `gearkv sweep --continuation`: the branch of periodic orbits, its folds, table and plot.
+fn continuation(a: &SweepArgs, case: &crate::case::LoadedCase) -> Result<(), Error> {
+    if a.direction.is_some() || !a.vs.is_empty() {
+        return Err(Error::Usage(
+            "--continuation follows one branch upwards from --from: --direction and --vs do not apply".into(),
+        ));
+    }
+    if a.mesh == 0 {
+        return Err(Error::Usage(
+            "--mesh 0 is not allowed: meshes count from 1 (stage 1)".into(),
+        ));
+    }
+    // --points keeps its sweep default unless given; a branch needs more.
+    let max_points = if a.points == 20 { 400 } else { a.points.max(2) };
+    let fmu = a.case.fmu()?;
+    let b = sweep::continuation(&fmu, case, a.from, a.to, max_points)?;
+    let mesh = a.mesh - 1;
+    crate::kv::check_mesh(a.mesh, b.meshes.len())?;
+    if let Some(path) = &a.out {
+        let rows = b.points.iter().map(|p| {
+            vec![
+                Cell::Real(p.speed_rpm),
+                Cell::Real(p.kv[mesh]),
+                Cell::Bool(p.stable),
+                Cell::Real(p.max_multiplier),
+                Cell::Real(p.arclength),
+                Cell::Real(p.step_s),
+            ]
+        });
+        Table {
+            columns: [
+                "speed_rpm",
+                "kv",
+                "stable",
+                "max_multiplier",
+                "arclength",
+                "communication_step_s",
+            ]
+            .map(String::from)
+            .to_vec(),
+            rows: rows.collect(),
+        }
+        .write(path)?;
+        super::wrote(&format!("the branch ({})", table::format_of(path)), path);
+    }
+    if let Some(path) = &a.plot {
+        crate::plot::continuation(
+            path,
+            &b,
+            mesh,
+            &format!(
+                "Kv of {}{}: periodic orbits by continuation (unstable dashed, folds marked)",
+                case.case.case.name,
+                if mesh > 0 {
+                    format!(", mesh {}", a.mesh)
+                } else {
+                    String::new()
+                }
+            ),
+        )?;
+        super::wrote("the branch plot (SVG)", path);
+    }
+    if a.json {
+        super::print_json(
+            &case.case.case.name,
+            serde_json::to_value(&b).expect("serializable"),
+        );
+        return Ok(());
+    }
+    println!(
+        "{:>10} {:>8} {:>9} {:>8}",
+        "r/min", "Kv", "stable", "max|mu|"
+    );
+    for p in &b.points {
+        println!(
+            "{:>10.1} {:>8.4} {:>9} {:>8.4}",
+            p.speed_rpm,
+            p.kv[mesh],
+            if p.stable { "yes" } else { "no" },
+            p.max_multiplier
+        );
+    }
+    for f in &b.folds {
+        println!(
+            "fold at {:.1} r/min, Kv {:.4}: the branch turns back; a sweep through it jumps",
+            f.speed_rpm, f.kv[mesh]
+        );
+    }
+    println!(
+        "{} points, {} folds, {} steps per period, {:.3} s simulated",
+        b.points.len(),
+        b.folds.len(),
+        b.steps_per_period,
+        b.simulated_s
+    );
     Ok(())
 }
