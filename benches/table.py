@@ -90,6 +90,11 @@ def rows(bench, criterion, scipy):
             f"one Kv point at the rated speed, {tag}: {law['kv_point_simulated_s']:.3f} s simulated to a detected steady state, start-up and FMU load included",
             f"{law['kv_point_cpu_best_s'] * 1e3:.1f} ms CPU (best), {law['kv_point_median_s'] * 1e3:.1f} ms wall (median); Kv {law['kv']:.4f}",
             "gearkv bench --json"))
+        if "shooting_kv" in law:
+            out.append((
+                f"the same point by shooting (the periodic orbit: Newton on the period map, its multipliers too), {law['law']} law: {law['shooting_simulated_s']:.3f} s simulated",
+                f"{law['shooting_kv_point_cpu_best_s'] * 1e3:.1f} ms CPU (best), {law['shooting_kv_point_median_s'] * 1e3:.1f} ms wall (median); Kv {law['shooting_kv']:.4f}",
+                "gearkv bench --json"))
         out.append((
             f"cost per simulated second at the rated speed, {law['law']} law",
             f"{law['cpu_s_per_simulated_s']:.3f} s CPU",

@@ -1,5 +1,6 @@
 //! `gearkv bench`: wall-clock and CPU cost of the main jobs on a case (the built-in rated one
-//! by default) as given and, when it is on the pair law, on the lumped law too.
+//! by default) as given and, when it is on the pair law, on the lumped law too; the Kv point
+//! both time-marched and by shooting, in the same run.
 
 use std::time::Instant;
 
@@ -113,6 +114,11 @@ struct Figures {
     /// The fastest repetition's CPU time (all threads, start-up included), s.
     kv_point_cpu_best_s: f64,
     kv: f64,
+    /// The same point by shooting (`gearkv kv --steady shooting`), timed the same way.
+    shooting_kv_point_cpu_best_s: f64,
+    shooting_kv_point_median_s: f64,
+    shooting_simulated_s: f64,
+    shooting_kv: f64,
     wall_s_per_simulated_s: f64,
     cpu_s_per_simulated_s: f64,
     sweep_points: usize,
@@ -145,6 +151,22 @@ fn measure(a: &BenchArgs, fmu: &fmi_import::Fmu, case: &LoadedCase) -> Result<Fi
     let cpu_best = cpu[0];
     times.sort_by(f64::total_cmp);
     let (best, median) = (times[0], times[times.len() / 2]);
+    // The same point by shooting, in the same run.
+    let (mut s_times, mut s_cpu) = (Vec::with_capacity(a.repeat), Vec::with_capacity(a.repeat));
+    let (mut s_simulated, mut s_kv) = (0.0, 0.0);
+    let bar = super::progress(a.repeat as u64, "rated Kv points by shooting timed", a.json);
+    for _ in 0..a.repeat {
+        let (start, cpu0) = (Instant::now(), cpu_seconds());
+        let (orbit, _) = crate::kv::kv_shooting(fmu, case, rpm, 1)?;
+        s_times.push(start.elapsed().as_secs_f64());
+        s_cpu.push(cpu_seconds() - cpu0);
+        s_simulated = orbit.simulated_s;
+        s_kv = orbit.kv[0].kv;
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    s_cpu.sort_by(f64::total_cmp);
+    s_times.sort_by(f64::total_cmp);
     let speeds = sweep::speeds(a.from, a.to, a.points)?;
     let bar = super::progress(speeds.len() as u64, "sweep speeds", a.json);
     let (start, cpu0) = (Instant::now(), cpu_seconds());
@@ -159,6 +181,10 @@ fn measure(a: &BenchArgs, fmu: &fmi_import::Fmu, case: &LoadedCase) -> Result<Fi
         kv_point_simulated_s: simulated,
         kv_point_cpu_best_s: cpu_best,
         kv,
+        shooting_kv_point_cpu_best_s: s_cpu[0],
+        shooting_kv_point_median_s: s_times[s_times.len() / 2],
+        shooting_simulated_s: s_simulated,
+        shooting_kv: s_kv,
         wall_s_per_simulated_s: best / simulated,
         cpu_s_per_simulated_s: cpu_best / simulated,
         sweep_points: a.points,
@@ -174,6 +200,10 @@ fn print_text(a: &BenchArgs, rpm: f64, f: &Figures) {
     println!(
         "  one Kv point at {rpm} r/min      {:.3} s best, {:.3} s median of {} wall; {:.3} s CPU best ({:.4} s simulated, Kv {:.4})",
         f.kv_point_best_s, f.kv_point_median_s, a.repeat, f.kv_point_cpu_best_s, f.kv_point_simulated_s, f.kv
+    );
+    println!(
+        "  the same point by shooting      {:.3} s CPU best, {:.3} s median wall ({:.4} s simulated, Kv {:.4})",
+        f.shooting_kv_point_cpu_best_s, f.shooting_kv_point_median_s, f.shooting_simulated_s, f.shooting_kv
     );
     println!(
         "  cost per simulated second       {:.3} s CPU, {:.3} s wall (single thread, FMU load included)",
