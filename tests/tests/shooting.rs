@@ -125,3 +125,70 @@ fn multipliers_of_a_forced_linear_train_are_its_modal_decays() {
     // The Kv of a linear response: forced by the TE alone, it is the same from any start.
     assert!(orbit.kv[0].kv > 1.0 && orbit.stable);
 }
+
+/// Ideal teeth at the rated speed: the mesh-periodic orbit — the response that grows from
+/// the start, the one the short warm-up leads Newton to — is unstable (the principal
+/// parametric resonance, fm ≈ 2·fe: a multiplier outside the unit circle), and its Kv is far
+/// below the time-marched one; after a warm-up long enough for the instability to grow, Newton
+/// finds the stable orbit time marching settles on, of 4 mesh cycles (a subharmonic: the
+/// map of one mesh cycle, at a step that divides it, finds only the unstable orbit), with the
+/// time-marched Kv. The seed's ADAMS Kv (1.22, ideal involutes) sits by the unstable
+/// mesh-periodic orbit's.
+#[test]
+fn ideal_teeth_at_the_rated_speed_the_mesh_periodic_orbit_is_unstable() {
+    use gearmesh_tests::reference::{check, figure};
+    let fmu = open_gearmesh();
+    let c = load(None, &["te.model=none"]);
+    let (harmonic, _) = kv_shooting(&fmu, &c, 54_600.0, 1).unwrap();
+    let long = load(None, &["te.model=none", "simulation.min_time_s=0.18"]);
+    let (settled, plan) = kv_shooting(&fmu, &long, 54_600.0, 1).unwrap();
+    let mut sim = c.case.simulation.clone();
+    sim.steady_tolerance /= 10.0;
+    let marched = kv_of_plan(&fmu, plan, &sim, &mut PointProgress::hidden()).unwrap();
+    println!(
+        "mesh-periodic orbit: Kv {:.4}, largest |mu| {:.5} over {} mesh cycles; settled orbit: Kv {:.4}, largest |mu| {:.5}; time-marched Kv {:.4}",
+        harmonic.kv[0].kv,
+        harmonic.multiplier_moduli[0],
+        harmonic.excitation_periods,
+        settled.kv[0].kv,
+        settled.multiplier_moduli[0],
+        marched[0].kv
+    );
+    assert!(!harmonic.stable && harmonic.multiplier_moduli[0] > 1.001);
+    // The map of one mesh cycle (three steps of T/3, 8 % below the case's step) from the same
+    // start: the same unstable orbit, so that is mesh-periodic.
+    let t_mesh = 60.0 / (54_600.0 * 20.0);
+    let one = load(
+        None,
+        &[
+            "te.model=none",
+            &format!("simulation.communication_step_s={:e}", t_mesh / 3.0),
+        ],
+    );
+    let (cycle, _) = kv_shooting(&fmu, &one, 54_600.0, 1).unwrap();
+    assert_eq!(cycle.excitation_periods, 1);
+    assert!(!cycle.stable, "{cycle:?}");
+    assert!(
+        (cycle.kv[0].kv / harmonic.kv[0].kv - 1.0).abs() < 2e-3,
+        "{} against {}",
+        cycle.kv[0].kv,
+        harmonic.kv[0].kv
+    );
+    assert!(settled.stable);
+    assert!(harmonic.kv[0].kv < settled.kv[0].kv - 0.1);
+    assert!((settled.kv[0].kv / marched[0].kv - 1.0).abs() <= ALLOWED);
+    check(
+        "shooting",
+        "ideal teeth at the rated speed: the mesh-periodic orbit and the settled one (gearkv kv --set te.model=none --steady shooting)",
+        &[
+            figure("ideal_mesh_periodic_kv", harmonic.kv[0].kv, "1", 1e-3),
+            figure(
+                "ideal_mesh_periodic_max_multiplier",
+                harmonic.multiplier_moduli[0],
+                "1",
+                1e-4,
+            ),
+            figure("ideal_settled_kv", settled.kv[0].kv, "1", 1e-3),
+        ],
+    );
+}
