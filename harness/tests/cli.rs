@@ -1680,6 +1680,14 @@ fn kv_by_shooting() {
     let (ok, _, err) = gearkv(&["kv", "--case", "ev_gearbox", "--steady", "shooting"]);
     assert!(!ok);
     assert!(err.contains("mesh1") && err.contains("lateral"), "{err}");
+    // A long period (13 revolutions at 600 r/min) over the case's budget is refused before
+    // it runs, with what it needs.
+    let (ok, _, err) = gearkv(&["kv", "--steady", "shooting", "--speed", "600"]);
+    assert!(!ok);
+    assert!(
+        err.contains("needs at least") && err.contains("simulation.max_time_s"),
+        "{err}"
+    );
     let (ok, _, err) = gearkv(&["kv", "--steady", "shooting", "--subharmonic", "0"]);
     assert!(!ok);
     assert!(

@@ -103,7 +103,7 @@ pub fn over_speed(
     rule: &SteadyRule,
     range: &Range,
 ) -> Result<Branch, Error> {
-    let bad = |m: String| Error::Plan(vec![m]);
+    let bad = Error::Shooting;
     if !(range.from_rpm > 0.0 && range.to_rpm > range.from_rpm) {
         return Err(bad(format!(
             "continuation from {} to {} r/min: give 0 < from < to",
@@ -376,9 +376,9 @@ fn tangent(a: &DMatrix<f64>, guide: &DVector<f64>) -> Result<DVector<f64>, Error
 fn tangent_bordered(b: &DMatrix<f64>, n: usize) -> Result<DVector<f64>, Error> {
     let rhs = DVector::from_fn(n + 1, |i, _| f64::from(i == n));
     let t = b.clone().lu().solve(&rhs).ok_or_else(|| {
-        Error::Plan(vec![
+        Error::Shooting(
             "continuation: the tangent's bordered matrix is singular (a branch point)".into(),
-        ])
+        )
     })?;
     Ok(t.normalize())
 }

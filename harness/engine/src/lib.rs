@@ -62,4 +62,7 @@ pub enum Error {
     /// The master's stability check failed.
     #[error("co-simulation: {0}")]
     Coupling(String),
+    /// A periodic orbit could not be set up or found (`shooting`, `continuation`).
+    #[error("shooting: {0}")]
+    Shooting(String),
 }

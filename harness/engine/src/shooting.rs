@@ -258,9 +258,9 @@ impl<'a> Shooting<'a> {
         fmus: &'a [fmi_import::Fmu],
         settings: Settings,
     ) -> Result<Self, Error> {
-        let refuse = |m: String| Error::Plan(vec![m]);
+        let refuse = Error::Shooting;
         if plan.meshes.is_empty() {
-            return Err(refuse("shooting needs a metered mesh".into()));
+            return Err(refuse("a metered mesh is needed".into()));
         }
         let mut warm = plan.clone();
         let mut states: Vec<(usize, String, Slot)> = Vec::new();
@@ -325,7 +325,7 @@ impl<'a> Shooting<'a> {
         }
         if repeat_hz.iter().any(|f| !(f.is_finite() && *f > 0.0)) {
             return Err(refuse(
-                "shooting needs a turning train (a mesh frequency above 0 Hz)".into(),
+                "the train must turn (a mesh frequency above 0 Hz)".into(),
             ));
         }
         let orders = crate::frequency::common_orders(&repeat_hz, MAX_COMMON_ORDER).ok_or_else(|| {
@@ -624,7 +624,7 @@ impl<'a> Shooting<'a> {
             let largest = svd.singular_values.iter().cloned().fold(0.0, f64::max);
             let step = svd
                 .solve(&r, SINGULAR_CUTOFF * largest)
-                .map_err(|e| Error::Plan(vec![format!("shooting: the Newton step: {e}")]))?;
+                .map_err(|e| Error::Shooting(format!("the Newton step: {e}")))?;
             // The full step, or (with a fresh Jacobian) a half or a quarter of it.
             let mut accepted = None;
             let mut e_full = f64::NAN;
@@ -679,8 +679,20 @@ impl<'a> Shooting<'a> {
     /// events changing within the step), the march goes on over as many periods again,
     /// within the budget.
     pub(crate) fn converge(&mut self) -> Result<Fixed, Error> {
-        let mut sys = System::new(self.warm.clone(), self.fmus)?;
         let mut periods = ((self.settings.warmup_s / self.period_s).ceil() as usize).max(1);
+        // The fewest runs of the map: the warm-up, the first period, a Jacobian, the
+        // monodromy matrix and the Kv period.
+        let fewest = periods + 2 * self.unknowns.len() + 2;
+        let needed_s = fewest as f64 * self.period_s;
+        if needed_s > self.settings.budget_s {
+            return Err(Error::Shooting(format!(
+                "the orbit needs at least {needed_s:.3} s simulated ({fewest} periods of {:.4e} s: the warm-up, a Jacobian of {} unknowns, the monodromy matrix and the Kv period), more than the budget of {} s (simulation.max_time_s): raise it, or time-march",
+                self.period_s,
+                self.unknowns.len(),
+                self.settings.budget_s
+            )));
+        }
+        let mut sys = System::new(self.warm.clone(), self.fmus)?;
         let mut z = self.march(&mut sys, periods, |_, _| {}, false)?;
         sys.finish()?;
         loop {
@@ -689,10 +701,10 @@ impl<'a> Shooting<'a> {
                 Err(why) => {
                     let spent = self.periods_run as f64 * self.period_s;
                     if spent + periods as f64 * self.period_s > self.settings.budget_s {
-                        return Err(Error::Plan(vec![format!(
-                            "shooting: {why}; gave up after {spent:.4} s simulated (the budget is {} s: simulation.max_time_s)",
+                        return Err(Error::Shooting(format!(
+                            "{why}; gave up after {spent:.4} s simulated (the budget is {} s: simulation.max_time_s)",
                             self.settings.budget_s
-                        )]));
+                        )));
                     }
                     let mut sys = self.system_at(&z)?;
                     z = self.march(&mut sys, periods, |_, _| {}, false)?;
@@ -802,9 +814,9 @@ fn rigid_rates(plan: &Plan) -> Result<Vec<(String, f64)>, Error> {
     order.sort_by(|&a, &b| sv[a].total_cmp(&sv[b]));
     let largest = sv.iter().cloned().fold(0.0, f64::max);
     if n > 1 && sv[order[1]] <= 1e-9 * largest {
-        return Err(Error::Plan(vec![
-            "shooting: the train has more than one rigid-body motion (parts not connected)".into(),
-        ]));
+        return Err(Error::Shooting(
+            "the train has more than one rigid-body motion (parts not connected)".into(),
+        ));
     }
     let null: Vec<f64> = (0..n).map(|i| v_t[(order[0], i)]).collect();
     let first = &plan.meshes[0];
@@ -813,7 +825,7 @@ fn rigid_rates(plan: &Plan) -> Result<Vec<(String, f64)>, Error> {
         .dofs
         .iter()
         .position(|d| *d == pinion)
-        .ok_or_else(|| Error::Plan(vec![format!("shooting: no degree of freedom {pinion}")]))?;
+        .ok_or_else(|| Error::Shooting(format!("no degree of freedom {pinion}")))?;
     let s = first.w1_rad_s / null[at];
     Ok(train
         .dofs

@@ -561,7 +561,52 @@ pub fn stability(runner: &Runner, progress: &Progress, range: &Range) -> Result<
         .unwrap_or_default();
     s.table(&["ζ", "unstable speed bands (r/min)"], &rows, &[1]);
     provenance(&mut s, &ran);
+    orbit(runner, &mut s)?;
     Ok(s)
+}
+
+/// The nonlinear periodic orbit at the operating point by shooting, and its stability (or why
+/// shooting does not run on the case: the section then says so and goes on).
+fn orbit(runner: &Runner, s: &mut Section) -> Result<(), Error> {
+    let args: Vec<Arg> = ["--steady", "shooting", "--json", "--population", "0"]
+        .map(Arg::from)
+        .to_vec();
+    match runner.run("stability map", "kv", true, &args) {
+        Ok(ran) => {
+            let doc = json(&ran)?;
+            let first = doc
+                .get("meshes")
+                .and_then(|m| m.get(0))
+                .unwrap_or(&doc)
+                .clone();
+            let o = &doc["shooting"];
+            let stable = o.get("stable").and_then(Value::as_bool) == Some(true);
+            let largest = o["multiplier_moduli"]
+                .get(0)
+                .and_then(Value::as_f64)
+                .unwrap_or(f64::NAN);
+            s.text(&format!(
+                "The nonlinear periodic orbit at the operating point, by shooting (Newton on the co-simulation's period map, period {} s): Kv {}, its largest Floquet multiplier |μ| {}: {}.",
+                fixed(num(o, "period_s"), 6),
+                fixed(num(&first, "kv"), 4),
+                fixed(largest, 5),
+                if stable {
+                    "stable, the steady state a time-marched run settles on"
+                } else {
+                    "unstable: a time-marched run leaves it for another orbit"
+                }
+            ));
+            provenance(s, &ran);
+        }
+        Err(Error::Report {
+            command, message, ..
+        }) => {
+            s.text(&format!("Shooting does not run on this case: {message}"));
+            s.command(&command);
+        }
+        Err(e) => return Err(e),
+    }
+    Ok(())
 }
 
 /// The mesh stiffness over one mesh cycle.
