@@ -143,6 +143,7 @@ pub fn over_speed(
         per_rpm: &per_rpm,
         lam_scale,
         simulated_s: &mut simulated_s,
+        at: None,
     };
     let to_x = |z: &[f64], lam: f64| -> DVector<f64> {
         DVector::from_fn(n + 1, |i, _| {
@@ -163,7 +164,7 @@ pub fn over_speed(
     let mut x = to_x(&start.z, range.from_rpm);
     let (a, j) = runs.matrix(&start.z, range.from_rpm, &start.pz)?;
     let mut t = tangent(&a, &DVector::from_fn(n + 1, |i, _| f64::from(i == n)))?;
-    let (max_multiplier, stable) = runs.stability(range.from_rpm, j)?;
+    let (max_multiplier, stable) = stability(j)?;
     let kv = runs.kv(&start.z, range.from_rpm, rule)?;
     let mut points = vec![Point {
         speed_rpm: range.from_rpm,
@@ -225,7 +226,7 @@ pub fn over_speed(
         };
         let t_new = tangent_bordered(&bordered, n)?;
         let (zk, lk) = from_x(&xk);
-        let (max_multiplier, stable) = runs.stability(lk, j)?;
+        let (max_multiplier, stable) = stability(j)?;
         let kv = runs.kv(&zk, lk, rule)?;
         let step = (&xk - &x).norm();
         let prev = points.last().expect("the first point");
@@ -393,19 +394,32 @@ struct Runs<'a> {
     per_rpm: &'a [f64],
     lam_scale: f64,
     simulated_s: &'a mut f64,
+    /// The problem at the speed last run (the map, the matrix and the Kv of a point run at
+    /// one speed: its plan is resolved once).
+    at: Option<(f64, Shooting<'a>)>,
 }
 
 impl<'a> Runs<'a> {
-    fn at(&self, rpm: f64) -> Result<Shooting<'a>, Error> {
-        let fmus: &'a [fmi_import::Fmu] = self.fmus;
-        Shooting::new(&(self.plan_at)(rpm)?, fmus, self.settings)
+    /// `f` on the problem at `rpm`, its simulated time counted.
+    fn with<T>(
+        &mut self,
+        rpm: f64,
+        f: impl FnOnce(&mut Shooting<'a>, &[f64]) -> Result<T, Error>,
+    ) -> Result<T, Error> {
+        if self.at.as_ref().is_none_or(|(r, _)| *r != rpm) {
+            let fmus: &'a [fmi_import::Fmu] = self.fmus;
+            let s = Shooting::new(&(self.plan_at)(rpm)?, fmus, self.settings)?;
+            self.at = Some((rpm, s));
+        }
+        let (_, s) = self.at.as_mut().expect("just set");
+        let before = s.simulated_s();
+        let r = f(s, self.scale);
+        *self.simulated_s += s.simulated_s() - before;
+        r
     }
 
     fn map(&mut self, z: &[f64], rpm: f64) -> Result<(Vec<f64>, Vec<f64>), Error> {
-        let mut s = self.at(rpm)?;
-        let r = s.map(z, false)?;
-        *self.simulated_s += s.simulated_s();
-        Ok(r)
+        self.with(rpm, |s, _| s.map(z, false))
     }
 
     /// A = [∂R/∂z, ∂R/∂λ] at (z, rpm) with P(z) = `pz` given, scaled; and ∂P/∂z.
@@ -416,9 +430,7 @@ impl<'a> Runs<'a> {
         pz: &[f64],
     ) -> Result<(DMatrix<f64>, DMatrix<f64>), Error> {
         let n = z.len();
-        let mut s = self.at(rpm)?;
-        let j = s.jacobian(z, pz, self.scale)?;
-        *self.simulated_s += s.simulated_s();
+        let j = self.with(rpm, |s, scale| s.jacobian(z, pz, scale))?;
         // The speed nudged with the scaled unknowns held: the speeds move with it.
         let d = SPEED_DIFFERENCE * rpm;
         let z2: Vec<f64> = (0..n).map(|i| z[i] + self.per_rpm[i] * d).collect();
@@ -433,15 +445,15 @@ impl<'a> Runs<'a> {
         Ok((a, j))
     }
 
-    fn stability(&self, rpm: f64, j: DMatrix<f64>) -> Result<(f64, bool), Error> {
-        let (_, largest, stable) = self.at(rpm)?.stability(j)?;
-        Ok((largest, stable))
-    }
-
     fn kv(&mut self, z: &[f64], rpm: f64, rule: &SteadyRule) -> Result<Vec<f64>, Error> {
-        let mut s = self.at(rpm)?;
-        let r = s.kv_over_period(z, rule)?;
-        *self.simulated_s += s.simulated_s();
+        let r = self.with(rpm, |s, _| s.kv_over_period(z, rule))?;
         Ok(r.iter().map(|r| r.kv).collect())
     }
+}
+
+/// The largest multiplier of ∂P/∂z `j` and whether the orbit is stable (the train has
+/// prescribed motion: no neutral multiplier).
+fn stability(j: DMatrix<f64>) -> Result<(f64, bool), Error> {
+    let (_, largest, stable) = crate::shooting::stability(j, false)?;
+    Ok((largest, stable))
 }

@@ -63,7 +63,7 @@ const TABLE: usize = 2 * SAMPLES;
 /// Relative tolerance within which a ratio of two mesh frequencies is a fraction, 1.
 const RATIO_TOLERANCE: f64 = 1e-9;
 
-fn gcd(a: u64, b: u64) -> u64 {
+pub(crate) fn gcd(a: u64, b: u64) -> u64 {
     if b == 0 {
         a
     } else {

@@ -154,13 +154,8 @@ pub struct KvResult {
 /// The pinion revolutions after which the same pinion tooth meets the same gear tooth again
 /// (the hunting-tooth period), z2/gcd(z1, z2).
 pub fn hunting_revolutions(z1: u32, z2: u32) -> u32 {
-    let gcd = |mut a: u32, mut b: u32| {
-        while b != 0 {
-            (a, b) = (b, a % b);
-        }
-        a
-    };
-    z2 / gcd(z1, z2).max(1)
+    let g = crate::frequency::gcd(u64::from(z1), u64::from(z2)) as u32;
+    z2 / g.max(1)
 }
 
 /// At least `requested` pinion revolutions, rounded up to whole hunting-tooth periods.

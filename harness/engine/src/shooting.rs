@@ -148,7 +148,7 @@ pub(crate) struct Fixed {
 /// Where an unknown is read from and written to.
 #[derive(Debug, Clone)]
 enum Slot {
-    /// A GearMesh output and the start value that sets it.
+    /// A GearMesh output (the unknown's name) and the start value that sets it.
     Fmu { start: &'static str },
     /// An in-process element's state entry (its `start` index).
     Element(usize),
@@ -204,17 +204,11 @@ pub fn excitation_cycles(
         || nonzero(g::GEAR_PROFILE_SLOPE_DEV.name)
         || nonzero(g::RUNOUT2_AMPLITUDE.name);
     let (z1, z2) = (u64::from(z1.max(1)), u64::from(z2.max(1)));
-    let gcd = |mut a: u64, mut b: u64| {
-        while b != 0 {
-            (a, b) = (b, a % b);
-        }
-        a
-    };
     match (pinion, gear) {
         (false, false) => 1,
         (true, false) => z1,
         (false, true) => z2,
-        (true, true) => z1 / gcd(z1, z2) * z2,
+        (true, true) => z1 / crate::frequency::gcd(z1, z2) * z2,
     }
 }
 
@@ -715,24 +709,9 @@ impl<'a> Shooting<'a> {
         }
     }
 
-    /// |μ| of the multipliers of the monodromy matrix `j` (largest first), the largest that
-    /// is not an autonomous train's neutral one (a shift along the orbit), and whether that
-    /// is below 1.
+    /// [`stability`] of the monodromy matrix `j` of this train.
     pub(crate) fn stability(&self, j: DMatrix<f64>) -> Result<(Vec<f64>, f64, bool), Error> {
-        let moduli = crate::floquet::moduli(j)?;
-        let neutral = moduli
-            .iter()
-            .enumerate()
-            .filter(|(_, m)| self.pinned.is_some() && (**m - 1.0).abs() < 1e-3)
-            .min_by(|a, b| (a.1 - 1.0).abs().total_cmp(&(b.1 - 1.0).abs()))
-            .map(|(i, _)| i);
-        let largest = moduli
-            .iter()
-            .enumerate()
-            .filter(|(i, _)| Some(*i) != neutral)
-            .map(|(_, m)| *m)
-            .fold(0.0, f64::max);
-        Ok((moduli, largest, largest < 1.0))
+        stability(j, self.pinned.is_some())
     }
 
     /// The Kv of each mesh over one period from state `z`, meters per `rule`.
@@ -800,6 +779,26 @@ impl<'a> Shooting<'a> {
             kv,
         })
     }
+}
+
+/// |μ| of the multipliers of the monodromy matrix `j` (largest first), the largest that is
+/// not the neutral one of an `autonomous` train (a shift along the orbit), and whether that is
+/// below 1.
+pub(crate) fn stability(j: DMatrix<f64>, autonomous: bool) -> Result<(Vec<f64>, f64, bool), Error> {
+    let moduli = crate::floquet::moduli(j)?;
+    let neutral = moduli
+        .iter()
+        .enumerate()
+        .filter(|(_, m)| autonomous && (**m - 1.0).abs() < 1e-3)
+        .min_by(|a, b| (a.1 - 1.0).abs().total_cmp(&(b.1 - 1.0).abs()))
+        .map(|(i, _)| i);
+    let largest = moduli
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| Some(*i) != neutral)
+        .map(|(_, m)| *m)
+        .fold(0.0, f64::max);
+    Ok((moduli, largest, largest < 1.0))
 }
 
 /// Each angle output's rigid rotation rate ("component.variable", rad/s): the train's

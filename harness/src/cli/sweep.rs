@@ -38,9 +38,10 @@ pub struct SweepArgs {
     /// Highest pinion speed, r/min.
     #[arg(long, allow_negative_numbers = true)]
     pub to: f64,
-    /// Number of speeds, evenly spaced.
-    #[arg(long, default_value_t = 20)]
-    pub points: usize,
+    /// Number of speeds, evenly spaced [default: 20]; with --continuation the most points of
+    /// the branch [default: 400].
+    #[arg(long)]
+    pub points: Option<usize>,
     /// Carry the state from one speed to the next, sweeping up or down.
     #[arg(long, value_enum)]
     pub direction: Option<Direction>,
@@ -133,6 +134,21 @@ pub(crate) fn read_sweep(path: &std::path::Path) -> Result<Vec<(f64, f64)>, Erro
     Ok(out)
 }
 
+/// Speeds of a sweep unless `--points` says otherwise.
+const SWEEP_POINTS: usize = 20;
+/// Most points of a continuation's branch unless `--points` says otherwise.
+const BRANCH_POINTS: usize = 400;
+
+/// `--mesh` counts from 1.
+fn check_mesh_flag(mesh: usize) -> Result<(), Error> {
+    if mesh == 0 {
+        return Err(Error::Usage(
+            "--mesh 0 is not allowed: meshes count from 1 (stage 1)".into(),
+        ));
+    }
+    Ok(())
+}
+
 pub fn run(a: SweepArgs) -> Result<(), Error> {
     check_output(&a.out, "--out")?;
     if let Some(p) = &a.plot {
@@ -146,15 +162,11 @@ pub fn run(a: SweepArgs) -> Result<(), Error> {
     if a.continuation {
         return continuation(&a, &case);
     }
-    let mut list = sweep::speeds(a.from, a.to, a.points)?;
+    let mut list = sweep::speeds(a.from, a.to, a.points.unwrap_or(SWEEP_POINTS))?;
     if a.direction == Some(Direction::Down) {
         list.reverse();
     }
-    if a.mesh == 0 {
-        return Err(Error::Usage(
-            "--mesh 0 is not allowed: meshes count from 1 (stage 1)".into(),
-        ));
-    }
+    check_mesh_flag(a.mesh)?;
     if a.direction.is_some() && (a.mesh != 1 || !a.vs.is_empty()) {
         return Err(Error::Usage(
             "--direction sweeps report mesh 1 alone: --mesh and --vs are for independent points"
@@ -296,13 +308,8 @@ fn continuation(a: &SweepArgs, case: &crate::case::LoadedCase) -> Result<(), Err
             "--continuation follows one branch upwards from --from: --direction and --vs do not apply".into(),
         ));
     }
-    if a.mesh == 0 {
-        return Err(Error::Usage(
-            "--mesh 0 is not allowed: meshes count from 1 (stage 1)".into(),
-        ));
-    }
-    // --points keeps its sweep default unless given; a branch needs more.
-    let max_points = if a.points == 20 { 400 } else { a.points.max(2) };
+    check_mesh_flag(a.mesh)?;
+    let max_points = a.points.unwrap_or(BRANCH_POINTS).max(2);
     let fmu = a.case.fmu()?;
     let b = sweep::continuation(&fmu, case, a.from, a.to, max_points)?;
     let mesh = a.mesh - 1;
