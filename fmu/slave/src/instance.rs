@@ -734,3 +734,7 @@ impl<M: Model> Instance<M> {
         self.log(Status::Error, Category::Error, message);
     }
 }
+
+#[cfg(test)]
+#[path = "instance_tests.rs"]
+mod tests;
