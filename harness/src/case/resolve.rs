@@ -199,23 +199,7 @@ impl LoadedCase {
             return self.with_drawn_te()?.resolve_at(rpm);
         }
         let c: &Case = &self.case;
-        // An out-of-range input of a section is blamed on its own key where the name says
-        // which (`z1 (pinion teeth)` → pair.z1), else on the section.
-        let engineering = |key: &str, e: gear_engineering::Error| {
-            let field = match &e {
-                gear_engineering::Error::OutOfRange { name, .. } => name
-                    .split([' ', '('])
-                    .next()
-                    .filter(|f| {
-                        !f.is_empty() && f.chars().all(|ch| ch.is_ascii_alphanumeric() || ch == '_')
-                    })
-                    .map(|f| format!("{key}.{f}"))
-                    .filter(|k| locate_key(&self.text, k)),
-                _ => None,
-            };
-            self.error(field.as_deref().unwrap_or(key), e.to_string())
-        };
-        let geometry = c.pair.geometry().map_err(|e| engineering("pair", e))?;
+        let geometry = c.pair.geometry().map_err(|e| self.engineering("pair", e))?;
         let rb1 = geometry.pinion.base_diameter_mm * 0.5e-3;
         let rb2 = geometry.wheel.base_diameter_mm * 0.5e-3;
         let (z1, z2) = (c.pair.z1, c.pair.z2);
@@ -234,32 +218,106 @@ impl LoadedCase {
         p.integer(v::Z1, z1 as i32);
         p.integer(v::Z2, z2 as i32);
 
-        // Stiffness.
-        let k_mean = match &c.stiffness {
+        let k_mean = self.set_stiffness(&mut p, &geometry, t1, static_force)?;
+        self.set_te(&mut p, &geometry)?;
+        let (j1, j2) = self.set_inertias_and_mesh(&mut p, &geometry, static_force)?;
+        self.set_supports_and_friction(&mut p, &geometry);
+
+        let me = gearmesh_model::equivalent_mass_kg(j1, j2, rb1, rb2);
+        let w1 = rpm * 2.0 * PI / 60.0;
+        let fm = f64::from(z1) * rpm / 60.0;
+        let nominal = Nominal {
+            rb1_m: rb1,
+            rb2_m: rb2,
+            z1,
+            z2,
+            helix_angle_base_rad: c.pair.base_helix_angle_rad(),
+            w1_rad_s: w1,
+            speed_rpm: rpm,
+            pinion_torque_nm: t1,
+            gear_torque_nm: t2,
+            static_force_n: static_force,
+            j1_kg_m2: j1,
+            j2_kg_m2: j2,
+            equivalent_mass_kg: me,
+            k_mean_n_per_m: k_mean,
+            // Both set by `set_mesh_mode` from the linearised train.
+            k_linearised_n_per_m: f64::NAN,
+            mesh_frequency_hz: fm,
+            natural_frequency_hz: f64::NAN,
+            speed_ratio_n: f64::NAN,
+        };
+        let drivetrain = self.drivetrain(&nominal)?;
+        let mut resolved = Resolved {
+            name: c.case.name.clone(),
+            params: p,
+            nominal,
+            geometry,
+            drivetrain,
+            start: c.drivetrain.start,
+        };
+        let target_hz = match c.inertia {
+            InertiaSpec::BlankScaledToNaturalFrequency {
+                natural_frequency_hz,
+            } => Some(natural_frequency_hz),
+            _ => None,
+        };
+        self.set_mesh_mode(&mut resolved, target_hz)?;
+        Ok(resolved)
+    }
+
+    /// `engineering`'s error as a case error: an out-of-range input of a section is blamed on
+    /// its own key where the name says which (`z1 (pinion teeth)` → pair.z1), else on the
+    /// section `key`.
+    fn engineering(&self, key: &str, e: gear_engineering::Error) -> CaseError {
+        let field = match &e {
+            gear_engineering::Error::OutOfRange { name, .. } => name
+                .split([' ', '('])
+                .next()
+                .filter(|f| {
+                    !f.is_empty() && f.chars().all(|ch| ch.is_ascii_alphanumeric() || ch == '_')
+                })
+                .map(|f| format!("{key}.{f}"))
+                .filter(|k| locate_key(&self.text, k)),
+            _ => None,
+        };
+        self.error(field.as_deref().unwrap_or(key), e.to_string())
+    }
+
+    /// The mesh stiffness (its series, and the pair law's curves): the mean stiffness, N/m.
+    fn set_stiffness(
+        &self,
+        p: &mut FmuParams,
+        geometry: &Geometry,
+        t1: f64,
+        static_force: f64,
+    ) -> Result<f64, CaseError> {
+        let c: &Case = &self.case;
+        Ok(match &c.stiffness {
             StiffnessModel::PotentialEnergy { harmonics, .. } => {
                 let spec = self
-                    .stiffness_spec(&geometry, t1, static_force)?
+                    .stiffness_spec(geometry, t1, static_force)?
                     .expect("a potential-energy model");
                 let fit = mesh_stiffness_series(&spec, *harmonics)
-                    .map_err(|e| {
-                        let relief_designed = matches!(
-                            &c.stiffness,
-                            StiffnessModel::PotentialEnergy { tip_relief_design: Some(_), .. }
-                        );
-                        if relief_designed && e.to_string().contains("tip relief") {
-                            // The relief is designed to the torque: the torque is what is wrong.
-                            let key = if c.operating.pinion_torque_nm.is_some() {
-                                "operating.pinion_torque_nm"
+                        .map_err(|e| {
+                            let relief_designed = matches!(
+                                &c.stiffness,
+                                StiffnessModel::PotentialEnergy { tip_relief_design: Some(_), .. }
+                            );
+                            if relief_designed && e.to_string().contains("tip relief") {
+                                // The relief is designed to the torque: the torque is what is wrong.
+                                let key = if c.operating.pinion_torque_nm.is_some() {
+                                    "operating.pinion_torque_nm"
+                                } else {
+                                    "operating.gear_torque_nm"
+                                };
+                                self.error(key, format!(
+                                    "T1 = {t1} N·m is beyond what this pair can carry: the tip relief designed to it (stiffness.tip_relief_design) fails ({e})"
+                                ))
                             } else {
-                                "operating.gear_torque_nm"
-                            };
-                            self.error(key, format!(
-                                "T1 = {t1} N·m is beyond what this pair can carry: the tip relief designed to it (stiffness.tip_relief_design) fails ({e})"
-                            ))
-                        } else {
-                            engineering("stiffness", e)
-                        }
-                    })?;
+                                self.engineering("stiffness", e)
+                            }
+                        })?;
                 p.real(v::K_MEAN, fit.k_mean_n_per_m);
                 p.integer(v::K_HARMONICS, *harmonics as i32);
                 p.array(v::K_COS, &fit.k_cos_n_per_m);
@@ -274,7 +332,7 @@ impl LoadedCase {
                     } else {
                         pair_law_curves(&spec, PAIR_LAW_POINTS)
                     }
-                    .map_err(|e| engineering("stiffness", e))?;
+                    .map_err(|e| self.engineering("stiffness", e))?;
                     let samples = curves.k_pair_n_per_m.len() as i32;
                     p.boolean(v::PAIR_LAW, true);
                     p.real(v::PAIR_CONTACT_RATIO, curves.contact_ratio);
@@ -305,16 +363,20 @@ impl LoadedCase {
                 p.array(v::K_SIN, &pad(k_sin_n_per_m));
                 *k_mean_n_per_m
             }
-        };
+        })
+    }
 
-        // Static transmission error.
+    /// The static transmission error: harmonics, runouts and the per-tooth deviations.
+    fn set_te(&self, p: &mut FmuParams, geometry: &Geometry) -> Result<(), CaseError> {
+        let c: &Case = &self.case;
+        let z1 = c.pair.z1;
         let te = &c.te;
         let mut excitation = match te.model {
             TeSource::Grade => {
                 let deviations = match te.deviations_um {
                     Some(d) => d,
-                    None => grade_deviations(c, &geometry)
-                        .map_err(|e| engineering("material.iso1328_grade", e))?,
+                    None => grade_deviations(c, geometry)
+                        .map_err(|e| self.engineering("material.iso1328_grade", e))?,
                 };
                 let deviations = if te.include_runout {
                     deviations
@@ -327,7 +389,7 @@ impl LoadedCase {
                 };
                 // A helical pair's TE is the transverse rule's, face-averaged over the stagger.
                 TeExcitation::from_grade(&deviations, te.harmonics)
-                    .map_err(|e| engineering("te", e))?
+                    .map_err(|e| self.engineering("te", e))?
                     .staggered(geometry.contact_ratio_overlap)
             }
             // A drawn pair's TE was made Fourier above.
@@ -373,7 +435,17 @@ impl LoadedCase {
         p.array(v::GEAR_PROFILE_SLOPE_DEV, &te.gear_profile_slope_dev_m);
         p.array(v::GEAR_PITCH_DEV, &te.gear_pitch_dev_m);
 
-        // Inertias.
+        Ok(())
+    }
+
+    /// The inertias (kg·m², returned), backlash, damping, the impact law and the step rules.
+    fn set_inertias_and_mesh(
+        &self,
+        p: &mut FmuParams,
+        geometry: &Geometry,
+        static_force: f64,
+    ) -> Result<(f64, f64), CaseError> {
+        let c: &Case = &self.case;
         let [b1, b2] = c.pair.face_width_mm.widths_mm();
         let disc = |d_mm: f64, b_mm: f64| {
             let r = d_mm * 0.5e-3;
@@ -401,13 +473,19 @@ impl LoadedCase {
         p.boolean(v::USE_DAMPING_RATIO, c.mesh.law != MeshLaw::Impact);
         p.boolean(v::DAMPING_IN_BACKLASH, c.mesh.damping_in_backlash);
         if c.mesh.law == MeshLaw::Impact {
-            self.set_impact(&mut p, &geometry, static_force)?;
+            self.set_impact(p, geometry, static_force)?;
         }
         p.real(v::STEP_FRACTION_MESH, c.simulation.step_fraction_mesh);
         p.real(v::STEP_FRACTION_NATURAL, c.simulation.step_fraction_natural);
         p.real(v::HELIX_ANGLE_BASE, c.pair.base_helix_angle_rad());
 
-        // Lateral degrees of freedom and friction.
+        Ok((j1, j2))
+    }
+
+    /// The lateral degrees of freedom (masses, bearings) and the flank friction.
+    fn set_supports_and_friction(&self, p: &mut FmuParams, geometry: &Geometry) {
+        let c: &Case = &self.case;
+        let [b1, b2] = c.pair.face_width_mm.widths_mm();
         if let Some(s) = c.supports.as_ref().filter(|_| c.simulation.lateral_dofs) {
             let mass = |d_mm: f64, b_mm: f64| {
                 let r = d_mm * 0.5e-3;
@@ -469,48 +547,6 @@ impl LoadedCase {
             );
             p.real(v::PRESSURE_ANGLE_OPERATING, alpha_w);
         }
-
-        let me = gearmesh_model::equivalent_mass_kg(j1, j2, rb1, rb2);
-        let w1 = rpm * 2.0 * PI / 60.0;
-        let fm = f64::from(z1) * rpm / 60.0;
-        let nominal = Nominal {
-            rb1_m: rb1,
-            rb2_m: rb2,
-            z1,
-            z2,
-            helix_angle_base_rad: c.pair.base_helix_angle_rad(),
-            w1_rad_s: w1,
-            speed_rpm: rpm,
-            pinion_torque_nm: t1,
-            gear_torque_nm: t2,
-            static_force_n: static_force,
-            j1_kg_m2: j1,
-            j2_kg_m2: j2,
-            equivalent_mass_kg: me,
-            k_mean_n_per_m: k_mean,
-            // Both set by `set_mesh_mode` from the linearised train.
-            k_linearised_n_per_m: f64::NAN,
-            mesh_frequency_hz: fm,
-            natural_frequency_hz: f64::NAN,
-            speed_ratio_n: f64::NAN,
-        };
-        let drivetrain = self.drivetrain(&nominal)?;
-        let mut resolved = Resolved {
-            name: c.case.name.clone(),
-            params: p,
-            nominal,
-            geometry,
-            drivetrain,
-            start: c.drivetrain.start,
-        };
-        let target_hz = match c.inertia {
-            InertiaSpec::BlankScaledToNaturalFrequency {
-                natural_frequency_hz,
-            } => Some(natural_frequency_hz),
-            _ => None,
-        };
-        self.set_mesh_mode(&mut resolved, target_hz)?;
-        Ok(resolved)
     }
 
     /// The impact law's parameters (`mesh.impact`) in SI: K from Hertz (seed 000 eq. 12) on the

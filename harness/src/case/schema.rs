@@ -586,6 +586,22 @@ fn non_negative(key: &str, v: f64) -> Result<(), Invalid> {
 impl Case {
     /// Range checks beyond the schema; the error names the dotted key.
     pub fn validate(&self) -> Result<(), Invalid> {
+        self.validate_supports()?;
+        self.validate_friction()?;
+        self.validate_stages()?;
+        self.validate_pair_and_material()?;
+        self.validate_stiffness()?;
+        self.validate_te()?;
+        self.validate_mesh()?;
+        self.validate_inertia()?;
+        self.validate_drivetrain()?;
+        self.validate_operating()?;
+        self.validate_simulation()?;
+        Ok(())
+    }
+
+    /// Checks the lateral supports: masses and bearings.
+    fn validate_supports(&self) -> Result<(), Invalid> {
         if let Some(s) = &self.supports {
             for (key, m) in [
                 ("supports.pinion_mass_kg", s.pinion_mass_kg),
@@ -617,6 +633,11 @@ impl Case {
                 )?;
             }
         }
+        Ok(())
+    }
+
+    /// Checks the flank friction coefficient.
+    fn validate_friction(&self) -> Result<(), Invalid> {
         if let Some(f) = &self.friction {
             let max = gearmesh_model::limits::FRICTION_COEFFICIENT_MAX;
             require(
@@ -626,6 +647,11 @@ impl Case {
                 &format!("must be in [0, {max}] (lubricated steel flanks: 0.03-0.1)"),
             )?;
         }
+        Ok(())
+    }
+
+    /// Checks the further stages' shafts.
+    fn validate_stages(&self) -> Result<(), Invalid> {
         // Stage K (as gearkv numbers meshes: 1 the case's own pair) is `[[stage]]` table K − 1.
         for (k, st) in (2..).zip(&self.stage) {
             positive(
@@ -637,6 +663,11 @@ impl Case {
                 st.shaft.damping_nm_s_per_rad,
             )?;
         }
+        Ok(())
+    }
+
+    /// Checks the helix angle, the material and its ISO 1328 grade.
+    fn validate_pair_and_material(&self) -> Result<(), Invalid> {
         // gear-engineering's GearPair accepts β ≤ 45° (ISO 6336's scope); the case format keeps
         // below it, where the transverse section of the thin-slice stiffness stays well posed.
         require(
@@ -675,6 +706,11 @@ impl Case {
             m.process_capability_cp,
             &format!("must be in [{lo}, {hi}] (σ = T/(3·Cp))"),
         )?;
+        Ok(())
+    }
+
+    /// Checks the mesh stiffness model.
+    fn validate_stiffness(&self) -> Result<(), Invalid> {
         match &self.stiffness {
             StiffnessModel::PotentialEnergy {
                 harmonics,
@@ -715,6 +751,11 @@ impl Case {
                 )?;
             }
         }
+        Ok(())
+    }
+
+    /// Checks the transmission error and the per-tooth deviations.
+    fn validate_te(&self) -> Result<(), Invalid> {
         let te = &self.te;
         if te.model == TeSource::ToleranceSample {
             let Some(sample) = te.sample else {
@@ -846,6 +887,11 @@ impl Case {
                 "a per-tooth profile deviation needs mesh.law = \"pairs\" (the lumped law has one k(psi) and TE for the whole mesh)",
             )?;
         }
+        Ok(())
+    }
+
+    /// Checks the mesh law and what it allows.
+    fn validate_mesh(&self) -> Result<(), Invalid> {
         non_negative("mesh.backlash_half_m", self.mesh.backlash_half_m)?;
         require(
             "mesh.law",
@@ -915,6 +961,11 @@ impl Case {
                 "must be >= 1 (a multiple of one pair's static penetration)",
             )?;
         }
+        Ok(())
+    }
+
+    /// Checks the gear inertias.
+    fn validate_inertia(&self) -> Result<(), Invalid> {
         match &self.inertia {
             InertiaSpec::Given { j1_kg_m2, j2_kg_m2 } => {
                 positive("inertia.j1_kg_m2", *j1_kg_m2)?;
@@ -931,6 +982,11 @@ impl Case {
                 natural_frequency_hz,
             } => positive("inertia.natural_frequency_hz", *natural_frequency_hz)?,
         }
+        Ok(())
+    }
+
+    /// Checks the drive, the shafts and the ramps.
+    fn validate_drivetrain(&self) -> Result<(), Invalid> {
         let d = &self.drivetrain;
         if d.drive != DriveKind::ConstantTorque {
             let input = d.input_shaft.ok_or((
@@ -993,6 +1049,11 @@ impl Case {
                 )?;
             }
         }
+        Ok(())
+    }
+
+    /// Checks the operating point.
+    fn validate_operating(&self) -> Result<(), Invalid> {
         let o = &self.operating;
         positive("operating.pinion_speed_rpm", o.pinion_speed_rpm)?;
         match (o.pinion_torque_nm, o.gear_torque_nm) {
@@ -1015,6 +1076,11 @@ impl Case {
                 ))
             }
         }
+        Ok(())
+    }
+
+    /// Checks the run's time limits, steady-state rule and step.
+    fn validate_simulation(&self) -> Result<(), Invalid> {
         let s = &self.simulation;
         positive("simulation.communication_step_s", s.communication_step_s)?;
         positive("simulation.max_time_s", s.max_time_s)?;
