@@ -14,6 +14,7 @@ use gear_engineering::stiffness::{mesh_stiffness_curve, FOURIER_SAMPLES};
 
 use super::rate::CaseFileArgs;
 use crate::case::{FmuParams, StiffnessModel};
+use crate::cli::LoadedCase;
 use crate::plot::{self, Series, Style, PALETTE};
 use crate::standards::{rate_case, stiffness_spec, StiffnessSource};
 use crate::table::{self, Table};
@@ -115,55 +116,7 @@ pub fn run(a: StiffnessArgs) -> Result<(), Error> {
     let (k_mean_fmu, k_cos, k_sin) = fmu_series(&resolved.params)?;
     let harmonics = k_cos.len();
 
-    let cycle = match stiffness_spec(&case)? {
-        Some(spec) => {
-            let curve = mesh_stiffness_curve(&spec, FOURIER_SAMPLES)?;
-            let transverse = if spec.pair.helix_angle_deg > 0.0 {
-                Some(transverse_curve(&spec, FOURIER_SAMPLES)?.total_n_per_m)
-            } else {
-                None
-            };
-            let pairs = curve
-                .pairs_n_per_m
-                .iter()
-                .enumerate()
-                .filter(|(_, k)| k.iter().any(|&v| v > 0.0))
-                .map(|(j, k)| (j, k.clone()))
-                .collect();
-            let fit = curve
-                .psi_rad
-                .iter()
-                .map(|&psi| eval(k_mean_fmu, &k_cos, &k_sin, psi))
-                .collect();
-            Cycle {
-                psi_rad: curve.psi_rad,
-                pairs,
-                total: curve.total_n_per_m,
-                fit,
-                deflection_m: curve.deflection_m,
-                transverse,
-                derived: true,
-            }
-        }
-        None => {
-            let psi_rad: Vec<f64> = (0..FOURIER_SAMPLES)
-                .map(|i| 2.0 * PI * i as f64 / FOURIER_SAMPLES as f64)
-                .collect();
-            let fit: Vec<f64> = psi_rad
-                .iter()
-                .map(|&psi| eval(k_mean_fmu, &k_cos, &k_sin, psi))
-                .collect();
-            Cycle {
-                psi_rad,
-                pairs: Vec::new(),
-                total: fit.clone(),
-                fit,
-                deflection_m: None,
-                transverse: None,
-                derived: false,
-            }
-        }
-    };
+    let cycle = cycle(&case, k_mean_fmu, &k_cos, &k_sin)?;
     let m = cycle.total.len() as f64;
     let mean = cycle.total.iter().sum::<f64>() / m;
     let (lo, hi) = cycle
@@ -274,90 +227,160 @@ pub fn run(a: StiffnessArgs) -> Result<(), Error> {
         );
     }
     if let Some(path) = &a.plot {
-        let to_n_per_um = 1e-6;
-        let pts = |k: &[f64]| {
-            cycle
-                .psi_rad
-                .iter()
-                .zip(k)
-                .map(|(&p, &k)| (p, k * to_n_per_um))
-                .collect::<Vec<_>>()
-        };
-        let mut series: Vec<Series> = cycle
-            .pairs
-            .iter()
-            .enumerate()
-            .map(|(n, (j, k))| {
-                Series::new(
-                    if helical {
-                        format!("pair {j} (front face at s = (ψ/2π + {j})·pb from A)")
-                    } else {
-                        format!("pair {j} (at s = (ψ/2π + {j})·pb from A)")
-                    },
-                    pts(k),
-                    PAIR_COLORS[n % PAIR_COLORS.len()],
-                    // A helical mesh has more pairs than colours: the next three dashed.
-                    if n < PAIR_COLORS.len() {
-                        Style::Line(1)
-                    } else {
-                        Style::Dashed(1)
-                    },
-                )
-            })
-            .collect();
-        if let Some(t) = &cycle.transverse {
-            series.push(Series::new(
-                "transverse section alone (slices in phase, spur-like)",
-                pts(t),
-                PALETTE[6],
-                Style::Dashed(1),
-            ));
-        }
-        if cycle.derived {
-            series.push(Series::new(
-                if helical {
-                    "total k(ψ), helical (thin slice)"
-                } else {
-                    "total k(ψ), potential energy"
-                },
-                pts(&cycle.total),
-                PALETTE[7],
-                Style::Line(2),
-            ));
-        }
-        series.push(Series::new(
-            format!("Fourier fit, {harmonics} harmonics (FMU)"),
-            pts(&cycle.fit),
-            PALETTE[1],
-            Style::Dashed(2),
-        ));
-        let flat = |v: f64| vec![(0.0, v * to_n_per_um), (2.0 * PI, v * to_n_per_um)];
-        series.push(Series::new(
-            format!("mean {:.2} N/µm", mean * to_n_per_um),
-            flat(mean),
-            PALETTE[0],
-            Style::Dashed(1),
-        ));
-        if let Some((_, kb)) = iso {
-            series.push(Series::new(
-                format!("ISO 6336-1 cγα·b {:.2} N/µm", kb * to_n_per_um),
-                flat(kb),
-                PALETTE[3],
-                Style::Dashed(1),
-            ));
-        }
         let title = format!(
             "Mesh stiffness over one mesh cycle: {} (z {}/{}, m {} mm)",
             resolved.name, case.case.pair.z1, case.case.pair.z2, case.case.pair.module_mm
         );
-        plot::xy_plot(
-            path,
-            &title,
-            "mesh phase ψ = z1·φ1 (rad)",
-            "mesh stiffness k (N/µm)",
-            &series,
-        )?;
+        let iso_kb = iso.map(|(_, kb)| kb);
+        plot_cycle(path, &cycle, &title, helical, harmonics, mean, iso_kb)?;
         super::wrote("the stiffness plot (SVG)", path);
     }
+    Ok(())
+}
+
+/// The stiffness over one mesh cycle: from the geometry where the case derives it (each
+/// loaded pair, the total, the transverse section of a helical pair), else the case's series;
+/// beside it the Fourier fit the FMU gets (`k_mean_fmu`, `k_cos`, `k_sin`, N/m).
+fn cycle(case: &LoadedCase, k_mean_fmu: f64, k_cos: &[f64], k_sin: &[f64]) -> Result<Cycle, Error> {
+    Ok(match stiffness_spec(case)? {
+        Some(spec) => {
+            let curve = mesh_stiffness_curve(&spec, FOURIER_SAMPLES)?;
+            let transverse = if spec.pair.helix_angle_deg > 0.0 {
+                Some(transverse_curve(&spec, FOURIER_SAMPLES)?.total_n_per_m)
+            } else {
+                None
+            };
+            let pairs = curve
+                .pairs_n_per_m
+                .iter()
+                .enumerate()
+                .filter(|(_, k)| k.iter().any(|&v| v > 0.0))
+                .map(|(j, k)| (j, k.clone()))
+                .collect();
+            let fit = curve
+                .psi_rad
+                .iter()
+                .map(|&psi| eval(k_mean_fmu, k_cos, k_sin, psi))
+                .collect();
+            Cycle {
+                psi_rad: curve.psi_rad,
+                pairs,
+                total: curve.total_n_per_m,
+                fit,
+                deflection_m: curve.deflection_m,
+                transverse,
+                derived: true,
+            }
+        }
+        None => {
+            let psi_rad: Vec<f64> = (0..FOURIER_SAMPLES)
+                .map(|i| 2.0 * PI * i as f64 / FOURIER_SAMPLES as f64)
+                .collect();
+            let fit: Vec<f64> = psi_rad
+                .iter()
+                .map(|&psi| eval(k_mean_fmu, k_cos, k_sin, psi))
+                .collect();
+            Cycle {
+                psi_rad,
+                pairs: Vec::new(),
+                total: fit.clone(),
+                fit,
+                deflection_m: None,
+                transverse: None,
+                derived: false,
+            }
+        }
+    })
+}
+
+/// The stiffness plot: each pair, the total, the fit, the mean and ISO's cγα·b (N/m) over ψ.
+fn plot_cycle(
+    path: &std::path::Path,
+    cycle: &Cycle,
+    title: &str,
+    helical: bool,
+    harmonics: usize,
+    mean: f64,
+    iso_kb: Option<f64>,
+) -> Result<(), Error> {
+    let to_n_per_um = 1e-6;
+    let pts = |k: &[f64]| {
+        cycle
+            .psi_rad
+            .iter()
+            .zip(k)
+            .map(|(&p, &k)| (p, k * to_n_per_um))
+            .collect::<Vec<_>>()
+    };
+    let mut series: Vec<Series> = cycle
+        .pairs
+        .iter()
+        .enumerate()
+        .map(|(n, (j, k))| {
+            Series::new(
+                if helical {
+                    format!("pair {j} (front face at s = (ψ/2π + {j})·pb from A)")
+                } else {
+                    format!("pair {j} (at s = (ψ/2π + {j})·pb from A)")
+                },
+                pts(k),
+                PAIR_COLORS[n % PAIR_COLORS.len()],
+                // A helical mesh has more pairs than colours: the next three dashed.
+                if n < PAIR_COLORS.len() {
+                    Style::Line(1)
+                } else {
+                    Style::Dashed(1)
+                },
+            )
+        })
+        .collect();
+    if let Some(t) = &cycle.transverse {
+        series.push(Series::new(
+            "transverse section alone (slices in phase, spur-like)",
+            pts(t),
+            PALETTE[6],
+            Style::Dashed(1),
+        ));
+    }
+    if cycle.derived {
+        series.push(Series::new(
+            if helical {
+                "total k(ψ), helical (thin slice)"
+            } else {
+                "total k(ψ), potential energy"
+            },
+            pts(&cycle.total),
+            PALETTE[7],
+            Style::Line(2),
+        ));
+    }
+    series.push(Series::new(
+        format!("Fourier fit, {harmonics} harmonics (FMU)"),
+        pts(&cycle.fit),
+        PALETTE[1],
+        Style::Dashed(2),
+    ));
+    let flat = |v: f64| vec![(0.0, v * to_n_per_um), (2.0 * PI, v * to_n_per_um)];
+    series.push(Series::new(
+        format!("mean {:.2} N/µm", mean * to_n_per_um),
+        flat(mean),
+        PALETTE[0],
+        Style::Dashed(1),
+    ));
+    if let Some(kb) = iso_kb {
+        series.push(Series::new(
+            format!("ISO 6336-1 cγα·b {:.2} N/µm", kb * to_n_per_um),
+            flat(kb),
+            PALETTE[3],
+            Style::Dashed(1),
+        ));
+    }
+    plot::xy_plot(
+        path,
+        title,
+        "mesh phase ψ = z1·φ1 (rad)",
+        "mesh stiffness k (N/µm)",
+        &series,
+    )?;
     Ok(())
 }
