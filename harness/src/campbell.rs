@@ -3,7 +3,7 @@
 //! — each mesh's frequency and its harmonics, each shaft's rotation — as lines through the
 //! origin, and the speeds where an order meets a mode (the candidates for Kv peaks).
 
-use cosim_engine::Plan;
+use crate::analysis::MeteredPlan;
 use serde::Serialize;
 
 /// An excitation order: frequency = `hz_per_rpm` × input (stage-1 pinion) speed in r/min.
@@ -25,7 +25,7 @@ pub struct Crossing {
 
 /// The orders of `plan`: `harmonics` multiples of each mesh's frequency, and the rotation of
 /// each gear (once per revolution), all referred to the first mesh's pinion speed.
-pub fn orders(plan: &Plan, harmonics: u32) -> Vec<Order> {
+pub fn orders(plan: &MeteredPlan, harmonics: u32) -> Vec<Order> {
     let Some(input) = plan.meshes.first() else {
         return Vec::new();
     };
@@ -100,7 +100,7 @@ mod tests {
     fn the_mesh_order_meets_the_mesh_mode_where_fm_equals_it() {
         let case = crate::case::load(None, &[]).unwrap();
         let (plan, _) = crate::plan::case_plan(&case, 54_600.0, "GearMesh").unwrap();
-        let train = cosim_engine::modal::LinearTrain::of(&plan).unwrap();
+        let train = crate::analysis::modal::LinearTrain::of(&plan).unwrap();
         let modes = train.modes();
         let mesh = train
             .springs

@@ -1,19 +1,21 @@
 //! The dynamic factor Kv of a case: its plan run on the engine with a Kv meter per mesh until
-//! steady (see `cosim_engine::observe` for the definition and the windows).
+//! steady (see `crate::analysis::kv_meter` for the definition and the windows).
 
-pub use cosim_engine::observe::{hunting_revolutions, window_revolutions, Flank, KvResult, Window};
-use cosim_engine::observe::{run_to_steady, settling, KvMeter, Settling, SteadyRule};
-use cosim_engine::shooting::{Orbit, Settings, Shooting};
-use cosim_engine::{Plan, System};
+pub use crate::analysis::kv_meter::{
+    hunting_revolutions, window_revolutions, Flank, KvResult, Window,
+};
+use crate::analysis::kv_meter::{run_to_steady, settling, KvMeter, Settling, SteadyRule};
+use crate::analysis::shooting::{Orbit, Settings, Shooting};
+use crate::analysis::{MeteredPlan, MeteredSystem};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::case::{LoadedCase, Resolved, Simulation};
-use crate::master::{case_plan, start};
+use crate::case_run::{case_plan, start};
 use crate::Error;
 
 /// The steady-state rule of a case's `[simulation]` for its plan `plan` (whose linearised
-/// train sets the settling time, `cosim_engine::observe::settling`).
-pub fn steady_rule(sim: &Simulation, plan: &Plan) -> Result<SteadyRule, Error> {
+/// train sets the settling time, `crate::analysis::kv_meter::settling`).
+pub fn steady_rule(sim: &Simulation, plan: &MeteredPlan) -> Result<SteadyRule, Error> {
     Ok(rule_with(sim, &settling(plan)?))
 }
 
@@ -37,17 +39,17 @@ pub fn first_verdict_s(min_time_s: f64, settle_s: f64, window_s: f64) -> f64 {
 }
 
 /// Runs `sys` until every mesh of its plan is steady and returns the Kv of each mesh.
-pub fn measure_all(sys: &mut System, rule: &SteadyRule) -> Result<Vec<KvResult>, Error> {
+pub fn measure_all(sys: &mut MeteredSystem, rule: &SteadyRule) -> Result<Vec<KvResult>, Error> {
     measure_all_shown(sys, rule, &mut PointProgress::hidden())
 }
 
 /// [`measure_all`], telling `progress` the simulated time after every step.
 pub fn measure_all_shown(
-    sys: &mut System,
+    sys: &mut MeteredSystem,
     rule: &SteadyRule,
     progress: &mut PointProgress,
 ) -> Result<Vec<KvResult>, Error> {
-    let meshes = sys.plan.meshes.clone();
+    let meshes = sys.meshes.clone();
     let mut meters = meshes
         .iter()
         .map(|m| KvMeter::new(sys, m, rule))
@@ -55,7 +57,7 @@ pub fn measure_all_shown(
     progress.start(rule.max_time_s);
     let r = run_to_steady(sys, &mut meters, rule, |s| progress.observe(s.time()));
     progress.finish();
-    Ok(r?)
+    r
 }
 
 /// Progress of one Kv run: a bar of simulated time against `max_time_s` that appears only
@@ -128,7 +130,7 @@ pub const MAX_INTERNAL_STEPS_PER_RUN: f64 = 5e8;
 
 /// The internal steps a run of `plan` up to `sim.max_time_s` needs at most, estimated from each
 /// mesh's frequencies and internal step fractions.
-pub fn estimated_internal_steps(plan: &Plan, sim: &Simulation) -> f64 {
+pub fn estimated_internal_steps(plan: &MeteredPlan, sim: &Simulation) -> f64 {
     let fraction = |c: &cosim_engine::ComponentPlan, key: &str, default: f64| match c.start.get(key)
     {
         Some(cosim_engine::Value::Real(x)) if *x > 0.0 => *x,
@@ -153,7 +155,7 @@ pub fn estimated_internal_steps(plan: &Plan, sim: &Simulation) -> f64 {
 /// within `max_time_s` (two windows of whole hunting-tooth periods after `min_time_s`, the
 /// reported one starting after the train's `settle` time), or whose
 /// [`estimated_internal_steps`] exceed [`MAX_INTERNAL_STEPS_PER_RUN`].
-pub fn check_budget(plan: &Plan, sim: &Simulation, settle: &Settling) -> Result<(), Error> {
+pub fn check_budget(plan: &MeteredPlan, sim: &Simulation, settle: &Settling) -> Result<(), Error> {
     for m in &plan.meshes {
         let revs = window_revolutions(sim.window_revolutions, m.z1, m.z2);
         let window = f64::from(revs) * 2.0 * std::f64::consts::PI / m.w1_rad_s.abs();
@@ -162,7 +164,7 @@ pub fn check_budget(plan: &Plan, sim: &Simulation, settle: &Settling) -> Result<
             let slow = match settle.slowest {
                 Some(d) if settle.time_s > sim.min_time_s + window => format!(
                     ", the reported one starting after {} time constants of the slowest mode of the linearised train below the mesh frequency ({:.1} Hz, ζ {:.4}, time constant {:.3} s: {:.3} s)",
-                    cosim_engine::observe::SETTLING_TIME_CONSTANTS,
+                    crate::analysis::kv_meter::SETTLING_TIME_CONSTANTS,
                     d.frequency_hz,
                     d.damping_ratio,
                     d.time_constant_s(),
@@ -210,7 +212,7 @@ pub fn within_budget(case: &LoadedCase, rpm: f64) -> Result<bool, Error> {
 /// Kv of every mesh of `plan` with `fmu` as each mesh.
 pub fn kv_of_plan(
     fmu: &fmi_import::Fmu,
-    plan: Plan,
+    plan: MeteredPlan,
     sim: &Simulation,
     progress: &mut PointProgress,
 ) -> Result<Vec<KvResult>, Error> {
@@ -229,7 +231,7 @@ pub fn kv_case(
     case: &LoadedCase,
     rpm: f64,
     progress: &mut PointProgress,
-) -> Result<(Vec<KvResult>, Plan), Error> {
+) -> Result<(Vec<KvResult>, MeteredPlan), Error> {
     let (plan, _) = case_plan(fmu, case, rpm)?;
     let r = kv_of_plan(fmu, plan.clone(), &case.case.simulation, progress)?;
     Ok((r, plan))
@@ -240,7 +242,7 @@ pub fn kv_case(
 pub enum Steady {
     /// Time-march until consecutive windows agree (`[simulation]`'s rule).
     March,
-    /// Newton on the period map: the periodic orbit itself (`cosim_engine::shooting`).
+    /// Newton on the period map: the periodic orbit itself (`crate::analysis::shooting`).
     Shooting,
 }
 
@@ -251,7 +253,7 @@ pub fn kv_shooting(
     case: &LoadedCase,
     rpm: f64,
     subharmonic: u32,
-) -> Result<(Orbit, Plan), Error> {
+) -> Result<(Orbit, MeteredPlan), Error> {
     let (plan, _) = case_plan(fmu, case, rpm)?;
     let sim = &case.case.simulation;
     let rule = rule_with(sim, &settling(&plan)?);
@@ -357,8 +359,8 @@ mod tests {
         );
         // The bar is drawn at most 20 times a second: hold the run until one draw is due.
         let (plan, _) = case_plan(&fmu, &case, rpm).unwrap();
+        let rule = steady_rule(&case.case.simulation, &plan).unwrap();
         let mut sys = start(&fmu, plan).unwrap();
-        let rule = steady_rule(&case.case.simulation, &sys.plan).unwrap();
         shown.start(rule.max_time_s);
         for _ in 0..64 {
             sys.step().unwrap();

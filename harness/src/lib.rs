@@ -1,11 +1,12 @@
 //! gearkv: steps GearMesh.fmu (or any FMU with its variable names) against a drivetrain and
 //! extracts the dynamic factor Kv.
 
+pub mod analysis;
 pub mod campbell;
 pub mod case;
+pub mod case_run;
 pub mod cli;
 pub mod kv;
-pub mod master;
 pub mod package;
 pub mod plan;
 pub mod plot;
@@ -17,7 +18,7 @@ pub mod stability;
 pub mod standards;
 pub mod study;
 pub mod sweep;
-pub mod system;
+pub mod system_structure;
 pub mod table;
 
 use std::path::{Path, PathBuf};
@@ -45,6 +46,13 @@ pub enum Error {
     Coupling(String),
     #[error(transparent)]
     Engine(#[from] cosim_engine::Error),
+    /// A periodic orbit could not be set up or found (`analysis::shooting`,
+    /// `analysis::continuation`).
+    #[error("shooting: {0}")]
+    Shooting(String),
+    /// A run reached its wall-clock limit.
+    #[error("{0}")]
+    WallLimit(String),
     #[error("{0}")]
     Usage(String),
     #[error("gear engineering: {0}")]

@@ -6,7 +6,9 @@
 
 use std::collections::BTreeMap;
 
-use cosim_engine::{ComponentPlan, Connection, Kind, MeshMeterPlan, Plan, Value};
+use cosim_engine::{ComponentPlan, Connection, Kind, Plan, Value};
+
+use crate::analysis::{MeshMeterPlan, MeteredPlan};
 use gear_drivetrain::{Drive, Drivetrain, Load, LoadTorque, Shaft};
 
 use crate::case::{Resolved, Start};
@@ -40,7 +42,7 @@ fn connect(c: &mut Vec<Connection>, from: &str, to: &str) {
 }
 
 /// The plan of `chain`.
-pub fn chain_plan(chain: &Chain) -> Plan {
+pub fn chain_plan(chain: &Chain) -> MeteredPlan {
     let n = chain.stages.len();
     assert!(
         n >= 1 && chain.shafts.len() + 1 == n,
@@ -71,65 +73,24 @@ pub fn chain_plan(chain: &Chain) -> Plan {
 
     // Drive.
     let w1 = if at_speed { first.w1_rad_s } else { 0.0 };
-    match dt.drive {
-        Drive::SpeedSource {
-            speed,
-            angle_offset_rad,
-        } => {
-            let twist = match (at_speed, dt.input_shaft) {
-                (true, Some(s)) => first.pinion_torque_nm / s.stiffness_nm_per_rad,
-                _ => 0.0,
-            };
-            components.push(ComponentPlan {
-                name: "motor".into(),
-                kind: Kind::SpeedSource {
-                    speed,
-                    angle_offset_rad: angle_offset_rad + twist,
-                },
-                start: BTreeMap::new(),
-            });
+    let twist = match (at_speed, dt.input_shaft) {
+        (true, Some(s)) => first.pinion_torque_nm / s.stiffness_nm_per_rad,
+        _ => 0.0,
+    };
+    let held_torque_nm = if at_speed {
+        first.pinion_torque_nm
+    } else {
+        0.0
+    };
+    components.push(ComponentPlan {
+        name: match dt.drive {
+            Drive::ConstantTorque { .. } => "drive",
+            _ => "motor",
         }
-        Drive::PiMotor {
-            speed,
-            inertia_kg_m2,
-            kp_nm_s_per_rad,
-            ki_nm_per_rad,
-            torque_limit_nm,
-        } => {
-            let twist = match (at_speed, dt.input_shaft) {
-                (true, Some(s)) => first.pinion_torque_nm / s.stiffness_nm_per_rad,
-                _ => 0.0,
-            };
-            let integral = if at_speed && ki_nm_per_rad > 0.0 {
-                first.pinion_torque_nm / ki_nm_per_rad
-            } else {
-                0.0
-            };
-            components.push(ComponentPlan {
-                name: "motor".into(),
-                kind: Kind::PiMotor {
-                    speed,
-                    inertia_kg_m2,
-                    kp_nm_s_per_rad,
-                    ki_nm_per_rad,
-                    torque_limit_nm,
-                    start: [twist, w1, integral],
-                },
-                start: BTreeMap::new(),
-            });
-        }
-        Drive::ConstantTorque {
-            pinion_torque_nm, ..
-        } => components.push(ComponentPlan {
-            name: "drive".into(),
-            kind: Kind::Torque {
-                law: LoadTorque::Constant {
-                    torque_nm: pinion_torque_nm,
-                },
-            },
-            start: BTreeMap::new(),
-        }),
-    }
+        .into(),
+        kind: dt.drive.kind(twist, w1, held_torque_nm),
+        start: BTreeMap::new(),
+    });
     // Shafts on a mesh's gear are the mesh's port shafts (integrated with the pair, the far
     // end from the master): start values of the mesh components, collected here.
     let mut extra: Vec<BTreeMap<String, Value>> = vec![BTreeMap::new(); n];
@@ -306,17 +267,19 @@ pub fn chain_plan(chain: &Chain) -> Plan {
         });
     }
     components.extend(load_inertia);
-    Plan {
-        name: chain.name.into(),
-        step_s: chain.step_s,
-        components,
-        connections: conns,
+    MeteredPlan {
+        plan: Plan {
+            name: chain.name.into(),
+            step_s: chain.step_s,
+            components,
+            connections: conns,
+        },
         meshes: meters,
     }
 }
 
 /// The plan of a train.
-pub fn train_plan(train: &crate::case::Train, step_s: f64, fmu_model: &str) -> Plan {
+pub fn train_plan(train: &crate::case::Train, step_s: f64, fmu_model: &str) -> MeteredPlan {
     chain_plan(&Chain {
         name: &train.name,
         stages: &train.stages,
@@ -334,12 +297,12 @@ pub fn case_plan(
     case: &crate::case::LoadedCase,
     rpm: f64,
     fmu_model: &str,
-) -> Result<(Plan, crate::case::Train), crate::Error> {
+) -> Result<(MeteredPlan, crate::case::Train), crate::Error> {
     let train = case.resolve_train_at(rpm)?;
     let mut plan = train_plan(&train, case.case.simulation.communication_step_s, fmu_model);
     // Each mesh's fe is its mode in the whole train (a stage resolved on its own has its mode
     // in its own case's drivetrain; a single pair's is the same figure).
-    let linear = cosim_engine::modal::LinearTrain::of(&plan)?;
+    let linear = crate::analysis::modal::LinearTrain::of(&plan)?;
     for m in &mut plan.meshes {
         m.natural_frequency_hz = linear
             .mesh_mode(&m.component)
@@ -355,7 +318,7 @@ pub fn case_plan(
 }
 
 /// The plan of a single pair (`resolved`) with its drivetrain.
-pub fn pair_plan(resolved: &Resolved, step_s: f64, fmu_model: &str) -> Plan {
+pub fn pair_plan(resolved: &Resolved, step_s: f64, fmu_model: &str) -> MeteredPlan {
     chain_plan(&Chain {
         name: &resolved.name,
         stages: std::slice::from_ref(resolved),
@@ -372,7 +335,7 @@ pub fn pair_plan(resolved: &Resolved, step_s: f64, fmu_model: &str) -> Plan {
 /// every missing one.
 pub fn check_mesh_fmu(
     fmu: &fmi_import::Fmu,
-    plan: &Plan,
+    plan: &MeteredPlan,
     mesh_model: &str,
 ) -> Result<(), crate::Error> {
     use fmi_import::Causality as C;
@@ -397,7 +360,7 @@ pub fn check_mesh_fmu(
         }
         for m in &plan.meshes {
             if m.component == c.name {
-                for v in cosim_engine::observe::METERED {
+                for v in crate::analysis::kv_meter::METERED {
                     need.push((v.to_string(), &[C::Output]));
                 }
             }

@@ -883,7 +883,7 @@ pub fn campbell(
 /// folds as points. Writes SVG.
 pub fn continuation(
     path: &Path,
-    b: &cosim_engine::continuation::Branch,
+    b: &crate::analysis::continuation::Branch,
     mesh: usize,
     title: &str,
 ) -> Result<(), Error> {

@@ -1,4 +1,4 @@
-//! The Floquet stability map of a case ([`cosim_engine::floquet`]): the largest Floquet
+//! The Floquet stability map of a case ([`crate::analysis::floquet`]): the largest Floquet
 //! multiplier of its linearised train over speed × mesh damping ratio, the unstable speed
 //! bands (parametric resonances) at each damping ratio, and the speeds where the mesh
 //! frequency is twice and once the mesh mode.
@@ -6,7 +6,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use cosim_engine::floquet::{Floquet, PeriodicTrain};
+use crate::analysis::floquet::{Floquet, PeriodicTrain};
 
 use crate::case::LoadedCase;
 use crate::Error;
@@ -72,7 +72,7 @@ fn bands(points: &[Floquet]) -> Vec<Band> {
 
 /// The periodic train of `case` (its plan at the operating speed: the linearisation does not
 /// depend on the speed, which enters through the mesh frequency only).
-pub fn train(case: &LoadedCase) -> Result<(PeriodicTrain, cosim_engine::Plan), Error> {
+pub fn train(case: &LoadedCase) -> Result<(PeriodicTrain, crate::analysis::MeteredPlan), Error> {
     let (plan, _) = crate::plan::case_plan(
         case,
         case.case.operating.pinion_speed_rpm,
@@ -94,7 +94,7 @@ pub fn map(
             let (train, _) = train(case)?;
             let points = speeds_rpm
                 .par_iter()
-                .map(|&rpm| Ok(train.at(rpm * std::f64::consts::PI / 30.0)?))
+                .map(|&rpm| train.at(rpm * std::f64::consts::PI / 30.0))
                 .collect::<Result<Vec<_>, Error>>()?;
             Ok(Row {
                 damping_ratio: *zeta,
@@ -106,7 +106,7 @@ pub fn map(
     let (reference_train, plan) = train(reference)?;
     let operating = reference_train
         .at(reference.case.operating.pinion_speed_rpm * std::f64::consts::PI / 30.0)?;
-    let linear = cosim_engine::modal::LinearTrain::of(&plan)?;
+    let linear = crate::analysis::modal::LinearTrain::of(&plan)?;
     let first = plan.meshes.first();
     let fe = first.and_then(|m| linear.mesh_mode(&m.component).map(|m| m.frequency_hz));
     // fm = z1·n/60 on stage 1, referred to the input speed by the plan's speeds.

@@ -8,12 +8,12 @@
 use indicatif::ProgressBar;
 use rayon::prelude::*;
 
+use crate::analysis::kv_meter::{run_to_steady, KvMeter};
 use crate::case::{DriveKind, LoadedCase};
 use cosim_engine::elements::{PiMotor, SpeedSource};
-use cosim_engine::observe::{run_to_steady, KvMeter};
 
+use crate::case_run::{case_plan, start};
 use crate::kv::{kv_at_mesh, steady_rule, KvResult};
-use crate::master::{case_plan, start};
 use crate::Error;
 
 /// The speeds of a sweep, r/min, ascending.
@@ -104,8 +104,8 @@ pub fn directed(
     let sim = &case.case.simulation;
     let (plan, train) = case_plan(fmu, case, speeds[0])?;
     let first = &train.stages[0];
-    let mut sys = start(fmu, plan)?;
-    let motor = match sys.plan.components.first() {
+    let mut sys = start(fmu, plan.clone())?;
+    let motor = match plan.components.first() {
         Some(c) if c.name == "motor" => c.name.clone(),
         _ => {
             return Err(Error::Coupling(
@@ -116,7 +116,7 @@ pub fn directed(
     let mut out = Vec::with_capacity(speeds.len());
     for (i, rpm) in speeds.iter().enumerate() {
         let nominal = first.nominal.at_speed(*rpm);
-        let mut rule = steady_rule(sim, &sys.plan)?;
+        let mut rule = steady_rule(sim, &plan)?;
         if i > 0 {
             let ramp_s = ramp_revolutions * 2.0 * std::f64::consts::PI / nominal.w1_rad_s;
             let m = sys
@@ -133,7 +133,7 @@ pub fn directed(
             // The ramp excites the slow modes again: they settle after it.
             rule.settle_s += ramp_s;
         }
-        let mut mesh = sys.plan.meshes[0].clone();
+        let mut mesh = plan.meshes[0].clone();
         mesh.w1_rad_s = nominal.w1_rad_s;
         mesh.mesh_frequency_hz = nominal.mesh_frequency_hz;
         let mut meters = [KvMeter::new(&mut sys, &mesh, &rule)?];
@@ -147,7 +147,7 @@ pub fn directed(
 }
 
 /// The branch of periodic orbits of `case` from `from_rpm` up to `to_rpm` by continuation
-/// over speed (`cosim_engine::continuation`): stable and unstable parts and the folds between
+/// over speed (`crate::analysis::continuation`): stable and unstable parts and the folds between
 /// them, at most `max_points` points.
 pub fn continuation(
     fmu: &fmi_import::Fmu,
@@ -155,35 +155,37 @@ pub fn continuation(
     from_rpm: f64,
     to_rpm: f64,
     max_points: usize,
-) -> Result<cosim_engine::continuation::Branch, Error> {
+) -> Result<crate::analysis::continuation::Branch, Error> {
     let sim = &case.case.simulation;
-    let (first, _) = crate::master::case_plan(fmu, case, from_rpm)?;
+    let (first, _) = crate::case_run::case_plan(fmu, case, from_rpm)?;
     let rule = crate::kv::steady_rule(sim, &first)?;
     let plan_at = |rpm: f64| {
-        crate::master::case_plan(fmu, case, rpm)
+        crate::case_run::case_plan(fmu, case, rpm)
             .map(|p| p.0)
             .map_err(|e| {
-                cosim_engine::Error::Plan(vec![format!("the plan at {rpm:.2} r/min: {e}")])
+                Error::from(cosim_engine::Error::Plan(vec![format!(
+                    "the plan at {rpm:.2} r/min: {e}"
+                )]))
             })
     };
-    let settings = cosim_engine::shooting::Settings {
+    let settings = crate::analysis::shooting::Settings {
         warmup_s: sim.min_time_s,
         budget_s: sim.max_time_s,
         ..Default::default()
     };
-    let range = cosim_engine::continuation::Range {
+    let range = crate::analysis::continuation::Range {
         from_rpm,
         to_rpm,
         max_points,
         max_step_fraction: CONTINUATION_MAX_STEP,
     };
-    Ok(cosim_engine::continuation::over_speed(
+    crate::analysis::continuation::over_speed(
         &plan_at,
         std::slice::from_ref(fmu),
         settings,
         &rule,
         &range,
-    )?)
+    )
 }
 
 /// The largest step of a continuation along the speed axis, as a fraction of the first speed:

@@ -1,4 +1,4 @@
-//! Continuation of the periodic orbit over speed (`cosim_engine::continuation`, `gearkv sweep
+//! Continuation of the periodic orbit over speed (`gearkv::analysis::continuation`, `gearkv sweep
 //! --continuation`) on Kahraman & Singh's multivalued response, against directed time-marched
 //! sweeps.
 
@@ -69,7 +69,7 @@ fn continuation_finds_both_stable_branches_the_unstable_one_and_the_jumps() {
         "{lower_kv} {middle_kv} {upper_kv}"
     );
     // The directed sweeps jump across the folds.
-    let at_step = |fold: &cosim_engine::continuation::Fold| {
+    let at_step = |fold: &gearkv::analysis::continuation::Fold| {
         let mut s: Vec<&str> = sets.to_vec();
         let step = format!("simulation.communication_step_s={:e}", fold.step_s);
         s.push(&step);

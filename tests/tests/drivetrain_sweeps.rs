@@ -44,14 +44,14 @@ fn pi_motor_with_speed_proportional_load() {
     );
     // The linearised drivetrain: the PI motor's rigid-body mode (left out) and three elastic
     // modes, the highest the mesh mode.
-    let plan = gearkv::master::plan_for(&fmu, &resolved, pi.case.simulation.communication_step_s);
-    let modes = cosim_engine::modal::LinearTrain::of(&plan)
+    let plan = gearkv::case_run::plan_for(&fmu, &resolved, pi.case.simulation.communication_step_s);
+    let modes = gearkv::analysis::modal::LinearTrain::of(&plan)
         .unwrap()
         .natural_frequencies_hz();
     assert_eq!(modes.len(), 3, "{modes:?}");
     let (reference_plan, _) =
-        gearkv::master::case_plan(&fmu, &case::load(None, &[]).unwrap(), 54_600.0).unwrap();
-    let mesh_mode = cosim_engine::modal::LinearTrain::of(&reference_plan)
+        gearkv::case_run::case_plan(&fmu, &case::load(None, &[]).unwrap(), 54_600.0).unwrap();
+    let mesh_mode = gearkv::analysis::modal::LinearTrain::of(&reference_plan)
         .unwrap()
         .natural_frequencies_hz()[2];
     assert!(

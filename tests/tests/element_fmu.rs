@@ -1,9 +1,9 @@
 //! Element.fmu runs the in-process elements' equations: a plan with every element replaced by
 //! an Element.fmu instance gives the same result as the in-process plan, to round-off.
 
-use cosim_engine::System;
+use gearkv::analysis::MeteredSystem as System;
 use gearkv::case;
-use gearkv::master::case_plan;
+use gearkv::case_run::case_plan;
 use gearkv::package::{open_embedded, ELEMENT};
 use gearmesh_tests::{case_path, open_gearmesh};
 

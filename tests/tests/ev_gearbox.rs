@@ -2,8 +2,8 @@
 //! harness/cases/ev_gearbox.toml): the shapes the seed reports, on our model.
 
 use gearkv::case;
+use gearkv::case_run::simulate;
 use gearkv::kv::kv_at_mesh;
-use gearkv::master::simulate;
 use gearkv::spectrum::{amplitude_spectrum, peak_between};
 use gearmesh_tests::reference::{check, figure};
 use gearmesh_tests::{case_path, open_gearmesh};

@@ -1,9 +1,9 @@
-//! The frequency-domain Kv (linearised train, `cosim_engine::frequency`) against the time
+//! The frequency-domain Kv (linearised train, `gearkv::analysis::frequency`) against the time
 //! domain: close off resonance where the mesh stays in contact, and its resonance where the
 //! mesh order meets the mesh mode.
 
-use cosim_engine::frequency::FrequencyDomain;
-use cosim_engine::modal::LinearTrain;
+use gearkv::analysis::frequency::FrequencyDomain;
+use gearkv::analysis::modal::LinearTrain;
 use gearmesh_tests::reference::figure;
 
 #[test]

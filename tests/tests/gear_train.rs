@@ -5,7 +5,7 @@
 use cosim_engine::observe::Recorder;
 use cosim_engine::{Kind, Value};
 use gearkv::case;
-use gearkv::master::{case_plan, start};
+use gearkv::case_run::{case_plan, start};
 use gearkv::spectrum::amplitude_spectrum;
 use gearmesh_tests::reference::{check, figure};
 use gearmesh_tests::{case_path, open_gearmesh};
@@ -91,7 +91,7 @@ fn free_response_rings_at_the_linearised_natural_frequencies() {
             _ => {}
         }
     }
-    let expected = cosim_engine::modal::LinearTrain::of(&plan)
+    let expected = gearkv::analysis::modal::LinearTrain::of(&plan)
         .unwrap()
         .natural_frequencies_hz();
     assert_eq!(expected.len(), 5, "{expected:?}");

@@ -4,7 +4,7 @@
 
 use std::f64::consts::PI;
 
-use cosim_engine::modal::LinearTrain;
+use gearkv::analysis::modal::LinearTrain;
 use gearkv::case;
 use gearkv::kv::kv_at;
 use gearmesh_tests::reference::{check, figure};
@@ -15,7 +15,7 @@ fn train(file: &str, set: &[&str]) -> (LinearTrain, gearkv::case::LoadedCase) {
     let c = case::load(Some(&case_path(file)), &set).unwrap();
     let fmu = open_gearmesh();
     let rpm = c.case.operating.pinion_speed_rpm;
-    let (plan, _) = gearkv::master::case_plan(&fmu, &c, rpm).unwrap();
+    let (plan, _) = gearkv::case_run::case_plan(&fmu, &c, rpm).unwrap();
     (LinearTrain::of(&plan).unwrap(), c)
 }
 
@@ -63,7 +63,7 @@ fn six_degrees_of_freedom_and_the_rigid_bearing_limit() {
         .modes()
         .into_iter()
         .max_by(|a, b| {
-            let e = |m: &cosim_engine::modal::Mode| m.strain_energy[0];
+            let e = |m: &gearkv::analysis::modal::Mode| m.strain_energy[0];
             e(a).total_cmp(&e(b))
         })
         .unwrap();

@@ -61,8 +61,8 @@ fn the_rated_case_against_the_seed() {
         expected.contact_loss_fraction, 0.0,
         "no contact loss at the rated point"
     );
-    let (plan, _) = gearkv::master::case_plan(&fmu, &rated, 54_600.0).unwrap();
-    let train = cosim_engine::modal::LinearTrain::of(&plan).unwrap();
+    let (plan, _) = gearkv::case_run::case_plan(&fmu, &rated, 54_600.0).unwrap();
+    let train = gearkv::analysis::modal::LinearTrain::of(&plan).unwrap();
     let modes = train.natural_frequencies_hz();
     assert_eq!(modes.len(), 3);
     // One fe: the one printed is the linearised train's mesh mode, and the calibration's.

@@ -1,7 +1,7 @@
 //! The seeds' shipped cases, run through GearMesh.fmu and the drivetrain.
 
 use gearkv::case;
-use gearkv::master::simulate;
+use gearkv::case_run::simulate;
 use gearkv::spectrum::{amplitude_spectrum, peak_between};
 use gearmesh_tests::reference::{check, figure};
 use gearmesh_tests::{case_path, open_gearmesh};

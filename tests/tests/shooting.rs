@@ -1,9 +1,9 @@
-//! The periodic steady state by shooting (`cosim_engine::shooting`, `gearkv kv --steady
+//! The periodic steady state by shooting (`gearkv::analysis::shooting`, `gearkv kv --steady
 //! shooting`) against time marching on the same plan, and the orbit's Floquet multipliers
 //! against the closed form of a linear train.
 
-use cosim_engine::modal::LinearTrain;
-use cosim_engine::observe::settling;
+use gearkv::analysis::kv_meter::settling;
+use gearkv::analysis::modal::LinearTrain;
 use gearkv::case::{self, LoadedCase};
 use gearkv::kv::{kv_of_plan, kv_shooting, PointProgress};
 use gearmesh_tests::{case_path, open_gearmesh};

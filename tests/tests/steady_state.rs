@@ -10,7 +10,7 @@
 //! branch of a response with contact loss, reached by a ramp, not a start transient) and the
 //! run-up cases (`gearkv run` means, no Kv verdict).
 
-use cosim_engine::observe::settling;
+use gearkv::analysis::kv_meter::settling;
 use gearkv::case::{self, LoadedCase};
 use gearkv::kv::{kv_case, KvResult, PointProgress};
 use gearmesh_tests::reference::{check, figure};
@@ -54,7 +54,7 @@ fn converged_sets(fmu: &fmi_import::Fmu, c: &LoadedCase, speeds: &[f64]) -> Vec<
     let settle = speeds
         .iter()
         .map(|&rpm| {
-            let (plan, _) = gearkv::master::case_plan(fmu, c, rpm).unwrap();
+            let (plan, _) = gearkv::case_run::case_plan(fmu, c, rpm).unwrap();
             settling(&plan).unwrap().time_s
         })
         .fold(0.0, f64::max);
@@ -394,7 +394,7 @@ fn pinned_kv_figures_do_not_move_with_a_ten_times_tighter_steady_tolerance() {
 fn the_settling_of_the_rated_case_and_the_two_stage_demo() {
     let fmu = open_gearmesh();
     let of = |file: Option<&str>, rpm: f64| {
-        let (plan, _) = gearkv::master::case_plan(&fmu, &load(file, &[], &[]), rpm).unwrap();
+        let (plan, _) = gearkv::case_run::case_plan(&fmu, &load(file, &[], &[]), rpm).unwrap();
         settling(&plan).unwrap()
     };
     let (rated, two) = (of(None, RATED), of(Some("two_stage_demo.toml"), 3000.0));

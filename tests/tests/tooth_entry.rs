@@ -136,8 +136,8 @@ fn coast_mirrors_drive_on_both_laws_with_ideal_teeth() {
             )
             .unwrap();
             let r = kv_at(&fmu, &c, 54_600.0).unwrap().0;
-            let (plan, _) = gearkv::master::case_plan(&fmu, &c, 54_600.0).unwrap();
-            let modes = cosim_engine::modal::LinearTrain::of(&plan)
+            let (plan, _) = gearkv::case_run::case_plan(&fmu, &c, 54_600.0).unwrap();
+            let modes = gearkv::analysis::modal::LinearTrain::of(&plan)
                 .unwrap()
                 .natural_frequencies_hz();
             (r, modes)

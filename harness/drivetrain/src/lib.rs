@@ -2,11 +2,14 @@
 //! prescribed speed or under PI speed control, an input shaft to the pinion, an output shaft
 //! from the gear to a load inertia with its torque law, or balanced constant torques on a free
 //! pair), and its equations as separate elements ([`elements`]) that a system plan connects in
-//! any topology. SI throughout.
+//! any topology, each named by one [`Kind`] (a [`Drive`] is one of them at its operating point,
+//! [`Drive::kind`]). SI throughout.
 
 pub mod elements;
+mod kind;
 mod ramp;
 
+pub use kind::Kind;
 pub use ramp::StepRamp;
 
 use serde::{Deserialize, Serialize};

@@ -44,7 +44,8 @@ impl Variable {
     }
 }
 
-/// A co-simulation component. Indices are positions in [`Component::variables`]. Every value is
+/// A co-simulation component; its calls fail with the engine's [`crate::Error`] (the master
+/// adds which component). Indices are positions in [`Component::variables`]. Every value is
 /// exchanged as f64 (Integer and Boolean outputs converted); parameters take a [`crate::Value`].
 ///
 /// The master calls, per communication step of `h` s from `t`: `set_inputs` (each input's value
@@ -63,13 +64,18 @@ pub trait Component: Send {
         false
     }
     /// Sets a parameter or an input's start value, before [`Component::initialize`].
-    fn set_start(&mut self, index: usize, value: crate::Value) -> Result<(), String>;
+    fn set_start(&mut self, index: usize, value: crate::Value) -> Result<(), crate::Error>;
     /// Ends initialization at `t0` s.
-    fn initialize(&mut self, t0: f64) -> Result<(), String>;
-    fn set_inputs(&mut self, index: &[usize], value: &[f64], rate: &[f64]) -> Result<(), String>;
-    fn get_outputs(&mut self, index: &[usize], out: &mut [f64]) -> Result<(), String>;
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String>;
-    fn terminate(&mut self) -> Result<(), String> {
+    fn initialize(&mut self, t0: f64) -> Result<(), crate::Error>;
+    fn set_inputs(
+        &mut self,
+        index: &[usize],
+        value: &[f64],
+        rate: &[f64],
+    ) -> Result<(), crate::Error>;
+    fn get_outputs(&mut self, index: &[usize], out: &mut [f64]) -> Result<(), crate::Error>;
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), crate::Error>;
+    fn terminate(&mut self) -> Result<(), crate::Error> {
         Ok(())
     }
     /// For callers that know the concrete type (e.g. retargeting a motor during a sweep).

@@ -8,7 +8,7 @@ use gear_drivetrain::elements::{Element, INPUTS, OUTPUTS, OUTPUT_DERIVATIVE};
 pub use gear_drivetrain::elements::{Inertia, PiMotor, ShaftElement, SpeedSource, TorqueSource};
 
 use crate::component::{Causality, Component, Variable};
-use crate::Value;
+use crate::{Error, Value};
 
 /// An element behind the [`Component`] interface: its used inputs, then its used outputs.
 pub struct InProcess {
@@ -64,17 +64,17 @@ impl Component for InProcess {
     fn has_direct_feedthrough(&self) -> bool {
         self.element.is_algebraic()
     }
-    fn set_start(&mut self, _: usize, _: Value) -> Result<(), String> {
-        Err("an in-process element takes its parameters from the plan's component kind, not as start values".into())
+    fn set_start(&mut self, _: usize, _: Value) -> Result<(), Error> {
+        Err(Error::ElementStart)
     }
-    fn initialize(&mut self, t0: f64) -> Result<(), String> {
+    fn initialize(&mut self, t0: f64) -> Result<(), Error> {
         self.element.initialize(t0);
         Ok(())
     }
-    fn set_inputs(&mut self, index: &[usize], value: &[f64], rate: &[f64]) -> Result<(), String> {
+    fn set_inputs(&mut self, index: &[usize], value: &[f64], rate: &[f64]) -> Result<(), Error> {
         for ((&i, &v), &r) in index.iter().zip(value).zip(rate) {
             if i >= self.n_inputs {
-                return Err(format!("variable index {i} is not an input"));
+                return Err(Error::NotAnInput(i));
             }
             self.value[self.slot[i]] = v;
             self.rate[self.slot[i]] = r;
@@ -82,17 +82,17 @@ impl Component for InProcess {
         self.element.set_inputs(&self.value, &self.rate);
         Ok(())
     }
-    fn get_outputs(&mut self, index: &[usize], out: &mut [f64]) -> Result<(), String> {
+    fn get_outputs(&mut self, index: &[usize], out: &mut [f64]) -> Result<(), Error> {
         let all = self.element.outputs();
         for (o, &i) in out.iter_mut().zip(index) {
             if i < self.n_inputs || i >= self.vars.len() {
-                return Err(format!("variable index {i} is not an output"));
+                return Err(Error::NotAnOutput(i));
             }
             *o = all[self.slot[i]];
         }
         Ok(())
     }
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
         self.element.step(t, h);
         Ok(())
     }

@@ -6,7 +6,7 @@ use fmi_import::{Causality as FmiCausality, VariableKind};
 use fmi_import::{Fmu, Instance};
 
 use crate::component::{Causality, Component, VarKind, Variable};
-use crate::Value;
+use crate::{Error, Value};
 
 /// An FMU instance, in initialization mode until [`Component::initialize`].
 pub struct FmuComponent {
@@ -105,7 +105,7 @@ impl FmuComponent {
         &mut self.inst
     }
 
-    fn split(&mut self, index: &[usize]) -> Result<(), String> {
+    fn split(&mut self, index: &[usize]) -> Result<(), Error> {
         self.real_vr.clear();
         self.real_at.clear();
         self.int_vr.clear();
@@ -113,10 +113,7 @@ impl FmuComponent {
         self.bool_vr.clear();
         self.bool_at.clear();
         for (k, &i) in index.iter().enumerate() {
-            let v = self
-                .vars
-                .get(i)
-                .ok_or_else(|| format!("no variable with index {i}"))?;
+            let v = self.vars.get(i).ok_or(Error::NoVariable(i))?;
             let (vrs, at) = match v.kind {
                 VarKind::Real => (&mut self.real_vr, &mut self.real_at),
                 VarKind::Integer => (&mut self.int_vr, &mut self.int_at),
@@ -129,8 +126,8 @@ impl FmuComponent {
     }
 }
 
-fn fmi(e: fmi_import::Error) -> String {
-    e.to_string()
+fn fmi(e: fmi_import::Error) -> Error {
+    Error::FmiCall(Box::new(e))
 }
 
 impl Component for FmuComponent {
@@ -143,37 +140,37 @@ impl Component for FmuComponent {
     fn has_direct_feedthrough(&self) -> bool {
         self.feedthrough
     }
-    fn set_start(&mut self, index: usize, value: Value) -> Result<(), String> {
-        let v = self
-            .vars
-            .get(index)
-            .ok_or_else(|| format!("no variable with index {index}"))?;
+    fn set_start(&mut self, index: usize, value: Value) -> Result<(), Error> {
+        let v = self.vars.get(index).ok_or(Error::NoVariable(index))?;
         let vr = [self.vr[index]];
         match (v.kind, value) {
             (VarKind::Real, Value::Real(x)) => self.inst.set_real(&vr, &[x]),
             (VarKind::Real, Value::Integer(x)) => self.inst.set_real(&vr, &[x as f64]),
             (VarKind::Integer, Value::Integer(x)) => {
-                let x = i32::try_from(x)
-                    .map_err(|_| format!("{} = {x}: outside the 32-bit Integer range", v.name))?;
+                let x = i32::try_from(x).map_err(|_| Error::IntegerRange {
+                    name: v.name.clone(),
+                    value: x,
+                })?;
                 self.inst.set_integer(&vr, &[x])
             }
             (VarKind::Boolean, Value::Boolean(x)) => self.inst.set_boolean(&vr, &[x]),
             (kind, value) => {
-                return Err(format!(
-                    "{} is {kind:?}; the start value {value:?} has another type",
-                    v.name
-                ))
+                return Err(Error::StartType {
+                    name: v.name.clone(),
+                    kind,
+                    value,
+                })
             }
         }
         .map_err(fmi)
     }
-    fn initialize(&mut self, _t0: f64) -> Result<(), String> {
+    fn initialize(&mut self, _t0: f64) -> Result<(), Error> {
         self.inst.exit_initialization_mode().map_err(fmi)
     }
-    fn set_inputs(&mut self, index: &[usize], value: &[f64], rate: &[f64]) -> Result<(), String> {
+    fn set_inputs(&mut self, index: &[usize], value: &[f64], rate: &[f64]) -> Result<(), Error> {
         self.split(index)?;
         if !self.int_vr.is_empty() || !self.bool_vr.is_empty() {
-            return Err("only Real inputs can be connected".into());
+            return Err(Error::NotRealInput);
         }
         self.real_buf.clear();
         self.real_buf.extend(value);
@@ -191,7 +188,7 @@ impl Component for FmuComponent {
         }
         Ok(())
     }
-    fn get_outputs(&mut self, index: &[usize], out: &mut [f64]) -> Result<(), String> {
+    fn get_outputs(&mut self, index: &[usize], out: &mut [f64]) -> Result<(), Error> {
         self.split(index)?;
         if !self.real_vr.is_empty() {
             self.real_buf.resize(self.real_vr.len(), 0.0);
@@ -222,10 +219,10 @@ impl Component for FmuComponent {
         }
         Ok(())
     }
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
         self.inst.do_step(t, h, true).map_err(fmi)
     }
-    fn terminate(&mut self) -> Result<(), String> {
+    fn terminate(&mut self) -> Result<(), Error> {
         self.inst.terminate().map_err(fmi)
     }
     fn as_any_mut(&mut self) -> &mut dyn Any {

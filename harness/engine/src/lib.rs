@@ -1,36 +1,29 @@
-//! A generic co-simulation engine for gear trains of any topology.
+//! A generic FMI co-simulation engine: it knows components and their variables, not what
+//! they model (gearkv's `analysis` knows the gear mesh).
 //!
 //! - [`component`]: the [`Component`] trait that an imported FMU ([`fmu::FmuComponent`]) and
 //!   an in-process model ([`elements`]) both implement;
 //! - [`plan`]: a system as data — components with their start values, connections by
-//!   variable name, the communication step, the meshes to meter — serializable, so the same
-//!   plan feeds the master, the SSP/OSP writers and `gearkv params --json`;
-//! - [`system`]: the master algorithm (sequential, in plan order, inputs ramped by their
+//!   variable name, the communication step — serializable, so the same plan feeds the master,
+//!   the SSP/OSP writers and `gearkv params --json`;
+//! - [`master`]: the master algorithm (sequential, in plan order, inputs ramped by their
 //!   rates);
-//! - [`observe`]: observers of a running system — a [`observe::Recorder`] and a Kv meter per
-//!   mesh ([`observe::KvMeter`]), with steady-state detection;
-//! - [`modal`]: natural frequencies of the plan's linearised torsional train (nalgebra);
-//! - [`floquet`]: its stability with the mesh stiffness varying over the mesh cycle
-//!   (Floquet multipliers: parametric resonances).
+//! - [`observe`]: a [`observe::Recorder`] of a running system's outputs.
 //!
-//! Adding a component type touches [`plan::Kind`] and [`elements`]; adding a mesh or a shaft to
-//! a train touches only the plan.
+//! The element set is `gear_drivetrain`'s [`Kind`] (re-exported as [`plan::Kind`]): adding
+//! an element touches that crate only; adding a mesh or a shaft to a train touches only the
+//! plan.
 
 pub mod component;
-pub mod continuation;
 pub mod elements;
-pub mod floquet;
 pub mod fmu;
-pub mod frequency;
-pub mod modal;
+pub mod master;
 pub mod observe;
 pub mod plan;
-pub mod shooting;
-pub mod system;
 
 pub use component::{Causality, Component, VarKind, Variable};
-pub use plan::{ComponentPlan, Connection, Kind, MeshMeterPlan, Plan, Value};
-pub use system::System;
+pub use master::System;
+pub use plan::{ComponentPlan, Connection, Kind, Plan, Value};
 
 /// Errors of the engine.
 #[derive(Debug, thiserror::Error)]
@@ -39,8 +32,47 @@ pub enum Error {
     #[error("the system plan is not valid:\n  - {}", .0.join("\n  - "))]
     Plan(Vec<String>),
     /// A component refused a call or failed a step.
-    #[error("component {component}: {message}")]
-    Component { component: String, message: String },
+    #[error("component {component}: {source}")]
+    Component {
+        component: String,
+        #[source]
+        source: Box<Error>,
+    },
+    /// A start value a component refused.
+    #[error("{variable}: {source}")]
+    Start {
+        variable: String,
+        #[source]
+        source: Box<Error>,
+    },
+    /// A variable index that is none of the component's.
+    #[error("no variable with index {0}")]
+    NoVariable(usize),
+    /// A variable index given where the call needs an input.
+    #[error("variable index {0} is not an input")]
+    NotAnInput(usize),
+    /// A variable index given where the call needs an output.
+    #[error("variable index {0} is not an output")]
+    NotAnOutput(usize),
+    /// A connection into an Integer or Boolean input.
+    #[error("only Real inputs can be connected")]
+    NotRealInput,
+    /// A start value for an in-process element (its parameters are its plan kind's).
+    #[error("an in-process element takes its parameters from the plan's component kind, not as start values")]
+    ElementStart,
+    /// An Integer start value beyond FMI's 32-bit Integer.
+    #[error("{name} = {value}: outside the 32-bit Integer range")]
+    IntegerRange { name: String, value: i64 },
+    /// A start value of another type than its variable's.
+    #[error("{name} is {kind:?}; the start value {value:?} has another type")]
+    StartType {
+        name: String,
+        kind: VarKind,
+        value: Value,
+    },
+    /// An FMU call of a running component failed (boxed as [`Error::Fmi`]).
+    #[error(transparent)]
+    FmiCall(Box<fmi_import::Error>),
     /// An FMU call failed (boxed: the importer's error is large, and this enum is returned
     /// on every path).
     #[error("component {component}: {source}")]
@@ -56,13 +88,14 @@ pub enum Error {
         model: String,
         supplied: String,
     },
-    /// A run reached its wall-clock limit.
-    #[error("{0}")]
-    WallLimit(String),
-    /// The master's stability check failed.
-    #[error("co-simulation: {0}")]
-    Coupling(String),
-    /// A periodic orbit could not be set up or found (`shooting`, `continuation`).
-    #[error("shooting: {0}")]
-    Shooting(String),
+}
+
+impl Error {
+    /// `source`, raised by a call of component `component`.
+    pub fn in_component(component: &str, source: Error) -> Self {
+        Error::Component {
+            component: component.into(),
+            source: Box::new(source),
+        }
+    }
 }

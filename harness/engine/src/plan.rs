@@ -1,9 +1,9 @@
-//! A system as data: components, their start values, connections by name, the step, and the
-//! meshes whose Kv is metered. Serializable (JSON, TOML), so that every consumer runs the same
-//! plan.
+//! A system as data: components, their start values, connections by name, the step.
+//! Serializable (JSON, TOML), so that every consumer runs the same plan.
 
 use std::collections::{BTreeMap, HashSet};
 
+pub use gear_drivetrain::Kind;
 use gear_drivetrain::{LoadTorque, Shaft, StepRamp};
 use serde::{Deserialize, Serialize};
 
@@ -16,44 +16,6 @@ pub enum Value {
     Boolean(bool),
     Integer(i64),
     Real(f64),
-}
-
-/// What a component is.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
-pub enum Kind {
-    /// An imported FMU, by model identifier (e.g. "GearMesh"); its parameters are start values.
-    Fmu {
-        model: String,
-        /// Outputs whose time derivative is another output, e.g. `[["phi1", "w1"]]`.
-        #[serde(default)]
-        rates: Vec<(String, String)>,
-    },
-    /// Prescribed motor speed (rad/s) with an angle offset (rad).
-    SpeedSource {
-        speed: StepRamp,
-        #[serde(default)]
-        angle_offset_rad: f64,
-    },
-    /// PI speed-controlled motor; `start` = [angle rad, speed rad/s, integral rad].
-    PiMotor {
-        speed: StepRamp,
-        inertia_kg_m2: f64,
-        kp_nm_s_per_rad: f64,
-        ki_nm_per_rad: f64,
-        torque_limit_nm: f64,
-        start: [f64; 3],
-    },
-    /// A torsional spring-damper between two angles.
-    Shaft { shaft: Shaft },
-    /// A rigid inertia with its own load torque; `start` = [angle rad, speed rad/s].
-    Inertia {
-        inertia_kg_m2: f64,
-        load: LoadTorque,
-        start: [f64; 2],
-    },
-    /// A torque from a law of time and speed.
-    Torque { law: LoadTorque },
 }
 
 /// One component of the plan.
@@ -84,25 +46,6 @@ impl Connection {
     }
 }
 
-/// A mesh component whose Kv is metered, with its nominal operating point.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MeshMeterPlan {
-    /// The GearMesh component.
-    pub component: String,
-    pub z1: u32,
-    pub z2: u32,
-    /// Nominal pinion speed, rad/s.
-    pub w1_rad_s: f64,
-    /// Static mesh force T/rb along the line of action, N.
-    pub static_force_n: f64,
-    /// Mesh frequency, Hz.
-    pub mesh_frequency_hz: f64,
-    /// Mesh natural frequency fe, Hz: the mesh mode of the plan's linearised train
-    /// ([`crate::modal::LinearTrain::mesh_mode`]), as gearkv sets it.
-    pub natural_frequency_hz: f64,
-}
-
 /// A complete system.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -113,8 +56,6 @@ pub struct Plan {
     /// Components in stepping order.
     pub components: Vec<ComponentPlan>,
     pub connections: Vec<Connection>,
-    #[serde(default)]
-    pub meshes: Vec<MeshMeterPlan>,
 }
 
 /// The model identifier of the FMU that exports the in-process elements.
@@ -159,148 +100,147 @@ fn load_start(m: &mut BTreeMap<String, Value>, law: &LoadTorque) {
     m.insert(e::LOAD_KIND.name.into(), Value::Integer(kind.into()));
 }
 
-impl Kind {
-    /// The in-process element an Element.fmu component with these start values is (the
-    /// inverse of [`Kind::element_fmu_start`]); None if they do not describe one.
-    pub fn from_element_fmu_start(m: &BTreeMap<String, Value>) -> Option<Kind> {
-        use model_description::element as e;
-        let real = |n: &str| match m.get(n) {
-            Some(Value::Real(x)) => Some(*x),
-            Some(Value::Integer(x)) => Some(*x as f64),
-            _ => None,
-        };
-        let r = |n: &str| real(n).unwrap_or(0.0);
-        let int = |n: &str| match m.get(n) {
-            Some(Value::Integer(x)) => i32::try_from(*x).ok(),
-            _ => None,
-        };
-        let speed = || StepRamp {
-            start_s: r(e::SPEED_RAMP_START.name),
-            from: r(e::SPEED_FROM.name),
-            end_s: r(e::SPEED_RAMP_END.name),
-            to: r(e::SPEED_TO.name),
-        };
-        let load = || match int(e::LOAD_KIND.name).unwrap_or(e::LOAD_CONSTANT) {
-            e::LOAD_STEP => LoadTorque::Step {
-                torque: StepRamp {
-                    start_s: r(e::LOAD_RAMP_START.name),
-                    from: r(e::LOAD_FROM.name),
-                    end_s: r(e::LOAD_RAMP_END.name),
-                    to: r(e::LOAD_TO.name),
-                },
+/// The in-process element an Element.fmu component with these start values is (the inverse
+/// of [`element_fmu_start`]); None if they do not describe one.
+pub fn kind_from_element_fmu_start(m: &BTreeMap<String, Value>) -> Option<Kind> {
+    use model_description::element as e;
+    let real = |n: &str| match m.get(n) {
+        Some(Value::Real(x)) => Some(*x),
+        Some(Value::Integer(x)) => Some(*x as f64),
+        _ => None,
+    };
+    let r = |n: &str| real(n).unwrap_or(0.0);
+    let int = |n: &str| match m.get(n) {
+        Some(Value::Integer(x)) => i32::try_from(*x).ok(),
+        _ => None,
+    };
+    let speed = || StepRamp {
+        start_s: r(e::SPEED_RAMP_START.name),
+        from: r(e::SPEED_FROM.name),
+        end_s: r(e::SPEED_RAMP_END.name),
+        to: r(e::SPEED_TO.name),
+    };
+    let load = || match int(e::LOAD_KIND.name).unwrap_or(e::LOAD_CONSTANT) {
+        e::LOAD_STEP => LoadTorque::Step {
+            torque: StepRamp {
+                start_s: r(e::LOAD_RAMP_START.name),
+                from: r(e::LOAD_FROM.name),
+                end_s: r(e::LOAD_RAMP_END.name),
+                to: r(e::LOAD_TO.name),
             },
-            e::LOAD_SPEED_PROPORTIONAL => LoadTorque::SpeedProportional {
-                coefficient_nm_s_per_rad: r(e::LOAD_COEFFICIENT.name),
+        },
+        e::LOAD_SPEED_PROPORTIONAL => LoadTorque::SpeedProportional {
+            coefficient_nm_s_per_rad: r(e::LOAD_COEFFICIENT.name),
+        },
+        _ => LoadTorque::Constant {
+            torque_nm: r(e::LOAD_TORQUE.name),
+        },
+    };
+    Some(match int(e::ELEMENT.name)? {
+        e::SPEED_SOURCE => Kind::SpeedSource {
+            speed: speed(),
+            angle_offset_rad: r(e::ANGLE_OFFSET.name),
+        },
+        e::PI_MOTOR => Kind::PiMotor {
+            speed: speed(),
+            inertia_kg_m2: real(e::INERTIA_PARAM.name)?,
+            kp_nm_s_per_rad: r(e::KP.name),
+            ki_nm_per_rad: r(e::KI.name),
+            torque_limit_nm: r(e::TORQUE_LIMIT.name),
+            start: [
+                r(e::PHI_START.name),
+                r(e::W_START.name),
+                r(e::INTEGRAL_START.name),
+            ],
+        },
+        e::SHAFT => Kind::Shaft {
+            shaft: Shaft {
+                stiffness_nm_per_rad: real(e::STIFFNESS.name)?,
+                damping_nm_s_per_rad: r(e::DAMPING.name),
             },
-            _ => LoadTorque::Constant {
-                torque_nm: r(e::LOAD_TORQUE.name),
-            },
-        };
-        Some(match int(e::ELEMENT.name)? {
-            e::SPEED_SOURCE => Kind::SpeedSource {
-                speed: speed(),
-                angle_offset_rad: r(e::ANGLE_OFFSET.name),
-            },
-            e::PI_MOTOR => Kind::PiMotor {
-                speed: speed(),
-                inertia_kg_m2: real(e::INERTIA_PARAM.name)?,
-                kp_nm_s_per_rad: r(e::KP.name),
-                ki_nm_per_rad: r(e::KI.name),
-                torque_limit_nm: r(e::TORQUE_LIMIT.name),
-                start: [
-                    r(e::PHI_START.name),
-                    r(e::W_START.name),
-                    r(e::INTEGRAL_START.name),
-                ],
-            },
-            e::SHAFT => Kind::Shaft {
-                shaft: Shaft {
-                    stiffness_nm_per_rad: real(e::STIFFNESS.name)?,
-                    damping_nm_s_per_rad: r(e::DAMPING.name),
-                },
-            },
-            e::INERTIA => Kind::Inertia {
-                inertia_kg_m2: real(e::INERTIA_PARAM.name)?,
-                load: load(),
-                start: [r(e::PHI_START.name), r(e::W_START.name)],
-            },
-            e::TORQUE_SOURCE => Kind::Torque { law: load() },
-            _ => return None,
-        })
-    }
+        },
+        e::INERTIA => Kind::Inertia {
+            inertia_kg_m2: real(e::INERTIA_PARAM.name)?,
+            load: load(),
+            start: [r(e::PHI_START.name), r(e::W_START.name)],
+        },
+        e::TORQUE_SOURCE => Kind::Torque { law: load() },
+        _ => return None,
+    })
+}
 
-    /// The start values of Element.fmu that make it this in-process element (None for an FMU).
-    pub fn element_fmu_start(&self) -> Option<BTreeMap<String, Value>> {
-        use model_description::element as e;
-        let mut m = BTreeMap::new();
-        let speed = [
-            e::SPEED_RAMP_START.name,
-            e::SPEED_FROM.name,
-            e::SPEED_RAMP_END.name,
-            e::SPEED_TO.name,
-        ];
-        let code = match self {
-            Kind::Fmu { .. } => return None,
-            Kind::SpeedSource {
-                speed: r,
-                angle_offset_rad,
-            } => {
-                ramp_start(&mut m, r, speed);
-                m.insert(e::ANGLE_OFFSET.name.into(), Value::Real(*angle_offset_rad));
-                e::SPEED_SOURCE
+/// The start values of Element.fmu that make it the in-process element `kind` (None for an
+/// FMU).
+pub fn element_fmu_start(kind: &Kind) -> Option<BTreeMap<String, Value>> {
+    use model_description::element as e;
+    let mut m = BTreeMap::new();
+    let speed = [
+        e::SPEED_RAMP_START.name,
+        e::SPEED_FROM.name,
+        e::SPEED_RAMP_END.name,
+        e::SPEED_TO.name,
+    ];
+    let code = match kind {
+        Kind::Fmu { .. } => return None,
+        Kind::SpeedSource {
+            speed: r,
+            angle_offset_rad,
+        } => {
+            ramp_start(&mut m, r, speed);
+            m.insert(e::ANGLE_OFFSET.name.into(), Value::Real(*angle_offset_rad));
+            e::SPEED_SOURCE
+        }
+        Kind::PiMotor {
+            speed: r,
+            inertia_kg_m2,
+            kp_nm_s_per_rad,
+            ki_nm_per_rad,
+            torque_limit_nm,
+            start,
+        } => {
+            ramp_start(&mut m, r, speed);
+            for (n, x) in [
+                (e::INERTIA_PARAM.name, *inertia_kg_m2),
+                (e::KP.name, *kp_nm_s_per_rad),
+                (e::KI.name, *ki_nm_per_rad),
+                (e::TORQUE_LIMIT.name, *torque_limit_nm),
+                (e::PHI_START.name, start[0]),
+                (e::W_START.name, start[1]),
+                (e::INTEGRAL_START.name, start[2]),
+            ] {
+                m.insert(n.into(), Value::Real(x));
             }
-            Kind::PiMotor {
-                speed: r,
-                inertia_kg_m2,
-                kp_nm_s_per_rad,
-                ki_nm_per_rad,
-                torque_limit_nm,
-                start,
-            } => {
-                ramp_start(&mut m, r, speed);
-                for (n, x) in [
-                    (e::INERTIA_PARAM.name, *inertia_kg_m2),
-                    (e::KP.name, *kp_nm_s_per_rad),
-                    (e::KI.name, *ki_nm_per_rad),
-                    (e::TORQUE_LIMIT.name, *torque_limit_nm),
-                    (e::PHI_START.name, start[0]),
-                    (e::W_START.name, start[1]),
-                    (e::INTEGRAL_START.name, start[2]),
-                ] {
-                    m.insert(n.into(), Value::Real(x));
-                }
-                e::PI_MOTOR
-            }
-            Kind::Shaft { shaft } => {
-                m.insert(
-                    e::STIFFNESS.name.into(),
-                    Value::Real(shaft.stiffness_nm_per_rad),
-                );
-                m.insert(
-                    e::DAMPING.name.into(),
-                    Value::Real(shaft.damping_nm_s_per_rad),
-                );
-                e::SHAFT
-            }
-            Kind::Inertia {
-                inertia_kg_m2,
-                load,
-                start,
-            } => {
-                m.insert(e::INERTIA_PARAM.name.into(), Value::Real(*inertia_kg_m2));
-                m.insert(e::PHI_START.name.into(), Value::Real(start[0]));
-                m.insert(e::W_START.name.into(), Value::Real(start[1]));
-                load_start(&mut m, load);
-                e::INERTIA
-            }
-            Kind::Torque { law } => {
-                load_start(&mut m, law);
-                e::TORQUE_SOURCE
-            }
-        };
-        m.insert(e::ELEMENT.name.into(), Value::Integer(code.into()));
-        Some(m)
-    }
+            e::PI_MOTOR
+        }
+        Kind::Shaft { shaft } => {
+            m.insert(
+                e::STIFFNESS.name.into(),
+                Value::Real(shaft.stiffness_nm_per_rad),
+            );
+            m.insert(
+                e::DAMPING.name.into(),
+                Value::Real(shaft.damping_nm_s_per_rad),
+            );
+            e::SHAFT
+        }
+        Kind::Inertia {
+            inertia_kg_m2,
+            load,
+            start,
+        } => {
+            m.insert(e::INERTIA_PARAM.name.into(), Value::Real(*inertia_kg_m2));
+            m.insert(e::PHI_START.name.into(), Value::Real(start[0]));
+            m.insert(e::W_START.name.into(), Value::Real(start[1]));
+            load_start(&mut m, load);
+            e::INERTIA
+        }
+        Kind::Torque { law } => {
+            load_start(&mut m, law);
+            e::TORQUE_SOURCE
+        }
+    };
+    m.insert(e::ELEMENT.name.into(), Value::Integer(code.into()));
+    Some(m)
 }
 
 /// `"component.variable"` split at the first dot.
@@ -415,11 +355,6 @@ impl Plan {
                 }
             }
         }
-        for m in &self.meshes {
-            if index(&m.component).is_none() {
-                errors.push(format!("meshes: no component {:?} to meter", m.component));
-            }
-        }
         errors
     }
 
@@ -429,7 +364,7 @@ impl Plan {
     pub fn with_element_fmus(&self) -> Plan {
         let mut p = self.clone();
         for c in &mut p.components {
-            if let Some(start) = c.kind.element_fmu_start() {
+            if let Some(start) = element_fmu_start(&c.kind) {
                 c.kind = Kind::Fmu {
                     model: ELEMENT_FMU.into(),
                     rates: vec![("phi".into(), "w".into())],

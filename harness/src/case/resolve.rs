@@ -108,7 +108,7 @@ pub struct Nominal {
     /// Mesh frequency fm = z1·n1/60, Hz.
     pub mesh_frequency_hz: f64,
     /// Mesh natural frequency fe, Hz: the mesh mode of the pair's linearised train
-    /// (`cosim_engine::modal::LinearTrain::mesh_mode`: the pair in its drivetrain, its mesh
+    /// (`crate::analysis::modal::LinearTrain::mesh_mode`: the pair in its drivetrain, its mesh
     /// spring `k_linearised_n_per_m`) — the one fe gearkv calibrates to, prints and divides
     /// fm by. For the bare pair it would be √(k_linearised/m_e)/2π (seed thesis eq. 5); the
     /// drivetrain's couplings move it a little.
@@ -552,7 +552,7 @@ impl LoadedCase {
     }
 
     /// Sets the pair's mesh natural frequency fe (and N = fm/fe) to the mesh mode of its
-    /// linearised train (`cosim_engine::modal`: the pair in its drivetrain, the law in use
+    /// linearised train (`crate::analysis::modal`: the pair in its drivetrain, the law in use
     /// linearised about the static load), and the linearised mesh stiffness. With `target_hz`
     /// (`inertia.natural_frequency_hz`) first scales both inertias by one common factor so
     /// that this mode is `target_hz` within [`MESH_MODE_CALIBRATION_TOLERANCE`]: the
@@ -564,7 +564,7 @@ impl LoadedCase {
             self.case.simulation.communication_step_s,
             crate::package::GEARMESH.identifier(),
         );
-        let mut train = cosim_engine::modal::LinearTrain::of(&plan)
+        let mut train = crate::analysis::modal::LinearTrain::of(&plan)
             .map_err(|e| self.error("mesh", e.to_string()))?;
         let k = train.mesh_spring(&component).map_or(0.0, |s| s.stiffness);
         let (t1, rb1, rb2) = (r.nominal.pinion_torque_nm, r.nominal.rb1_m, r.nominal.rb2_m);

@@ -1,5 +1,5 @@
 //! `gearkv fdsweep`: Kv against speed by the frequency-domain method (see
-//! `cosim_engine::frequency`): the linearised train's steady response to each mesh's
+//! `crate::analysis::frequency`): the linearised train's steady response to each mesh's
 //! excitation harmonics, for every mesh, at hundreds of speeds in milliseconds; with `--kv`
 //! the time-domain sweep's points on the same plot, to show where the two differ.
 
@@ -8,9 +8,9 @@ use std::path::PathBuf;
 use clap::Args;
 
 use super::CaseArgs;
+use crate::analysis::frequency::FrequencyDomain;
 use crate::plot::{Series, Style, PALETTE};
 use crate::Error;
-use cosim_engine::frequency::FrequencyDomain;
 
 #[derive(Args)]
 pub struct FdSweepArgs {
@@ -43,7 +43,7 @@ pub struct FdSweepArgs {
 /// the same linearisation with a negative static deflection.
 fn refuse_pair_law_coast(
     case: &crate::case::LoadedCase,
-    plan: &cosim_engine::plan::Plan,
+    plan: &crate::analysis::MeteredPlan,
 ) -> Result<(), Error> {
     use cosim_engine::plan::Value;
     let o = &case.case.operating;

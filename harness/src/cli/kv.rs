@@ -65,7 +65,7 @@ pub fn run(a: KvArgs) -> Result<(), Error> {
             (orbit.kv.clone(), p, Some(orbit))
         }
     };
-    let train = cosim_engine::modal::LinearTrain::of(&plan)?;
+    let train = crate::analysis::modal::LinearTrain::of(&plan)?;
     let modes = train.natural_frequencies_hz();
     // Each mesh's mode is its fe, printed with the mesh; the other modes on their own line.
     let mesh_modes: Vec<f64> = plan
@@ -206,12 +206,12 @@ fn print_result(r: &crate::kv::KvResult) {
     );
     println!("Kv                        {:.4}", r.kv);
     match r.loaded_flank {
-        cosim_engine::observe::Flank::Drive => println!(
+        crate::analysis::kv_meter::Flank::Drive => println!(
             "out of contact            {:.3} % of the time ({:.3} % on the back flank)",
             100.0 * r.contact_loss_fraction,
             100.0 * r.back_contact_fraction
         ),
-        cosim_engine::observe::Flank::Back => println!(
+        crate::analysis::kv_meter::Flank::Back => println!(
             "out of contact            {:.3} % of the time on the loaded back flank (coast)",
             100.0 * r.contact_loss_fraction
         ),
@@ -229,7 +229,7 @@ fn print_result(r: &crate::kv::KvResult) {
     );
 }
 
-fn print_orbit(o: &cosim_engine::shooting::Orbit) {
+fn print_orbit(o: &crate::analysis::shooting::Orbit) {
     println!(
         "periodic orbit            T = {:.6e} s ({} steps of {:.4e} s), {} unknowns, {} Newton steps, {} Jacobians, residual {:.1e} of the swing",
         o.period_s,

@@ -7,9 +7,9 @@ use std::path::PathBuf;
 use clap::Args;
 
 use super::CaseArgs;
+use crate::analysis::modal::LinearTrain;
 use crate::campbell::{crossings, orders, peaks};
 use crate::Error;
-use cosim_engine::modal::LinearTrain;
 
 #[derive(Args)]
 pub struct ModesArgs {
@@ -46,7 +46,14 @@ pub struct CampbellArgs {
 
 fn train(
     case: &CaseArgs,
-) -> Result<(crate::case::LoadedCase, cosim_engine::Plan, LinearTrain), Error> {
+) -> Result<
+    (
+        crate::case::LoadedCase,
+        crate::analysis::MeteredPlan,
+        LinearTrain,
+    ),
+    Error,
+> {
     let loaded = case.load()?;
     let rpm = loaded.case.operating.pinion_speed_rpm;
     let (plan, _) = crate::plan::case_plan(&loaded, rpm, crate::package::GEARMESH.identifier())?;
@@ -63,7 +70,7 @@ pub fn run_modes(a: ModesArgs) -> Result<(), Error> {
         .map(|m| m.mesh_frequency_hz)
         .fold(0.0, f64::max);
     let decays = train.decays(below_hz)?;
-    let settle = cosim_engine::observe::settling(&plan)?;
+    let settle = crate::analysis::kv_meter::settling(&plan)?;
     if a.json {
         super::print_json(
             &case.case.case.name,
@@ -120,7 +127,7 @@ pub fn run_modes(a: ModesArgs) -> Result<(), Error> {
     }
     println!(
         "a steady verdict waits {} time constants of the slowest: {:.4} s",
-        cosim_engine::observe::SETTLING_TIME_CONSTANTS,
+        crate::analysis::kv_meter::SETTLING_TIME_CONSTANTS,
         settle.time_s
     );
     Ok(())

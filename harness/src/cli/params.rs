@@ -6,7 +6,7 @@ use serde_json::{json, Map, Value};
 
 use super::CaseArgs;
 use crate::case::FmuParams;
-use crate::system::SystemFile;
+use crate::system_structure::SystemFile;
 use crate::Error;
 
 #[derive(Args)]
@@ -66,7 +66,7 @@ fn standalone_gearmesh(r: &crate::case::Resolved) -> FmuParams {
 pub fn params_json(case: &crate::case::LoadedCase, rpm: f64) -> Result<Value, Error> {
     let resolved = case.resolve_at(rpm)?;
     let (plan, _) = crate::plan::case_plan(case, rpm, crate::package::GEARMESH.identifier())?;
-    cosim_engine::modal::check_coupling(&plan)?;
+    crate::analysis::modal::check_coupling(&plan)?;
     let sys = SystemFile::new(&plan, case.case.simulation.max_time_s)?;
     Ok(json!({
         "case": resolved.name,
@@ -81,7 +81,7 @@ pub fn params_json(case: &crate::case::LoadedCase, rpm: f64) -> Result<Value, Er
         "nominal": resolved.nominal,
         "simulation": case.case.simulation,
         // The steady verdict's settling time and the slowest mode it waits for.
-        "settling": cosim_engine::observe::settling(&plan)?,
+        "settling": crate::analysis::kv_meter::settling(&plan)?,
     }))
 }
 

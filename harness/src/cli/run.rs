@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 
 use super::{check_output, CaseArgs};
-use crate::master::{simulate, Sample};
+use crate::case_run::{simulate, Sample};
 use crate::plot::{stacked_plot, Series, Style, PALETTE};
 use crate::spectrum::{aliased_harmonics, amplitude_spectrum, peak_between, Line};
 use crate::table::{self, Cell, Table};

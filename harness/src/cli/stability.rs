@@ -1,5 +1,5 @@
 //! `gearkv stability`: the Floquet stability map of the case's linearised train over speed ×
-//! mesh damping ratio (see [`crate::stability`] and [`cosim_engine::floquet`]).
+//! mesh damping ratio (see [`crate::stability`] and [`crate::analysis::floquet`]).
 
 use std::path::PathBuf;
 
@@ -166,7 +166,7 @@ fn plot(path: &std::path::Path, name: &str, map: &Map, operating: (f64, f64)) ->
         .iter()
         .flat_map(|r| r.points.iter().map(move |p| (p, r.damping_ratio)))
         .partition(|(p, _)| !p.stable());
-    let xy = |v: Vec<(&cosim_engine::floquet::Floquet, f64)>| -> Vec<(f64, f64)> {
+    let xy = |v: Vec<(&crate::analysis::floquet::Floquet, f64)>| -> Vec<(f64, f64)> {
         v.into_iter().map(|(p, z)| (p.speed_rpm, z)).collect()
     };
     let (unstable, stable) = (xy(unstable), xy(stable));

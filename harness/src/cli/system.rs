@@ -7,7 +7,7 @@ use clap::Args;
 
 use super::CaseArgs;
 use crate::package;
-use crate::system::{write_osp, write_ssp, FmuArchives, SystemFile};
+use crate::system_structure::{write_osp, write_ssp, FmuArchives, SystemFile};
 use crate::Error;
 
 #[derive(Args)]

@@ -26,8 +26,11 @@
 use nalgebra::{Complex, DMatrix, DVector};
 use serde::Serialize;
 
-use crate::modal::LinearTrain;
-use crate::plan::{Plan, Value};
+use super::modal::LinearTrain;
+use cosim_engine::plan::Value;
+
+use super::plan_error;
+use super::MeteredPlan;
 use crate::Error;
 use model_description::gearmesh as g;
 
@@ -201,15 +204,15 @@ fn harmonics(
 
 impl FrequencyDomain {
     /// The linearised train and the meshes' excitations of `plan`.
-    pub fn of(plan: &Plan) -> Result<Self, Error> {
+    pub fn of(plan: &MeteredPlan) -> Result<Self, Error> {
         let train = LinearTrain::of(plan)?;
         let first = plan
             .meshes
             .first()
-            .ok_or_else(|| Error::Plan(vec!["the plan meters no mesh".into()]))?;
+            .ok_or_else(|| plan_error(vec!["the plan meters no mesh".into()]))?;
         let free = train.free_dofs();
         let n = free.len();
-        let direction = |s: &crate::modal::Spring| LinearTrain::direction(s, &free);
+        let direction = |s: &crate::analysis::modal::Spring| LinearTrain::direction(s, &free);
         let (mut stiffness, mut damping) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
         for s in &train.springs {
             let g = direction(s);
@@ -220,17 +223,17 @@ impl FrequencyDomain {
         for m in &plan.meshes {
             let c = plan
                 .component(&m.component)
-                .ok_or_else(|| Error::Plan(vec![format!("no component {}", m.component)]))?;
+                .ok_or_else(|| plan_error(vec![format!("no component {}", m.component)]))?;
             let spring = train.mesh_spring(&m.component).ok_or_else(|| {
-                Error::Plan(vec![format!("{}: not a mesh of the train", m.component)])
+                plan_error(vec![format!("{}: not a mesh of the train", m.component)])
             })?;
             if !(spring.stiffness.is_finite() && spring.stiffness > 0.0) {
-                return Err(Error::Plan(vec![format!(
+                return Err(plan_error(vec![format!(
                     "{}: the linearised mean mesh stiffness is {} N/m at the static mesh force {:.2} N; the frequency domain needs a positive one",
                     m.component, spring.stiffness, m.static_force_n
                 )]));
             }
-            let phi1_start = crate::modal::pinion_start_angle(c);
+            let phi1_start = crate::analysis::modal::pinion_start_angle(c);
             meshes.push(MeshExcitation {
                 g: direction(spring),
                 phase_rad: f64::from(m.z1) * phi1_start,
@@ -332,7 +335,7 @@ impl FrequencyDomain {
                 FrequencyKv {
                     mesh: self.names[m].clone(),
                     speed_rpm: rpm,
-                    kv: crate::observe::kv_on_loaded_flank(hi, lo, f0).0,
+                    kv: crate::analysis::kv_meter::kv_on_loaded_flank(hi, lo, f0).0,
                     max_force_n: hi,
                     min_force_n: lo,
                 }

@@ -4,7 +4,7 @@
 //! About its static state the train is M·q̈ + C·q̇ + K(t)·q = 0 on its free degrees of freedom,
 //! K(t) = K0 + Σm km(um(t))·gm·gmᵀ: K0 every spring but the meshes (shafts, bearings, the
 //! speed controller as a spring to its reference), gm a mesh's line of action and km(u) its
-//! stiffness over the mesh cycle ([`crate::modal::mesh_stiffness_cycle`]: the loaded pairs'
+//! stiffness over the mesh cycle ([`crate::analysis::modal::mesh_stiffness_cycle`]: the loaded pairs'
 //! tangent on the pair law, the Fourier series otherwise), um = phase + fm·t. K(t) is periodic
 //! with the train's common period T (one mesh period for a pair). The monodromy matrix Φ(T)
 //! (the state after T from each unit initial state, by RK4) has the Floquet multipliers μ as
@@ -17,13 +17,14 @@
 use nalgebra::{Complex, DMatrix, DVector, SymmetricEigen};
 use serde::Serialize;
 
-use crate::modal::{mesh_stiffness_cycle, LinearTrain};
-use crate::plan::Plan;
+use super::modal::{mesh_stiffness_cycle, LinearTrain};
+use super::plan_error;
+use super::MeteredPlan;
 use crate::Error;
 
 /// Fewest RK4 steps per cycle of the fastest mesh: the stiffness table's resolution
-/// ([`crate::modal::CYCLE_SAMPLES`]).
-pub const MIN_STEPS_PER_MESH_CYCLE: usize = crate::modal::CYCLE_SAMPLES;
+/// ([`crate::analysis::modal::CYCLE_SAMPLES`]).
+pub const MIN_STEPS_PER_MESH_CYCLE: usize = crate::analysis::modal::CYCLE_SAMPLES;
 
 /// Largest ω·h of an RK4 step for the train's fastest mode (its stability limit is 2.8;
 /// 0.5 keeps the multipliers' modulus to about 1e-5 for the fastest mode).
@@ -43,7 +44,7 @@ pub struct PeriodicMesh {
     /// Its line of action on the free degrees of freedom: stretch = g·q, m/rad (m/m for a
     /// translation).
     pub g: DVector<f64>,
-    /// Its stiffness at the midpoints of [`crate::modal::CYCLE_SAMPLES`] roll positions over
+    /// Its stiffness at the midpoints of [`crate::analysis::modal::CYCLE_SAMPLES`] roll positions over
     /// one mesh cycle, N/m.
     pub cycle_n_per_m: Vec<f64>,
     /// Its mesh frequency per rad/s of the first mesh's pinion, Hz·s/rad.
@@ -104,7 +105,7 @@ pub(crate) fn moduli(monodromy: DMatrix<f64>) -> Result<Vec<f64>, Error> {
     let eigenvalues: Vec<Complex<f64>> =
         nalgebra::linalg::Schur::try_new(monodromy, 1e-14, 100_000)
             .ok_or_else(|| {
-                Error::Plan(vec![
+                plan_error(vec![
                     "the Floquet multipliers: the eigenvalue iteration did not converge".into(),
                 ])
             })?
@@ -133,7 +134,7 @@ impl PeriodicTrain {
     ) -> Result<Self, Error> {
         let n = inertia.len();
         if n == 0 || meshes.is_empty() {
-            return Err(Error::Plan(vec![
+            return Err(plan_error(vec![
                 "the Floquet analysis needs a free degree of freedom and a mesh".into(),
             ]));
         }
@@ -142,14 +143,14 @@ impl PeriodicTrain {
                 || m.cycle_n_per_m.iter().any(|k| !k.is_finite())
                 || !(m.mesh_hz_per_w1.is_finite() && m.mesh_hz_per_w1 != 0.0)
         }) {
-            return Err(Error::Plan(vec![format!(
+            return Err(plan_error(vec![format!(
                 "{}: its stiffness over the mesh cycle or its mesh frequency is not usable for the Floquet analysis",
                 m.name
             )]));
         }
         let hz: Vec<f64> = meshes.iter().map(|m| m.mesh_hz_per_w1.abs()).collect();
-        let orders = crate::frequency::common_orders(&hz, MAX_COMMON_ORDER).ok_or_else(|| {
-            Error::Plan(vec![format!(
+        let orders = crate::analysis::frequency::common_orders(&hz, MAX_COMMON_ORDER).ok_or_else(|| {
+            plan_error(vec![format!(
                 "the meshes' frequencies are not whole multiples (up to {MAX_COMMON_ORDER}) of one common frequency: the train's stiffness has no common period to analyse"
             )])
         })?;
@@ -182,15 +183,15 @@ impl PeriodicTrain {
 
     /// The train of `plan` linearised about its static state, with the speed controller and
     /// a speed-proportional load (as [`LinearTrain::decays`] takes them).
-    pub fn of(plan: &Plan) -> Result<Self, Error> {
+    pub fn of(plan: &MeteredPlan) -> Result<Self, Error> {
         let train = LinearTrain::of(plan)?;
         let first = plan
             .meshes
             .first()
-            .ok_or_else(|| Error::Plan(vec!["the plan meters no mesh".into()]))?;
+            .ok_or_else(|| plan_error(vec!["the plan meters no mesh".into()]))?;
         let free = train.free_dofs();
         let n = free.len();
-        let direction = |s: &crate::modal::Spring| LinearTrain::direction(s, &free);
+        let direction = |s: &crate::analysis::modal::Spring| LinearTrain::direction(s, &free);
         let mesh_springs: Vec<Option<&str>> = train
             .springs
             .iter()
@@ -217,12 +218,12 @@ impl PeriodicTrain {
         let mut meshes = Vec::new();
         for m in &plan.meshes {
             let spring = train.mesh_spring(&m.component).ok_or_else(|| {
-                Error::Plan(vec![format!("{}: not a mesh of the train", m.component)])
+                plan_error(vec![format!("{}: not a mesh of the train", m.component)])
             })?;
             let c = plan
                 .component(&m.component)
-                .ok_or_else(|| Error::Plan(vec![format!("no component {}", m.component)]))?;
-            let phi1_start = crate::modal::pinion_start_angle(c);
+                .ok_or_else(|| plan_error(vec![format!("no component {}", m.component)]))?;
+            let phi1_start = crate::analysis::modal::pinion_start_angle(c);
             meshes.push(PeriodicMesh {
                 name: m.component.clone(),
                 g: direction(spring),
@@ -243,7 +244,7 @@ impl PeriodicTrain {
     /// The Floquet multipliers with the first mesh's pinion at `w1_rad_s` (≠ 0).
     pub fn at(&self, w1_rad_s: f64) -> Result<Floquet, Error> {
         if !(w1_rad_s.is_finite() && w1_rad_s != 0.0) {
-            return Err(Error::Plan(vec![format!(
+            return Err(plan_error(vec![format!(
                 "the Floquet analysis needs a pinion speed ≠ 0, not {w1_rad_s} rad/s"
             )]));
         }
@@ -259,7 +260,7 @@ impl PeriodicTrain {
             .min(MAX_OMEGA_H / self.fastest_rad_s.max(f64::MIN_POSITIVE));
         let steps_f = (period / h_max).ceil();
         if steps_f > MAX_STEPS as f64 {
-            return Err(Error::Plan(vec![format!(
+            return Err(plan_error(vec![format!(
                 "the common period {period:.3e} s needs {steps_f:.3e} RK4 steps, more than {MAX_STEPS}"
             )]));
         }
@@ -321,7 +322,7 @@ mod tests {
     /// x'' + 2ζ·x' + (δ + ε·cos t)·x = 0 (Mathieu's equation, damped) as a one-mesh train:
     /// unit mass, the mesh's stiffness ε·cos(2πu) with one mesh cycle per 2π s at w1 = 1.
     fn mathieu(delta: f64, eps: f64, zeta: f64) -> Floquet {
-        let samples = crate::modal::CYCLE_SAMPLES;
+        let samples = crate::analysis::modal::CYCLE_SAMPLES;
         let cycle = (0..samples)
             .map(|i| eps * (2.0 * PI * (i as f64 + 0.5) / samples as f64).cos())
             .collect();

@@ -6,7 +6,7 @@
 //! value at t and, as rate, the output declared as its derivative (φ → ω) or else the backward
 //! difference over the last step. A receiver that can interpolate inputs ramps them by those
 //! rates (FMI's `fmi2SetRealInputDerivatives`). Components with direct feedthrough (a shaft,
-//! a torque law, GearMesh's port-shaft torques) are read right after their inputs are set, so
+//! a torque law, an FMU's algebraic outputs) are read right after their inputs are set, so
 //! that their outputs at t come from the actual inputs at t.
 
 use std::collections::HashMap;
@@ -14,7 +14,7 @@ use std::collections::HashMap;
 use fmi_import::Fmu;
 
 use crate::component::{Causality, Component};
-use crate::elements::{InProcess, Inertia, PiMotor, ShaftElement, SpeedSource, TorqueSource};
+use crate::elements::InProcess;
 use crate::fmu::FmuComponent;
 use crate::plan::{split, Kind, Plan};
 use crate::Error;
@@ -99,41 +99,11 @@ fn instantiate(plan: &Plan, fmus: &[Fmu], t0: f64) -> Result<Vec<Box<dyn Compone
                         })?,
                     )
                 }
-                Kind::SpeedSource {
-                    speed,
-                    angle_offset_rad,
-                } => Box::new(InProcess::new(Box::new(SpeedSource::new(
-                    *speed,
-                    *angle_offset_rad,
-                )))),
-                Kind::PiMotor {
-                    speed,
-                    inertia_kg_m2,
-                    kp_nm_s_per_rad,
-                    ki_nm_per_rad,
-                    torque_limit_nm,
-                    start,
-                } => Box::new(InProcess::new(Box::new(PiMotor::new(
-                    *speed,
-                    *inertia_kg_m2,
-                    *kp_nm_s_per_rad,
-                    *ki_nm_per_rad,
-                    *torque_limit_nm,
-                    *start,
-                )))),
-                Kind::Shaft { shaft } => {
-                    Box::new(InProcess::new(Box::new(ShaftElement::new(*shaft))))
-                }
-                Kind::Inertia {
-                    inertia_kg_m2,
-                    load,
-                    start,
-                } => Box::new(InProcess::new(Box::new(Inertia::new(
-                    *inertia_kg_m2,
-                    *load,
-                    *start,
-                )))),
-                Kind::Torque { law } => Box::new(InProcess::new(Box::new(TorqueSource::new(*law)))),
+                _ => Box::new(InProcess::new(
+                    c.kind
+                        .element()
+                        .expect("Kind::element builds every kind but an FMU"),
+                )),
             })
         })
         .collect()
@@ -143,13 +113,33 @@ impl System {
     /// Instantiates and initializes `plan` at t = 0 with the FMUs in `fmus` (matched to the
     /// plan's components by model identifier). Every problem of the plan is reported at once.
     pub fn new(plan: Plan, fmus: &[Fmu]) -> Result<Self, Error> {
+        Self::with_checks(plan, fmus, |_| Vec::new(), |_| Ok(()))
+    }
+
+    /// [`System::new`] with the caller's checks of what the engine does not know (a harness's
+    /// observers, the limits of the physics it chose): `problems` are listed with the
+    /// engine's own in one [`Error::Plan`]; `accept` then refuses a valid plan that cannot
+    /// run, before any component is initialized.
+    pub fn with_checks<E: From<Error>>(
+        plan: Plan,
+        fmus: &[Fmu],
+        problems: impl FnOnce(&Plan) -> Vec<String>,
+        accept: impl FnOnce(&Plan) -> Result<(), E>,
+    ) -> Result<Self, E> {
         let t0 = 0.0;
-        let mut comps = instantiate(&plan, fmus, t0)?;
-        let errors = plan.check(&comps);
+        let comps = instantiate(&plan, fmus, t0)?;
+        let mut errors = plan.check(&comps);
+        errors.extend(problems(&plan));
         if !errors.is_empty() {
-            return Err(Error::Plan(errors));
+            return Err(Error::Plan(errors).into());
         }
-        crate::modal::check_coupling(&plan)?;
+        accept(&plan)?;
+        Ok(Self::connect(plan, comps, t0)?)
+    }
+
+    /// Wires the checked `comps` of `plan`, sets their start values and initializes them at
+    /// `t0` s.
+    fn connect(plan: Plan, mut comps: Vec<Box<dyn Component>>, t0: f64) -> Result<Self, Error> {
         let index = |name: &str| plan.components.iter().position(|c| c.name == name);
         let mut slots: Vec<Slot> = comps
             .iter()
@@ -192,12 +182,15 @@ impl System {
             let vars = comps[ci].variables().to_vec();
             for (name, value) in &c.start {
                 let vi = vars.iter().position(|v| &v.name == name).expect("checked");
-                comps[ci]
-                    .set_start(vi, *value)
-                    .map_err(|m| Error::Component {
-                        component: c.name.clone(),
-                        message: format!("{name}: {m}"),
-                    })?;
+                comps[ci].set_start(vi, *value).map_err(|e| {
+                    Error::in_component(
+                        &c.name,
+                        Error::Start {
+                            variable: name.clone(),
+                            source: Box::new(e),
+                        },
+                    )
+                })?;
             }
         }
         let step_s = plan.step_s;
@@ -232,18 +225,12 @@ impl System {
                         let zeros = vec![0.0; idx.len()];
                         sys.comps[ci]
                             .set_inputs(&idx, &val, &zeros)
-                            .map_err(|message| Error::Component {
-                                component: sys.plan.components[ci].name.clone(),
-                                message,
-                            })?;
+                            .map_err(|e| Error::in_component(&sys.plan.components[ci].name, e))?;
                     }
                 }
                 sys.comps[ci]
                     .initialize(t0)
-                    .map_err(|message| Error::Component {
-                        component: sys.plan.components[ci].name.clone(),
-                        message,
-                    })?;
+                    .map_err(|e| Error::in_component(&sys.plan.components[ci].name, e))?;
                 sys.read(ci)?;
                 initialized[ci] = true;
             }
@@ -286,10 +273,7 @@ impl System {
             let mut one = [0.0];
             self.comps[ci]
                 .get_outputs(&[vi], &mut one)
-                .map_err(|m| Error::Component {
-                    component: c.to_string(),
-                    message: m,
-                })?;
+                .map_err(|e| Error::in_component(c, e))?;
             self.slots[ci].cur[pos] = one[0];
             self.slots[ci].prev[pos] = one[0];
         }
@@ -407,10 +391,7 @@ impl System {
         let s = &self.slots[ci];
         self.comps[ci]
             .set_inputs(&s.in_idx, &s.in_val, &s.in_rate)
-            .map_err(|message| Error::Component {
-                component: self.plan.components[ci].name.clone(),
-                message,
-            })
+            .map_err(|e| Error::in_component(&self.plan.components[ci].name, e))
     }
 
     fn read(&mut self, ci: usize) -> Result<(), Error> {
@@ -420,10 +401,7 @@ impl System {
         }
         self.comps[ci]
             .get_outputs(&s.read, &mut s.cur)
-            .map_err(|message| Error::Component {
-                component: self.plan.components[ci].name.clone(),
-                message,
-            })
+            .map_err(|e| Error::in_component(&self.plan.components[ci].name, e))
     }
 
     /// One communication step.
@@ -440,10 +418,7 @@ impl System {
             s.prev.clone_from(&s.cur);
             self.comps[ci]
                 .do_step(t, h)
-                .map_err(|message| Error::Component {
-                    component: self.plan.components[ci].name.clone(),
-                    message,
-                })?;
+                .map_err(|e| Error::in_component(&self.plan.components[ci].name, e))?;
             self.read(ci)?;
         }
         self.t = t + h;
@@ -454,10 +429,8 @@ impl System {
     /// Terminates every component.
     pub fn finish(mut self) -> Result<(), Error> {
         for (ci, c) in self.comps.iter_mut().enumerate() {
-            c.terminate().map_err(|message| Error::Component {
-                component: self.plan.components[ci].name.clone(),
-                message,
-            })?;
+            c.terminate()
+                .map_err(|e| Error::in_component(&self.plan.components[ci].name, e))?;
         }
         Ok(())
     }

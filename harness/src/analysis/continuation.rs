@@ -1,5 +1,5 @@
 //! Continuation of the periodic orbit over speed: pseudo-arclength on the shooting map
-//! ([`crate::shooting`]), with each point's stability and the folds where the branch turns.
+//! ([`crate::analysis::shooting`]), with each point's stability and the folds where the branch turns.
 //!
 //! The unknowns are the orbit's state z and the speed λ (r/min), scaled by each unknown's
 //! swing over the first orbit's period and by 1 % of the first speed. Along the branch the map
@@ -21,9 +21,9 @@
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
-use crate::observe::SteadyRule;
-use crate::plan::Plan;
-use crate::shooting::{Settings, Shooting};
+use super::kv_meter::SteadyRule;
+use super::shooting::{Settings, Shooting};
+use super::MeteredPlan;
 use crate::Error;
 
 /// How far and how finely a branch is followed.
@@ -97,7 +97,7 @@ const MIN_STEP: f64 = 1e-5;
 /// Follows the periodic orbit of `plan_at(rpm)` (the plan at each speed) from
 /// `range.from_rpm` upwards, through its folds, until it leaves the range.
 pub fn over_speed(
-    plan_at: &dyn Fn(f64) -> Result<Plan, Error>,
+    plan_at: &dyn Fn(f64) -> Result<MeteredPlan, Error>,
     fmus: &[fmi_import::Fmu],
     settings: Settings,
     rule: &SteadyRule,
@@ -386,7 +386,7 @@ fn tangent_bordered(b: &DMatrix<f64>, n: usize) -> Result<DVector<f64>, Error> {
 
 /// The runs of the map at any speed, in the scaled unknowns.
 struct Runs<'a> {
-    plan_at: &'a dyn Fn(f64) -> Result<Plan, Error>,
+    plan_at: &'a dyn Fn(f64) -> Result<MeteredPlan, Error>,
     fmus: &'a [fmi_import::Fmu],
     settings: Settings,
     scale: &'a [f64],
@@ -454,6 +454,6 @@ impl<'a> Runs<'a> {
 /// The largest multiplier of ∂P/∂z `j` and whether the orbit is stable (the train has
 /// prescribed motion: no neutral multiplier).
 fn stability(j: DMatrix<f64>) -> Result<(f64, bool), Error> {
-    let (_, largest, stable) = crate::shooting::stability(j, false)?;
+    let (_, largest, stable) = crate::analysis::shooting::stability(j, false)?;
     Ok((largest, stable))
 }

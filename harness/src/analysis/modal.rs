@@ -8,7 +8,10 @@ use std::collections::HashMap;
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
-use crate::plan::{Kind, Plan, Value, ELEMENT_FMU};
+use cosim_engine::plan::{kind_from_element_fmu_start, Kind, Value, ELEMENT_FMU};
+
+use super::plan_error;
+use super::MeteredPlan;
 use crate::Error;
 use model_description::gearmesh as g;
 use model_description::VarRef;
@@ -114,7 +117,7 @@ fn real(
     match start.get(name) {
         Some(Value::Real(x)) => Ok(*x),
         Some(Value::Integer(x)) => Ok(*x as f64),
-        _ => Err(Error::Plan(vec![format!(
+        _ => Err(plan_error(vec![format!(
             "{component}.{name}: a GearMesh component needs this start value for the linearised train"
         )])),
     }
@@ -161,7 +164,7 @@ fn pair_mesh(
     let k = array(g::PAIR_K_SAMPLES, g::PAIR_K);
     let relief = array(g::RELIEF_SAMPLES, g::RELIEF);
     if k.len() < 2 {
-        return Err(Error::Plan(vec![format!(
+        return Err(plan_error(vec![format!(
             "{component}.{}: the pair law needs at least 2 single-pair stiffness samples for the linearised train",
             g::PAIR_K_SAMPLES.name
         )]));
@@ -189,7 +192,7 @@ fn pair_mesh(
                 depth_m: r(g::IMPACT_DEPTH)?,
                 penetration_max_m: r(g::IMPACT_PENETRATION_MAX)?,
             })
-            .map_err(|e| Error::Plan(vec![format!("{component}.{e}")]))?;
+            .map_err(|e| plan_error(vec![format!("{component}.{e}")]))?;
             mesh.with_impact(law)
         }
         _ => mesh.with_face_mismatch(extension(g::FACE_MISMATCH.name)),
@@ -205,7 +208,7 @@ pub const CYCLE_SAMPLES: usize = 512;
 
 /// The static mesh force of GearMesh component `c` in `plan`, N: its metered mesh's, else
 /// the pinion torque over rb1.
-fn static_force_n(plan: &Plan, c: &crate::plan::ComponentPlan) -> Result<f64, Error> {
+fn static_force_n(plan: &MeteredPlan, c: &cosim_engine::ComponentPlan) -> Result<f64, Error> {
     let rb1 = real(&c.start, g::RB1.name, &c.name)?;
     Ok(plan
         .meshes
@@ -220,10 +223,10 @@ fn static_force_n(plan: &Plan, c: &crate::plan::ComponentPlan) -> Result<f64, Er
 /// pairs' tangent stiffness at the static deflection under the static mesh force (its mean
 /// is the train's mesh spring), else the Fourier series k_mean + Σ k_cos[n]·cos nψ +
 /// k_sin[n]·sin nψ of the start values (ψ = 2π × the roll position).
-pub fn mesh_stiffness_cycle(plan: &Plan, component: &str) -> Result<Vec<f64>, Error> {
+pub fn mesh_stiffness_cycle(plan: &MeteredPlan, component: &str) -> Result<Vec<f64>, Error> {
     let c = plan
         .component(component)
-        .ok_or_else(|| Error::Plan(vec![format!("no component {component}")]))?;
+        .ok_or_else(|| plan_error(vec![format!("no component {component}")]))?;
     let at = |i: usize| (i as f64 + 0.5) / CYCLE_SAMPLES as f64;
     if let Some(Value::Boolean(true)) = c.start.get(g::PAIR_LAW.name) {
         let force = static_force_n(plan, c)?;
@@ -255,7 +258,7 @@ pub fn mesh_stiffness_cycle(plan: &Plan, component: &str) -> Result<Vec<f64>, Er
 }
 
 /// The pinion's start angle φ1(0) of a GearMesh component, rad (0 when not set).
-pub fn pinion_start_angle(c: &crate::plan::ComponentPlan) -> f64 {
+pub fn pinion_start_angle(c: &cosim_engine::ComponentPlan) -> f64 {
     match c.start.get(g::PHI1_START.name) {
         Some(Value::Real(x)) => *x,
         _ => 0.0,
@@ -265,7 +268,7 @@ pub fn pinion_start_angle(c: &crate::plan::ComponentPlan) -> f64 {
 impl LinearTrain {
     /// Builds the train of `plan`. FMU components with GearMesh's parameters contribute J1 at `phi1`, J2 at
     /// `phi2` and k_mean along δ = rb1·φ1 − rb2·φ2, from their start values.
-    pub fn of(plan: &Plan) -> Result<Self, Error> {
+    pub fn of(plan: &MeteredPlan) -> Result<Self, Error> {
         // Element.fmu components are their in-process elements here.
         let normalised;
         let plan = if plan
@@ -276,7 +279,7 @@ impl LinearTrain {
             let mut p = plan.clone();
             for c in &mut p.components {
                 if matches!(&c.kind, Kind::Fmu { model, .. } if model == ELEMENT_FMU) {
-                    if let Some(k) = Kind::from_element_fmu_start(&c.start) {
+                    if let Some(k) = kind_from_element_fmu_start(&c.start) {
                         c.kind = k;
                         c.start.clear();
                     }
@@ -464,7 +467,7 @@ impl LinearTrain {
                     at.get(&format!("{}.{own}", c.name)),
                     feeding(format!("{}.{far}", c.name)),
                 ) else {
-                    return Err(Error::Plan(vec![format!(
+                    return Err(plan_error(vec![format!(
                         "{}: {stiffness} is set but {}.{far} is not fed by an angle output of an inertia",
                         c.name, c.name
                     )]));
@@ -487,7 +490,7 @@ impl LinearTrain {
                     feeding(format!("{}.phi_b", c.name)),
                 );
                 let (Some(a), Some(b)) = ends else {
-                    return Err(Error::Plan(vec![format!(
+                    return Err(plan_error(vec![format!(
                         "shaft {}: phi_a and phi_b must both be fed by angle outputs of inertias",
                         c.name
                     )]));
@@ -705,7 +708,7 @@ impl LinearTrain {
             }
         }
         let schur = nalgebra::linalg::Schur::try_new(a, 1e-14, 100_000).ok_or_else(|| {
-            Error::Plan(vec![
+            plan_error(vec![
                 "the decay rates of the linearised train: the eigenvalue iteration did not converge"
                     .into(),
             ])
@@ -732,7 +735,7 @@ fn mesh_spring_name(component: &str) -> String {
 
 /// Refuses a plan whose step is too long for an explicit shaft coupling (ω_c·h >
 /// [`MAX_COUPLING_PRODUCT`]), naming the shaft and the largest step allowed.
-pub fn check_coupling(plan: &Plan) -> Result<(), Error> {
+pub fn check_coupling(plan: &MeteredPlan) -> Result<(), Error> {
     let train = LinearTrain::of(plan)?;
     for (name, rate) in &train.shaft_rates {
         if rate * plan.step_s > MAX_COUPLING_PRODUCT {

@@ -31,12 +31,14 @@
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
-use crate::elements::{Inertia, PiMotor};
-use crate::modal::LinearTrain;
-use crate::observe::{KvMeter, KvResult, SteadyRule};
-use crate::plan::{Kind, Plan, Value, ELEMENT_FMU};
-use crate::system::{Handle, System};
+use super::kv_meter::{KvMeter, KvResult, SteadyRule};
+use super::modal::LinearTrain;
+use cosim_engine::elements::{Inertia, PiMotor};
+use cosim_engine::plan::{Kind, Value, ELEMENT_FMU};
+
+use super::MeteredPlan;
 use crate::Error;
+use cosim_engine::master::{Handle, System};
 use gear_drivetrain::{LoadTorque, StepRamp};
 use model_description::gearmesh as g;
 
@@ -208,7 +210,7 @@ pub fn excitation_cycles(
         (false, false) => 1,
         (true, false) => z1,
         (false, true) => z2,
-        (true, true) => z1 / crate::frequency::gcd(z1, z2) * z2,
+        (true, true) => z1 / crate::analysis::frequency::gcd(z1, z2) * z2,
     }
 }
 
@@ -229,9 +231,9 @@ fn held_load(l: &LoadTorque) -> LoadTorque {
 pub struct Shooting<'a> {
     fmus: &'a [fmi_import::Fmu],
     /// The plan with ramps held and the adjusted step, as the warm-up runs it.
-    warm: Plan,
+    warm: MeteredPlan,
     /// The same with GearMesh starting from its start values (not in equilibrium).
-    base: Plan,
+    base: MeteredPlan,
     unknowns: Vec<Unknown>,
     period_s: f64,
     steps: usize,
@@ -248,7 +250,7 @@ impl<'a> Shooting<'a> {
     /// The problem of `plan`, with its FMUs `fmus`. Errors name the component that cannot be
     /// shot and why.
     pub fn new(
-        plan: &Plan,
+        plan: &MeteredPlan,
         fmus: &'a [fmi_import::Fmu],
         settings: Settings,
     ) -> Result<Self, Error> {
@@ -322,7 +324,7 @@ impl<'a> Shooting<'a> {
                 "the train must turn (a mesh frequency above 0 Hz)".into(),
             ));
         }
-        let orders = crate::frequency::common_orders(&repeat_hz, MAX_COMMON_ORDER).ok_or_else(|| {
+        let orders = crate::analysis::frequency::common_orders(&repeat_hz, MAX_COMMON_ORDER).ok_or_else(|| {
             refuse(format!(
                 "the meshes' excitations have no common period within {MAX_COMMON_ORDER} repetitions of each ({} Hz): the train's steady state is not periodic enough to shoot",
                 repeat_hz.iter().map(|f| format!("{f:.4}")).collect::<Vec<_>>().join(", ")
@@ -371,7 +373,7 @@ impl<'a> Shooting<'a> {
                 slot,
             })
             .collect();
-        let sys = System::new(warm.clone(), fmus)?;
+        let sys = warm.start(fmus)?;
         for (k, path) in sys.history_paths().into_iter().enumerate() {
             let component = warm
                 .components
@@ -432,7 +434,7 @@ impl<'a> Shooting<'a> {
     }
 
     /// The plan the orbit is computed on (ramps held, the step dividing the period).
-    pub fn plan(&self) -> &Plan {
+    pub fn plan(&self) -> &MeteredPlan {
         &self.warm
     }
 
@@ -442,7 +444,7 @@ impl<'a> Shooting<'a> {
             .iter()
             .map(|u| match &u.slot {
                 Slot::Fmu { .. } | Slot::Element(0) | Slot::Element(1) => {
-                    sys.handle(&u.name).map(Some)
+                    Ok(Some(sys.handle(&u.name)?))
                 }
                 _ => Ok(None),
             })
@@ -495,7 +497,7 @@ impl<'a> Shooting<'a> {
                 }
             }
         }
-        let mut sys = System::new(plan, self.fmus)?;
+        let mut sys = plan.start(self.fmus)?;
         sys.set_history(&history)?;
         Ok(sys)
     }
@@ -686,7 +688,7 @@ impl<'a> Shooting<'a> {
                 self.settings.budget_s
             )));
         }
-        let mut sys = System::new(self.warm.clone(), self.fmus)?;
+        let mut sys = self.warm.start(self.fmus)?;
         let mut z = self.march(&mut sys, periods, |_, _| {}, false)?;
         sys.finish()?;
         loop {
@@ -785,7 +787,7 @@ impl<'a> Shooting<'a> {
 /// not the neutral one of an `autonomous` train (a shift along the orbit), and whether that is
 /// below 1.
 pub(crate) fn stability(j: DMatrix<f64>, autonomous: bool) -> Result<(Vec<f64>, f64, bool), Error> {
-    let moduli = crate::floquet::moduli(j)?;
+    let moduli = crate::analysis::floquet::moduli(j)?;
     let neutral = moduli
         .iter()
         .enumerate()
@@ -804,7 +806,7 @@ pub(crate) fn stability(j: DMatrix<f64>, autonomous: bool) -> Result<(Vec<f64>, 
 /// Each angle output's rigid rotation rate ("component.variable", rad/s): the train's
 /// rigid-body motion (the null vector of its stiffness, the prescribed angles included),
 /// scaled so that the first mesh's pinion turns at its nominal speed.
-fn rigid_rates(plan: &Plan) -> Result<Vec<(String, f64)>, Error> {
+fn rigid_rates(plan: &MeteredPlan) -> Result<Vec<(String, f64)>, Error> {
     let train = LinearTrain::of(plan)?;
     let n = train.dofs.len();
     let svd = train.stiffness.clone().svd(false, true);

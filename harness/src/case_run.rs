@@ -5,12 +5,13 @@ use cosim_engine::observe::Recorder;
 use cosim_engine::{Plan, System};
 use fmi_import::Fmu;
 
+use crate::analysis::{MeteredPlan, MeteredSystem};
 use crate::case::{LoadedCase, Resolved};
 use crate::plan::pair_plan;
 use crate::Error;
 
 /// The plan of the pair `resolved` with `fmu` as its mesh, at communication step `h` s.
-pub fn plan_for(fmu: &Fmu, resolved: &Resolved, h: f64) -> Plan {
+pub fn plan_for(fmu: &Fmu, resolved: &Resolved, h: f64) -> MeteredPlan {
     pair_plan(
         resolved,
         h,
@@ -24,7 +25,7 @@ pub fn case_plan(
     fmu: &Fmu,
     case: &LoadedCase,
     rpm: f64,
-) -> Result<(Plan, crate::case::Train), Error> {
+) -> Result<(MeteredPlan, crate::case::Train), Error> {
     crate::plan::case_plan(
         case,
         rpm,
@@ -33,8 +34,8 @@ pub fn case_plan(
 }
 
 /// The running system of `plan` with `fmu` as every mesh.
-pub fn start(fmu: &Fmu, plan: Plan) -> Result<System, Error> {
-    Ok(System::new(plan, std::slice::from_ref(fmu))?)
+pub fn start(fmu: &Fmu, plan: MeteredPlan) -> Result<MeteredSystem, Error> {
+    MeteredSystem::new(plan, std::slice::from_ref(fmu))
 }
 
 /// The mesh outputs a [`Sample`] holds, in its field order after `t`.
@@ -151,7 +152,7 @@ pub fn simulate(fmu: &Fmu, case: &LoadedCase, stop: f64) -> Result<(Vec<Sample>,
     let h = case.case.simulation.communication_step_s;
     let (plan, _) = case_plan(fmu, case, case.case.operating.pinion_speed_rpm)?;
     let mut sys = start(fmu, plan)?;
-    let mesh = sys.plan.meshes[0].component.clone();
+    let mesh = sys.meshes[0].component.clone();
     let mut rec = SampleRecorder::new(&mut sys, &mesh)?;
     let steps = (stop / h).round().max(1.0) as usize;
     for _ in 0..steps {

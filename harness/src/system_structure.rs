@@ -1,7 +1,7 @@
 //! A case's system plan as a standard System Structure and Parameterization archive (SSP 1.0,
 //! `.ssp`) and as an Open Simulation Platform system structure (`OspSystemStructure.xml`).
 //!
-//! The files hold the plan of FMUs ([`cosim_engine::Plan::with_element_fmus`]): one
+//! The files hold the plan of FMUs ([`crate::analysis::MeteredPlan::with_element_fmus`]): one
 //! component per plan component (GearMesh.fmu per mesh, Element.fmu per motor, shaft, inertia or
 //! torque source) with its start values as parameters, and the plan's connections, so that a
 //! co-simulation tool runs the system gearkv's master runs. Written with quick-xml's serde
@@ -10,7 +10,9 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use cosim_engine::{Kind, Plan, Value};
+use cosim_engine::{Kind, Value};
+
+use crate::analysis::MeteredPlan;
 use model_description::{Causality, VarType, VariableTable};
 use serde::Serialize;
 
@@ -25,7 +27,7 @@ pub const MAX_JACOBI_PRODUCT: f64 = 0.12;
 /// The system a file describes: the plan of FMUs, its fixed step and a default stop time.
 #[derive(Debug, Clone)]
 pub struct SystemFile {
-    pub plan: Plan,
+    pub plan: MeteredPlan,
     /// Fixed communication step, s ([`jacobi_step`]).
     pub step_s: f64,
     /// Default stop time, s.
@@ -34,8 +36,8 @@ pub struct SystemFile {
 
 /// The plan's step halved until every shaft coupling frequency ω_c satisfies ω_c·h ≤
 /// [`MAX_JACOBI_PRODUCT`].
-pub fn jacobi_step(plan: &Plan) -> Result<f64, Error> {
-    let rate = cosim_engine::modal::LinearTrain::of(plan)?
+pub fn jacobi_step(plan: &MeteredPlan) -> Result<f64, Error> {
+    let rate = crate::analysis::modal::LinearTrain::of(plan)?
         .shaft_rates
         .iter()
         .map(|(_, w)| *w)
@@ -49,7 +51,7 @@ pub fn jacobi_step(plan: &Plan) -> Result<f64, Error> {
 
 impl SystemFile {
     /// The system of `plan` (in-process elements become Element.fmu instances).
-    pub fn new(plan: &Plan, stop_s: f64) -> Result<Self, Error> {
+    pub fn new(plan: &MeteredPlan, stop_s: f64) -> Result<Self, Error> {
         let mut plan = plan.with_element_fmus();
         let step_s = jacobi_step(&plan)?;
         plan.step_s = step_s;
