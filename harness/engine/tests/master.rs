@@ -50,7 +50,6 @@ fn torque_on_disc(law: LoadTorque, source_first: bool, h: f64) -> Plan {
             Connection::new("drive.torque", "disc.torque_in"),
             Connection::new("disc.w", "drive.speed_in"),
         ],
-        meshes: Vec::new(),
     }
 }
 
