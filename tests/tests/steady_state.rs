@@ -411,7 +411,7 @@ fn the_settling_of_the_rated_case_and_the_two_stage_demo() {
     assert!(two.time_s > 10.0 * rated.time_s);
     check(
         "settling",
-        "the slowest mode below the mesh frequency of the damped linearised train (cosim_engine::observe::settling) of the rated case and of harness/cases/two_stage_demo.toml",
+        "the slowest mode below the mesh frequency of the damped linearised train (gearkv::analysis::kv_meter::settling) of the rated case and of harness/cases/two_stage_demo.toml",
         &[
             figure("rated_slowest_hz", r.frequency_hz, "Hz", 1e-6),
             figure("rated_damping_ratio", r.damping_ratio, "1", 1e-6),

@@ -122,7 +122,7 @@ class Case:
     @property
     def simulation(self):
         """The case's ``[simulation]`` and ``settle_s``, gearkv's settling time of the plan's
-        train (``cosim_engine::observe::settling``; None there is an undamped slow mode)."""
+        train (``gearkv::analysis::kv_meter::settling``; None there is an undamped slow mode)."""
         settle = self.resolved.get("settling", {}).get("time_s", 0.0)
         return {**self.resolved["simulation"], "settle_s": math.inf if settle is None else settle}
 
