@@ -1069,6 +1069,41 @@ macro_rules! __export_fmi2_impl {
             }
             // Model-exchange entry points, exported so that importers resolving every FMI 2.0
             // symbol load the binary; each reports that model exchange is not supported.
+            // The exports have the standard's function types, the ones the importer calls them by.
+            const _: fmi2GetTypesPlatformTYPE = fmi2GetTypesPlatform;
+            const _: fmi2GetVersionTYPE = fmi2GetVersion;
+            const _: fmi2SetDebugLoggingTYPE = fmi2SetDebugLogging;
+            const _: fmi2InstantiateTYPE = fmi2Instantiate;
+            const _: fmi2FreeInstanceTYPE = fmi2FreeInstance;
+            const _: fmi2SetupExperimentTYPE = fmi2SetupExperiment;
+            const _: fmi2EnterInitializationModeTYPE = fmi2EnterInitializationMode;
+            const _: fmi2ExitInitializationModeTYPE = fmi2ExitInitializationMode;
+            const _: fmi2TerminateTYPE = fmi2Terminate;
+            const _: fmi2ResetTYPE = fmi2Reset;
+            const _: fmi2GetRealTYPE = fmi2GetReal;
+            const _: fmi2GetIntegerTYPE = fmi2GetInteger;
+            const _: fmi2GetBooleanTYPE = fmi2GetBoolean;
+            const _: fmi2GetStringTYPE = fmi2GetString;
+            const _: fmi2SetRealTYPE = fmi2SetReal;
+            const _: fmi2SetIntegerTYPE = fmi2SetInteger;
+            const _: fmi2SetBooleanTYPE = fmi2SetBoolean;
+            const _: fmi2SetStringTYPE = fmi2SetString;
+            const _: fmi2GetFMUstateTYPE = fmi2GetFMUstate;
+            const _: fmi2SetFMUstateTYPE = fmi2SetFMUstate;
+            const _: fmi2FreeFMUstateTYPE = fmi2FreeFMUstate;
+            const _: fmi2SerializedFMUstateSizeTYPE = fmi2SerializedFMUstateSize;
+            const _: fmi2SerializeFMUstateTYPE = fmi2SerializeFMUstate;
+            const _: fmi2DeSerializeFMUstateTYPE = fmi2DeSerializeFMUstate;
+            const _: fmi2GetDirectionalDerivativeTYPE = fmi2GetDirectionalDerivative;
+            const _: fmi2SetRealInputDerivativesTYPE = fmi2SetRealInputDerivatives;
+            const _: fmi2GetRealOutputDerivativesTYPE = fmi2GetRealOutputDerivatives;
+            const _: fmi2DoStepTYPE = fmi2DoStep;
+            const _: fmi2CancelStepTYPE = fmi2CancelStep;
+            const _: fmi2GetStatusTYPE = fmi2GetStatus;
+            const _: fmi2GetRealStatusTYPE = fmi2GetRealStatus;
+            const _: fmi2GetIntegerStatusTYPE = fmi2GetIntegerStatus;
+            const _: fmi2GetBooleanStatusTYPE = fmi2GetBooleanStatus;
+            const _: fmi2GetStringStatusTYPE = fmi2GetStringStatus;
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: Fmi2Component) -> Fmi2Status {
                 unsafe { shim::unsupported::<M>(c, "fmi2EnterEventMode", shim::NO_MODEL_EXCHANGE) }

@@ -582,6 +582,50 @@ macro_rules! __export_fmi3_impl {
                 unsafe { shim3::do_step::<M>(c, t, h, no_set_prior, event, terminate, early, last) }
             }
 
+            // The exports have the standard's function types, the ones the importer calls them
+            // by; a by-value C bool is read as its byte.
+            const _: fmi3GetVersionTYPE = fmi3GetVersion;
+            const _: fmi3SetDebugLoggingTYPE<Fmi3Boolean> = fmi3SetDebugLogging;
+            const _: fmi3InstantiateCoSimulationTYPE<Fmi3Boolean> = fmi3InstantiateCoSimulation;
+            const _: fmi3FreeInstanceTYPE = fmi3FreeInstance;
+            const _: fmi3EnterInitializationModeTYPE<Fmi3Boolean> = fmi3EnterInitializationMode;
+            const _: fmi3ExitInitializationModeTYPE = fmi3ExitInitializationMode;
+            const _: fmi3TerminateTYPE = fmi3Terminate;
+            const _: fmi3ResetTYPE = fmi3Reset;
+            const _: fmi3GetFloat32TYPE = fmi3GetFloat32;
+            const _: fmi3GetFloat64TYPE = fmi3GetFloat64;
+            const _: fmi3GetInt8TYPE = fmi3GetInt8;
+            const _: fmi3GetUInt8TYPE = fmi3GetUInt8;
+            const _: fmi3GetInt16TYPE = fmi3GetInt16;
+            const _: fmi3GetUInt16TYPE = fmi3GetUInt16;
+            const _: fmi3GetInt32TYPE = fmi3GetInt32;
+            const _: fmi3GetUInt32TYPE = fmi3GetUInt32;
+            const _: fmi3GetInt64TYPE = fmi3GetInt64;
+            const _: fmi3GetUInt64TYPE = fmi3GetUInt64;
+            const _: fmi3GetBooleanTYPE = fmi3GetBoolean;
+            const _: fmi3GetStringTYPE = fmi3GetString;
+            const _: fmi3SetFloat32TYPE = fmi3SetFloat32;
+            const _: fmi3SetFloat64TYPE = fmi3SetFloat64;
+            const _: fmi3SetInt8TYPE = fmi3SetInt8;
+            const _: fmi3SetUInt8TYPE = fmi3SetUInt8;
+            const _: fmi3SetInt16TYPE = fmi3SetInt16;
+            const _: fmi3SetUInt16TYPE = fmi3SetUInt16;
+            const _: fmi3SetInt32TYPE = fmi3SetInt32;
+            const _: fmi3SetUInt32TYPE = fmi3SetUInt32;
+            const _: fmi3SetInt64TYPE = fmi3SetInt64;
+            const _: fmi3SetUInt64TYPE = fmi3SetUInt64;
+            const _: fmi3SetBooleanTYPE = fmi3SetBoolean;
+            const _: fmi3SetStringTYPE = fmi3SetString;
+            const _: fmi3EnterConfigurationModeTYPE = fmi3EnterConfigurationMode;
+            const _: fmi3ExitConfigurationModeTYPE = fmi3ExitConfigurationMode;
+            const _: fmi3GetFMUStateTYPE = fmi3GetFMUState;
+            const _: fmi3SetFMUStateTYPE = fmi3SetFMUState;
+            const _: fmi3FreeFMUStateTYPE = fmi3FreeFMUState;
+            const _: fmi3SerializedFMUStateSizeTYPE = fmi3SerializedFMUStateSize;
+            const _: fmi3SerializeFMUStateTYPE = fmi3SerializeFMUState;
+            const _: fmi3DeserializeFMUStateTYPE = fmi3DeserializeFMUState;
+            const _: fmi3DoStepTYPE<Fmi3Boolean> = fmi3DoStep;
+
             // Unsupported: each logs why and returns fmi3Error.
             $crate::__fmi3_unsupported!(fmi3EnterEventMode(), shim3::NO_EVENT_MODE);
             $crate::__fmi3_unsupported!(fmi3EnterStepMode(), shim3::NO_STEP_MODE_ENTRY);

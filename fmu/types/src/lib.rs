@@ -1,8 +1,13 @@
 //! The C types of the FMI 2.0 API (fmi2TypesPlatform.h for the "default" platform,
 //! fmi2FunctionTypes.h), declared once: the exporter (fmi2-slave) and the importer
-//! (fmi-import) both use them.
+//! (fmi-import) both use them, and so do the function-pointer types (fmi2FunctionTypes.h,
+//! fmi3FunctionTypes.h) that tie the two sides' signatures together.
 
 use std::ffi::{c_char, c_int, c_uint, c_void};
+
+mod functions2;
+mod functions3;
+pub use functions2::*;
 
 pub type Fmi2Component = *mut c_void;
 pub type Fmi2ComponentEnvironment = *mut c_void;
@@ -126,6 +131,8 @@ pub mod fmi3 {
     );
     pub type Fmi3LogMessageCallback = Option<LogMessage>;
     pub type Fmi3IntermediateUpdateCallback = Option<IntermediateUpdate>;
+
+    pub use crate::functions3::*;
 }
 
 #[cfg(test)]

@@ -1,131 +1,12 @@
 //! A safe co-simulation instance: one API over FMI 2.0 (`instance2`) and FMI 3.0
-//! (`instance3`) FMUs.
+//! (`instance3`) FMUs, the two [`Backend`]s of the importer core ([`Session`]).
 
-use std::sync::atomic::AtomicU64;
-use std::sync::{Arc, Mutex};
-
-use crate::ffi;
 use crate::instance2::Instance2;
-use crate::instance3::{Instance3, Snapshot};
+use crate::instance3::Instance3;
 use crate::log::{LogRecord, Status};
+use crate::session::{Backend, Phase, Session};
+pub use crate::session::{FmuState, StatusKind};
 use crate::{Error, Fmu, ModelDescription};
-
-/// Which status `fmi2Get*Status` is asked for (`fmi2StatusKind`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum StatusKind {
-    DoStepStatus,
-    PendingStatus,
-    LastSuccessfulTime,
-    Terminated,
-}
-
-impl StatusKind {
-    pub(crate) fn raw(self) -> i32 {
-        match self {
-            StatusKind::DoStepStatus => 0,
-            StatusKind::PendingStatus => 1,
-            StatusKind::LastSuccessfulTime => ffi::FMI2_LAST_SUCCESSFUL_TIME,
-            StatusKind::Terminated => ffi::FMI2_TERMINATED,
-        }
-    }
-}
-
-pub(crate) static NEXT_INSTANCE_ID: AtomicU64 = AtomicU64::new(1);
-
-/// What a call that did not return OK leaves the instance in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Fallout {
-    /// A warning (or discard): the instance goes on.
-    None,
-    /// fmiXError: only reset, free and getters are allowed.
-    Error,
-    /// fmiXFatal (or a status the standard does not define): nothing may be called any more.
-    Fatal,
-}
-
-/// A call of `function` on `instance` returned `status` (not OK), for either FMI version:
-/// the log records since `mark` go with the error (and the mark moves on), a warning is an
-/// error only with `warnings_are_errors`. Returns what the instance is left in, and the result.
-pub(crate) fn failed_call(
-    log: &crate::log::LogShared,
-    mark: &mut u64,
-    warnings_are_errors: bool,
-    (instance, function, time): (&str, &'static str, f64),
-    status: Status,
-) -> (Fallout, Result<(), Error>) {
-    let fallout = match status {
-        Status::Error => Fallout::Error,
-        Status::Fatal | Status::Invalid(_) => Fallout::Fatal,
-        _ => Fallout::None,
-    };
-    let records = log.since(*mark);
-    *mark = log.mark();
-    if status == Status::Warning && !warnings_are_errors {
-        return (fallout, Ok(()));
-    }
-    let error = Error::Call {
-        instance: instance.to_string(),
-        function,
-        status,
-        time,
-        log: records,
-    };
-    (fallout, Err(error))
-}
-
-/// Refuses `vrs` value references with a different number of `values`.
-#[inline]
-pub(crate) fn same_len(
-    instance: &str,
-    function: &'static str,
-    vrs: usize,
-    values: usize,
-) -> Result<(), Error> {
-    if vrs == values {
-        Ok(())
-    } else {
-        Err(Error::Usage {
-            instance: instance.to_string(),
-            function,
-            reason: format!("{vrs} value references but {values} values"),
-        })
-    }
-}
-
-/// FMU states dropped by their owners, waiting for their instance to free them: freeing needs
-/// the component, which only the (single-threaded) instance may touch.
-pub(crate) type Graveyard = Arc<Mutex<Vec<usize>>>;
-
-/// A saved FMU state (`fmi2FMUstate` / `fmi3FMUState`). Dropping it releases it: the owning instance calls
-/// `fmi2FreeFMUstate` at its next state operation or when it is dropped, so the state can be
-/// dropped anywhere without racing the instance. [`Instance::free_fmu_state`] frees at once.
-#[derive(Debug)]
-pub struct FmuState {
-    /// The FMU's opaque pointer, as an address: never dereferenced on this side.
-    pub(crate) ptr: usize,
-    pub(crate) owner: u64,
-    pub(crate) graveyard: Graveyard,
-    /// FMI 3.0: the instance's shadow values when the state was saved.
-    pub(crate) shadow: Option<Box<Snapshot>>,
-}
-
-impl Drop for FmuState {
-    fn drop(&mut self) {
-        if self.ptr != 0 {
-            self.graveyard
-                .lock()
-                .unwrap_or_else(|e| e.into_inner())
-                .push(self.ptr);
-        }
-    }
-}
-
-// FMI 2.0 inline: no extra indirection on its hot path (set_real, do_step, get_real).
-#[allow(clippy::large_enum_variant)]
-enum Imp {
-    V2(Instance2),
-    V3(Box<Instance3>),
-}
 
 /// A co-simulation instance of an [`Fmu`], FMI 2.0 or 3.0. Every method maps to one FMI 2.0
 /// function (for FMI 3.0, to its FMI 3.0 counterparts: see the crate docs) and turns any status
@@ -139,7 +20,8 @@ enum Imp {
 /// `Send` but not `Sync`: FMI allows an instance to be driven from any thread as long as its
 /// calls never overlap, which `&mut self` on every call guarantees.
 pub struct Instance {
-    imp: Imp,
+    session: Session,
+    backend: Box<dyn Backend>,
 }
 
 impl Instance {
@@ -149,65 +31,46 @@ impl Instance {
         guid: &str,
         logging_on: bool,
     ) -> Result<Instance, Error> {
-        let imp = if fmu.inner.md.is_fmi3() {
-            Imp::V3(Box::new(Instance3::new(fmu, name, guid, logging_on)?))
+        let (session, backend): (Session, Box<dyn Backend>) = if fmu.inner.md.is_fmi3() {
+            let (s, b) = Instance3::new(fmu, name, guid, logging_on)?;
+            (s, Box::new(b))
         } else {
-            Imp::V2(Instance2::new(fmu, name, guid, logging_on)?)
+            let (s, b) = Instance2::new(fmu, name, guid, logging_on)?;
+            (s, Box::new(b))
         };
-        Ok(Instance { imp })
+        Ok(Instance { session, backend })
     }
 
     pub fn name(&self) -> &str {
-        match &self.imp {
-            Imp::V2(i) => i.name(),
-            Imp::V3(i) => i.name(),
-        }
+        &self.session.name
     }
 
     pub fn fmu(&self) -> &Fmu {
-        match &self.imp {
-            Imp::V2(i) => i.fmu(),
-            Imp::V3(i) => i.fmu(),
-        }
+        &self.session.fmu
     }
 
     pub fn model_description(&self) -> &ModelDescription {
-        match &self.imp {
-            Imp::V2(i) => i.model_description(),
-            Imp::V3(i) => i.model_description(),
-        }
+        &self.session.fmu.inner.md
     }
 
-    /// The communication time: the start time, then `t + h` after each successful step.
+    /// The communication time [s]: the start time, then `t + h` after each successful step.
     pub fn time(&self) -> f64 {
-        match &self.imp {
-            Imp::V2(i) => i.time(),
-            Imp::V3(i) => i.time(),
-        }
+        self.session.time
     }
 
     /// By default a Warning status is an error like the others; with `false` it is only logged.
     pub fn set_warnings_as_errors(&mut self, on: bool) {
-        match &mut self.imp {
-            Imp::V2(i) => i.set_warnings_as_errors(on),
-            Imp::V3(i) => i.set_warnings_as_errors(on),
-        }
+        self.session.set_warnings_as_errors(on);
     }
 
     /// A copy of everything the FMU has logged (up to the last 100 000 records).
     pub fn log(&self) -> Vec<LogRecord> {
-        match &self.imp {
-            Imp::V2(i) => i.log(),
-            Imp::V3(i) => i.log(),
-        }
+        self.session.log.snapshot()
     }
 
     /// Removes and returns the log.
     pub fn take_log(&self) -> Vec<LogRecord> {
-        match &self.imp {
-            Imp::V2(i) => i.take_log(),
-            Imp::V3(i) => i.take_log(),
-        }
+        self.session.log.take()
     }
 
     /// `fmi2SetDebugLogging` / `fmi3SetDebugLogging`; empty `categories` means all.
@@ -216,203 +79,224 @@ impl Instance {
         logging_on: bool,
         categories: &[&str],
     ) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.set_debug_logging(logging_on, categories),
-            Imp::V3(i) => i.set_debug_logging(logging_on, categories),
-        }
+        let f = self.backend.names().set_debug_logging;
+        self.session.usable(f)?;
+        let owned = self.session.c_strings(f, categories, "category")?;
+        let ptrs: Vec<_> = owned.iter().map(|c| c.as_ptr()).collect();
+        let status = self.backend.raw_set_debug_logging(logging_on, &ptrs);
+        self.session.check(f, status)
     }
 
-    /// `fmi2SetupExperiment`; FMI 3.0: recorded for fmi3EnterInitializationMode.
+    /// `fmi2SetupExperiment`; FMI 3.0: recorded for fmi3EnterInitializationMode. Times in s.
     pub fn setup_experiment(
         &mut self,
         tolerance: Option<f64>,
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.setup_experiment(tolerance, start_time, stop_time),
-            Imp::V3(i) => i.setup_experiment(tolerance, start_time, stop_time),
-        }
+        (self.backend).setup_experiment(&mut self.session, tolerance, start_time, stop_time)
     }
 
     /// `fmi2EnterInitializationMode`. FMI 3.0: fmi3EnterInitializationMode is called by the
     /// next get, `exit_initialization_mode`, `terminate` or `get_fmu_state`, so that
     /// parameters (structural ones in Configuration Mode) can still be set.
     pub fn enter_initialization_mode(&mut self) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.enter_initialization_mode(),
-            Imp::V3(i) => i.enter_initialization_mode(),
-        }
+        self.backend.enter_initialization_mode(&mut self.session)
     }
 
     /// `fmi2ExitInitializationMode` / `fmi3ExitInitializationMode`.
     pub fn exit_initialization_mode(&mut self) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.exit_initialization_mode(),
-            Imp::V3(i) => i.exit_initialization_mode(),
+        let f = self.backend.names().exit_initialization_mode;
+        self.session.usable(f)?;
+        self.backend.ensure_initialization(&mut self.session)?;
+        let status = self.backend.raw_exit_initialization_mode();
+        if self.session.phase == Phase::Initialization {
+            self.session.phase = Phase::Stepping;
         }
+        self.session.check(f, status)
     }
 
     /// `fmi2Terminate` / `fmi3Terminate`.
     pub fn terminate(&mut self) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.terminate(),
-            Imp::V3(i) => i.terminate(),
+        let f = self.backend.names().terminate;
+        self.session.usable(f)?;
+        self.backend.ensure_initialization(&mut self.session)?;
+        let status = self.backend.raw_terminate();
+        if self.session.phase.initialized() {
+            self.session.phase = Phase::Terminated;
         }
+        self.session.check(f, status)
     }
 
     /// `fmi2Reset` / `fmi3Reset`: back to the state right after instantiation.
     pub fn reset(&mut self) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.reset(),
-            Imp::V3(i) => i.reset(),
-        }
+        let f = self.backend.names().reset;
+        self.session.usable(f)?;
+        let status = self.backend.raw_reset();
+        self.session.phase = Phase::Instantiated;
+        self.session.time = 0.0;
+        self.backend.after_reset();
+        self.session.check(f, status)
     }
 
     /// `fmi2SetReal`; FMI 3.0: fmi3SetFloat64/Float32 of the whole arrays touched.
     #[inline]
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.set_real(vrs, values),
-            Imp::V3(i) => i.set_real(vrs, values),
-        }
+        self.backend.set_real(&mut self.session, vrs, values)
     }
 
     /// `fmi2GetReal` into `values`; FMI 3.0: fmi3GetFloat64/Float32.
     #[inline]
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.get_real(vrs, values),
-            Imp::V3(i) => i.get_real(vrs, values),
-        }
+        self.backend.get_real(&mut self.session, vrs, values)
     }
 
     /// `fmi2SetInteger`; FMI 3.0: fmi3SetInt8 ... fmi3SetUInt64 (a value the type cannot
     /// hold is an [`Error::OutOfRange`]).
     #[inline]
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.set_integer(vrs, values),
-            Imp::V3(i) => i.set_integer(vrs, values),
-        }
+        self.backend.set_integer(&mut self.session, vrs, values)
     }
 
     /// `fmi2GetInteger` into `values`; FMI 3.0: fmi3GetInt8 ... fmi3GetUInt64 (a value
     /// beyond i32 is an [`Error::OutOfRange`]).
     #[inline]
     pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.get_integer(vrs, values),
-            Imp::V3(i) => i.get_integer(vrs, values),
-        }
+        self.backend.get_integer(&mut self.session, vrs, values)
     }
 
     /// `fmi2SetBoolean` / `fmi3SetBoolean`.
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.set_boolean(vrs, values),
-            Imp::V3(i) => i.set_boolean(vrs, values),
-        }
+        self.backend.set_boolean(&mut self.session, vrs, values)
     }
 
     /// `fmi2GetBoolean` / `fmi3GetBoolean` into `values`.
     pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.get_boolean(vrs, values),
-            Imp::V3(i) => i.get_boolean(vrs, values),
-        }
+        self.backend.get_boolean(&mut self.session, vrs, values)
     }
 
     /// `fmi2SetString` / `fmi3SetString`.
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.set_string(vrs, values),
-            Imp::V3(i) => i.set_string(vrs, values),
-        }
+        self.backend.set_string(&mut self.session, vrs, values)
     }
 
     /// `fmi2GetString` / `fmi3GetString`, copying the strings.
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.get_string(vrs),
-            Imp::V3(i) => i.get_string(vrs),
-        }
+        self.backend.get_string(&mut self.session, vrs)
     }
 
-    /// `fmi2DoStep` / `fmi3DoStep` from `t` by `h`. On success [`Instance::time`] becomes
+    /// `fmi2DoStep` / `fmi3DoStep` from `t` by `h` [s]. On success [`Instance::time`] becomes
     /// `t + h`. FMI 3.0: terminateSimulation is an [`Error::TerminateRequested`].
     #[inline]
     pub fn do_step(&mut self, t: f64, h: f64, no_set_fmu_state_prior: bool) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.do_step(t, h, no_set_fmu_state_prior),
-            Imp::V3(i) => i.do_step(t, h, no_set_fmu_state_prior),
-        }
+        (self.backend).do_step(&mut self.session, t, h, no_set_fmu_state_prior)
     }
 
     /// `fmi2GetRealStatus`, e.g. `LastSuccessfulTime` after a discarded step (FMI 3.0: that
     /// of the last fmi3DoStep; other kinds are [`Error::NotInFmi3`]).
     pub fn get_real_status(&mut self, kind: StatusKind) -> Result<f64, Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.get_real_status(kind),
-            Imp::V3(i) => i.get_real_status(kind),
-        }
+        self.backend.get_real_status(&mut self.session, kind)
     }
 
     /// `fmi2GetBooleanStatus`, e.g. `Terminated` (FMI 3.0: the last fmi3DoStep's
     /// terminateSimulation; other kinds are [`Error::NotInFmi3`]).
     pub fn get_boolean_status(&mut self, kind: StatusKind) -> Result<bool, Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.get_boolean_status(kind),
-            Imp::V3(i) => i.get_boolean_status(kind),
+        self.backend.get_boolean_status(&mut self.session, kind)
+    }
+
+    /// Frees the states whose handles were dropped since the last state operation; a failure
+    /// is only logged.
+    fn reap_states(&mut self) {
+        let f = self.backend.names().free_fmu_state;
+        for mut addr in self.session.dead_states() {
+            let status = self.backend.raw_free_fmu_state(&mut addr);
+            let _ = self.session.check(f, status);
         }
     }
 
     /// `fmi2GetFMUstate` / `fmi3GetFMUState` into a new state.
     pub fn get_fmu_state(&mut self) -> Result<FmuState, Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.get_fmu_state(),
-            Imp::V3(i) => i.get_fmu_state(),
-        }
+        let f = self.backend.names().get_fmu_state;
+        self.session.usable(f)?;
+        self.backend.ensure_initialization(&mut self.session)?;
+        self.reap_states();
+        let mut ptr = 0;
+        let status = self.backend.raw_get_fmu_state(&mut ptr);
+        let state = self.session.state(ptr, self.backend.snapshot());
+        self.session.check(f, status)?;
+        Ok(state)
     }
 
     /// `fmi2GetFMUstate` overwriting an existing state (no new allocation in the FMU).
     pub fn update_fmu_state(&mut self, state: &mut FmuState) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.update_fmu_state(state),
-            Imp::V3(i) => i.update_fmu_state(state),
+        let f = self.backend.names().get_fmu_state;
+        self.session.usable(f)?;
+        self.session.own(f, state)?;
+        let status = self.backend.raw_get_fmu_state(&mut state.ptr);
+        if let Some(snapshot) = self.backend.snapshot() {
+            state.shadow = Some(snapshot);
         }
+        self.session.check(f, status)
     }
 
     /// `fmi2SetFMUstate` / `fmi3SetFMUState`: roll back (or forward) to `state`.
     pub fn set_fmu_state(&mut self, state: &FmuState) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.set_fmu_state(state),
-            Imp::V3(i) => i.set_fmu_state(state),
+        let f = self.backend.names().set_fmu_state;
+        self.session.usable(f)?;
+        self.session.own(f, state)?;
+        self.reap_states();
+        let status = self.backend.raw_set_fmu_state(state.ptr);
+        self.session.check(f, status)?;
+        if let Some(snapshot) = &state.shadow {
+            self.backend.restore(snapshot);
         }
+        Ok(())
     }
 
     /// `fmi2FreeFMUstate` / `fmi3FreeFMUState` now, rather than at the next state operation.
-    pub fn free_fmu_state(&mut self, state: FmuState) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.free_fmu_state(state),
-            Imp::V3(i) => i.free_fmu_state(state),
-        }
+    pub fn free_fmu_state(&mut self, mut state: FmuState) -> Result<(), Error> {
+        let f = self.backend.names().free_fmu_state;
+        self.session.usable(f)?;
+        self.session.own(f, &state)?;
+        // Zeroing the handle keeps its Drop from freeing the state a second time.
+        let mut ptr = std::mem::replace(&mut state.ptr, 0);
+        let status = self.backend.raw_free_fmu_state(&mut ptr);
+        self.session.check(f, status)
     }
 
     /// `fmi2SerializedFMUstateSize` + `fmi2SerializeFMUstate` (FMI 3.0 likewise).
     pub fn serialize_fmu_state(&mut self, state: &FmuState) -> Result<Vec<u8>, Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.serialize_fmu_state(state),
-            Imp::V3(i) => i.serialize_fmu_state(state),
-        }
+        let names = self.backend.names();
+        self.session.usable(names.serialize_fmu_state)?;
+        self.session.own(names.serialize_fmu_state, state)?;
+        let mut size = 0usize;
+        let status = (self.backend).raw_serialized_fmu_state_size(state.ptr, &mut size);
+        self.session
+            .check(names.serialized_fmu_state_size, status)?;
+        let mut bytes = Vec::new();
+        bytes.try_reserve_exact(size).map_err(|_| {
+            self.session.usage(
+                names.serialized_fmu_state_size,
+                format!("{size} bytes cannot be allocated"),
+            )
+        })?;
+        bytes.resize(size, 0u8);
+        let status = self.backend.raw_serialize_fmu_state(state.ptr, &mut bytes);
+        self.session.check(names.serialize_fmu_state, status)?;
+        Ok(bytes)
     }
 
-    /// `fmi2DeSerializeFMUstate` / `fmi3DeserializeFMUState` into a new state.
+    /// `fmi2DeSerializeFMUstate` / `fmi3DeserializeFMUState` into a new state (FMI 3.0: the
+    /// bytes carry no shadow values, the current ones stay).
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> Result<FmuState, Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.deserialize_fmu_state(bytes),
-            Imp::V3(i) => i.deserialize_fmu_state(bytes),
-        }
+        let f = self.backend.names().deserialize_fmu_state;
+        self.session.usable(f)?;
+        self.reap_states();
+        let mut ptr = 0;
+        let status = self.backend.raw_deserialize_fmu_state(bytes, &mut ptr);
+        let state = self.session.state(ptr, None);
+        self.session.check(f, status)?;
+        Ok(state)
     }
 
     /// `fmi2SetRealInputDerivatives`: `orders[i]`-th derivative of input `vrs[i]`; an
@@ -423,10 +307,7 @@ impl Instance {
         orders: &[i32],
         values: &[f64],
     ) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.set_real_input_derivatives(vrs, orders, values),
-            Imp::V3(i) => i.set_real_input_derivatives(vrs, orders, values),
-        }
+        (self.backend).set_real_input_derivatives(&mut self.session, vrs, orders, values)
     }
 
     /// `fmi2GetRealOutputDerivatives` into `values`; an [`Error::NotInFmi3`] for FMI 3.0.
@@ -436,10 +317,7 @@ impl Instance {
         orders: &[i32],
         values: &mut [f64],
     ) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.get_real_output_derivatives(vrs, orders, values),
-            Imp::V3(i) => i.get_real_output_derivatives(),
-        }
+        (self.backend).get_real_output_derivatives(&mut self.session, vrs, orders, values)
     }
 
     /// `fmi2GetDirectionalDerivative`: `dv_unknown = J * dv_known` (not bound for FMI 3.0).
@@ -450,50 +328,58 @@ impl Instance {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.get_directional_derivative(unknowns, knowns, dv_known, dv_unknown),
-            Imp::V3(i) => i.get_directional_derivative(),
-        }
+        let s = &mut self.session;
+        (self.backend).get_directional_derivative(s, unknowns, knowns, dv_known, dv_unknown)
     }
 
     /// `fmi2CancelStep`; an [`Error::NotInFmi3`] for FMI 3.0.
     pub fn cancel_step(&mut self) -> Result<(), Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.cancel_step(),
-            Imp::V3(i) => i.cancel_step(),
-        }
+        self.backend.cancel_step(&mut self.session)
     }
 
     /// `fmi2GetStatus`; an [`Error::NotInFmi3`] for FMI 3.0.
     pub fn get_status(&mut self, kind: StatusKind) -> Result<Status, Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.get_status(kind),
-            Imp::V3(i) => i.get_status(kind),
-        }
+        self.backend.get_status(&mut self.session, kind)
     }
 
     /// `fmi2GetIntegerStatus`; an [`Error::NotInFmi3`] for FMI 3.0.
     pub fn get_integer_status(&mut self, kind: StatusKind) -> Result<i32, Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.get_integer_status(kind),
-            Imp::V3(i) => i.get_integer_status(kind),
-        }
+        self.backend.get_integer_status(&mut self.session, kind)
     }
 
     /// `fmi2GetStringStatus`; an [`Error::NotInFmi3`] for FMI 3.0.
     pub fn get_string_status(&mut self, kind: StatusKind) -> Result<String, Error> {
-        match &mut self.imp {
-            Imp::V2(i) => i.get_string_status(kind),
-            Imp::V3(i) => i.get_string_status(kind),
+        self.backend.get_string_status(&mut self.session, kind)
+    }
+}
+
+impl Drop for Instance {
+    /// Terminate if initialized, free the states dropped meanwhile, free the instance (none of
+    /// it after a Fatal status), and give the live-instance slot back.
+    fn drop(&mut self) {
+        if self.session.phase != Phase::Fatal {
+            if self.session.phase.initialized() {
+                // Its status no longer matters.
+                self.backend.raw_terminate();
+            }
+            self.reap_states();
+            self.backend.raw_free_instance();
         }
+        (self.session.fmu.inner.live_instances).fetch_sub(1, std::sync::atomic::Ordering::AcqRel);
     }
 }
 
 impl std::fmt::Debug for Instance {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match &self.imp {
-            Imp::V2(i) => i.fmt(f),
-            Imp::V3(i) => i.fmt(f),
+        let s = &self.session;
+        let mut d = f.debug_struct("Instance");
+        d.field("name", &s.name)
+            .field("model", &s.fmu.inner.md.model_name);
+        if s.fmu.inner.md.is_fmi3() {
+            d.field("fmi_version", &"3.0");
         }
+        d.field("phase", &s.phase)
+            .field("time", &s.time)
+            .finish_non_exhaustive()
     }
 }

@@ -14,50 +14,38 @@
 //!   structural parameter resizes the shadows of the arrays it sizes.
 
 use std::ffi::{c_char, CStr, CString};
-use std::sync::atomic::Ordering;
 use std::sync::Arc;
 
-use crate::ffi3::{Fmi3Instance, Fmi3Status, Functions3};
+use crate::ffi3::{Fmi3FmuState, Fmi3Instance, Functions3};
 use crate::fmu::Api;
-use crate::instance::{failed_call, Fallout, FmuState, Graveyard, StatusKind, NEXT_INSTANCE_ID};
-use crate::log::{fmi3_log_message, Env3, LogRecord, LogShared, Status};
-use crate::model_description3::{element_label, Dim3, Layout3, MAX_ELEMENTS};
-use crate::values::Values;
+use crate::layout3::{element_label, Dim3, Layout3, MAX_ELEMENTS};
+use crate::log::{fmi3_log_message, Env3, LogShared, Status};
+use crate::session::{Backend, Names, Phase, Session, StatusKind};
+use crate::values::{Snapshot, Values};
 use crate::{Error, Fmu, ModelDescription};
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Phase {
-    Instantiated,
-    /// `enter_initialization_mode` was called; fmi3EnterInitializationMode is still due.
-    PendingInit,
-    Initialization,
-    Stepping,
-    Terminated,
-    Error,
-    Fatal,
-}
+const NAMES: Names = Names {
+    set_debug_logging: "fmi3SetDebugLogging",
+    exit_initialization_mode: "fmi3ExitInitializationMode",
+    terminate: "fmi3Terminate",
+    reset: "fmi3Reset",
+    get_fmu_state: "fmi3GetFMUState",
+    set_fmu_state: "fmi3SetFMUState",
+    free_fmu_state: "fmi3FreeFMUState",
+    serialized_fmu_state_size: "fmi3SerializedFMUStateSize",
+    serialize_fmu_state: "fmi3SerializeFMUState",
+    deserialize_fmu_state: "fmi3DeserializeFMUState",
+};
 
-/// The shadow values and array sizes saved with an FMU state.
-#[derive(Debug, Clone)]
-pub(crate) struct Snapshot {
-    shadow: Vec<Values>,
-    dims: Vec<Vec<usize>>,
-}
-
+/// An FMI 3.0 instance, the functions of its binary and the shadow values of its variables.
 pub(crate) struct Instance3 {
     instance: Fmi3Instance,
     fns: Functions3,
+    /// For the scalar view of the model description (names, derivatives) and its layout.
     fmu: Fmu,
     layout: Arc<Layout3>,
-    log: Arc<LogShared>,
     /// The FMU may use this pointer until fmi3FreeInstance: boxed, so its address is stable.
     env: Box<Env3>,
-    phase: Phase,
-    time: f64,
-    mark: u64,
-    warnings_are_errors: bool,
-    id: u64,
-    graveyard: Graveyard,
     experiment: (Option<f64>, f64, Option<f64>),
     /// Per variable of the layout: its current values and dimensions.
     shadow: Vec<Values>,
@@ -76,15 +64,15 @@ pub(crate) struct Instance3 {
 unsafe impl Send for Instance3 {}
 
 impl Instance3 {
+    /// fmi3InstantiateCoSimulation, and the session of the new instance.
     pub(crate) fn new(
         fmu: &Fmu,
         name: &str,
         token: &str,
         logging_on: bool,
-    ) -> Result<Instance3, Error> {
+    ) -> Result<(Session, Instance3), Error> {
         const F: &str = "fmi3InstantiateCoSimulation";
         let inner = &fmu.inner;
-        let md = &inner.md;
         let usage = |reason: &str| Error::Usage {
             instance: name.to_string(),
             function: F,
@@ -94,7 +82,8 @@ impl Instance3 {
             Api::V3(f) => *f,
             Api::V2(_) => return Err(usage("not an FMI 3.0 FMU")),
         };
-        let layout = md
+        let layout = inner
+            .md
             .fmi3
             .clone()
             .ok_or_else(|| usage("the model description is not FMI 3.0"))?;
@@ -102,21 +91,7 @@ impl Instance3 {
         let c_token = CString::new(token).map_err(|_| usage("instantiation token contains NUL"))?;
         let c_resources = CString::new(inner.resource_uri.as_str())
             .map_err(|_| usage("resource path contains NUL"))?;
-
-        if md.co_simulation.can_be_instantiated_only_once_per_process {
-            if inner
-                .live_instances
-                .compare_exchange(0, 1, Ordering::AcqRel, Ordering::Acquire)
-                .is_err()
-            {
-                return Err(Error::OnlyOneInstance {
-                    model: md.model_name.clone(),
-                });
-            }
-        } else {
-            inner.live_instances.fetch_add(1, Ordering::AcqRel);
-        }
-
+        Session::claim(fmu)?;
         let log = Arc::new(LogShared::default());
         let env = Box::new(Env3 {
             log: log.clone(),
@@ -142,32 +117,15 @@ impl Instance3 {
                 None,
             )
         };
-        if instance.is_null() {
-            inner.live_instances.fetch_sub(1, Ordering::AcqRel);
-            return Err(Error::Instantiate {
-                function: F,
-                model: md.model_name.clone(),
-                instance: name.to_string(),
-                guid: token.to_string(),
-                log: log.take(),
-            });
-        }
-        let mark = log.mark();
+        let session = Session::start(fmu, (name, token, F), log, !instance.is_null())?;
         let (shadow, dims) = initial_values(&layout);
         let n = layout.vars.len();
-        Ok(Instance3 {
+        let backend = Instance3 {
             instance,
             fns,
             fmu: fmu.clone(),
             layout,
-            log,
             env,
-            phase: Phase::Instantiated,
-            time: 0.0,
-            mark,
-            warnings_are_errors: true,
-            id: NEXT_INSTANCE_ID.fetch_add(1, Ordering::Relaxed),
-            graveyard: Arc::default(),
             experiment: (None, 0.0, None),
             shadow,
             dims,
@@ -176,35 +134,12 @@ impl Instance3 {
             located: Vec::new(),
             last_successful_time: 0.0,
             terminated: false,
-        })
+        };
+        Ok((session, backend))
     }
 
-    pub fn name(&self) -> &str {
-        &self.env.name
-    }
-
-    pub fn fmu(&self) -> &Fmu {
-        &self.fmu
-    }
-
-    pub fn model_description(&self) -> &ModelDescription {
+    fn model_description(&self) -> &ModelDescription {
         &self.fmu.inner.md
-    }
-
-    pub fn time(&self) -> f64 {
-        self.time
-    }
-
-    pub fn set_warnings_as_errors(&mut self, on: bool) {
-        self.warnings_are_errors = on;
-    }
-
-    pub fn log(&self) -> Vec<LogRecord> {
-        self.log.snapshot()
-    }
-
-    pub fn take_log(&self) -> Vec<LogRecord> {
-        self.log.take()
     }
 
     fn usage(&self, function: &'static str, reason: String) -> Error {
@@ -221,155 +156,6 @@ impl Instance3 {
             function,
             hint,
         }
-    }
-
-    #[inline]
-    fn usable(&self, function: &'static str) -> Result<(), Error> {
-        if self.phase == Phase::Fatal {
-            Err(self.usage(function, "the instance returned fmi3Fatal before".into()))
-        } else {
-            Ok(())
-        }
-    }
-
-    #[inline]
-    fn same_len(&self, function: &'static str, vrs: usize, values: usize) -> Result<(), Error> {
-        crate::instance::same_len(&self.env.name, function, vrs, values)
-    }
-
-    #[inline]
-    fn check(&mut self, function: &'static str, raw: Fmi3Status) -> Result<(), Error> {
-        if raw == 0 {
-            self.mark = self.log.mark();
-            Ok(())
-        } else {
-            self.failed(function, raw)
-        }
-    }
-
-    #[cold]
-    #[inline(never)]
-    fn failed(&mut self, function: &'static str, raw: Fmi3Status) -> Result<(), Error> {
-        let (fallout, result) = failed_call(
-            &self.log,
-            &mut self.mark,
-            self.warnings_are_errors,
-            (&self.env.name, function, self.time),
-            Status::from_raw3(raw),
-        );
-        match fallout {
-            Fallout::Error => self.phase = Phase::Error,
-            Fallout::Fatal => self.phase = Phase::Fatal,
-            Fallout::None => {}
-        }
-        result
-    }
-
-    /// fmi3EnterInitializationMode, if `enter_initialization_mode` left it pending.
-    fn ensure_initialization(&mut self) -> Result<(), Error> {
-        if self.phase != Phase::PendingInit {
-            return Ok(());
-        }
-        const F: &str = "fmi3EnterInitializationMode";
-        let (tol, t0, stop) = self.experiment;
-        // SAFETY: live instance, plain values.
-        let s = unsafe {
-            (self.fns.enter_initialization_mode)(
-                self.instance,
-                tol.is_some(),
-                tol.unwrap_or(0.0),
-                t0,
-                stop.is_some(),
-                stop.unwrap_or(0.0),
-            )
-        };
-        self.phase = Phase::Initialization;
-        self.check(F, s)
-    }
-
-    pub fn set_debug_logging(
-        &mut self,
-        logging_on: bool,
-        categories: &[&str],
-    ) -> Result<(), Error> {
-        const F: &str = "fmi3SetDebugLogging";
-        self.usable(F)?;
-        let owned = categories
-            .iter()
-            .map(|c| CString::new(*c))
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(|_| self.usage(F, "category contains NUL".into()))?;
-        let ptrs: Vec<_> = owned.iter().map(|c| c.as_ptr()).collect();
-        // SAFETY: live instance; `ptrs` holds `ptrs.len()` valid strings for the call.
-        let s = unsafe {
-            (self.fns.set_debug_logging)(self.instance, logging_on, ptrs.len(), ptrs.as_ptr())
-        };
-        self.check(F, s)
-    }
-
-    /// Records the experiment for fmi3EnterInitializationMode (FMI 3.0 has no
-    /// fmi3SetupExperiment).
-    pub fn setup_experiment(
-        &mut self,
-        tolerance: Option<f64>,
-        start_time: f64,
-        stop_time: Option<f64>,
-    ) -> Result<(), Error> {
-        self.usable("fmi3EnterInitializationMode")?;
-        self.experiment = (tolerance, start_time, stop_time);
-        self.time = start_time;
-        Ok(())
-    }
-
-    pub fn enter_initialization_mode(&mut self) -> Result<(), Error> {
-        self.usable("fmi3EnterInitializationMode")?;
-        if self.phase == Phase::Instantiated {
-            self.phase = Phase::PendingInit;
-            Ok(())
-        } else {
-            // Out of order: let the FMU say what is wrong.
-            self.phase = Phase::PendingInit;
-            self.ensure_initialization()
-        }
-    }
-
-    pub fn exit_initialization_mode(&mut self) -> Result<(), Error> {
-        const F: &str = "fmi3ExitInitializationMode";
-        self.usable(F)?;
-        self.ensure_initialization()?;
-        // SAFETY: live instance.
-        let s = unsafe { (self.fns.exit_initialization_mode)(self.instance) };
-        if self.phase == Phase::Initialization {
-            self.phase = Phase::Stepping;
-        }
-        self.check(F, s)
-    }
-
-    pub fn terminate(&mut self) -> Result<(), Error> {
-        const F: &str = "fmi3Terminate";
-        self.usable(F)?;
-        self.ensure_initialization()?;
-        // SAFETY: live instance.
-        let s = unsafe { (self.fns.terminate)(self.instance) };
-        if matches!(self.phase, Phase::Initialization | Phase::Stepping) {
-            self.phase = Phase::Terminated;
-        }
-        self.check(F, s)
-    }
-
-    pub fn reset(&mut self) -> Result<(), Error> {
-        const F: &str = "fmi3Reset";
-        self.usable(F)?;
-        // SAFETY: live instance.
-        let s = unsafe { (self.fns.reset)(self.instance) };
-        self.phase = Phase::Instantiated;
-        self.time = 0.0;
-        self.last_successful_time = 0.0;
-        self.terminated = false;
-        let (shadow, dims) = initial_values(&self.layout);
-        self.shadow = shadow;
-        self.dims = dims;
-        self.check(F, s)
     }
 
     /// The variable and the element's position in its current array, for scalar `vr`.
@@ -422,7 +208,7 @@ impl Instance3 {
     }
 
     /// Sends variable `var`'s whole shadow to the FMU.
-    fn send(&mut self, var: usize) -> Result<(), Error> {
+    fn send(&mut self, ses: &mut Session, var: usize) -> Result<(), Error> {
         let vr = [self.layout.vars[var].vr];
         let (inst, f) = (self.instance, &self.fns);
         macro_rules! put {
@@ -451,11 +237,11 @@ impl Instance3 {
                 put!(set_string, "fmi3SetString", ptrs)
             }
         };
-        self.check(name, s)
+        ses.check(name, s)
     }
 
     /// Fetches variable `var`'s whole array from the FMU into its shadow.
-    fn fetch(&mut self, var: usize) -> Result<(), Error> {
+    fn fetch(&mut self, ses: &mut Session, var: usize) -> Result<(), Error> {
         let vr = [self.layout.vars[var].vr];
         let (inst, f) = (self.instance, self.fns);
         macro_rules! get {
@@ -501,13 +287,18 @@ impl Instance3 {
                 r
             }
         };
-        self.check(name, s)
+        ses.check(name, s)
     }
 
     /// Fetches every variable of `vrs` once and records where each element is in `located`.
-    fn get_prepare(&mut self, function: &'static str, vrs: &[u32]) -> Result<(), Error> {
-        self.usable(function)?;
-        self.ensure_initialization()?;
+    fn get_prepare(
+        &mut self,
+        s: &mut Session,
+        function: &'static str,
+        vrs: &[u32],
+    ) -> Result<(), Error> {
+        s.usable(function)?;
+        self.ensure_initialization(s)?;
         let epoch = self.next_epoch();
         let mut located = std::mem::take(&mut self.located);
         located.clear();
@@ -517,7 +308,7 @@ impl Instance3 {
                 located.push((var, idx));
                 if self.touched_epoch[var] != epoch {
                     self.touched_epoch[var] = epoch;
-                    self.fetch(var)?;
+                    self.fetch(s, var)?;
                 }
             }
             Ok(())
@@ -565,12 +356,13 @@ impl Instance3 {
     /// arrays they size.
     fn set_with(
         &mut self,
+        s: &mut Session,
         function: &'static str,
         vrs: &[u32],
         patch: &mut dyn FnMut(&mut Values, usize, usize) -> Result<(), &'static str>,
         show: &dyn Fn(usize) -> String,
     ) -> Result<(), Error> {
-        self.usable(function)?;
+        s.usable(function)?;
         let structural = |me: &Self, vr: u32| {
             me.layout
                 .scalars
@@ -578,7 +370,7 @@ impl Instance3 {
                 .is_some_and(|s| me.layout.vars[s.var].structural)
         };
         if vrs.iter().any(|&vr| structural(self, vr)) {
-            self.set_structural(function, vrs, patch, show)?;
+            self.set_structural(s, function, vrs, patch, show)?;
         }
         let epoch = self.next_epoch();
         let mut touched = Vec::new();
@@ -596,7 +388,7 @@ impl Instance3 {
             }
         }
         for var in touched {
-            self.send(var)?;
+            self.send(s, var)?;
         }
         Ok(())
     }
@@ -619,12 +411,13 @@ impl Instance3 {
 
     fn set_structural(
         &mut self,
+        ses: &mut Session,
         function: &'static str,
         vrs: &[u32],
         patch: &mut dyn FnMut(&mut Values, usize, usize) -> Result<(), &'static str>,
         show: &dyn Fn(usize) -> String,
     ) -> Result<(), Error> {
-        if matches!(self.phase, Phase::Initialization) {
+        if ses.phase == Phase::Initialization {
             let vr = vrs
                 .iter()
                 .copied()
@@ -678,16 +471,16 @@ impl Instance3 {
         const EXIT: &str = "fmi3ExitConfigurationMode";
         // SAFETY: live instance.
         let s = unsafe { (self.fns.enter_configuration_mode)(self.instance) };
-        if let Err(e) = self.check(ENTER, s) {
+        if let Err(e) = ses.check(ENTER, s) {
             self.shadow = saved_shadow;
             return Err(e);
         }
         for &p in &params {
-            self.send(p)?;
+            self.send(ses, p)?;
         }
         // SAFETY: live instance, in Configuration Mode.
         let s = unsafe { (self.fns.exit_configuration_mode)(self.instance) };
-        self.check(EXIT, s)?;
+        ses.check(EXIT, s)?;
         for (a, d) in resized {
             let var = &self.layout.vars[a];
             self.shadow[a] = Values::remap(&self.shadow[a], &var.start, &self.dims[a], &d);
@@ -727,44 +520,115 @@ impl Instance3 {
         }
     }
 
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Error> {
-        const F: &str = "fmi3SetFloat64";
-        self.same_len(F, vrs.len(), values.len())?;
-        self.check_types(F, vrs, "Real", |v| {
+    /// The real-valued scalars of `vrs` (Float64 or Float32 variables), checked.
+    fn reals(&self, s: &Session, f: &'static str, vrs: &[u32], n: usize) -> Result<(), Error> {
+        s.same_len(f, vrs.len(), n)?;
+        self.check_types(f, vrs, "Real", |v| {
             matches!(v, Values::F64(_) | Values::F32(_))
-        })?;
-        self.set_with(F, vrs, &mut |b, i, k| b.set_real(i, values[k]), &|k| {
+        })
+    }
+}
+
+impl Backend for Instance3 {
+    fn names(&self) -> &'static Names {
+        &NAMES
+    }
+
+    /// Records the experiment for fmi3EnterInitializationMode (FMI 3.0 has no
+    /// fmi3SetupExperiment).
+    fn setup_experiment(
+        &mut self,
+        s: &mut Session,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<(), Error> {
+        s.usable("fmi3EnterInitializationMode")?;
+        self.experiment = (tolerance, start_time, stop_time);
+        s.time = start_time;
+        Ok(())
+    }
+
+    /// Only records that initialization is due, unless out of order: then the FMU is asked at
+    /// once, to say what is wrong.
+    fn enter_initialization_mode(&mut self, s: &mut Session) -> Result<(), Error> {
+        s.usable("fmi3EnterInitializationMode")?;
+        let in_order = s.phase == Phase::Instantiated;
+        s.phase = Phase::PendingInit;
+        if in_order {
+            Ok(())
+        } else {
+            self.ensure_initialization(s)
+        }
+    }
+
+    /// fmi3EnterInitializationMode, if `enter_initialization_mode` left it pending.
+    fn ensure_initialization(&mut self, s: &mut Session) -> Result<(), Error> {
+        if s.phase != Phase::PendingInit {
+            return Ok(());
+        }
+        const F: &str = "fmi3EnterInitializationMode";
+        let (tol, t0, stop) = self.experiment;
+        // SAFETY: live instance, plain values.
+        let status = unsafe {
+            (self.fns.enter_initialization_mode)(
+                self.instance,
+                tol.is_some(),
+                tol.unwrap_or(0.0),
+                t0,
+                stop.is_some(),
+                stop.unwrap_or(0.0),
+            )
+        };
+        s.phase = Phase::Initialization;
+        s.check(F, status)
+    }
+
+    fn after_reset(&mut self) {
+        self.last_successful_time = 0.0;
+        self.terminated = false;
+        let (shadow, dims) = initial_values(&self.layout);
+        self.shadow = shadow;
+        self.dims = dims;
+    }
+
+    fn set_real(&mut self, s: &mut Session, vrs: &[u32], values: &[f64]) -> Result<(), Error> {
+        const F: &str = "fmi3SetFloat64";
+        self.reals(s, F, vrs, values.len())?;
+        self.set_with(s, F, vrs, &mut |b, i, k| b.set_real(i, values[k]), &|k| {
             values[k].to_string()
         })
     }
 
-    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Error> {
+    fn get_real(&mut self, s: &mut Session, vrs: &[u32], values: &mut [f64]) -> Result<(), Error> {
         const F: &str = "fmi3GetFloat64";
-        self.same_len(F, vrs.len(), values.len())?;
-        self.check_types(F, vrs, "Real", |v| {
-            matches!(v, Values::F64(_) | Values::F32(_))
-        })?;
-        self.get_prepare(F, vrs)?;
+        self.reals(s, F, vrs, values.len())?;
+        self.get_prepare(s, F, vrs)?;
         for (out, &(var, idx)) in values.iter_mut().zip(&self.located) {
             *out = self.shadow[var].real(idx).unwrap_or_default();
         }
         Ok(())
     }
 
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
+    fn set_integer(&mut self, s: &mut Session, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
         const F: &str = "fmi3SetInt32";
-        self.same_len(F, vrs.len(), values.len())?;
+        s.same_len(F, vrs.len(), values.len())?;
         self.check_types(F, vrs, "Integer", Values::is_integer)?;
-        self.set_with(F, vrs, &mut |b, i, k| b.set_int(i, values[k]), &|k| {
+        self.set_with(s, F, vrs, &mut |b, i, k| b.set_int(i, values[k]), &|k| {
             values[k].to_string()
         })
     }
 
-    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), Error> {
+    fn get_integer(
+        &mut self,
+        s: &mut Session,
+        vrs: &[u32],
+        values: &mut [i32],
+    ) -> Result<(), Error> {
         const F: &str = "fmi3GetInt32";
-        self.same_len(F, vrs.len(), values.len())?;
+        s.same_len(F, vrs.len(), values.len())?;
         self.check_types(F, vrs, "Integer", Values::is_integer)?;
-        self.get_prepare(F, vrs)?;
+        self.get_prepare(s, F, vrs)?;
         for (k, &(var, idx)) in self.located.iter().enumerate() {
             let x = self.shadow[var].int(idx).unwrap_or_default();
             values[k] = match i32::try_from(x) {
@@ -777,36 +641,38 @@ impl Instance3 {
         Ok(())
     }
 
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), Error> {
+    fn set_boolean(&mut self, s: &mut Session, vrs: &[u32], values: &[bool]) -> Result<(), Error> {
         const F: &str = "fmi3SetBoolean";
-        self.same_len(F, vrs.len(), values.len())?;
+        s.same_len(F, vrs.len(), values.len())?;
         self.check_types(F, vrs, "Boolean", |v| matches!(v, Values::Bool(_)))?;
-        self.set_with(F, vrs, &mut |b, i, k| b.set_bool(i, values[k]), &|k| {
+        self.set_with(s, F, vrs, &mut |b, i, k| b.set_bool(i, values[k]), &|k| {
             values[k].to_string()
         })
     }
 
-    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), Error> {
+    fn get_boolean(
+        &mut self,
+        s: &mut Session,
+        vrs: &[u32],
+        values: &mut [bool],
+    ) -> Result<(), Error> {
         const F: &str = "fmi3GetBoolean";
-        self.same_len(F, vrs.len(), values.len())?;
+        s.same_len(F, vrs.len(), values.len())?;
         self.check_types(F, vrs, "Boolean", |v| matches!(v, Values::Bool(_)))?;
-        self.get_prepare(F, vrs)?;
+        self.get_prepare(s, F, vrs)?;
         for (out, &(var, idx)) in values.iter_mut().zip(&self.located) {
             *out = self.shadow[var].boolean(idx).unwrap_or_default();
         }
         Ok(())
     }
 
-    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), Error> {
+    fn set_string(&mut self, s: &mut Session, vrs: &[u32], values: &[&str]) -> Result<(), Error> {
         const F: &str = "fmi3SetString";
-        self.same_len(F, vrs.len(), values.len())?;
+        s.same_len(F, vrs.len(), values.len())?;
         self.check_types(F, vrs, "String", |v| matches!(v, Values::Str(_)))?;
-        let owned = values
-            .iter()
-            .map(|v| CString::new(*v))
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(|_| self.usage(F, "string contains NUL".into()))?;
+        let owned = s.c_strings(F, values, "string")?;
         self.set_with(
+            s,
             F,
             vrs,
             &mut |b, i, k| b.set_str(i, owned[k].clone()),
@@ -814,10 +680,10 @@ impl Instance3 {
         )
     }
 
-    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, Error> {
+    fn get_string(&mut self, s: &mut Session, vrs: &[u32]) -> Result<Vec<String>, Error> {
         const F: &str = "fmi3GetString";
         self.check_types(F, vrs, "String", |v| matches!(v, Values::Str(_)))?;
-        self.get_prepare(F, vrs)?;
+        self.get_prepare(s, F, vrs)?;
         Ok(self
             .located
             .iter()
@@ -827,8 +693,9 @@ impl Instance3 {
 
     /// FMI 2.0's input derivatives through the inputs the FMU declares as their derivatives
     /// (`der(u)` with `derivative` = u): first order only.
-    pub fn set_real_input_derivatives(
+    fn set_real_input_derivatives(
         &mut self,
+        s: &mut Session,
         vrs: &[u32],
         orders: &[i32],
         values: &[f64],
@@ -861,32 +728,53 @@ impl Instance3 {
                 }
             }
         }
-        self.set_real(&rates, &values[..rates.len().min(values.len())])
+        self.set_real(s, &rates, &values[..rates.len().min(values.len())])
     }
 
-    pub fn get_real_output_derivatives(&mut self) -> Result<(), Error> {
+    fn get_real_output_derivatives(
+        &mut self,
+        _s: &mut Session,
+        _vrs: &[u32],
+        _orders: &[i32],
+        _values: &mut [f64],
+    ) -> Result<(), Error> {
         Err(self.not_in_fmi3(
             "fmi2GetRealOutputDerivatives",
             "its successor fmi3GetOutputDerivatives is not bound by this importer",
         ))
     }
 
-    pub fn get_directional_derivative(&mut self) -> Result<(), Error> {
+    fn get_directional_derivative(
+        &mut self,
+        _s: &mut Session,
+        _unknowns: &[u32],
+        _knowns: &[u32],
+        _dv_known: &[f64],
+        _dv_unknown: &mut [f64],
+    ) -> Result<(), Error> {
         Err(self.usage(
             "fmi3GetDirectionalDerivative",
             "not bound by this importer for FMI 3.0".into(),
         ))
     }
 
-    pub fn do_step(&mut self, t: f64, h: f64, no_set_fmu_state_prior: bool) -> Result<(), Error> {
+    /// terminateSimulation is an [`Error::TerminateRequested`], an early return (never
+    /// allowed) a usage error.
+    fn do_step(
+        &mut self,
+        s: &mut Session,
+        t: f64,
+        h: f64,
+        no_set_fmu_state_prior: bool,
+    ) -> Result<(), Error> {
         const F: &str = "fmi3DoStep";
-        self.usable(F)?;
-        self.time = t;
-        let mark = self.mark;
+        s.usable(F)?;
+        s.time = t;
+        let mark = s.mark;
         let (mut event, mut terminate, mut early) = (0u8, 0u8, 0u8);
         let mut last = t;
         // SAFETY: live instance; the out-pointers are valid one-byte fmi3Booleans and an f64.
-        let s = unsafe {
+        let status = unsafe {
             (self.fns.do_step)(
                 self.instance,
                 t,
@@ -900,36 +788,36 @@ impl Instance3 {
         };
         self.last_successful_time = last;
         self.terminated = terminate != 0;
-        self.check(F, s)?;
+        s.check(F, status)?;
         if terminate != 0 {
-            self.time = last;
+            s.time = last;
             return Err(Error::TerminateRequested {
-                instance: self.env.name.clone(),
+                instance: s.name.clone(),
                 time: last,
-                log: self.log.since(mark),
+                log: s.log.since(mark),
             });
         }
         if early != 0 {
-            self.time = last;
-            return Err(self.usage(
+            s.time = last;
+            return Err(s.usage(
                 F,
                 format!("returned early at t={last} although early return was not allowed"),
             ));
         }
-        self.time = t + h;
+        s.time = t + h;
         Ok(())
     }
 
-    pub fn cancel_step(&mut self) -> Result<(), Error> {
+    fn cancel_step(&mut self, _s: &mut Session) -> Result<(), Error> {
         Err(self.not_in_fmi3("fmi2CancelStep", "fmi3DoStep never runs asynchronously"))
     }
 
-    pub fn get_status(&mut self, _kind: StatusKind) -> Result<Status, Error> {
+    fn get_status(&mut self, _s: &mut Session, _kind: StatusKind) -> Result<Status, Error> {
         Err(self.not_in_fmi3("fmi2GetStatus", "fmi3DoStep returns its status"))
     }
 
     /// `LastSuccessfulTime` from the last fmi3DoStep.
-    pub fn get_real_status(&mut self, kind: StatusKind) -> Result<f64, Error> {
+    fn get_real_status(&mut self, _s: &mut Session, kind: StatusKind) -> Result<f64, Error> {
         match kind {
             StatusKind::LastSuccessfulTime => Ok(self.last_successful_time),
             _ => Err(self.not_in_fmi3(
@@ -939,12 +827,12 @@ impl Instance3 {
         }
     }
 
-    pub fn get_integer_status(&mut self, _kind: StatusKind) -> Result<i32, Error> {
+    fn get_integer_status(&mut self, _s: &mut Session, _kind: StatusKind) -> Result<i32, Error> {
         Err(self.not_in_fmi3("fmi2GetIntegerStatus", ""))
     }
 
     /// `Terminated`: whether the last fmi3DoStep asked to terminate the simulation.
-    pub fn get_boolean_status(&mut self, kind: StatusKind) -> Result<bool, Error> {
+    fn get_boolean_status(&mut self, _s: &mut Session, kind: StatusKind) -> Result<bool, Error> {
         match kind {
             StatusKind::Terminated => Ok(self.terminated),
             _ => Err(self.not_in_fmi3(
@@ -954,137 +842,99 @@ impl Instance3 {
         }
     }
 
-    pub fn get_string_status(&mut self, _kind: StatusKind) -> Result<String, Error> {
+    fn get_string_status(&mut self, _s: &mut Session, _kind: StatusKind) -> Result<String, Error> {
         Err(self.not_in_fmi3("fmi2GetStringStatus", ""))
     }
 
-    fn reap_states(&mut self) {
-        let dead = std::mem::take(&mut *self.graveyard.lock().unwrap_or_else(|e| e.into_inner()));
-        for addr in dead {
-            let mut p = addr as crate::ffi3::Fmi3FmuState;
-            // SAFETY: `p` came from this instance's fmi3GetFMUState and was not freed: its
-            // handle pushed it here exactly once, on drop. A failure is only logged.
-            let s = unsafe { (self.fns.free_fmu_state)(self.instance, &mut p) };
-            let _ = self.check("fmi3FreeFMUState", s);
-        }
-    }
-
-    fn own(&self, function: &'static str, state: &FmuState) -> Result<(), Error> {
-        if state.owner == self.id {
-            Ok(())
-        } else {
-            Err(self.usage(function, "the FMU state belongs to another instance".into()))
-        }
-    }
-
-    fn snapshot(&self) -> Box<Snapshot> {
-        Box::new(Snapshot {
+    fn snapshot(&self) -> Option<Box<Snapshot>> {
+        Some(Box::new(Snapshot {
             shadow: self.shadow.clone(),
             dims: self.dims.clone(),
-        })
+        }))
     }
 
-    pub fn get_fmu_state(&mut self) -> Result<FmuState, Error> {
-        const F: &str = "fmi3GetFMUState";
-        self.usable(F)?;
-        self.ensure_initialization()?;
-        self.reap_states();
-        let mut p: crate::ffi3::Fmi3FmuState = std::ptr::null_mut();
-        // SAFETY: live instance; a NULL `p` asks the FMU for a new state.
-        let s = unsafe { (self.fns.get_fmu_state)(self.instance, &mut p) };
-        let state = FmuState {
-            ptr: p as usize,
-            owner: self.id,
-            graveyard: self.graveyard.clone(),
-            shadow: Some(self.snapshot()),
-        };
-        self.check(F, s)?;
-        Ok(state)
+    fn restore(&mut self, snapshot: &Snapshot) {
+        self.shadow.clone_from(&snapshot.shadow);
+        self.dims.clone_from(&snapshot.dims);
     }
 
-    pub fn update_fmu_state(&mut self, state: &mut FmuState) -> Result<(), Error> {
-        const F: &str = "fmi3GetFMUState";
-        self.usable(F)?;
-        self.own(F, state)?;
-        let mut p = state.ptr as crate::ffi3::Fmi3FmuState;
-        // SAFETY: live instance; `p` is a state of this instance, which FMI 3.0 lets the FMU
-        // update in place.
-        let s = unsafe { (self.fns.get_fmu_state)(self.instance, &mut p) };
-        state.ptr = p as usize;
-        state.shadow = Some(self.snapshot());
-        self.check(F, s)
-    }
-
-    pub fn set_fmu_state(&mut self, state: &FmuState) -> Result<(), Error> {
-        const F: &str = "fmi3SetFMUState";
-        self.usable(F)?;
-        self.own(F, state)?;
-        self.reap_states();
-        // SAFETY: live instance; `state` is a live state of this instance.
-        let s = unsafe {
-            (self.fns.set_fmu_state)(self.instance, state.ptr as crate::ffi3::Fmi3FmuState)
-        };
-        self.check(F, s)?;
-        if let Some(snap) = &state.shadow {
-            self.shadow.clone_from(&snap.shadow);
-            self.dims.clone_from(&snap.dims);
+    fn raw_set_debug_logging(&mut self, on: bool, categories: &[*const c_char]) -> i32 {
+        // SAFETY: live instance; `categories` holds valid strings for the call.
+        unsafe {
+            (self.fns.set_debug_logging)(self.instance, on, categories.len(), categories.as_ptr())
         }
-        Ok(())
     }
 
-    pub fn free_fmu_state(&mut self, mut state: FmuState) -> Result<(), Error> {
-        const F: &str = "fmi3FreeFMUState";
-        self.usable(F)?;
-        self.own(F, &state)?;
-        let mut p = std::mem::replace(&mut state.ptr, 0) as crate::ffi3::Fmi3FmuState;
-        // SAFETY: live instance; `p` is a live state of this instance, and zeroing the handle
-        // keeps its Drop from freeing it a second time.
-        let s = unsafe { (self.fns.free_fmu_state)(self.instance, &mut p) };
-        self.check(F, s)
+    fn raw_get_fmu_state(&mut self, state: &mut usize) -> i32 {
+        let mut p = *state as Fmi3FmuState;
+        // SAFETY: live instance; `p` is NULL (a new state) or a state of this instance, which
+        // FMI 3.0 lets the FMU update in place.
+        let status = unsafe { (self.fns.get_fmu_state)(self.instance, &mut p) };
+        *state = p as usize;
+        status
     }
 
-    pub fn serialize_fmu_state(&mut self, state: &FmuState) -> Result<Vec<u8>, Error> {
-        self.usable("fmi3SerializeFMUState")?;
-        self.own("fmi3SerializeFMUState", state)?;
-        let p = state.ptr as crate::ffi3::Fmi3FmuState;
-        let mut size = 0usize;
+    fn raw_set_fmu_state(&mut self, state: usize) -> i32 {
+        // SAFETY: live instance; `state` is a live state of this instance.
+        unsafe { (self.fns.set_fmu_state)(self.instance, state as Fmi3FmuState) }
+    }
+
+    fn raw_free_fmu_state(&mut self, state: &mut usize) -> i32 {
+        let mut p = *state as Fmi3FmuState;
+        // SAFETY: live instance; `p` is a live state of this instance, freed once (the core
+        // zeroes or forgets its handle).
+        let status = unsafe { (self.fns.free_fmu_state)(self.instance, &mut p) };
+        *state = p as usize;
+        status
+    }
+
+    fn raw_serialized_fmu_state_size(&mut self, state: usize, size: &mut usize) -> i32 {
         // SAFETY: live instance and state; `size` is a valid out-pointer.
-        let s = unsafe { (self.fns.serialized_fmu_state_size)(self.instance, p, &mut size) };
-        self.check("fmi3SerializedFMUStateSize", s)?;
-        let mut bytes = Vec::new();
-        bytes.try_reserve_exact(size).map_err(|_| {
-            self.usage(
-                "fmi3SerializedFMUStateSize",
-                format!("{size} bytes cannot be allocated"),
-            )
-        })?;
-        bytes.resize(size, 0u8);
-        // SAFETY: `bytes` has the `size` bytes the FMU asked for.
-        let s =
-            unsafe { (self.fns.serialize_fmu_state)(self.instance, p, bytes.as_mut_ptr(), size) };
-        self.check("fmi3SerializeFMUState", s)?;
-        Ok(bytes)
+        unsafe { (self.fns.serialized_fmu_state_size)(self.instance, state as Fmi3FmuState, size) }
     }
 
-    pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> Result<FmuState, Error> {
-        const F: &str = "fmi3DeserializeFMUState";
-        self.usable(F)?;
-        self.reap_states();
-        let mut p: crate::ffi3::Fmi3FmuState = std::ptr::null_mut();
+    fn raw_serialize_fmu_state(&mut self, state: usize, bytes: &mut [u8]) -> i32 {
+        // SAFETY: live instance and state; `bytes` is writable for its length.
+        unsafe {
+            (self.fns.serialize_fmu_state)(
+                self.instance,
+                state as Fmi3FmuState,
+                bytes.as_mut_ptr(),
+                bytes.len(),
+            )
+        }
+    }
+
+    fn raw_deserialize_fmu_state(&mut self, bytes: &[u8], state: &mut usize) -> i32 {
+        let mut p = *state as Fmi3FmuState;
         // SAFETY: live instance; `bytes` is readable for its length; NULL `p` asks for a new
         // state.
-        let s = unsafe {
+        let status = unsafe {
             (self.fns.deserialize_fmu_state)(self.instance, bytes.as_ptr(), bytes.len(), &mut p)
         };
-        let state = FmuState {
-            ptr: p as usize,
-            owner: self.id,
-            graveyard: self.graveyard.clone(),
-            // The bytes carry no shadow: the current one stays.
-            shadow: None,
-        };
-        self.check(F, s)?;
-        Ok(state)
+        *state = p as usize;
+        status
+    }
+
+    fn raw_exit_initialization_mode(&mut self) -> i32 {
+        // SAFETY: live instance.
+        unsafe { (self.fns.exit_initialization_mode)(self.instance) }
+    }
+
+    fn raw_terminate(&mut self) -> i32 {
+        // SAFETY: live instance.
+        unsafe { (self.fns.terminate)(self.instance) }
+    }
+
+    fn raw_reset(&mut self) -> i32 {
+        // SAFETY: live instance.
+        unsafe { (self.fns.reset)(self.instance) }
+    }
+
+    fn raw_free_instance(&mut self) {
+        // SAFETY: live instance, freed exactly once (the core calls this last); the
+        // environment and log it may still use are fields, dropped after.
+        unsafe { (self.fns.free_instance)(self.instance) };
     }
 }
 
@@ -1105,33 +955,4 @@ fn dims_label(dims: &[usize]) -> String {
         .map(|d| d.to_string())
         .collect::<Vec<_>>()
         .join("x")
-}
-
-impl Drop for Instance3 {
-    fn drop(&mut self) {
-        if self.phase != Phase::Fatal {
-            if matches!(self.phase, Phase::Initialization | Phase::Stepping) {
-                // SAFETY: live instance; fmi3Terminate is due before freeing an initialized
-                // instance. Its status no longer matters.
-                unsafe { (self.fns.terminate)(self.instance) };
-            }
-            self.reap_states();
-            // SAFETY: live instance, freed exactly once; nothing uses it afterwards. The
-            // environment and log it may still use are fields, dropped after this body.
-            unsafe { (self.fns.free_instance)(self.instance) };
-        }
-        self.fmu.inner.live_instances.fetch_sub(1, Ordering::AcqRel);
-    }
-}
-
-impl std::fmt::Debug for Instance3 {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Instance")
-            .field("name", &self.env.name)
-            .field("model", &self.fmu.inner.md.model_name)
-            .field("fmi_version", &"3.0")
-            .field("phase", &self.phase)
-            .field("time", &self.time)
-            .finish_non_exhaustive()
-    }
 }

@@ -62,16 +62,20 @@ mod fmu;
 mod instance;
 mod instance2;
 mod instance3;
+mod layout3;
 mod log;
 mod model_description;
 mod model_description3;
+mod parse;
+mod session;
+mod symbols;
 mod unpacked;
 mod values;
 
 pub use archive::ArchiveLimits;
 pub use error::Error;
 pub use fmu::{Fmu, PLATFORM, PLATFORM_FMI3};
-pub use instance::{FmuState, Instance, StatusKind};
+pub use instance::Instance;
 pub use log::{LogRecord, Status};
 pub use model_description::{
     BaseUnit, BooleanAttributes, Causality, CoSimulation, DefaultExperiment, DisplayUnit,
@@ -79,6 +83,7 @@ pub use model_description::{
     RealAttributes, ScalarVariable, SimpleType, SimpleTypeKind, StringAttributes, UnitDefinition,
     Unknown, Variability, VariableKind,
 };
+pub use session::{FmuState, StatusKind};
 pub use unpacked::remove_unpacked;
 
 /// The FMI 2.0 C functions of a loaded binary, unchecked ([`Fmu::raw_functions`]): for tests

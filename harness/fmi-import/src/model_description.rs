@@ -8,7 +8,6 @@
 //! this importer relies on are checked.
 
 use std::collections::HashMap;
-use std::path::Path;
 
 pub use fmi2_schema::{
     BaseUnit, BooleanAttributes, Causality, DisplayUnit, EnumerationItem, Initial,
@@ -46,7 +45,7 @@ pub struct ModelDescription {
     pub model_structure: ModelStructure,
     pub(crate) by_name: HashMap<String, usize>,
     /// FMI 3.0: how the scalar view maps to the FMU's variables.
-    pub(crate) fmi3: Option<std::sync::Arc<crate::model_description3::Layout3>>,
+    pub(crate) fmi3: Option<std::sync::Arc<crate::layout3::Layout3>>,
 }
 
 /// The `<CoSimulation>` element: identifier and capability flags.
@@ -193,40 +192,6 @@ pub struct Unknown {
 }
 
 impl ModelDescription {
-    /// Parses a modelDescription.xml document.
-    pub fn parse(xml: &str) -> Result<ModelDescription, Error> {
-        Self::parse_named(xml, "modelDescription.xml")
-    }
-
-    /// Reads and parses a modelDescription.xml file.
-    pub fn from_file(path: impl AsRef<Path>) -> Result<ModelDescription, Error> {
-        let path = path.as_ref();
-        let xml = std::fs::read_to_string(path).map_err(|source| Error::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
-        Self::parse_named(&xml, &path.display().to_string())
-    }
-
-    /// Parses `xml`, naming it `file` in errors.
-    pub(crate) fn parse_named(xml: &str, file: &str) -> Result<ModelDescription, Error> {
-        let xml = xml.strip_prefix('\u{feff}').unwrap_or(xml);
-        // The version first: an FMI 1.0 document would otherwise fail with a confusing
-        // schema error.
-        let header: raw::Header = deserialize(xml, file)?;
-        match header.fmi_version.trim() {
-            "2.0" => {
-                let raw: raw::ModelDescription = deserialize(xml, file)?;
-                convert(raw, file)
-            }
-            "3.0" => crate::model_description3::parse(xml, file),
-            _ => Err(Error::UnsupportedVersion {
-                file: file.to_string(),
-                found: header.fmi_version,
-            }),
-        }
-    }
-
     /// Whether this is an FMI 3.0 model description (seen as scalars: see the crate docs).
     pub fn is_fmi3(&self) -> bool {
         self.fmi3.is_some()
@@ -383,6 +348,38 @@ fn line_column(text: &str, offset: usize) -> (usize, usize) {
         .count()
         + 1;
     (line, column)
+}
+
+/// UnitDefinitions: alike in FMI 2.0 and 3.0 (fmi2-schema's types serve both).
+pub(crate) fn unit_definitions(units: Option<raw::UnitDefinitions>) -> Vec<UnitDefinition> {
+    units
+        .map(|u| u.units)
+        .unwrap_or_default()
+        .into_iter()
+        .map(|u| UnitDefinition {
+            name: u.name,
+            base_unit: u.base_unit,
+            display_units: u.display_units,
+        })
+        .collect()
+}
+
+/// DefaultExperiment: alike in FMI 2.0 and 3.0.
+pub(crate) fn default_experiment(
+    experiment: Option<raw::DefaultExperiment>,
+) -> Option<DefaultExperiment> {
+    experiment.map(|d| DefaultExperiment {
+        start_time: d.start_time,
+        stop_time: d.stop_time,
+        tolerance: d.tolerance,
+        step_size: d.step_size,
+    })
+}
+
+/// An FMI 2.0 document.
+pub(crate) fn parse(xml: &str, file: &str) -> Result<ModelDescription, Error> {
+    let raw: raw::ModelDescription = deserialize(xml, file)?;
+    convert(raw, file)
 }
 
 fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, Error> {
@@ -565,25 +562,10 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
         number_of_event_indicators: raw.number_of_event_indicators,
         co_simulation,
         model_exchange_identifier: raw.model_exchange.map(|m| m.model_identifier),
-        unit_definitions: raw
-            .unit_definitions
-            .map(|u| u.units)
-            .unwrap_or_default()
-            .into_iter()
-            .map(|u| UnitDefinition {
-                name: u.name,
-                base_unit: u.base_unit,
-                display_units: u.display_units,
-            })
-            .collect(),
+        unit_definitions: unit_definitions(raw.unit_definitions),
         type_definitions,
         log_categories: raw.log_categories.map(|l| l.categories).unwrap_or_default(),
-        default_experiment: raw.default_experiment.map(|d| DefaultExperiment {
-            start_time: d.start_time,
-            stop_time: d.stop_time,
-            tolerance: d.tolerance,
-            step_size: d.step_size,
-        }),
+        default_experiment: default_experiment(raw.default_experiment),
         vendor_annotation_tools: raw
             .vendor_annotations
             .map(|v| v.tools.into_iter().map(|t| t.name).collect())

@@ -20,79 +20,16 @@
 use std::collections::HashMap;
 use std::sync::Arc;
 
+use crate::layout3::{element_label, Dim3, Layout3, Scalar3, Var3, MAX_ELEMENTS};
 use crate::model_description::{
-    CoSimulation, DefaultExperiment, ModelDescription, ModelStructure, ScalarVariable, SimpleType,
-    SimpleTypeKind, UnitDefinition, Unknown, VariableKind,
+    default_experiment, unit_definitions, CoSimulation, ModelDescription, ModelStructure,
+    ScalarVariable, SimpleType, SimpleTypeKind, Unknown, VariableKind,
 };
 use crate::values::Values;
 use crate::{
     BooleanAttributes, Causality, EnumerationItem, Error, Initial, IntegerAttributes,
     RealAttributes, StringAttributes, Variability,
 };
-
-/// At most this many scalars in the view, and elements in any one array at run time: a
-/// hostile model description or structural parameter cannot make the importer allocate more.
-pub(crate) const MAX_ELEMENTS: usize = 1 << 20;
-
-/// How the crate maps the scalar view back to FMI 3.0 variables.
-#[derive(Debug)]
-pub(crate) struct Layout3 {
-    /// Every FMI 3.0 variable but Binary and Clock ones, in document order.
-    pub vars: Vec<Var3>,
-    /// Indexed by synthetic value reference.
-    pub scalars: Vec<Scalar3>,
-}
-
-#[derive(Debug)]
-pub(crate) struct Var3 {
-    pub name: String,
-    pub vr: u32,
-    /// "Float64", ... as in the XML.
-    pub type_name: &'static str,
-    pub structural: bool,
-    pub dims: Vec<Dim3>,
-    /// The dimensions the scalar view was expanded with (from start values).
-    pub view_dims: Vec<usize>,
-    /// As in the XML: none, one or one per element of `view_dims`.
-    pub start: Values,
-    /// Variables whose dimensions this (structural parameter) gives.
-    pub sizes: Vec<usize>,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) enum Dim3 {
-    Fixed(usize),
-    /// The value of the variable at this index of [`Layout3::vars`].
-    Param(usize),
-}
-
-/// A scalar of the view: element `elem` (row-major in the variable's `view_dims`) of `var`.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Scalar3 {
-    pub var: usize,
-    pub elem: usize,
-}
-
-impl Var3 {
-    pub(crate) fn is_array(&self) -> bool {
-        !self.dims.is_empty()
-    }
-}
-
-/// `i1,i2,..` (1-based) of element `flat` in `dims`, row-major.
-pub(crate) fn element_label(dims: &[usize], flat: usize) -> String {
-    let mut idx = vec![0usize; dims.len()];
-    let mut r = flat;
-    for k in (0..dims.len()).rev() {
-        let d = dims[k].max(1);
-        idx[k] = r % d + 1;
-        r /= d;
-    }
-    idx.iter()
-        .map(|i| i.to_string())
-        .collect::<Vec<_>>()
-        .join(",")
-}
 
 /// Serde mirror of the FMI 3.0 XML: what the scalar view needs; the rest is skipped.
 mod raw {
@@ -421,20 +358,76 @@ struct Pending {
 }
 
 fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, Error> {
-    let invalid = |reason: String| Error::InvalidModelDescription {
+    let mut co_simulation = co_simulation(raw.co_simulation, &raw.instantiation_token, file)?;
+    let declared = declared(raw.model_variables.unwrap_or_default().variables, file)?;
+    let vars = arrays(&declared.pending, &declared.by_vr, file)?;
+    let mut view = scalar_view(&declared.pending, &vars, file)?;
+    link_derivatives(&mut view, &declared, file)?;
+    let structure = raw.model_structure.unwrap_or_default();
+    let model_structure = model_structure(structure, &view, &declared, file)?;
+    let type_definitions = type_definitions(raw.type_definitions.unwrap_or_default(), file)?;
+    co_simulation.can_interpolate_inputs = can_interpolate_inputs(&view.variables);
+    let View {
+        variables,
+        scalars,
+        by_name,
+        ..
+    } = view;
+
+    Ok(ModelDescription {
+        fmi_version: raw.fmi_version.trim().to_string(),
+        model_name: raw.model_name,
+        guid: raw.instantiation_token,
+        description: raw.description,
+        author: raw.author,
+        version: raw.version,
+        copyright: raw.copyright,
+        license: raw.license,
+        generation_tool: raw.generation_tool,
+        generation_date_and_time: raw.generation_date_and_time,
+        variable_naming_convention: raw
+            .variable_naming_convention
+            .unwrap_or_else(|| "flat".into()),
+        number_of_event_indicators: None,
+        co_simulation,
+        model_exchange_identifier: raw.model_exchange.map(|m| m.model_identifier),
+        unit_definitions: unit_definitions(raw.unit_definitions),
+        type_definitions,
+        log_categories: raw.log_categories.map(|l| l.categories).unwrap_or_default(),
+        default_experiment: default_experiment(raw.default_experiment),
+        vendor_annotation_tools: Vec::new(),
+        variables,
+        model_structure,
+        by_name,
+        fmi3: Some(Arc::new(Layout3 { vars, scalars })),
+    })
+}
+
+/// The `InvalidModelDescription` error of document `file`.
+fn invalid_in(file: &str, reason: String) -> Error {
+    Error::InvalidModelDescription {
         file: file.to_string(),
         reason,
-    };
-    let cs = raw.co_simulation.ok_or_else(|| Error::NotCoSimulation {
+    }
+}
+
+/// The co-simulation interface, in FMI 2.0's terms; the instantiation token must not be empty.
+fn co_simulation(
+    cs: Option<raw::CoSimulation>,
+    token: &str,
+    file: &str,
+) -> Result<CoSimulation, Error> {
+    let invalid = |reason: String| invalid_in(file, reason);
+    let cs = cs.ok_or_else(|| Error::NotCoSimulation {
         file: file.to_string(),
     })?;
     if cs.model_identifier.trim().is_empty() {
         return Err(invalid("CoSimulation has an empty modelIdentifier".into()));
     }
-    if raw.instantiation_token.trim().is_empty() {
+    if token.trim().is_empty() {
         return Err(invalid("the instantiationToken attribute is empty".into()));
     }
-    let mut co_simulation = CoSimulation {
+    Ok(CoSimulation {
         model_identifier: cs.model_identifier,
         needs_execution_tool: cs.needs_execution_tool,
         can_handle_variable_communication_step_size: cs.can_handle_variable_communication_step_size,
@@ -450,13 +443,25 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
         can_serialize_fmu_state: cs.can_serialize_fmu_state,
         provides_directional_derivative: cs.provides_directional_derivatives,
         source_files: Vec::new(),
-    };
+    })
+}
 
+/// The declared variables but Binary and Clock ones (whose value references are kept to
+/// check references to them), by value reference.
+struct Declared {
+    pending: Vec<Pending>,
+    by_vr: HashMap<u32, usize>,
+    skipped_vrs: Vec<u32>,
+}
+
+/// Pass 1: every variable with its type, causality and start values.
+fn declared(variables: Vec<raw::Variable>, file: &str) -> Result<Declared, Error> {
+    let invalid = |reason: String| invalid_in(file, reason);
     // Pass 1: every variable with its type, causality and start values.
     let mut pending: Vec<Pending> = Vec::new();
     let mut by_vr: HashMap<u32, usize> = HashMap::new();
     let mut skipped_vrs: Vec<u32> = Vec::new();
-    for v in raw.model_variables.unwrap_or_default().variables {
+    for v in variables {
         let Some((type_name, v)) = v.split() else {
             continue;
         };
@@ -518,10 +523,24 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
             start,
         });
     }
+    Ok(Declared {
+        pending,
+        by_vr,
+        skipped_vrs,
+    })
+}
 
+/// Pass 2: each variable's dimensions, from fixed sizes or the start of a structural
+/// parameter, and which arrays each structural parameter sizes.
+fn arrays(
+    pending: &[Pending],
+    by_vr: &HashMap<u32, usize>,
+    file: &str,
+) -> Result<Vec<Var3>, Error> {
+    let invalid = |reason: String| invalid_in(file, reason);
     // Pass 2: dimensions, from fixed sizes or the start of a structural parameter.
     let mut vars: Vec<Var3> = Vec::with_capacity(pending.len());
-    for p in &pending {
+    for p in pending {
         let what = |reason: String| {
             invalid(format!(
                 "{} variable \"{}\": {reason}",
@@ -616,7 +635,21 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
             }
         }
     }
+    Ok(vars)
+}
 
+/// The scalar view: the variables as FMI 2.0 scalars, where each scalar comes from in the
+/// layout, and each FMI 3.0 value reference's (first position, count) in the view.
+struct View {
+    variables: Vec<ScalarVariable>,
+    scalars: Vec<Scalar3>,
+    by_name: HashMap<String, usize>,
+    first: HashMap<u32, (usize, usize)>,
+}
+
+/// Pass 3: the scalar view, arrays expanded element by element.
+fn scalar_view(pending: &[Pending], vars: &[Var3], file: &str) -> Result<View, Error> {
+    let invalid = |reason: String| invalid_in(file, reason);
     // Pass 3: the scalar view.
     let mut variables: Vec<ScalarVariable> = Vec::new();
     let mut scalars: Vec<Scalar3> = Vec::new();
@@ -630,7 +663,7 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
         .filter(|&n| n <= MAX_ELEMENTS)
         .ok_or_else(|| invalid(format!("more than {MAX_ELEMENTS} scalar variables")))?;
     variables.reserve(total);
-    for (vi, (p, var)) in pending.iter().zip(&vars).enumerate() {
+    for (vi, (p, var)) in pending.iter().zip(vars).enumerate() {
         let n: usize = var.view_dims.iter().product();
         let fit = |s: &Option<String>| -> Result<Option<Option<i32>>, Error> {
             // Some(None): absent; Some(Some(x)): fits; None: does not fit i32.
@@ -685,45 +718,12 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
             } else {
                 var.name.clone()
             };
-            let s = element_start(e);
-            let kind = match &p.start {
-                Values::F32(_) | Values::F64(_) => VariableKind::Real(RealAttributes {
-                    declared_type: p.raw.declared_type.clone(),
-                    quantity: p.raw.quantity.clone(),
-                    unit: p.raw.unit.clone(),
-                    display_unit: p.raw.display_unit.clone(),
-                    relative_quantity: p.raw.relative_quantity,
-                    min: min_r,
-                    max: max_r,
-                    nominal: p.raw.nominal,
-                    unbounded: p.raw.unbounded,
-                    start: p.start.real(s),
-                    derivative: None,
-                    reinit: p.raw.reinit,
-                }),
-                Values::Bool(_) => VariableKind::Boolean(BooleanAttributes {
-                    declared_type: p.raw.declared_type.clone(),
-                    start: p.start.boolean(s),
-                }),
-                Values::Str(_) => VariableKind::String(StringAttributes {
-                    declared_type: p.raw.declared_type.clone(),
-                    start: p.start.string(s),
-                }),
-                _ => {
-                    let attrs = IntegerAttributes {
-                        declared_type: p.raw.declared_type.clone(),
-                        quantity: p.raw.quantity.clone(),
-                        min: min_i.flatten(),
-                        max: max_i.flatten(),
-                        start: p.start.int(s).and_then(|x| i32::try_from(x).ok()),
-                    };
-                    if p.type_name == "Enumeration" {
-                        VariableKind::Enumeration(attrs)
-                    } else {
-                        VariableKind::Integer(attrs)
-                    }
-                }
-            };
+            let kind = scalar_kind(
+                p,
+                element_start(e),
+                (min_i.flatten(), max_i.flatten()),
+                (min_r, max_r),
+            );
             if by_name.insert(name.clone(), variables.len()).is_some() {
                 return Err(invalid(format!(
                     "variable name \"{name}\" is declared twice"
@@ -744,8 +744,70 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
             });
         }
     }
-    // Derivatives: FMI 3.0 names the state's value reference; the view, its 1-based index.
-    for p in &pending {
+    Ok(View {
+        variables,
+        scalars,
+        by_name,
+        first,
+    })
+}
+
+/// The kind and attributes of one scalar of `p`, its start value the `s`-th, with the bounds
+/// of the view's type (integers as i32, reals as f64).
+fn scalar_kind(
+    p: &Pending,
+    s: usize,
+    (min_i, max_i): (Option<i32>, Option<i32>),
+    (min_r, max_r): (Option<f64>, Option<f64>),
+) -> VariableKind {
+    match &p.start {
+        Values::F32(_) | Values::F64(_) => VariableKind::Real(RealAttributes {
+            declared_type: p.raw.declared_type.clone(),
+            quantity: p.raw.quantity.clone(),
+            unit: p.raw.unit.clone(),
+            display_unit: p.raw.display_unit.clone(),
+            relative_quantity: p.raw.relative_quantity,
+            min: min_r,
+            max: max_r,
+            nominal: p.raw.nominal,
+            unbounded: p.raw.unbounded,
+            start: p.start.real(s),
+            derivative: None,
+            reinit: p.raw.reinit,
+        }),
+        Values::Bool(_) => VariableKind::Boolean(BooleanAttributes {
+            declared_type: p.raw.declared_type.clone(),
+            start: p.start.boolean(s),
+        }),
+        Values::Str(_) => VariableKind::String(StringAttributes {
+            declared_type: p.raw.declared_type.clone(),
+            start: p.start.string(s),
+        }),
+        _ => {
+            let attrs = IntegerAttributes {
+                declared_type: p.raw.declared_type.clone(),
+                quantity: p.raw.quantity.clone(),
+                min: min_i,
+                max: max_i,
+                start: p.start.int(s).and_then(|x| i32::try_from(x).ok()),
+            };
+            if p.type_name == "Enumeration" {
+                VariableKind::Enumeration(attrs)
+            } else {
+                VariableKind::Integer(attrs)
+            }
+        }
+    }
+}
+
+/// Derivatives: FMI 3.0 names the state's value reference; the view, its 1-based index.
+fn link_derivatives(view: &mut View, declared: &Declared, file: &str) -> Result<(), Error> {
+    let invalid = |reason: String| invalid_in(file, reason);
+    let View {
+        first, variables, ..
+    } = view;
+    let (pending, by_vr) = (&declared.pending, &declared.by_vr);
+    for p in pending {
         let (Some(of), Some(&(at, n))) = (p.raw.derivative, first.get(&p.raw.value_reference))
         else {
             continue;
@@ -768,10 +830,21 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
             }
         }
     }
+    Ok(())
+}
 
-    // ModelStructure, in the view's 1-based indices.
+/// ModelStructure, in the view's 1-based indices; entries of variables outside the view
+/// are left out.
+fn model_structure(
+    structure: raw::ModelStructure,
+    view: &View,
+    declared: &Declared,
+    file: &str,
+) -> Result<ModelStructure, Error> {
+    let invalid = |reason: String| invalid_in(file, reason);
+    let (first, by_vr, skipped_vrs) = (&view.first, &declared.by_vr, &declared.skipped_vrs);
     let mut model_structure = ModelStructure::default();
-    for entry in raw.model_structure.unwrap_or_default().entries {
+    for entry in structure.entries {
         let (list, what, u) = match entry {
             raw::Entry::Output(u) => (&mut model_structure.outputs, "Output", u),
             raw::Entry::ContinuousStateDerivative(u) => (
@@ -846,9 +919,14 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
             });
         }
     }
+    Ok(model_structure)
+}
 
+/// TypeDefinitions but Binary and Clock types, in FMI 2.0's kinds.
+fn type_definitions(types: raw::TypeDefinitions, file: &str) -> Result<Vec<SimpleType>, Error> {
+    let invalid = |reason: String| invalid_in(file, reason);
     let mut type_definitions = Vec::new();
-    for t in raw.type_definitions.unwrap_or_default().types {
+    for t in types.types {
         use raw::TypeDefinition as T;
         let (t, kind) = match t {
             T::Float32Type(t) | T::Float64Type(t) => {
@@ -924,10 +1002,13 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
             kind,
         });
     }
+    Ok(type_definitions)
+}
 
-    // Inputs that are derivatives of other Real inputs (`derivative` = that input) carry
-    // FMI 2.0's input derivatives: with one for every other Real input, the FMU can
-    // interpolate its inputs through this view's set_real_input_derivatives.
+/// Inputs that are derivatives of other Real inputs (`derivative` = that input) carry
+/// FMI 2.0's input derivatives: with one for every other Real input, the FMU can
+/// interpolate its inputs through this view's set_real_input_derivatives.
+fn can_interpolate_inputs(variables: &[ScalarVariable]) -> bool {
     let is_input = |v: &ScalarVariable| v.causality == Causality::Input;
     let derivative_of = |v: &ScalarVariable| match &v.kind {
         VariableKind::Real(r) if is_input(v) => r
@@ -940,53 +1021,10 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
         .iter()
         .filter_map(|v| derivative_of(v).map(|u| u.value_reference))
         .collect();
-    co_simulation.can_interpolate_inputs = !with_rate.is_empty()
+    !with_rate.is_empty()
         && variables.iter().all(|v| {
             !(is_input(v) && matches!(v.kind, VariableKind::Real(_)))
                 || derivative_of(v).is_some()
                 || with_rate.contains(&v.value_reference)
-        });
-
-    Ok(ModelDescription {
-        fmi_version: raw.fmi_version.trim().to_string(),
-        model_name: raw.model_name,
-        guid: raw.instantiation_token,
-        description: raw.description,
-        author: raw.author,
-        version: raw.version,
-        copyright: raw.copyright,
-        license: raw.license,
-        generation_tool: raw.generation_tool,
-        generation_date_and_time: raw.generation_date_and_time,
-        variable_naming_convention: raw
-            .variable_naming_convention
-            .unwrap_or_else(|| "flat".into()),
-        number_of_event_indicators: None,
-        co_simulation,
-        model_exchange_identifier: raw.model_exchange.map(|m| m.model_identifier),
-        unit_definitions: raw
-            .unit_definitions
-            .map(|u| u.units)
-            .unwrap_or_default()
-            .into_iter()
-            .map(|u| UnitDefinition {
-                name: u.name,
-                base_unit: u.base_unit,
-                display_units: u.display_units,
-            })
-            .collect(),
-        type_definitions,
-        log_categories: raw.log_categories.map(|l| l.categories).unwrap_or_default(),
-        default_experiment: raw.default_experiment.map(|d| DefaultExperiment {
-            start_time: d.start_time,
-            stop_time: d.stop_time,
-            tolerance: d.tolerance,
-            step_size: d.step_size,
-        }),
-        vendor_annotation_tools: Vec::new(),
-        variables,
-        model_structure,
-        by_name,
-        fmi3: Some(Arc::new(Layout3 { vars, scalars })),
-    })
+        })
 }

@@ -275,3 +275,10 @@ impl Values {
         }
     }
 }
+
+/// The shadow values and array sizes of an FMI 3.0 instance, saved with an FMU state.
+#[derive(Debug, Clone)]
+pub(crate) struct Snapshot {
+    pub(crate) shadow: Vec<Values>,
+    pub(crate) dims: Vec<Vec<usize>>,
+}
