@@ -4,7 +4,7 @@
 use crate::instance2::Instance2;
 use crate::instance3::Instance3;
 use crate::log::{LogRecord, Status};
-use crate::session::{Backend, Phase, Session};
+use crate::session::{Backend, Lone, Phase, Session};
 pub use crate::session::{FmuState, StatusKind};
 use crate::{Error, Fmu, ModelDescription};
 
@@ -109,7 +109,7 @@ impl Instance {
         let f = self.backend.names().exit_initialization_mode;
         self.session.usable(f)?;
         self.backend.ensure_initialization(&mut self.session)?;
-        let status = self.backend.raw_exit_initialization_mode();
+        let status = self.backend.raw_lone(Lone::ExitInitializationMode);
         if self.session.phase == Phase::Initialization {
             self.session.phase = Phase::Stepping;
         }
@@ -121,7 +121,7 @@ impl Instance {
         let f = self.backend.names().terminate;
         self.session.usable(f)?;
         self.backend.ensure_initialization(&mut self.session)?;
-        let status = self.backend.raw_terminate();
+        let status = self.backend.raw_lone(Lone::Terminate);
         if self.session.phase.initialized() {
             self.session.phase = Phase::Terminated;
         }
@@ -132,7 +132,7 @@ impl Instance {
     pub fn reset(&mut self) -> Result<(), Error> {
         let f = self.backend.names().reset;
         self.session.usable(f)?;
-        let status = self.backend.raw_reset();
+        let status = self.backend.raw_lone(Lone::Reset);
         self.session.phase = Phase::Instantiated;
         self.session.time = 0.0;
         self.backend.after_reset();
@@ -360,7 +360,7 @@ impl Drop for Instance {
         if self.session.phase != Phase::Fatal {
             if self.session.phase.initialized() {
                 // Its status no longer matters.
-                self.backend.raw_terminate();
+                self.backend.raw_lone(Lone::Terminate);
             }
             self.reap_states();
             self.backend.raw_free_instance();

@@ -8,7 +8,7 @@ use fmi2_types::{fmi2GetStatusValueTYPE, fmi2GetValuesTYPE, fmi2SetValuesTYPE};
 use crate::ffi::{self, CallbackFunctions, Component, Functions, FMI2_FALSE};
 use crate::fmu::Api;
 use crate::log::{LogShared, Status};
-use crate::session::{owned_string, Backend, Names, Phase, Session, StatusKind};
+use crate::session::{owned_string, Backend, Lone, Names, Phase, Session, StatusKind};
 use crate::{Error, Fmu};
 
 const NAMES: Names = Names {
@@ -471,19 +471,14 @@ impl Backend for Instance2 {
         status
     }
 
-    fn raw_exit_initialization_mode(&mut self) -> i32 {
+    fn raw_lone(&mut self, call: Lone) -> i32 {
+        let f = match call {
+            Lone::ExitInitializationMode => self.fns.exit_initialization_mode,
+            Lone::Terminate => self.fns.terminate,
+            Lone::Reset => self.fns.reset,
+        };
         // SAFETY: live component.
-        unsafe { (self.fns.exit_initialization_mode)(self.component) }
-    }
-
-    fn raw_terminate(&mut self) -> i32 {
-        // SAFETY: live component.
-        unsafe { (self.fns.terminate)(self.component) }
-    }
-
-    fn raw_reset(&mut self) -> i32 {
-        // SAFETY: live component.
-        unsafe { (self.fns.reset)(self.component) }
+        unsafe { f(self.component) }
     }
 
     fn raw_free_instance(&mut self) {

@@ -20,7 +20,7 @@ use crate::ffi3::{Fmi3FmuState, Fmi3Instance, Functions3};
 use crate::fmu::Api;
 use crate::layout3::{element_label, Dim3, Layout3, MAX_ELEMENTS};
 use crate::log::{fmi3_log_message, Env3, LogShared, Status};
-use crate::session::{Backend, Names, Phase, Session, StatusKind};
+use crate::session::{Backend, Lone, Names, Phase, Session, StatusKind};
 use crate::values::{Snapshot, Values};
 use crate::{Error, Fmu, ModelDescription};
 
@@ -916,19 +916,14 @@ impl Backend for Instance3 {
         status
     }
 
-    fn raw_exit_initialization_mode(&mut self) -> i32 {
+    fn raw_lone(&mut self, call: Lone) -> i32 {
+        let f = match call {
+            Lone::ExitInitializationMode => self.fns.exit_initialization_mode,
+            Lone::Terminate => self.fns.terminate,
+            Lone::Reset => self.fns.reset,
+        };
         // SAFETY: live instance.
-        unsafe { (self.fns.exit_initialization_mode)(self.instance) }
-    }
-
-    fn raw_terminate(&mut self) -> i32 {
-        // SAFETY: live instance.
-        unsafe { (self.fns.terminate)(self.instance) }
-    }
-
-    fn raw_reset(&mut self) -> i32 {
-        // SAFETY: live instance.
-        unsafe { (self.fns.reset)(self.instance) }
+        unsafe { f(self.instance) }
     }
 
     fn raw_free_instance(&mut self) {

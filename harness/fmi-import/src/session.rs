@@ -295,6 +295,14 @@ pub(crate) unsafe fn owned_string(p: *const c_char) -> String {
     }
 }
 
+/// The calls that take nothing but the instance.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Lone {
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+}
+
 /// The standard's names of the calls the core makes through a [`Backend`].
 pub(crate) struct Names {
     pub(crate) set_debug_logging: &'static str,
@@ -401,9 +409,8 @@ pub(crate) trait Backend: Send {
     fn raw_serialized_fmu_state_size(&mut self, state: usize, size: &mut usize) -> i32;
     fn raw_serialize_fmu_state(&mut self, state: usize, bytes: &mut [u8]) -> i32;
     fn raw_deserialize_fmu_state(&mut self, bytes: &[u8], state: &mut usize) -> i32;
-    fn raw_exit_initialization_mode(&mut self) -> i32;
-    fn raw_terminate(&mut self) -> i32;
-    fn raw_reset(&mut self) -> i32;
+    /// fmi2/fmi3 ExitInitializationMode, Terminate or Reset: the instance alone.
+    fn raw_lone(&mut self, call: Lone) -> i32;
     /// Frees the instance: the last call of this backend.
     fn raw_free_instance(&mut self);
 }
