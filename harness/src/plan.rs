@@ -8,6 +8,7 @@ use std::collections::BTreeMap;
 
 use cosim_engine::{ComponentPlan, Connection, Kind, MeshMeterPlan, Plan, Value};
 use gear_drivetrain::{Drive, Drivetrain, Load, LoadTorque, Shaft};
+use model_description::{element as e, gearmesh as v, VarRef};
 
 use crate::case::{Resolved, Start};
 
@@ -49,6 +50,8 @@ pub fn chain_plan(chain: &Chain) -> Plan {
     let at_speed = chain.start == Start::AtSpeed;
     let meshes: Vec<String> = (0..n).map(|i| mesh_name(i, n)).collect();
     let m = |i: usize, v: &str| format!("{}.{v}", meshes[i]);
+    // An Element.fmu variable of component `c`.
+    let el = |c: &str, var: VarRef| format!("{c}.{}", var.name);
     let mut components = Vec::new();
     let mut conns = Vec::new();
     let dt = chain.drivetrain;
@@ -136,13 +139,18 @@ pub fn chain_plan(chain: &Chain) -> Plan {
     let mut port = |i: usize, which: u8, s: Shaft, far: (f64, f64)| {
         let (k, c, phi, w) = if which == 1 {
             (
-                "shaft1_stiffness",
-                "shaft1_damping",
-                "phi1_drive",
-                "w1_drive",
+                v::SHAFT1_STIFFNESS.name,
+                v::SHAFT1_DAMPING.name,
+                v::PHI1_DRIVE.name,
+                v::W1_DRIVE.name,
             )
         } else {
-            ("shaft2_stiffness", "shaft2_damping", "phi2_load", "w2_load")
+            (
+                v::SHAFT2_STIFFNESS.name,
+                v::SHAFT2_DAMPING.name,
+                v::PHI2_LOAD.name,
+                v::W2_LOAD.name,
+            )
         };
         extra[i].insert(k.into(), Value::Real(s.stiffness_nm_per_rad));
         extra[i].insert(c.into(), Value::Real(s.damping_nm_s_per_rad));
@@ -165,8 +173,8 @@ pub fn chain_plan(chain: &Chain) -> Plan {
         .collect();
     match (&dt.drive, dt.input_shaft) {
         (Drive::ConstantTorque { .. }, _) | (_, None) => {
-            connect(&mut conns, &m(0, "w1"), "drive.speed_in");
-            connect(&mut conns, "drive.torque", &m(0, "tau1"));
+            connect(&mut conns, &m(0, v::W1.name), &el("drive", e::SPEED_IN));
+            connect(&mut conns, &el("drive", e::TORQUE), &m(0, v::TAU1.name));
         }
         (drive, Some(s)) => {
             let angle0 = match &components[0].kind {
@@ -178,10 +186,14 @@ pub fn chain_plan(chain: &Chain) -> Plan {
             };
             port(0, 1, s, (angle0, w1));
             tau_start[0].0 = 0.0;
-            connect(&mut conns, "motor.phi", &m(0, "phi1_drive"));
-            connect(&mut conns, "motor.w", &m(0, "w1_drive"));
+            connect(&mut conns, &el("motor", e::PHI), &m(0, v::PHI1_DRIVE.name));
+            connect(&mut conns, &el("motor", e::W), &m(0, v::W1_DRIVE.name));
             if matches!(drive, Drive::PiMotor { .. }) {
-                connect(&mut conns, &m(0, "shaft1_torque"), "motor.torque_in");
+                connect(
+                    &mut conns,
+                    &m(0, v::SHAFT1_TORQUE.name),
+                    &el("motor", e::TORQUE_IN),
+                );
             }
         }
     }
@@ -194,16 +206,32 @@ pub fn chain_plan(chain: &Chain) -> Plan {
         if a.j2_kg_m2 <= b.j1_kg_m2 {
             port(i, 2, *s, (phi1[i + 1], w_next));
             tau_start[i].1 = 0.0;
-            connect(&mut conns, &m(i + 1, "phi1"), &m(i, "phi2_load"));
-            connect(&mut conns, &m(i + 1, "w1"), &m(i, "w2_load"));
-            connect(&mut conns, &m(i, "shaft2_torque"), &m(i + 1, "tau1"));
+            connect(
+                &mut conns,
+                &m(i + 1, v::PHI1.name),
+                &m(i, v::PHI2_LOAD.name),
+            );
+            connect(&mut conns, &m(i + 1, v::W1.name), &m(i, v::W2_LOAD.name));
+            connect(
+                &mut conns,
+                &m(i, v::SHAFT2_TORQUE.name),
+                &m(i + 1, v::TAU1.name),
+            );
         } else {
             let gear_angle = phi1[i] * a.rb1_m / a.rb2_m;
             port(i + 1, 1, *s, (gear_angle, w_next));
             tau_start[i + 1].0 = 0.0;
-            connect(&mut conns, &m(i, "phi2"), &m(i + 1, "phi1_drive"));
-            connect(&mut conns, &m(i, "w2"), &m(i + 1, "w1_drive"));
-            connect(&mut conns, &m(i + 1, "shaft1_torque"), &m(i, "tau2"));
+            connect(
+                &mut conns,
+                &m(i, v::PHI2.name),
+                &m(i + 1, v::PHI1_DRIVE.name),
+            );
+            connect(&mut conns, &m(i, v::W2.name), &m(i + 1, v::W1_DRIVE.name));
+            connect(
+                &mut conns,
+                &m(i + 1, v::SHAFT1_TORQUE.name),
+                &m(i, v::TAU2.name),
+            );
         }
     }
     // Output side.
@@ -223,8 +251,8 @@ pub fn chain_plan(chain: &Chain) -> Plan {
             components.push(torque_load(LoadTorque::Constant {
                 torque_nm: last.gear_torque_nm,
             }));
-            connect(&mut conns, &m(n - 1, "w2"), "load.speed_in");
-            connect(&mut conns, "load.torque", &m(n - 1, "tau2"));
+            connect(&mut conns, &m(n - 1, v::W2.name), &el("load", e::SPEED_IN));
+            connect(&mut conns, &el("load", e::TORQUE), &m(n - 1, v::TAU2.name));
         }
         (
             _,
@@ -242,9 +270,17 @@ pub fn chain_plan(chain: &Chain) -> Plan {
             let angle0 = last_gear_angle - twist;
             port(n - 1, 2, s, (angle0, w_out));
             tau_start[n - 1].1 = 0.0;
-            connect(&mut conns, "load.phi", &m(n - 1, "phi2_load"));
-            connect(&mut conns, "load.w", &m(n - 1, "w2_load"));
-            connect(&mut conns, &m(n - 1, "shaft2_torque"), "load.torque_in");
+            connect(
+                &mut conns,
+                &el("load", e::PHI),
+                &m(n - 1, v::PHI2_LOAD.name),
+            );
+            connect(&mut conns, &el("load", e::W), &m(n - 1, v::W2_LOAD.name));
+            connect(
+                &mut conns,
+                &m(n - 1, v::SHAFT2_TORQUE.name),
+                &el("load", e::TORQUE_IN),
+            );
             load_inertia = Some(ComponentPlan {
                 name: "load".into(),
                 kind: Kind::Inertia {
@@ -258,8 +294,8 @@ pub fn chain_plan(chain: &Chain) -> Plan {
         (_, None, load) => {
             let law = load.map_or(LoadTorque::Constant { torque_nm: 0.0 }, |l| l.torque);
             components.push(torque_load(law));
-            connect(&mut conns, &m(n - 1, "w2"), "load.speed_in");
-            connect(&mut conns, "load.torque", &m(n - 1, "tau2"));
+            connect(&mut conns, &m(n - 1, v::W2.name), &el("load", e::SPEED_IN));
+            connect(&mut conns, &el("load", e::TORQUE), &m(n - 1, v::TAU2.name));
         }
         (_, Some(_), None) => unreachable!("validated: an output shaft has a load"),
     }
@@ -279,19 +315,22 @@ pub fn chain_plan(chain: &Chain) -> Plan {
         }
         let (t1, t2) = tau_start[i];
         start.append(&mut extra[i]);
-        start.insert("phi1_start".into(), Value::Real(phi1[i]));
+        start.insert(v::PHI1_START.name.into(), Value::Real(phi1[i]));
         start.insert(
-            "w1_start".into(),
+            v::W1_START.name.into(),
             Value::Real(if at_speed { nm.w1_rad_s } else { 0.0 }),
         );
-        start.insert("start_in_equilibrium".into(), Value::Boolean(true));
-        start.insert("tau1".into(), Value::Real(t1));
-        start.insert("tau2".into(), Value::Real(t2));
+        start.insert(v::START_IN_EQUILIBRIUM.name.into(), Value::Boolean(true));
+        start.insert(v::TAU1.name.into(), Value::Real(t1));
+        start.insert(v::TAU2.name.into(), Value::Real(t2));
         components.push(ComponentPlan {
             name: meshes[i].clone(),
             kind: Kind::Fmu {
                 model: chain.fmu_model.into(),
-                rates: vec![("phi1".into(), "w1".into()), ("phi2".into(), "w2".into())],
+                rates: vec![
+                    (v::PHI1.name.into(), v::W1.name.into()),
+                    (v::PHI2.name.into(), v::W2.name.into()),
+                ],
             },
             start,
         });

@@ -6,19 +6,38 @@
 //! transmission error is x = δ − e(ψ), positive when the drive flanks are pressed together.
 //! `tau1` drives the pinion (positive accelerates it), `tau2` loads the gear (positive
 //! decelerates it). The mesh force F is positive on the drive flank.
+//!
+//! The parameters are declared by the model (`gearmesh_model::parameters`: name, type, unit,
+//! default, limits, description); this table declares the inputs and outputs and places each
+//! parameter among them, which fixes its value reference.
 
 use crate::units;
 use crate::{Capabilities, DefaultExperiment, ModelInfo, Unit, VarDef, VariableTable};
-use gearmesh_model::limits::{
-    FACE_MISMATCH_MAX_M, IMPACT_EXPONENT_MAX, IMPACT_EXPONENT_MIN, MAX_PAIRS_IN_CONTACT,
-    MAX_SUBSTEPS_DEFAULT, MIN_SUBSTEPS, MIN_TEETH, STEP_FRACTION_MAX, STEP_FRACTION_MESH_DEFAULT,
-    STEP_FRACTION_MIN, STEP_FRACTION_NATURAL_DEFAULT,
-};
+use gearmesh_model::limits::MAX_PAIRS_IN_CONTACT;
+use gearmesh_model::parameters::{self as p, Parameter, Value};
 
 /// The model's limits (defined in `gearmesh_model::limits`), re-exported for the table's users.
 pub use gearmesh_model::limits::{
     MAX_HARMONICS, MAX_PAIR_SAMPLES, MAX_PITCH_TEETH, PATH_EXTENSION_MAX,
 };
+
+/// A parameter declared by the model (`gearmesh_model::parameters`) as an FMI variable: fixed,
+/// its default the exact start value. The table only places it (its value reference).
+const fn param(p: Parameter) -> VarDef {
+    let def = match p.start {
+        Value::Real(x) => VarDef::real(p.name, p.description).start(x),
+        Value::Integer(n) => VarDef::integer(p.name, p.description).start_int(n),
+        Value::Boolean(b) => VarDef::boolean(p.name, p.description).start_bool(b),
+    };
+    VarDef {
+        unit: p.unit,
+        min: p.min,
+        max: p.max,
+        count: p.count,
+        sized_by: p.sized_by,
+        ..def.parameter()
+    }
+}
 
 const UNITS: &[Unit] = &[
     units::RAD,
@@ -93,165 +112,125 @@ crate::variables! {
 
     // ---- parameters: gears ----
     /// kg·m²
-    J1 = VarDef::real("J1", "Pinion polar moment of inertia incl. hub and shaft share").parameter()
-        .unit("kg.m2").min(0.0).start(2.5e-6);
+    J1 = param(p::J1);
     /// kg·m²
-    J2 = VarDef::real("J2", "Gear polar moment of inertia incl. hub and shaft share").parameter()
-        .unit("kg.m2").min(0.0).start(5.35e-6);
+    J2 = param(p::J2);
     /// m
-    RB1 = VarDef::real("rb1", "Pinion base-circle radius").parameter().unit("m").min(0.0).start(0.0135946);
+    RB1 = param(p::RB1);
     /// m
-    RB2 = VarDef::real("rb2", "Gear base-circle radius").parameter().unit("m").min(0.0).start(0.0176730);
+    RB2 = param(p::RB2);
     /// teeth
-    Z1 = VarDef::integer("z1", "Pinion number of teeth (mesh phase psi = z1*phi1)").parameter().min(MIN_TEETH as f64).start_int(20);
+    Z1 = param(p::Z1);
     /// teeth
-    Z2 = VarDef::integer("z2", "Gear number of teeth").parameter().min(MIN_TEETH as f64).start_int(26);
+    Z2 = param(p::Z2);
 
     // ---- parameters: mesh stiffness k(psi) = k_mean + sum k_cos[n] cos(n psi) + k_sin[n] sin(n psi) ----
     /// N/m
-    K_MEAN = VarDef::real("k_mean", "Mean mesh stiffness over one mesh cycle").parameter().unit("N/m").min(0.0).start(5.0e7);
+    K_MEAN = param(p::K_MEAN);
     /// count
-    K_HARMONICS = VarDef::integer("k_harmonics", "Number of stiffness harmonics used (0..32)").parameter()
-        .min(0.0).max(MAX_HARMONICS as f64).start_int(MAX_HARMONICS as i32);
+    K_HARMONICS = param(p::K_HARMONICS);
     /// N/m
-    K_COS = VarDef::real("k_cos", "Stiffness Fourier coefficient of cos(n psi)").parameter().unit("N/m")
-        .start(0.0).array(MAX_HARMONICS).sized_by("k_harmonics");
+    K_COS = param(p::K_COS);
     /// N/m
-    K_SIN = VarDef::real("k_sin", "Stiffness Fourier coefficient of sin(n psi)").parameter().unit("N/m")
-        .start(0.0).array(MAX_HARMONICS).sized_by("k_harmonics");
+    K_SIN = param(p::K_SIN);
 
     // ---- parameters: static transmission error e(psi) ----
     /// count
-    TE_HARMONICS = VarDef::integer("te_harmonics", "Number of TE harmonics used (0..32)").parameter()
-        .min(0.0).max(MAX_HARMONICS as f64).start_int(MAX_HARMONICS as i32);
+    TE_HARMONICS = param(p::TE_HARMONICS);
     /// m
-    TE_COS = VarDef::real("te_cos", "TE Fourier coefficient of cos(n psi)").parameter().unit("m")
-        .start(0.0).array(MAX_HARMONICS).sized_by("te_harmonics");
+    TE_COS = param(p::TE_COS);
     /// m
-    TE_SIN = VarDef::real("te_sin", "TE Fourier coefficient of sin(n psi)").parameter().unit("m")
-        .start(0.0).array(MAX_HARMONICS).sized_by("te_harmonics");
+    TE_SIN = param(p::TE_SIN);
     /// m
-    RUNOUT1_AMPLITUDE = VarDef::real("runout1_amplitude", "Pinion once-per-revolution TE amplitude (runout along the line of action)")
-        .parameter().unit("m").min(0.0).start(0.0);
+    RUNOUT1_AMPLITUDE = param(p::RUNOUT1_AMPLITUDE);
     /// rad
-    RUNOUT1_PHASE = VarDef::real("runout1_phase", "Pinion runout phase: e1 = A1*cos(phi1 + phase1)").parameter().unit("rad").start(0.0);
+    RUNOUT1_PHASE = param(p::RUNOUT1_PHASE);
     /// m
-    RUNOUT2_AMPLITUDE = VarDef::real("runout2_amplitude", "Gear once-per-revolution TE amplitude (runout along the line of action)")
-        .parameter().unit("m").min(0.0).start(0.0);
+    RUNOUT2_AMPLITUDE = param(p::RUNOUT2_AMPLITUDE);
     /// rad
-    RUNOUT2_PHASE = VarDef::real("runout2_phase", "Gear runout phase: e2 = A2*cos(phi1*z1/z2 + phase2)").parameter().unit("rad").start(0.0);
+    RUNOUT2_PHASE = param(p::RUNOUT2_PHASE);
     /// teeth
-    PITCH_TEETH = VarDef::integer("pitch_teeth", "Number of pinion teeth whose position deviations pitch_dev gives (0..128); teeth beyond it and beyond z1 have none")
-        .parameter().min(0.0).max(MAX_PITCH_TEETH as f64).start_int(MAX_PITCH_TEETH as i32);
+    PITCH_TEETH = param(p::PITCH_TEETH);
     /// m
-    PITCH_DEV = VarDef::real("pitch_dev", "Position deviation of pinion tooth j along the line of action (cumulative pitch deviation); the first min(pitch_teeth, z1) are used")
-        .parameter().unit("m").start(0.0).array(MAX_PITCH_TEETH).sized_by("pitch_teeth");
+    PITCH_DEV = param(p::PITCH_DEV);
     /// teeth
-    GEAR_PITCH_TEETH = VarDef::integer("gear_pitch_teeth", "Number of gear teeth whose position deviations gear_pitch_dev gives (0..128); teeth beyond it and beyond z2 have none")
-        .parameter().min(0.0).max(MAX_PITCH_TEETH as f64).start_int(MAX_PITCH_TEETH as i32);
+    GEAR_PITCH_TEETH = param(p::GEAR_PITCH_TEETH);
     /// m
-    GEAR_PITCH_DEV = VarDef::real("gear_pitch_dev", "Position deviation of gear tooth j along the line of action, counted as a pinion tooth's (a pair's deviation is the sum of its two teeth's); the first min(gear_pitch_teeth, z2) are used")
-        .parameter().unit("m").start(0.0).array(MAX_PITCH_TEETH).sized_by("gear_pitch_teeth");
+    GEAR_PITCH_DEV = param(p::GEAR_PITCH_DEV);
 
     // ---- parameters: the tooth-pair-resolved mesh law (optional) ----
     /// flag
-    PAIR_LAW = VarDef::boolean("pair_law", "Mesh law resolved per tooth pair (true): F = sum over the pairs in contact of k_pair(sigma)*g(x - e_pair - relief(sigma)), each pair with its own pitch deviations and contact loss; false: the lumped k(psi) law")
-        .parameter().start_bool(false);
+    PAIR_LAW = param(p::PAIR_LAW);
     /// 1
-    PAIR_CONTACT_RATIO = VarDef::real("pair_contact_ratio", "Transverse contact ratio epsilon_alpha (1 < epsilon_alpha < 3): a pair is on the path of contact for that many mesh cycles (used by the pair law and by the flank friction)")
-        .parameter().min(1.0).max(3.0).start(1.6);
+    PAIR_CONTACT_RATIO = param(p::PAIR_CONTACT_RATIO);
     /// count
-    PAIR_K_SAMPLES = VarDef::integer("pair_k_samples", "Number of single-pair stiffness samples pair_k given (2..256 with the pair law)")
-        .parameter().min(0.0).max(MAX_PAIR_SAMPLES as f64).start_int(MAX_PAIR_SAMPLES as i32);
+    PAIR_K_SAMPLES = param(p::PAIR_K_SAMPLES);
     /// N/m
-    PAIR_K = VarDef::real("pair_k", "Single-pair stiffness at sigma_i = epsilon_alpha*i/(n-1) mesh cycles after the pair enters contact (uniform along the path of contact), n = pair_k_samples")
-        .parameter().unit("N/m").start(0.0).array(MAX_PAIR_SAMPLES).sized_by("pair_k_samples");
+    PAIR_K = param(p::PAIR_K);
     /// count
-    RELIEF_SAMPLES = VarDef::integer("relief_samples", "Number of relief samples given (0: no relief, else 2..256)")
-        .parameter().min(0.0).max(MAX_PAIR_SAMPLES as f64).start_int(MAX_PAIR_SAMPLES as i32);
+    RELIEF_SAMPLES = param(p::RELIEF_SAMPLES);
     /// m
-    RELIEF = VarDef::real("relief", "Tip relief of both gears as a separation the pair must close before it carries load, at the same uniform positions along the path as pair_k, n = relief_samples")
-        .parameter().unit("m").start(0.0).array(MAX_PAIR_SAMPLES).sized_by("relief_samples");
+    RELIEF = param(p::RELIEF);
     /// 1 (mesh cycles)
-    PAIR_ENTRY_EXTENSION = VarDef::real("pair_entry_extension", "Mesh cycles the pair law's path extends before its nominal start A (premature contact at the gear's tip corner); pair_k and relief are then sampled uniformly on [-pair_entry_extension, epsilon_alpha + pair_exit_extension], relief holding the tip corner's separation from the mating flank beyond the nominal path")
-        .parameter().min(0.0).max(PATH_EXTENSION_MAX).start(0.0);
+    PAIR_ENTRY_EXTENSION = param(p::PAIR_ENTRY_EXTENSION);
     /// 1 (mesh cycles)
-    PAIR_EXIT_EXTENSION = VarDef::real("pair_exit_extension", "Mesh cycles the pair law's path extends after its nominal end E (prolonged contact at the pinion's tip corner)")
-        .parameter().min(0.0).max(PATH_EXTENSION_MAX).start(0.0);
+    PAIR_EXIT_EXTENSION = param(p::PAIR_EXIT_EXTENSION);
     /// m
-    FACE_MISMATCH = VarDef::real("face_mismatch", "Pair law: how far the flanks of every tooth pair are apart at one end of the face when they touch at the other (helix slope mismatch plus misalignment across the face); a pair's contact line then grows with its overlap, F_pair = pair_k*(d^2/(2*face_mismatch)) for d < face_mismatch, pair_k*(d - face_mismatch/2) beyond; 0: the whole face touches at once")
-        .parameter().unit("m").min(0.0).max(FACE_MISMATCH_MAX_M).start(0.0);
+    FACE_MISMATCH = param(p::FACE_MISMATCH);
     /// flag
-    IMPACT_LAW = VarDef::boolean("impact_law", "With pair_law: each tooth pair touches through the impact contact of the seed's ADAMS model (rigid teeth), F_pair = max(0, impact_stiffness*d^impact_exponent + impact_damping*STEP(d, 0, 0, impact_depth, 1)*dd/dt) at penetration d, instead of pair_k*d; pair_k then carries no force")
-        .parameter().start_bool(false);
+    IMPACT_LAW = param(p::IMPACT_LAW);
     /// N/m^impact_exponent
-    IMPACT_STIFFNESS = VarDef::real("impact_stiffness", "Impact law: contact stiffness K, the force at 1 m of penetration, in N/m^impact_exponent (e.g. Hertz 4/3*sqrt(R)*E*)")
-        .parameter().min(0.0).start(0.0);
+    IMPACT_STIFFNESS = param(p::IMPACT_STIFFNESS);
     /// 1
-    IMPACT_EXPONENT = VarDef::real("impact_exponent", "Impact law: force exponent e (1 to 4)")
-        .parameter().min(IMPACT_EXPONENT_MIN).max(IMPACT_EXPONENT_MAX).start(1.5);
+    IMPACT_EXPONENT = param(p::IMPACT_EXPONENT);
     /// N·s/m
-    IMPACT_DAMPING = VarDef::real("impact_damping", "Impact law: the contact damping reached at the penetration impact_depth, c_max")
-        .parameter().unit("N.s/m").min(0.0).start(0.0);
+    IMPACT_DAMPING = param(p::IMPACT_DAMPING);
     /// m
-    IMPACT_DEPTH = VarDef::real("impact_depth", "Impact law: the penetration over which the contact damping ramps from 0 to impact_damping (ADAMS's penetration depth)")
-        .parameter().unit("m").min(0.0).start(1.0e-4);
+    IMPACT_DEPTH = param(p::IMPACT_DEPTH);
     /// m
-    IMPACT_PENETRATION_MAX = VarDef::real("impact_penetration_max", "Impact law: the largest penetration of a pair the internal step is sized for; a step ending with a deeper pair fails with an error")
-        .parameter().unit("m").min(0.0).start(1.0e-4);
+    IMPACT_PENETRATION_MAX = param(p::IMPACT_PENETRATION_MAX);
 
     // ---- parameters: backlash and damping ----
     /// m
-    BACKLASH_HALF = VarDef::real("backlash_half", "Half the backlash along the line of action, b").parameter()
-        .unit("m").min(0.0).start(2.5e-5);
+    BACKLASH_HALF = param(p::BACKLASH_HALF);
     /// 1
-    DAMPING_RATIO = VarDef::real("damping_ratio", "Mesh damping ratio zeta: c = 2*zeta*sqrt(K*m_e), K = k_mean (lumped law) or the integral of pair_k over the nominal path (pair law)").parameter()
-        .min(0.0).start(0.07);
+    DAMPING_RATIO = param(p::DAMPING_RATIO);
     /// N·s/m
-    MESH_DAMPING = VarDef::real("mesh_damping", "Mesh damping coefficient c, used when use_damping_ratio is false").parameter()
-        .unit("N.s/m").min(0.0).start(0.0);
+    MESH_DAMPING = param(p::MESH_DAMPING);
     /// flag
-    USE_DAMPING_RATIO = VarDef::boolean("use_damping_ratio", "Derive c from damping_ratio (true) or take mesh_damping (false)")
-        .parameter().start_bool(true);
+    USE_DAMPING_RATIO = param(p::USE_DAMPING_RATIO);
     /// flag
-    DAMPING_IN_BACKLASH = VarDef::boolean("damping_in_backlash", "Damping acts inside the backlash gap too (true, as in the seed's eq. 9) or only in contact")
-        .parameter().start_bool(true);
+    DAMPING_IN_BACKLASH = param(p::DAMPING_IN_BACKLASH);
 
     // ---- parameters: initial state ----
     /// rad
-    PHI1_START = VarDef::real("phi1_start", "Initial pinion angle").parameter().unit("rad").start(0.0);
+    PHI1_START = param(p::PHI1_START);
     /// rad/s
-    W1_START = VarDef::real("w1_start", "Initial pinion speed").parameter().unit("rad/s").start(0.0);
+    W1_START = param(p::W1_START);
     /// rad
-    PHI2_START = VarDef::real("phi2_start", "Initial gear angle (ignored when start_in_equilibrium)").parameter().unit("rad").start(0.0);
+    PHI2_START = param(p::PHI2_START);
     /// rad/s
-    W2_START = VarDef::real("w2_start", "Initial gear speed (ignored when start_in_equilibrium)").parameter().unit("rad/s").start(0.0);
+    W2_START = param(p::W2_START);
     /// flag
-    START_IN_EQUILIBRIUM = VarDef::boolean("start_in_equilibrium", "Start at the static deflection under tau1 at the start phase, the pair turning rigidly at w1_start (same angular momentum)")
-        .parameter().start_bool(true);
+    START_IN_EQUILIBRIUM = param(p::START_IN_EQUILIBRIUM);
 
     // ---- parameters: internal integration ----
     /// 1
-    STEP_FRACTION_MESH = VarDef::real("step_fraction_mesh", "Largest internal step as a fraction of the mesh period (the step is also limited by the mesh natural period and by the highest harmonic of k or e that matters)").parameter()
-        .min(STEP_FRACTION_MIN).max(STEP_FRACTION_MAX).start(STEP_FRACTION_MESH_DEFAULT);
+    STEP_FRACTION_MESH = param(p::STEP_FRACTION_MESH);
     /// 1
-    STEP_FRACTION_NATURAL = VarDef::real("step_fraction_natural", "Largest internal step as a fraction of the mesh's natural period").parameter()
-        .min(STEP_FRACTION_MIN).max(STEP_FRACTION_MAX).start(STEP_FRACTION_NATURAL_DEFAULT);
+    STEP_FRACTION_NATURAL = param(p::STEP_FRACTION_NATURAL);
     /// count
-    MAX_SUBSTEPS = VarDef::integer("max_substeps", "Most internal steps allowed in one communication step (guards against a hang)")
-        .parameter().min(MIN_SUBSTEPS as f64).start_int(MAX_SUBSTEPS_DEFAULT as i32);
+    MAX_SUBSTEPS = param(p::MAX_SUBSTEPS);
 
     // ---- port shafts (optional), integrated with the pair ----
     /// N·m/rad
-    SHAFT1_STIFFNESS = VarDef::real("shaft1_stiffness", "Stiffness of a shaft from the pinion to its drive side (phi1_drive, w1_drive), integrated with the pair: it adds k*(phi1_drive - phi1) + c*(w1_drive - w1) to tau1; 0: no shaft")
-        .parameter().unit("N.m/rad").min(0.0).start(0.0);
+    SHAFT1_STIFFNESS = param(p::SHAFT1_STIFFNESS);
     /// N·m·s/rad
-    SHAFT1_DAMPING = VarDef::real("shaft1_damping", "Damping of the pinion's shaft").parameter().unit("N.m.s/rad").min(0.0).start(0.0);
+    SHAFT1_DAMPING = param(p::SHAFT1_DAMPING);
     /// N·m/rad
-    SHAFT2_STIFFNESS = VarDef::real("shaft2_stiffness", "Stiffness of a shaft from the gear to its load side (phi2_load, w2_load), integrated with the pair: it adds k*(phi2 - phi2_load) + c*(w2 - w2_load) to tau2; 0: no shaft")
-        .parameter().unit("N.m/rad").min(0.0).start(0.0);
+    SHAFT2_STIFFNESS = param(p::SHAFT2_STIFFNESS);
     /// N·m·s/rad
-    SHAFT2_DAMPING = VarDef::real("shaft2_damping", "Damping of the gear's shaft").parameter().unit("N.m.s/rad").min(0.0).start(0.0);
+    SHAFT2_DAMPING = param(p::SHAFT2_DAMPING);
     /// rad
     PHI1_DRIVE = VarDef::real("phi1_drive", "Angle of the drive end of the pinion's shaft (a motor), positive in the driven sense")
         .input().unit("rad").start(0.0);
@@ -281,28 +260,27 @@ crate::variables! {
 
     // ---- lateral degrees of freedom on bearings, flank friction, helical axial force ----
     /// flag
-    LATERAL = VarDef::boolean("lateral", "Lateral degrees of freedom (true): each gear's centre translates along (y) and across (x) the line of action on its bearing, and the mesh deflection includes y1 - y2; false: rigid bearings (the torsional model, exactly)")
-        .parameter().start_bool(false);
+    LATERAL = param(p::LATERAL);
     /// kg
-    M1 = VarDef::real("m1", "Pinion mass with its share of shaft and bearing (lateral)").parameter().unit("kg").min(0.0).start(0.1);
+    M1 = param(p::M1);
     /// kg
-    M2 = VarDef::real("m2", "Gear mass with its share of shaft and bearing (lateral)").parameter().unit("kg").min(0.0).start(0.1);
+    M2 = param(p::M2);
     /// N/m
-    BEARING1_KX = VarDef::real("bearing1_kx", "Pinion bearing stiffness across the line of action (x)").parameter().unit("N/m").min(0.0).start(1.0e8);
+    BEARING1_KX = param(p::BEARING1_KX);
     /// N/m
-    BEARING1_KY = VarDef::real("bearing1_ky", "Pinion bearing stiffness along the line of action (y)").parameter().unit("N/m").min(0.0).start(1.0e8);
+    BEARING1_KY = param(p::BEARING1_KY);
     /// N·s/m
-    BEARING1_CX = VarDef::real("bearing1_cx", "Pinion bearing damping across the line of action (x)").parameter().unit("N.s/m").min(0.0).start(0.0);
+    BEARING1_CX = param(p::BEARING1_CX);
     /// N·s/m
-    BEARING1_CY = VarDef::real("bearing1_cy", "Pinion bearing damping along the line of action (y)").parameter().unit("N.s/m").min(0.0).start(0.0);
+    BEARING1_CY = param(p::BEARING1_CY);
     /// N/m
-    BEARING2_KX = VarDef::real("bearing2_kx", "Gear bearing stiffness across the line of action (x)").parameter().unit("N/m").min(0.0).start(1.0e8);
+    BEARING2_KX = param(p::BEARING2_KX);
     /// N/m
-    BEARING2_KY = VarDef::real("bearing2_ky", "Gear bearing stiffness along the line of action (y)").parameter().unit("N/m").min(0.0).start(1.0e8);
+    BEARING2_KY = param(p::BEARING2_KY);
     /// N·s/m
-    BEARING2_CX = VarDef::real("bearing2_cx", "Gear bearing damping across the line of action (x)").parameter().unit("N.s/m").min(0.0).start(0.0);
+    BEARING2_CX = param(p::BEARING2_CX);
     /// N·s/m
-    BEARING2_CY = VarDef::real("bearing2_cy", "Gear bearing damping along the line of action (y)").parameter().unit("N.s/m").min(0.0).start(0.0);
+    BEARING2_CY = param(p::BEARING2_CY);
     /// m
     X1_SUPPORT = VarDef::real("x1_support", "Displacement of the pinion bearing's support (housing or shaft) across the line of action; 0: fixed").input().unit("m").start(0.0);
     /// m
@@ -332,29 +310,23 @@ crate::variables! {
     BEARING2_FORCE_Y = VarDef::real("bearing2_force_y", "Force the gear exerts on its bearing along the line of action")
         .output().unit("N").depends_on(&["y2_support"]);
     /// 1
-    FRICTION_COEFFICIENT = VarDef::real("friction_coefficient", "Flank friction coefficient mu: F_f = lambda*mu*F per pair across the line of action, the load shared equally by the pairs on the path, lambda changing sign at the pitch point; 0: none")
-        .parameter().min(0.0).max(gearmesh_model::limits::FRICTION_COEFFICIENT_MAX).start(0.0);
+    FRICTION_COEFFICIENT = param(p::FRICTION_COEFFICIENT);
     /// 1 (mesh cycles)
-    PITCH_POINT_CYCLES = VarDef::real("pitch_point_cycles", "Roll position of the pitch point on the path of contact, in mesh cycles after a pair enters at A (where psi = 0): the approach contact ratio, 0 < value < pair_contact_ratio (friction)")
-        .parameter().min(0.0).max(3.0).start(0.8);
+    PITCH_POINT_CYCLES = param(p::PITCH_POINT_CYCLES);
     /// rad
-    PRESSURE_ANGLE_OPERATING = VarDef::real("pressure_angle_operating", "Operating transverse pressure angle alpha_w: the friction arms at the pitch point are rb*tan(alpha_w)")
-        .parameter().unit("rad").min(0.0).max(std::f64::consts::FRAC_PI_2).start(0.4363323129985824);
+    PRESSURE_ANGLE_OPERATING = param(p::PRESSURE_ANGLE_OPERATING);
     /// N
     FRICTION_FORCE = VarDef::real("friction_force", "Flank friction force on the gear across the line of action (+x; the pinion carries its reaction)").output().unit("N");
     /// rad
-    HELIX_ANGLE_BASE = VarDef::real("helix_angle_base", "Base helix angle beta_b of a helical pair (0: spur): mesh_force is the transverse component, axial_force = mesh_force*tan(beta_b)")
-        .parameter().unit("rad").min(0.0).max(gearmesh_model::limits::HELIX_ANGLE_BASE_MAX).start(0.0);
+    HELIX_ANGLE_BASE = param(p::HELIX_ANGLE_BASE);
     /// N
     AXIAL_FORCE = VarDef::real("axial_force", "Axial mesh force of a helical pair, mesh_force*tan(helix_angle_base); 0 for spur").output().unit("N");
 
     // ---- per-tooth profile deviations (the pair law) ----
     /// m
-    PROFILE_SLOPE_DEV = VarDef::real("profile_slope_dev", "Profile slope deviation of pinion tooth j (pair law only): how much the tooth's contribution to its pair's separation grows from the start of the path of contact to its end, acting as value*(sigma/epsilon_alpha - 1/2); the first min(pitch_teeth, z1) are used")
-        .parameter().unit("m").start(0.0).array(MAX_PITCH_TEETH).sized_by("pitch_teeth");
+    PROFILE_SLOPE_DEV = param(p::PROFILE_SLOPE_DEV);
     /// m
-    GEAR_PROFILE_SLOPE_DEV = VarDef::real("gear_profile_slope_dev", "Profile slope deviation of gear tooth j (pair law only), counted along the path as a pinion tooth's; the first min(gear_pitch_teeth, z2) are used")
-        .parameter().unit("m").start(0.0).array(MAX_PITCH_TEETH).sized_by("gear_pitch_teeth");
+    GEAR_PROFILE_SLOPE_DEV = param(p::GEAR_PROFILE_SLOPE_DEV);
 }
 
 /// The complete declaration of GearMesh.fmu.
@@ -404,17 +376,18 @@ mod tests {
         assert_eq!(PITCH_DEV.count, MAX_PITCH_TEETH);
     }
 
-    /// Every name the model's parameter errors carry is a variable of this table.
+    /// Every parameter the model declares (whose names its errors carry) is a variable of
+    /// this table, and every parameter of the table is one the model declares.
     #[test]
     fn parameter_error_names_are_variables() {
-        let pair_law = gearmesh_model::PAIR_LAW_PARAMETER_NAMES;
-        let supports = gearmesh_model::SUPPORT_PARAMETER_NAMES;
-        for name in gearmesh_model::PARAMETER_NAMES
+        for name in p::ALL.iter().map(|d| d.name) {
+            assert!(VARIABLES.iter().any(|d| d.name == name), "{name}");
+        }
+        for def in VARIABLES
             .iter()
-            .chain(pair_law)
-            .chain(supports)
+            .filter(|d| d.causality == crate::Causality::Parameter)
         {
-            assert!(VARIABLES.iter().any(|d| d.name == *name), "{name}");
+            assert!(p::ALL.iter().any(|d| d.name == def.name), "{}", def.name);
         }
     }
 

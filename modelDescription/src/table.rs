@@ -345,6 +345,11 @@ impl VariableTable {
             .enumerate()
             .filter(move |(_, v)| v.sized_by == Some(def.name))
     }
+    /// The handle of the variable declared as `name` (an array without its `[i]`).
+    pub fn var(&self, name: &str) -> Option<VarRef> {
+        let index = self.vars.iter().position(|d| d.name == name)?;
+        Some(VarRef::at(self.vars, index))
+    }
     /// The value reference of a scalar variable by its FMI name (e.g. `k_cos[3]`).
     pub fn vr_by_name(&self, name: &str) -> Option<u32> {
         self.scalars()

@@ -286,4 +286,13 @@ mod tests {
         other.set_real(v::STIFFNESS, 1e3);
         assert!(m.validate_restored(&mut other).is_err());
     }
+
+    /// The element's inputs and outputs are the drivetrain's, in its order: the variable table
+    /// names them, `gear_drivetrain` indexes them.
+    #[test]
+    fn variables_follow_the_drivetrain_order() {
+        use gear_drivetrain::elements;
+        assert_eq!(INPUTS.map(|var| var.name), elements::INPUTS);
+        assert_eq!(OUTPUTS.map(|var| var.name), elements::OUTPUTS);
+    }
 }

@@ -15,16 +15,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::limits;
+use crate::parameters as p;
 use crate::params::{err, non_negative, positive, ParamError};
-
-/// The names errors give these parameters: GearMesh.fmu's variable names.
-pub(crate) mod name {
-    pub const STIFFNESS: &str = "impact_stiffness";
-    pub const EXPONENT: &str = "impact_exponent";
-    pub const DAMPING: &str = "impact_damping";
-    pub const DEPTH: &str = "impact_depth";
-    pub const PENETRATION_MAX: &str = "impact_penetration_max";
-}
 
 /// The impact law as given (unchecked), SI.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -65,7 +57,7 @@ impl Impact {
             && (limits::IMPACT_EXPONENT_MIN..=limits::IMPACT_EXPONENT_MAX).contains(&e))
         {
             return Err(err(
-                name::EXPONENT,
+                p::IMPACT_EXPONENT.name,
                 e,
                 "1",
                 format!(
@@ -76,11 +68,19 @@ impl Impact {
             ));
         }
         Ok(Self {
-            stiffness: positive(name::STIFFNESS, raw.stiffness, "N/m^e")?,
+            stiffness: positive(p::IMPACT_STIFFNESS.name, raw.stiffness, "N/m^e")?,
             exponent: e,
-            damping_n_s_per_m: non_negative(name::DAMPING, raw.damping_n_s_per_m, "N.s/m")?,
-            depth_m: positive(name::DEPTH, raw.depth_m, "m")?,
-            penetration_max_m: positive(name::PENETRATION_MAX, raw.penetration_max_m, "m")?,
+            damping_n_s_per_m: non_negative(
+                p::IMPACT_DAMPING.name,
+                raw.damping_n_s_per_m,
+                "N.s/m",
+            )?,
+            depth_m: positive(p::IMPACT_DEPTH.name, raw.depth_m, "m")?,
+            penetration_max_m: positive(
+                p::IMPACT_PENETRATION_MAX.name,
+                raw.penetration_max_m,
+                "m",
+            )?,
         })
     }
 

@@ -36,6 +36,8 @@ pub mod limits;
 mod mesh;
 mod pair;
 mod pairs;
+pub mod parameters;
+pub use parameters::PAIR_LAW_PARAMETER_NAMES;
 mod params;
 mod ports;
 mod state;
@@ -52,12 +54,10 @@ pub use pairs::{
 };
 pub use params::{
     damping_from_ratio, equivalent_mass_kg, PairLawInput, ParamError, Params, ParamsInput,
-    PAIR_LAW_PARAMETER_NAMES, PARAMETER_NAMES,
 };
 pub use ports::{Boundary, Port, SupportMotion};
 pub use state::{FullState, Lateral, Rigid, State, Translations};
 pub use supports::{
     Bearing, Friction, FrictionArms, FrictionInput, LateralLoads, Supports, SupportsInput,
-    SUPPORT_PARAMETER_NAMES,
 };
 pub use tabulated::{TabulatedExcitation, CELLS as TABLE_CELLS};

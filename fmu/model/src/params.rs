@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 use crate::excitation::{Excitation, FourierSeries, Runout};
 use crate::limits;
 use crate::pairs::PairMesh;
+use crate::parameters as p;
 use crate::ports::Port;
 use crate::supports::{Friction, FrictionInput, Supports, SupportsInput};
 use crate::tabulated::TabulatedExcitation;
@@ -48,106 +49,6 @@ pub(crate) fn err(
         allowed: allowed.into(),
     }
 }
-
-/// The names errors give the parameters: GearMesh.fmu's variable names.
-mod name {
-    pub const J1: &str = "J1";
-    pub const J2: &str = "J2";
-    pub const RB1: &str = "rb1";
-    pub const RB2: &str = "rb2";
-    pub const Z1: &str = "z1";
-    pub const Z2: &str = "z2";
-    pub const K_MEAN: &str = "k_mean";
-    pub const K_HARMONICS: &str = "k_harmonics";
-    pub const K_COS: &str = "k_cos";
-    pub const K_SIN: &str = "k_sin";
-    pub const TE_HARMONICS: &str = "te_harmonics";
-    pub const TE_COS: &str = "te_cos";
-    pub const TE_SIN: &str = "te_sin";
-    pub const RUNOUT1_AMPLITUDE: &str = "runout1_amplitude";
-    pub const RUNOUT1_PHASE: &str = "runout1_phase";
-    pub const RUNOUT2_AMPLITUDE: &str = "runout2_amplitude";
-    pub const RUNOUT2_PHASE: &str = "runout2_phase";
-    pub const PITCH_TEETH: &str = "pitch_teeth";
-    pub const PITCH_DEV: &str = "pitch_dev";
-    pub const GEAR_PITCH_TEETH: &str = "gear_pitch_teeth";
-    pub const GEAR_PITCH_DEV: &str = "gear_pitch_dev";
-    pub const BACKLASH_HALF: &str = "backlash_half";
-    pub const DAMPING_RATIO: &str = "damping_ratio";
-    pub const MESH_DAMPING: &str = "mesh_damping";
-    pub const STEP_FRACTION_MESH: &str = "step_fraction_mesh";
-    pub const STEP_FRACTION_NATURAL: &str = "step_fraction_natural";
-    pub const MAX_SUBSTEPS: &str = "max_substeps";
-    pub const SHAFT1_STIFFNESS: &str = "shaft1_stiffness";
-    pub const SHAFT1_DAMPING: &str = "shaft1_damping";
-    pub const SHAFT2_STIFFNESS: &str = "shaft2_stiffness";
-    pub const SHAFT2_DAMPING: &str = "shaft2_damping";
-    pub const PAIR_CONTACT_RATIO: &str = "pair_contact_ratio";
-    pub const PAIR_K_SAMPLES: &str = "pair_k_samples";
-    pub const PAIR_K: &str = "pair_k";
-    pub const RELIEF_SAMPLES: &str = "relief_samples";
-    pub const RELIEF: &str = "relief";
-    pub const PAIR_ENTRY_EXTENSION: &str = "pair_entry_extension";
-    pub const PAIR_EXIT_EXTENSION: &str = "pair_exit_extension";
-    pub const FACE_MISMATCH: &str = "face_mismatch";
-    pub const PROFILE_DEV: &str = "profile_slope_dev";
-    pub const GEAR_PROFILE_DEV: &str = "gear_profile_slope_dev";
-}
-
-/// Every variable name a [`ParamError`] can carry (arrays without their `[i]`).
-pub const PARAMETER_NAMES: &[&str] = &[
-    name::J1,
-    name::J2,
-    name::RB1,
-    name::RB2,
-    name::Z1,
-    name::Z2,
-    name::K_MEAN,
-    name::K_HARMONICS,
-    name::K_COS,
-    name::K_SIN,
-    name::TE_HARMONICS,
-    name::TE_COS,
-    name::TE_SIN,
-    name::RUNOUT1_AMPLITUDE,
-    name::RUNOUT1_PHASE,
-    name::RUNOUT2_AMPLITUDE,
-    name::RUNOUT2_PHASE,
-    name::PITCH_TEETH,
-    name::PITCH_DEV,
-    name::GEAR_PITCH_TEETH,
-    name::GEAR_PITCH_DEV,
-    name::PROFILE_DEV,
-    name::GEAR_PROFILE_DEV,
-    name::SHAFT1_STIFFNESS,
-    name::SHAFT1_DAMPING,
-    name::SHAFT2_STIFFNESS,
-    name::SHAFT2_DAMPING,
-    name::BACKLASH_HALF,
-    name::DAMPING_RATIO,
-    name::MESH_DAMPING,
-    name::STEP_FRACTION_MESH,
-    name::STEP_FRACTION_NATURAL,
-    name::MAX_SUBSTEPS,
-];
-
-/// Every variable name a [`ParamError`] of the tooth-pair-resolved law ([`PairLawInput`]) can
-/// carry: not yet variables of GearMesh.fmu, so apart from [`PARAMETER_NAMES`].
-pub const PAIR_LAW_PARAMETER_NAMES: &[&str] = &[
-    name::PAIR_CONTACT_RATIO,
-    name::PAIR_K_SAMPLES,
-    name::PAIR_K,
-    name::RELIEF_SAMPLES,
-    name::RELIEF,
-    name::PAIR_ENTRY_EXTENSION,
-    name::PAIR_EXIT_EXTENSION,
-    name::FACE_MISMATCH,
-    crate::impact::name::STIFFNESS,
-    crate::impact::name::EXPONENT,
-    crate::impact::name::DAMPING,
-    crate::impact::name::DEPTH,
-    crate::impact::name::PENETRATION_MAX,
-];
 
 /// The tooth-pair-resolved mesh law as given ([`crate::PairMesh`], unchecked): curves
 /// sampled uniformly along the path of contact, σ_i = εα·i/(N − 1) mesh cycles after a pair's
@@ -279,53 +180,6 @@ pub struct ParamsInput {
     /// `gear_pitch_teeth` says.
     #[serde(default)]
     pub gear_profile_dev_m: Vec<f64>,
-}
-
-impl Default for ParamsInput {
-    /// GearMesh.fmu's start values: an aviation pair No. 3-like (z 20/26, m 1.5 mm, 25°), no
-    /// stiffness variation, no TE, ζ = 0.07 (fmu/tests check that the variable table agrees).
-    fn default() -> Self {
-        let n = limits::MAX_HARMONICS as usize;
-        Self {
-            j1_kg_m2: 2.5e-6,
-            j2_kg_m2: 5.35e-6,
-            rb1_m: 0.0135946,
-            rb2_m: 0.0176730,
-            z1: 20,
-            z2: 26,
-            k_mean_n_per_m: 5.0e7,
-            k_harmonics: n as i32,
-            k_cos_n_per_m: vec![0.0; n],
-            k_sin_n_per_m: vec![0.0; n],
-            te_harmonics: n as i32,
-            te_cos_m: vec![0.0; n],
-            te_sin_m: vec![0.0; n],
-            runout1_amplitude_m: 0.0,
-            runout1_phase_rad: 0.0,
-            runout2_amplitude_m: 0.0,
-            runout2_phase_rad: 0.0,
-            pitch_teeth: limits::MAX_PITCH_TEETH as i32,
-            pitch_dev_m: vec![0.0; limits::MAX_PITCH_TEETH as usize],
-            gear_pitch_teeth: limits::MAX_PITCH_TEETH as i32,
-            gear_pitch_dev_m: vec![0.0; limits::MAX_PITCH_TEETH as usize],
-            backlash_half_m: 2.5e-5,
-            damping_ratio: 0.07,
-            mesh_damping_n_s_per_m: 0.0,
-            use_damping_ratio: true,
-            damping_in_backlash: true,
-            step_fraction_mesh: limits::STEP_FRACTION_MESH_DEFAULT,
-            step_fraction_natural: limits::STEP_FRACTION_NATURAL_DEFAULT,
-            max_substeps: limits::MAX_SUBSTEPS_DEFAULT as i32,
-            shaft1: Port::default(),
-            shaft2: Port::default(),
-            pair_law: None,
-            supports: None,
-            friction: None,
-            helix_angle_base_rad: 0.0,
-            profile_dev_m: vec![0.0; limits::MAX_PITCH_TEETH as usize],
-            gear_profile_dev_m: vec![0.0; limits::MAX_PITCH_TEETH as usize],
-        }
-    }
 }
 
 /// Everything the equations need, in SI units.
@@ -558,7 +412,7 @@ fn pair_law(
     let eps = raw.contact_ratio;
     if !(eps.is_finite() && eps > limits::CONTACT_RATIO_MIN && eps < limits::CONTACT_RATIO_MAX) {
         return Err(err(
-            name::PAIR_CONTACT_RATIO,
+            p::PAIR_CONTACT_RATIO.name,
             eps,
             "1",
             limits::contact_ratio_allowed(),
@@ -573,8 +427,8 @@ fn pair_law(
             format!("must be in [0, {}] mesh cycles", limits::PATH_EXTENSION_MAX),
         )
     };
-    let entry = extension(name::PAIR_ENTRY_EXTENSION, raw.entry_extension)?;
-    let exit = extension(name::PAIR_EXIT_EXTENSION, raw.exit_extension)?;
+    let entry = extension(p::PAIR_ENTRY_EXTENSION.name, raw.entry_extension)?;
+    let exit = extension(p::PAIR_EXIT_EXTENSION.name, raw.exit_extension)?;
     if entry + eps + exit >= limits::CONTACT_RATIO_MAX {
         return Err(err(
             "pair_entry_extension + pair_contact_ratio + pair_exit_extension",
@@ -587,29 +441,35 @@ fn pair_law(
             ),
         ));
     }
-    let nk = pair_samples(name::PAIR_K_SAMPLES, raw.k_pair_samples, false)?;
+    let nk = pair_samples(p::PAIR_K_SAMPLES.name, raw.k_pair_samples, false)?;
     let k = coefficients(
-        name::PAIR_K,
+        p::PAIR_K.name,
         &raw.k_pair_n_per_m,
         nk,
-        name::PAIR_K_SAMPLES,
+        p::PAIR_K_SAMPLES.name,
         "N/m",
     )?;
     for (i, &x) in k.iter().enumerate() {
         let end = i == 0 || i == nk - 1;
         if x < 0.0 || (x == 0.0 && !end) {
             return Err(err(
-                element(name::PAIR_K, i),
+                element(p::PAIR_K.name, i),
                 x,
                 "N/m",
                 "must be >= 0 at the ends of the path of contact and > 0 inside",
             ));
         }
     }
-    let nr = pair_samples(name::RELIEF_SAMPLES, raw.relief_samples, true)?;
-    let relief = coefficients(name::RELIEF, &raw.relief_m, nr, name::RELIEF_SAMPLES, "m")?;
+    let nr = pair_samples(p::RELIEF_SAMPLES.name, raw.relief_samples, true)?;
+    let relief = coefficients(
+        p::RELIEF.name,
+        &raw.relief_m,
+        nr,
+        p::RELIEF_SAMPLES.name,
+        "m",
+    )?;
     for (i, &x) in relief.iter().enumerate() {
-        non_negative(&element(name::RELIEF, i), x, "m")?;
+        non_negative(&element(p::RELIEF.name, i), x, "m")?;
     }
     let mesh = PairMesh::extended(
         teeth,
@@ -624,7 +484,7 @@ fn pair_law(
     let dip = mesh.k_pair.min();
     if dip < -limits::PAIR_STIFFNESS_DIP * scale {
         return Err(err(
-            name::PAIR_K,
+            p::PAIR_K.name,
             format!("min k_pair(sigma) = {dip:.6e}"),
             "N/m",
             format!("the interpolated single-pair stiffness dips below 0 by more than {} of the largest sample: smooth the samples", limits::PAIR_STIFFNESS_DIP),
@@ -632,14 +492,14 @@ fn pair_law(
     }
     if mesh.stiffness_range.0 <= 0.0 {
         return Err(err(
-            name::PAIR_K,
+            p::PAIR_K.name,
             format!("min sum of k_pair = {:.6e}", mesh.stiffness_range.0),
             "N/m",
             "the mesh stiffness (the pairs on the path) must stay > 0",
         ));
     }
     let m = up_to(
-        name::FACE_MISMATCH,
+        p::FACE_MISMATCH.name,
         raw.face_mismatch_m,
         "m",
         limits::FACE_MISMATCH_MAX_M,
@@ -648,7 +508,7 @@ fn pair_law(
     match &raw.impact {
         None => Ok(mesh.with_face_mismatch(m)),
         Some(_) if m > 0.0 => Err(err(
-            name::FACE_MISMATCH,
+            p::FACE_MISMATCH.name,
             m,
             "m",
             "must be 0 with impact_law: the impact law's teeth are rigid bodies touching at one point of the face",
@@ -660,28 +520,28 @@ fn pair_law(
 impl Params {
     /// Checks every parameter (in a fixed order: the first problem found is reported).
     pub fn new(raw: &ParamsInput) -> Result<Self, ParamError> {
-        let j1 = positive(name::J1, raw.j1_kg_m2, "kg.m2")?;
-        let j2 = positive(name::J2, raw.j2_kg_m2, "kg.m2")?;
-        let rb1 = positive(name::RB1, raw.rb1_m, "m")?;
-        let rb2 = positive(name::RB2, raw.rb2_m, "m")?;
-        let z1 = teeth(name::Z1, raw.z1)?;
-        let z2 = teeth(name::Z2, raw.z2)?;
+        let j1 = positive(p::J1.name, raw.j1_kg_m2, "kg.m2")?;
+        let j2 = positive(p::J2.name, raw.j2_kg_m2, "kg.m2")?;
+        let rb1 = positive(p::RB1.name, raw.rb1_m, "m")?;
+        let rb2 = positive(p::RB2.name, raw.rb2_m, "m")?;
+        let z1 = teeth(p::Z1.name, raw.z1)?;
+        let z2 = teeth(p::Z2.name, raw.z2)?;
 
-        let nk = harmonics(name::K_HARMONICS, raw.k_harmonics)?;
+        let nk = harmonics(p::K_HARMONICS.name, raw.k_harmonics)?;
         let mut stiffness = FourierSeries {
-            mean: positive(name::K_MEAN, raw.k_mean_n_per_m, "N/m")?,
+            mean: positive(p::K_MEAN.name, raw.k_mean_n_per_m, "N/m")?,
             cos: coefficients(
-                name::K_COS,
+                p::K_COS.name,
                 &raw.k_cos_n_per_m,
                 nk,
-                name::K_HARMONICS,
+                p::K_HARMONICS.name,
                 "N/m",
             )?,
             sin: coefficients(
-                name::K_SIN,
+                p::K_SIN.name,
                 &raw.k_sin_n_per_m,
                 nk,
-                name::K_HARMONICS,
+                p::K_HARMONICS.name,
                 "N/m",
             )?,
         };
@@ -695,46 +555,50 @@ impl Params {
                 "the mesh stiffness must stay > 0 over the whole mesh cycle: the harmonics' amplitudes exceed k_mean",
             ));
         }
-        let ne = harmonics(name::TE_HARMONICS, raw.te_harmonics)?;
+        let ne = harmonics(p::TE_HARMONICS.name, raw.te_harmonics)?;
         let mut te = FourierSeries {
             mean: 0.0,
-            cos: coefficients(name::TE_COS, &raw.te_cos_m, ne, name::TE_HARMONICS, "m")?,
-            sin: coefficients(name::TE_SIN, &raw.te_sin_m, ne, name::TE_HARMONICS, "m")?,
+            cos: coefficients(p::TE_COS.name, &raw.te_cos_m, ne, p::TE_HARMONICS.name, "m")?,
+            sin: coefficients(p::TE_SIN.name, &raw.te_sin_m, ne, p::TE_HARMONICS.name, "m")?,
         };
         te.trim();
         let runout = [
             Runout {
-                amplitude: non_negative(name::RUNOUT1_AMPLITUDE, raw.runout1_amplitude_m, "m")?,
-                phase: finite(name::RUNOUT1_PHASE, raw.runout1_phase_rad, "rad")?,
+                amplitude: non_negative(p::RUNOUT1_AMPLITUDE.name, raw.runout1_amplitude_m, "m")?,
+                phase: finite(p::RUNOUT1_PHASE.name, raw.runout1_phase_rad, "rad")?,
             },
             Runout {
-                amplitude: non_negative(name::RUNOUT2_AMPLITUDE, raw.runout2_amplitude_m, "m")?,
-                phase: finite(name::RUNOUT2_PHASE, raw.runout2_phase_rad, "rad")?,
+                amplitude: non_negative(p::RUNOUT2_AMPLITUDE.name, raw.runout2_amplitude_m, "m")?,
+                phase: finite(p::RUNOUT2_PHASE.name, raw.runout2_phase_rad, "rad")?,
             },
         ];
         // Per-tooth values of the pinion (counted by pitch_teeth, z1 teeth) and the gear.
         let pinion_teeth = |array: &[f64], name: &str| {
             tooth_deviations(
-                &given_pitch(array, raw.pitch_teeth, (name, name::PITCH_TEETH))?,
+                &given_pitch(array, raw.pitch_teeth, (name, p::PITCH_TEETH.name))?,
                 z1,
-                (name, name::Z1, "pinion"),
+                (name, p::Z1.name, "pinion"),
             )
         };
         let gear_teeth = |array: &[f64], name: &str| {
             tooth_deviations(
-                &given_pitch(array, raw.gear_pitch_teeth, (name, name::GEAR_PITCH_TEETH))?,
+                &given_pitch(
+                    array,
+                    raw.gear_pitch_teeth,
+                    (name, p::GEAR_PITCH_TEETH.name),
+                )?,
                 z2,
-                (name, name::Z2, "gear"),
+                (name, p::Z2.name, "gear"),
             )
         };
-        let pitch = pinion_teeth(&raw.pitch_dev_m, name::PITCH_DEV)?;
-        let gear_pitch = gear_teeth(&raw.gear_pitch_dev_m, name::GEAR_PITCH_DEV)?;
-        let profile = pinion_teeth(&raw.profile_dev_m, name::PROFILE_DEV)?;
-        let gear_profile = gear_teeth(&raw.gear_profile_dev_m, name::GEAR_PROFILE_DEV)?;
+        let pitch = pinion_teeth(&raw.pitch_dev_m, p::PITCH_DEV.name)?;
+        let gear_pitch = gear_teeth(&raw.gear_pitch_dev_m, p::GEAR_PITCH_DEV.name)?;
+        let profile = pinion_teeth(&raw.profile_dev_m, p::PROFILE_SLOPE_DEV.name)?;
+        let gear_profile = gear_teeth(&raw.gear_profile_dev_m, p::GEAR_PROFILE_SLOPE_DEV.name)?;
         if raw.pair_law.is_none() {
             for (what, given) in [
-                (name::PROFILE_DEV, &profile),
-                (name::GEAR_PROFILE_DEV, &gear_profile),
+                (p::PROFILE_SLOPE_DEV.name, &profile),
+                (p::GEAR_PROFILE_SLOPE_DEV.name, &gear_profile),
             ] {
                 if let Some(i) = given.iter().position(|&x| x != 0.0) {
                     return Err(err(
@@ -764,21 +628,21 @@ impl Params {
             None => (stiffness.mean, (k_min, k_max)),
         };
 
-        let backlash_half = non_negative(name::BACKLASH_HALF, raw.backlash_half_m, "m")?;
+        let backlash_half = non_negative(p::BACKLASH_HALF.name, raw.backlash_half_m, "m")?;
         let equivalent_mass = equivalent_mass_kg(j1, j2, rb1, rb2);
         let damping = if raw.use_damping_ratio {
             damping_from_ratio(
-                non_negative(name::DAMPING_RATIO, raw.damping_ratio, "1")?,
+                non_negative(p::DAMPING_RATIO.name, raw.damping_ratio, "1")?,
                 k_mean,
                 equivalent_mass,
             )
         } else {
-            non_negative(name::MESH_DAMPING, raw.mesh_damping_n_s_per_m, "N.s/m")?
+            non_negative(p::MESH_DAMPING.name, raw.mesh_damping_n_s_per_m, "N.s/m")?
         };
         let min_substeps = limits::MIN_SUBSTEPS;
         if raw.max_substeps < min_substeps as i32 {
             return Err(err(
-                name::MAX_SUBSTEPS,
+                p::MAX_SUBSTEPS.name,
                 raw.max_substeps,
                 "",
                 format!("must be >= {min_substeps}"),
@@ -786,24 +650,24 @@ impl Params {
         }
         let shaft1 = Port {
             stiffness_nm_per_rad: non_negative(
-                name::SHAFT1_STIFFNESS,
+                p::SHAFT1_STIFFNESS.name,
                 raw.shaft1.stiffness_nm_per_rad,
                 "N.m/rad",
             )?,
             damping_nm_s_per_rad: non_negative(
-                name::SHAFT1_DAMPING,
+                p::SHAFT1_DAMPING.name,
                 raw.shaft1.damping_nm_s_per_rad,
                 "N.m.s/rad",
             )?,
         };
         let shaft2 = Port {
             stiffness_nm_per_rad: non_negative(
-                name::SHAFT2_STIFFNESS,
+                p::SHAFT2_STIFFNESS.name,
                 raw.shaft2.stiffness_nm_per_rad,
                 "N.m/rad",
             )?,
             damping_nm_s_per_rad: non_negative(
-                name::SHAFT2_DAMPING,
+                p::SHAFT2_DAMPING.name,
                 raw.shaft2.damping_nm_s_per_rad,
                 "N.m.s/rad",
             )?,
@@ -818,14 +682,10 @@ impl Params {
             Some(f) => Friction::new(f, [rb1, rb2], z1)?,
             None => None,
         };
-        let beta_b = non_negative(
-            crate::supports::name::HELIX_ANGLE_BASE,
-            raw.helix_angle_base_rad,
-            "rad",
-        )?;
+        let beta_b = non_negative(p::HELIX_ANGLE_BASE.name, raw.helix_angle_base_rad, "rad")?;
         if beta_b > limits::HELIX_ANGLE_BASE_MAX {
             return Err(err(
-                crate::supports::name::HELIX_ANGLE_BASE,
+                p::HELIX_ANGLE_BASE.name,
                 beta_b,
                 "rad",
                 format!(
@@ -855,9 +715,9 @@ impl Params {
             damping_in_backlash: raw.damping_in_backlash,
             equivalent_mass,
             stiffness_range,
-            step_fraction_mesh: fraction(name::STEP_FRACTION_MESH, raw.step_fraction_mesh)?,
+            step_fraction_mesh: fraction(p::STEP_FRACTION_MESH.name, raw.step_fraction_mesh)?,
             step_fraction_natural: fraction(
-                name::STEP_FRACTION_NATURAL,
+                p::STEP_FRACTION_NATURAL.name,
                 raw.step_fraction_natural,
             )?,
             max_substeps: raw.max_substeps as u64,

@@ -20,47 +20,10 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::parameters as p;
 use crate::params::{err, non_negative, positive, ParamError};
 use crate::state::Lateral;
 use crate::{limits, SupportMotion};
-
-/// The names errors give these parameters: GearMesh.fmu's variable names.
-pub(crate) mod name {
-    pub const MASS1: &str = "m1";
-    pub const MASS2: &str = "m2";
-    pub const BEARING1_KX: &str = "bearing1_kx";
-    pub const BEARING1_KY: &str = "bearing1_ky";
-    pub const BEARING1_CX: &str = "bearing1_cx";
-    pub const BEARING1_CY: &str = "bearing1_cy";
-    pub const BEARING2_KX: &str = "bearing2_kx";
-    pub const BEARING2_KY: &str = "bearing2_ky";
-    pub const BEARING2_CX: &str = "bearing2_cx";
-    pub const BEARING2_CY: &str = "bearing2_cy";
-    pub const FRICTION_COEFFICIENT: &str = "friction_coefficient";
-    pub const CONTACT_RATIO: &str = "pair_contact_ratio";
-    pub const PITCH_POINT: &str = "pitch_point_cycles";
-    pub const PRESSURE_ANGLE: &str = "pressure_angle_operating";
-    pub const HELIX_ANGLE_BASE: &str = "helix_angle_base";
-}
-
-/// Every variable name a [`ParamError`] of this module can carry.
-pub const SUPPORT_PARAMETER_NAMES: &[&str] = &[
-    name::MASS1,
-    name::MASS2,
-    name::BEARING1_KX,
-    name::BEARING1_KY,
-    name::BEARING1_CX,
-    name::BEARING1_CY,
-    name::BEARING2_KX,
-    name::BEARING2_KY,
-    name::BEARING2_CX,
-    name::BEARING2_CY,
-    name::FRICTION_COEFFICIENT,
-    name::CONTACT_RATIO,
-    name::PITCH_POINT,
-    name::PRESSURE_ANGLE,
-    name::HELIX_ANGLE_BASE,
-];
 
 /// A bearing: linear stiffness and viscous damping across (x) and along (y) the line of action.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -165,8 +128,8 @@ impl Supports {
     /// Checks masses (> 0) and bearings (stiffness > 0: a free translation would drift under
     /// the mesh force; damping ≥ 0).
     pub fn new(raw: &SupportsInput) -> Result<Self, ParamError> {
-        let m1 = positive(name::MASS1, raw.mass1_kg, "kg")?;
-        let m2 = positive(name::MASS2, raw.mass2_kg, "kg")?;
+        let m1 = positive(p::M1.name, raw.mass1_kg, "kg")?;
+        let m2 = positive(p::M2.name, raw.mass2_kg, "kg")?;
         Ok(Self {
             mass_kg: [m1, m2],
             inv_mass: [1.0 / m1, 1.0 / m2],
@@ -174,19 +137,19 @@ impl Supports {
                 bearing(
                     &raw.bearing1,
                     [
-                        name::BEARING1_KX,
-                        name::BEARING1_KY,
-                        name::BEARING1_CX,
-                        name::BEARING1_CY,
+                        p::BEARING1_KX.name,
+                        p::BEARING1_KY.name,
+                        p::BEARING1_CX.name,
+                        p::BEARING1_CY.name,
                     ],
                 )?,
                 bearing(
                     &raw.bearing2,
                     [
-                        name::BEARING2_KX,
-                        name::BEARING2_KY,
-                        name::BEARING2_CX,
-                        name::BEARING2_CY,
+                        p::BEARING2_KX.name,
+                        p::BEARING2_KY.name,
+                        p::BEARING2_CX.name,
+                        p::BEARING2_CY.name,
                     ],
                 )?,
             ],
@@ -268,10 +231,10 @@ impl Friction {
     /// Checks μ (≥ 0, at most [`limits::FRICTION_COEFFICIENT_MAX`]), εα, the pitch point
     /// (inside the path) and αw (in (0, π/2)); `None` for μ = 0.
     pub fn new(raw: &FrictionInput, rb_m: [f64; 2], z1: u32) -> Result<Option<Self>, ParamError> {
-        let mu = non_negative(name::FRICTION_COEFFICIENT, raw.coefficient, "1")?;
+        let mu = non_negative(p::FRICTION_COEFFICIENT.name, raw.coefficient, "1")?;
         if mu > limits::FRICTION_COEFFICIENT_MAX {
             return Err(err(
-                name::FRICTION_COEFFICIENT,
+                p::FRICTION_COEFFICIENT.name,
                 mu,
                 "1",
                 format!(
@@ -286,7 +249,7 @@ impl Friction {
         let eps = raw.contact_ratio;
         if !(eps > limits::CONTACT_RATIO_MIN && eps < limits::CONTACT_RATIO_MAX) {
             return Err(err(
-                name::CONTACT_RATIO,
+                p::PAIR_CONTACT_RATIO.name,
                 eps,
                 "1",
                 limits::contact_ratio_allowed(),
@@ -295,7 +258,7 @@ impl Friction {
         let sp = raw.pitch_point_cycles;
         if !(sp > 0.0 && sp < eps) {
             return Err(err(
-                name::PITCH_POINT,
+                p::PITCH_POINT_CYCLES.name,
                 sp,
                 "1",
                 format!("must be in (0, contact_ratio = {eps}): the pitch point lies inside the path of contact"),
@@ -303,7 +266,12 @@ impl Friction {
         }
         let aw = raw.pressure_angle_rad;
         if !(aw > 0.0 && aw < std::f64::consts::FRAC_PI_2) {
-            return Err(err(name::PRESSURE_ANGLE, aw, "rad", "must be in (0, pi/2)"));
+            return Err(err(
+                p::PRESSURE_ANGLE_OPERATING.name,
+                aw,
+                "rad",
+                "must be in (0, pi/2)",
+            ));
         }
         Ok(Some(Self {
             coefficient: mu,
