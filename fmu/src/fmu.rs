@@ -156,7 +156,8 @@ impl Model for GearMesh {
             Params::new(&params_input(store)).map_err(|e| ModelError::Invalid(e.to_string()))?;
         let inputs = BoundaryInputs::read(store, start_time);
         let (b, s) = (inputs.boundary(start_time), inputs.supports(start_time));
-        let pair = GearPair::start_on(p, &start(store), &b, &s).map_err(ModelError::Invalid)?;
+        let pair = GearPair::start_on(p, &start(store), &b, &s)
+            .map_err(|e| ModelError::Invalid(e.to_string()))?;
         let stats = pair.stats_now(start_time);
         write_outputs(store, &pair.outputs_on(&stats, 0.0, &b, &s), Groups::ALL);
         self.pair = Some(pair);
@@ -170,7 +171,9 @@ impl Model for GearMesh {
             .ok_or_else(|| ModelError::StepFailed("the model is not initialized".into()))?;
         let inputs = BoundaryInputs::read(store, t);
         let saved = (pair.state, pair.region, pair.pairs);
-        let stats = pair.step(&inputs, t, h).map_err(ModelError::StepFailed)?;
+        let stats = pair
+            .step(&inputs, t, h)
+            .map_err(|e| ModelError::StepFailed(e.to_string()))?;
         let end = inputs.boundary(t + h);
         let out = pair.outputs_on(&stats, h, &end, &inputs.supports(t + h));
         let groups = Groups::of(&pair.params);

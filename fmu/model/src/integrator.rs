@@ -1,19 +1,22 @@
 //! Sub-stepping inside one communication step: classical RK4 on a step no larger than a
 //! fraction of the mesh period and of the mesh's natural period, nor than a quarter period of
-//! the highest harmonic of k or e that matters ([`StepLimit`]), with the backlash contact
-//! transitions located (Illinois regula falsi on the step fraction) so that each RK4 step
+//! the highest harmonic of k or e that matters ([`StepLimit`]), with every change of the mesh
+//! law's region located (Illinois regula falsi on the step fraction) so that each RK4 step
 //! sees a smooth right-hand side and the scheme keeps its fourth order across the kinks.
-//! The tooth-pair-resolved law has its own sub-stepping (`pair_law`) on the same step limit,
-//! locating its own region changes (pairs taking up or losing load, entering or leaving the
-//! path).
+//!
+//! One step driver ([`advance`]) serves every mesh law: a law ([`MeshLaw`]) says what its
+//! regions are, its force in each, and the crossing functions whose zeros are its region
+//! changes. The lumped law (`lumped`) and the tooth-pair-resolved law (`pair_law`) are its two
+//! implementations; a third is a new impl and a new arm where [`crate::GearPair`] chooses.
 
 use crate::state::Translations;
 use crate::tabulated::ceil;
-use crate::{limits, Boundary, Contact, Mesh, MeshState, Params, State, SupportMotion};
+use crate::{limits, Boundary, Contact, Error, Mesh, Params, State, SupportMotion};
 use std::f64::consts::PI;
 
+mod lumped;
 mod pair_law;
-pub(crate) use pair_law::advance as advance_pairs;
+pub(crate) use pair_law::PairLaw;
 
 /// What acts on the pair from outside, as a function of time within the step being taken.
 pub trait Inputs {
@@ -134,7 +137,77 @@ impl StepStats {
     }
 }
 
-/// One classical RK4 step of `h` s from (t, y) with the law of `region`.
+/// A mesh law as the step driver sees it: smooth within each region (and extended smoothly
+/// beyond it), so that RK4 steps a whole region at full order, the region changes being the
+/// zeros of crossing functions that the driver locates. Both laws step the same [`State`];
+/// a law with a state of its own would add it here.
+pub(crate) trait MeshLaw {
+    /// Where the law is smooth.
+    type Region: Copy;
+    /// The law's constants while a region holds: what each RK4 stage evaluates.
+    type Piece;
+    /// The excitation at a pinion angle, as far as the law needs it.
+    type Excitation: Copy;
+    /// The mesh at one state under one piece.
+    type At: Copy;
+    /// A change of region, carrying what its crossing function needs.
+    type Event: Copy;
+
+    /// The equations of motion the law's force enters.
+    fn mesh(&self) -> &Mesh<'_>;
+    fn piece(&self, r: &Self::Region) -> Self::Piece;
+    fn excitation(&self, phi1_rad: f64) -> Self::Excitation;
+    fn at<L: Translations>(
+        &self,
+        piece: &Self::Piece,
+        y: &State<L>,
+        ex: Self::Excitation,
+    ) -> Self::At;
+    /// Mesh force F (N) and dynamic TE x (m).
+    fn force_dte(m: &Self::At) -> (f64, f64);
+    /// The lumped region it corresponds to (statistics, contact state).
+    fn contact(r: &Self::Region) -> Contact;
+    /// The changes of region `r` whose crossing function is past its boundary at `end`, the
+    /// end of a trial step.
+    fn crossed(&self, r: &Self::Region, end: &Self::At) -> impl Iterator<Item = Self::Event>;
+    /// The crossing function of `e` at `m`: zero on the boundary.
+    fn crossing(e: &Self::Event, m: &Self::At) -> f64;
+    /// How `e` is located, `end` being the trial step's end.
+    fn location(e: &Self::Event, end: &Self::At) -> Location;
+    /// The region after `e` from `r`, the mesh being `m` (still under `r`) there.
+    fn enter(&self, r: &mut Self::Region, e: Self::Event, m: &Self::At);
+    /// What the change from `before` to `after` counts as.
+    fn transition(before: &Self::Region, after: &Self::Region) -> Option<Transition>;
+    /// The region after a trial step from `r` accepted without a located change, `end`
+    /// being its end (a law may locate nothing where its laws coincide).
+    fn settled(&self, r: Self::Region, end: &Self::At) -> Self::Region;
+    /// The region of `y` reached without location (chattering), `end` being the mesh there
+    /// under the region left.
+    fn classify<L: Translations>(&self, y: &State<L>, end: &Self::At) -> Self::Region;
+}
+
+/// A counted change of contact.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Transition {
+    /// The drive flanks part.
+    ContactLoss,
+    /// The back flanks take up load.
+    BackImpact,
+}
+
+/// How a crossing is located by [`bracket`] on the step fraction.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Location {
+    /// Stop at the iterate once |g| ≤ this, whichever side it lies on.
+    pub at_point: f64,
+    /// Stop at the bracket's crossed end once |g| < this after an update.
+    pub at_end: f64,
+    /// The fraction taken when g does not change sign over the step (a graze inside it: 1,
+    /// at its end; or a change due at once: 0).
+    pub graze: f64,
+}
+
+/// One classical RK4 step of `h` s from (t, y) with the lumped law of `region`.
 pub fn rk4<L: Translations>(
     mesh: &Mesh,
     inputs: &impl Inputs,
@@ -143,27 +216,31 @@ pub fn rk4<L: Translations>(
     h: f64,
     region: Contact,
 ) -> State<L> {
-    rk4_from(mesh, inputs, t, y, mesh.state(y, region).force, h, region).0
+    let force = mesh.state(y, region).force;
+    rk4_from(mesh, &region, inputs, t, y, force, h).0
 }
 
-/// [`rk4`] with the mesh force at (t, y) already known, `force` N (the previous step's end);
-/// returns the end state and the mesh there.
+/// One RK4 step of `h` s from (t, y) under the law of `piece`, with the mesh force at (t, y)
+/// already known, `force` N (the previous step's end); returns the end state and the mesh
+/// there.
 ///
 /// The excitation depends on the angle alone, and each stage's angle is known a stage before
 /// its force: stage 3's angle needs only stage 2's speed, the end's only stage 4's. So the
 /// excitations of stages 2 and 3, and of stage 4 and the end, are evaluated in pairs, two
 /// independent computations the processor overlaps, rather than one after another.
 #[inline]
-fn rk4_from<L: Translations>(
-    mesh: &Mesh,
+fn rk4_from<W: MeshLaw, L: Translations>(
+    law: &W,
+    piece: &W::Piece,
     inputs: &impl Inputs,
     t: f64,
     y: &State<L>,
     force: f64,
     h: f64,
-    region: Contact,
-) -> (State<L>, MeshState) {
-    let at = |phi1: f64| mesh.p.excitation.at(phi1);
+) -> (State<L>, W::At) {
+    let mesh = law.mesh();
+    let at = |phi1: f64| law.excitation(phi1);
+    let stage_force = |y: &State<L>, ex| W::force_dte(&law.at(piece, y, ex)).0;
     let half = 0.5 * h;
     let (b1, b2, b4) = (
         inputs.boundary(t),
@@ -176,24 +253,24 @@ fn rk4_from<L: Translations>(
     // y3's angle, φ1 + h/2·(dφ1/dt at y2), as `axpy` forms it.
     let phi3 = y.phi1_rad + half * y2.w1_rad_s;
     let (ex2, ex3) = (at(y2.phi1_rad), at(phi3));
-    let k2 = mesh.rhs_with_force(&y2, &b2, &s2, mesh.state_with(&y2, region, ex2).force);
+    let k2 = mesh.rhs_with_force(&y2, &b2, &s2, stage_force(&y2, ex2));
     let y3 = y.axpy(half, &k2);
-    let k3 = mesh.rhs_with_force(&y3, &b2, &s2, mesh.state_with(&y3, region, ex3).force);
+    let k3 = mesh.rhs_with_force(&y3, &b2, &s2, stage_force(&y3, ex3));
     let y4 = y.axpy(h, &k3);
     // The end's angle as `rk4_update` forms it, stage 4's angle rate being y4's speed.
     let phi_end =
         y.phi1_rad + h / 6.0 * (k1.phi1_rad + 2.0 * k2.phi1_rad + 2.0 * k3.phi1_rad + y4.w1_rad_s);
     let (ex4, ex_end) = (at(y4.phi1_rad), at(phi_end));
-    let k4 = mesh.rhs_with_force(&y4, &b4, &s4, mesh.state_with(&y4, region, ex4).force);
+    let k4 = mesh.rhs_with_force(&y4, &b4, &s4, stage_force(&y4, ex4));
     let end = y.rk4_update(h, [&k1, &k2, &k3, &k4]);
     debug_assert!(y3.phi1_rad == phi3 && end.phi1_rad == phi_end);
-    (end, mesh.state_with(&end, region, ex_end))
+    (end, law.at(piece, &end, ex_end))
 }
 
 /// The support points at an RK4 step's start, middle and end (from `t` over `h` s, `half` =
 /// h/2): asked of the inputs only with lateral degrees of freedom.
 #[inline(always)]
-pub(crate) fn supports_at<L: Translations>(
+fn supports_at<L: Translations>(
     inputs: &impl Inputs,
     t: f64,
     half: f64,
@@ -288,43 +365,28 @@ pub fn max_substep(mesh: &Mesh, w1: f64) -> f64 {
 /// Most transitions located within one internal step before it is accepted as it is.
 const MAX_EVENTS_PER_SUBSTEP: usize = 16;
 
-/// Integrates from `t` over `h` s, updating `y`, `region` and `stats` (seeded with the state at
-/// `t`: [`StepStats::start`]). Errors on a state that becomes non-finite or a step that would
-/// need more than `max_substeps` internal steps.
-pub fn advance<L: Translations>(
-    mesh: &Mesh,
+/// Integrates from `t` over `h` s under `law`, updating `y`, `region` and `stats` (seeded
+/// with the state at `t`: [`StepStats::start`]), as internal steps no longer than the step
+/// limit allows. Errors on a step that would need more than `max_substeps` internal steps,
+/// before or while taking them, or on a state that becomes non-finite.
+pub(crate) fn advance<W: MeshLaw, L: Translations>(
+    law: &W,
     inputs: &impl Inputs,
     t: f64,
     h: f64,
     y: &mut State<L>,
-    region: &mut Contact,
+    region: &mut W::Region,
     stats: &mut StepStats,
-) -> Result<(), String> {
-    sub_steps(mesh.p, t, h, y, stats, |now, dt, y, force, stats| {
-        substep(mesh, inputs, now, dt, y, region, force, stats)
-    })
-}
-
-/// The communication step from `t` over `h` s as internal steps no longer than the step limit
-/// allows, each taken by `substep(t, dt, y, force, stats)` from the mesh force at its start
-/// (returning the force at its end), for either mesh law. Errors on a step that would need
-/// more than `max_substeps` internal steps, before or while taking them, or on a state that
-/// becomes non-finite.
-fn sub_steps<L: Translations>(
-    p: &Params,
-    t: f64,
-    h: f64,
-    y: &mut State<L>,
-    stats: &mut StepStats,
-    mut substep: impl FnMut(f64, f64, &mut State<L>, f64, &mut StepStats) -> f64,
-) -> Result<(), String> {
+) -> Result<(), Error> {
+    let p = law.mesh().p;
     let limit = StepLimit::new(p);
     let estimate = limit.steps(h, y.w1_rad_s);
     if estimate > p.max_substeps as f64 {
-        return Err(format!(
-            "communication step {h} s needs about {estimate:.0} internal steps, more than max_substeps = {}: use a shorter communication step or raise max_substeps",
-            p.max_substeps
-        ));
+        return Err(Error::StepTooLong {
+            step_s: h,
+            estimate,
+            max_substeps: p.max_substeps,
+        });
     }
     let t_end = t + h;
     let mut now = t;
@@ -335,86 +397,95 @@ fn sub_steps<L: Translations>(
         let remaining = t_end - now;
         let n = limit.steps(remaining, y.w1_rad_s);
         let dt = if n <= 1.0 { remaining } else { remaining / n };
-        force = substep(now, dt, y, force, stats);
+        force = substep(law, inputs, now, dt, y, region, force, stats);
         now = if n <= 1.0 { t_end } else { now + dt };
         stats.substeps += 1;
         if stats.substeps > p.max_substeps {
-            return Err(format!(
-                "more than max_substeps = {} internal steps in one communication step",
-                p.max_substeps
-            ));
+            return Err(Error::TooManySubsteps {
+                max_substeps: p.max_substeps,
+            });
         }
         if !y.is_finite() {
-            return Err(format!(
-                "the state became non-finite at t = {now} s ({y}): a parameter or input is extreme or the internal step too coarse"
-            ));
+            return Err(Error::NonFinite {
+                t_s: now,
+                state: y.with(y.lateral.get()),
+            });
         }
     }
     Ok(())
 }
 
-/// One internal step of `dt` s, split at every contact transition inside it, from the mesh
-/// force `force` (N) at (t, y) in `region`; returns the force at its end.
+/// One internal step of `dt` s, split at every change of region inside it (the earliest of
+/// those crossed, each located on the step from its start), from the mesh force `force` (N)
+/// at (t, y) in `region`; returns the force at its end.
 #[allow(clippy::too_many_arguments)]
-fn substep<L: Translations>(
-    mesh: &Mesh,
+fn substep<W: MeshLaw, L: Translations>(
+    law: &W,
     inputs: &impl Inputs,
     t: f64,
     dt: f64,
     y: &mut State<L>,
-    region: &mut Contact,
+    region: &mut W::Region,
     mut force: f64,
     stats: &mut StepStats,
 ) -> f64 {
-    let locate = mesh.p.backlash_half > 0.0;
     let mut now = t;
     let mut left = dt;
     for _ in 0..MAX_EVENTS_PER_SUBSTEP {
-        let (trial, m) = rk4_from(mesh, inputs, now, y, force, left, *region);
-        let x_trial = m.x;
-        let target = mesh.classify(x_trial);
-        if target == *region || !locate {
-            // Without backlash the laws of the regions coincide (no kink to locate), so the
-            // state just evaluated is also the one to record.
-            account(stats, *region, left);
-            *y = trial;
-            now += left;
-            *region = target;
-            stats.sample(now, m.force, m.x, target);
-            return m.force;
+        let piece = law.piece(region);
+        let (trial, end) = rk4_from(law, &piece, inputs, now, y, force, left);
+        let mut first: Option<(f64, W::Event)> = None;
+        let mut start: Option<W::At> = None;
+        for e in law.crossed(region, &end) {
+            let m0 = *start.get_or_insert_with(|| law.at(&piece, y, law.excitation(y.phi1_rad)));
+            let theta = locate(
+                W::crossing(&e, &m0),
+                W::crossing(&e, &end),
+                W::location(&e, &end),
+                |th| {
+                    let m = rk4_from(law, &piece, inputs, now, y, force, th * left).1;
+                    W::crossing(&e, &m)
+                },
+            );
+            if first.is_none_or(|(t0, _)| theta < t0) {
+                first = Some((theta, e));
+            }
         }
-        let (level, entered) = mesh.boundary(*region, target);
-        let g0 = mesh.state(y, *region).x - level;
-        let g1 = x_trial - level;
-        let theta = illinois(g0, g1, |th| {
-            rk4_from(mesh, inputs, now, y, force, th * left, *region)
-                .1
-                .x
-                - level
-        });
+        let Some((theta, event)) = first else {
+            account(stats, W::contact(region), left);
+            *y = trial;
+            *region = law.settled(*region, &end);
+            let (force, dte) = W::force_dte(&end);
+            stats.sample(now + left, force, dte, W::contact(region));
+            return force;
+        };
         let step = theta * left;
-        *y = rk4_from(mesh, inputs, now, y, force, step, *region).0;
-        account(stats, *region, step);
+        let (at_event, m) = rk4_from(law, &piece, inputs, now, y, force, step);
+        *y = at_event;
+        account(stats, W::contact(region), step);
         now += step;
         left -= step;
-        record(mesh, stats, now, y, *region);
-        match (*region, entered) {
-            (Contact::Drive, Contact::Separated) => stats.contact_losses += 1,
-            (Contact::Separated, Contact::Back) => stats.back_impacts += 1,
-            _ => {}
+        let (force_m, dte) = W::force_dte(&m);
+        stats.sample(now, force_m, dte, W::contact(region));
+        let before = *region;
+        law.enter(region, event, &m);
+        match W::transition(&before, region) {
+            Some(Transition::ContactLoss) => stats.contact_losses += 1,
+            Some(Transition::BackImpact) => stats.back_impacts += 1,
+            None => {}
         }
-        *region = entered;
-        force = record(mesh, stats, now, y, *region);
+        force = record(law, stats, now, y, region);
         if left <= 1e-15 * dt {
             return force;
         }
     }
     // Chattering: accept the rest of the step as it comes.
-    let (trial, m) = rk4_from(mesh, inputs, now, y, force, left, *region);
-    account(stats, *region, left);
+    let piece = law.piece(region);
+    let (trial, end) = rk4_from(law, &piece, inputs, now, y, force, left);
+    account(stats, W::contact(region), left);
     *y = trial;
-    *region = mesh.classify(m.x);
-    record(mesh, stats, now + left, y, *region)
+    *region = law.classify(y, &end);
+    record(law, stats, now + left, y, region)
 }
 
 #[inline]
@@ -428,40 +499,39 @@ fn account(stats: &mut StepStats, region: Contact, dt: f64) {
 
 /// Samples the state `y` in `region` at `t`; returns its mesh force, N.
 #[inline]
-fn record<L: Translations>(
-    mesh: &Mesh,
+fn record<W: MeshLaw, L: Translations>(
+    law: &W,
     stats: &mut StepStats,
     t: f64,
     y: &State<L>,
-    region: Contact,
+    region: &W::Region,
 ) -> f64 {
-    let m = mesh.state(y, region);
-    stats.sample(t, m.force, m.x, region);
-    m.force
+    let m = law.at(&law.piece(region), y, law.excitation(y.phi1_rad));
+    let (force, dte) = W::force_dte(&m);
+    stats.sample(t, force, dte, W::contact(region));
+    force
 }
 
-/// The root in (0, 1] of a function with `g(0) = g0`, `g(1) = g1` of opposite signs, by the
-/// Illinois variant of regula falsi; returns the end of the bracket on the old side's far
-/// edge, so that the state at the returned fraction has crossed (or sits on) the boundary.
+/// The fraction in [0, 1] of the step where a crossing function with `g(0) = g0`,
+/// `g(1) = g1` (g1 past the boundary) is zero, by [`bracket`] under `how`: 0 if g0 is 0, the
+/// graze fraction if g does not change sign.
 #[inline]
-fn illinois(g0: f64, g1: f64, g: impl Fn(f64) -> f64) -> f64 {
-    let (a, ga, b, gb) = (0.0, g0, 1.0, g1);
-    if ga == 0.0 {
+fn locate(g0: f64, g1: f64, how: Location, g: impl Fn(f64) -> f64) -> f64 {
+    if g0 == 0.0 {
         return 0.0;
     }
-    if ga.signum() == gb.signum() {
-        // The region changed without a sign change (a graze inside the step): take it at the end.
-        return 1.0;
+    if g0.signum() == g1.signum() {
+        return how.graze;
     }
-    bracket(a, ga, b, gb, &g, 0.0, 1e-15)
+    bracket(0.0, g0, 1.0, g1, g, how.at_point, how.at_end)
 }
 
-/// The Illinois iteration on a bracket [a, b] with g(a) = `ga`, g(b) = `gb` of opposite signs,
-/// shared by both mesh laws: returns the point reached once |g| ≤ `tol_at_point` there or the
-/// bracket is narrower than 1e-12, the bracket's `b` end once |g| < `tol_at_end` after an
-/// update (or after 60 iterations).
+/// The Illinois iteration on a bracket [a, b] with g(a) = `ga`, g(b) = `gb` of opposite signs:
+/// returns the point reached once |g| ≤ `tol_at_point` there or the bracket is narrower than
+/// 1e-12, the bracket's `b` end once |g| < `tol_at_end` after an update (or after 60
+/// iterations).
 #[inline]
-pub(crate) fn bracket(
+fn bracket(
     mut a: f64,
     mut ga: f64,
     mut b: f64,

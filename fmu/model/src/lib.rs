@@ -29,6 +29,7 @@
 //! relief it is the lumped law with k(ψ) = Σ_j k_pair(σ_j). Its integrator locates each pair
 //! taking up or losing load and entering or leaving the path.
 
+mod error;
 mod excitation;
 mod impact;
 pub mod integrator;
@@ -42,6 +43,7 @@ mod state;
 mod supports;
 mod tabulated;
 
+pub use error::Error;
 pub use excitation::{Excitation, FourierSeries, Harmonics, Runout, TeValue};
 pub use impact::{Impact, ImpactInput};
 pub use integrator::{Inputs, StepStats};

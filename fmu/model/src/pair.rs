@@ -3,10 +3,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::integrator::{advance, advance_pairs, Inputs, StepStats};
+use crate::integrator::{advance, Inputs, PairLaw, StepStats};
 use crate::pairs::{PairOutputs, PairRegion};
 use crate::state::{FullState, Rigid};
-use crate::{Boundary, Contact, Mesh, Params, State, SupportMotion};
+use crate::{Boundary, Contact, Error, Mesh, Params, State, SupportMotion};
 
 /// How the run starts.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -98,7 +98,7 @@ impl GearPair {
     /// The pair at the start under the boundary `b` then (the equilibrium start deflects the
     /// mesh by the driving torque: the torque input plus the pinion shaft's). Errors on a
     /// non-finite start state.
-    pub fn start(params: Params, start: &Start, b: &Boundary) -> Result<Self, String> {
+    pub fn start(params: Params, start: &Start, b: &Boundary) -> Result<Self, Error> {
         Self::start_on(params, start, b, &SupportMotion::FIXED)
     }
 
@@ -108,7 +108,7 @@ impl GearPair {
         start: &Start,
         b: &Boundary,
         supports: &SupportMotion,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, Error> {
         let p = &params;
         let phi1 = start.phi1_rad;
         let w1 = start.w1_rad_s;
@@ -162,7 +162,7 @@ impl GearPair {
             lateral,
         };
         if !state.is_finite() {
-            return Err(format!("the initial state ({state}) is not finite"));
+            return Err(Error::NonFiniteStart { state });
         }
         let mesh = Mesh { p };
         let m = mesh.state(&state, Contact::Drive);
@@ -194,7 +194,7 @@ impl GearPair {
     }
 
     /// Integrates from `t` over `h` s under `inputs`; the state is left unchanged on error.
-    pub fn step(&mut self, inputs: &impl Inputs, t: f64, h: f64) -> Result<StepStats, String> {
+    pub fn step(&mut self, inputs: &impl Inputs, t: f64, h: f64) -> Result<StepStats, Error> {
         if self.params.supports.is_some() {
             let mut y = self.state;
             let stats = self.advance(inputs, t, h, &mut y)?;
@@ -217,13 +217,14 @@ impl GearPair {
         t: f64,
         h: f64,
         y: &mut State<L>,
-    ) -> Result<StepStats, String> {
+    ) -> Result<StepStats, Error> {
         let mesh = Mesh { p: &self.params };
         let mut stats = self.stats_now(t);
         let mut region = self.region;
         if let Some(pm) = &self.params.pair_law {
             let mut pairs = self.pairs;
-            advance_pairs(&mesh, pm, inputs, t, h, y, &mut pairs, &mut stats)?;
+            let law = PairLaw { mesh, pm };
+            advance(&law, inputs, t, h, y, &mut pairs, &mut stats)?;
             if let Some(law) = &pm.impact {
                 // The step was sized for penetrations up to penetration_max: a deeper pair
                 // means the step limit no longer holds.
@@ -234,11 +235,11 @@ impl GearPair {
                     .chain(&m.back_gap[..usize::from(pairs.on_path)])
                     .fold(0.0_f64, |a, &g| a.max(g));
                 if deepest > law.penetration_max_m {
-                    return Err(format!(
-                        "a tooth pair penetrates {deepest:.4e} m at t = {:.6e} s, deeper than impact_penetration_max = {:.4e} m, for which the internal step is sized: raise impact_penetration_max",
-                        t + h,
-                        law.penetration_max_m
-                    ));
+                    return Err(Error::TooDeep {
+                        depth_m: deepest,
+                        t_s: t + h,
+                        max_m: law.penetration_max_m,
+                    });
                 }
             }
             self.pairs = pairs;
