@@ -143,9 +143,9 @@ impl StepStats {
 /// a law with a state of its own would add it here.
 pub(crate) trait MeshLaw {
     /// Where the law is smooth.
-    type Region: Copy;
+    type Region: Copy + PartialEq;
     /// The law's constants while a region holds: what each RK4 stage evaluates.
-    type Piece;
+    type Piece: Copy;
     /// The excitation at a pinion angle, as far as the law needs it.
     type Excitation: Copy;
     /// The mesh at one state under one piece.
@@ -393,11 +393,12 @@ pub(crate) fn advance<W: MeshLaw, L: Translations>(
     // The last sample is the force at (now, y), which each internal step's first stage
     // needs: kept from the step before rather than evaluated again.
     let mut force = stats.window[2].1;
+    let mut pieces = Pieces::default();
     while now < t_end {
         let remaining = t_end - now;
         let n = limit.steps(remaining, y.w1_rad_s);
         let dt = if n <= 1.0 { remaining } else { remaining / n };
-        force = substep(law, inputs, now, dt, y, region, force, stats);
+        force = substep(law, &mut pieces, inputs, now, dt, y, region, force, stats);
         now = if n <= 1.0 { t_end } else { now + dt };
         stats.substeps += 1;
         if stats.substeps > p.max_substeps {
@@ -421,6 +422,7 @@ pub(crate) fn advance<W: MeshLaw, L: Translations>(
 #[allow(clippy::too_many_arguments)]
 fn substep<W: MeshLaw, L: Translations>(
     law: &W,
+    pieces: &mut Pieces<W>,
     inputs: &impl Inputs,
     t: f64,
     dt: f64,
@@ -432,7 +434,7 @@ fn substep<W: MeshLaw, L: Translations>(
     let mut now = t;
     let mut left = dt;
     for _ in 0..MAX_EVENTS_PER_SUBSTEP {
-        let piece = law.piece(region);
+        let piece = pieces.of(law, region);
         let (trial, end) = rk4_from(law, &piece, inputs, now, y, force, left);
         let mut first: Option<(f64, W::Event)> = None;
         let mut start: Option<W::At> = None;
@@ -474,18 +476,42 @@ fn substep<W: MeshLaw, L: Translations>(
             Some(Transition::BackImpact) => stats.back_impacts += 1,
             None => {}
         }
-        force = record(law, stats, now, y, region);
+        force = record(law, &pieces.of(law, region), stats, now, y, region);
         if left <= 1e-15 * dt {
             return force;
         }
     }
     // Chattering: accept the rest of the step as it comes.
-    let piece = law.piece(region);
+    let piece = pieces.of(law, region);
     let (trial, end) = rk4_from(law, &piece, inputs, now, y, force, left);
     account(stats, W::contact(region), left);
     *y = trial;
     *region = law.classify(y, &end);
-    record(law, stats, now + left, y, region)
+    record(law, &pieces.of(law, region), stats, now + left, y, region)
+}
+
+/// The piece of the region last asked for, kept while the region holds: a region lasts many
+/// internal steps, and a piece costs the per-tooth look-ups of the pairs on the path.
+struct Pieces<W: MeshLaw>(Option<(W::Region, W::Piece)>);
+
+impl<W: MeshLaw> Default for Pieces<W> {
+    fn default() -> Self {
+        Self(None)
+    }
+}
+
+impl<W: MeshLaw> Pieces<W> {
+    #[inline]
+    fn of(&mut self, law: &W, r: &W::Region) -> W::Piece {
+        match &self.0 {
+            Some((held, piece)) if held == r => *piece,
+            _ => {
+                let piece = law.piece(r);
+                self.0 = Some((*r, piece));
+                piece
+            }
+        }
+    }
 }
 
 #[inline]
@@ -497,16 +523,17 @@ fn account(stats: &mut StepStats, region: Contact, dt: f64) {
     }
 }
 
-/// Samples the state `y` in `region` at `t`; returns its mesh force, N.
+/// Samples the state `y` in `region` (its piece `piece`) at `t`; returns its mesh force, N.
 #[inline]
 fn record<W: MeshLaw, L: Translations>(
     law: &W,
+    piece: &W::Piece,
     stats: &mut StepStats,
     t: f64,
     y: &State<L>,
     region: &W::Region,
 ) -> f64 {
-    let m = law.at(&law.piece(region), y, law.excitation(y.phi1_rad));
+    let m = law.at(piece, y, law.excitation(y.phi1_rad));
     let (force, dte) = W::force_dte(&m);
     stats.sample(t, force, dte, W::contact(region));
     force
