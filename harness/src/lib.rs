@@ -1,5 +1,4 @@
-//! gearkv: steps GearMesh.fmu (or any FMU with its variable names) against a drivetrain and
-//! extracts the dynamic factor Kv.
+#![doc = include_str!("../README.md")]
 
 pub mod analysis;
 pub mod campbell;

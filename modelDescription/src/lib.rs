@@ -1,10 +1,4 @@
-//! The single source of truth for the FMUs' variables.
-//!
-//! A model declares its variables once, as a [`VariableTable`] of [`VarDef`]s. From that table
-//! this crate derives the value references (by position, so they cannot be assigned twice), the
-//! GUID (a hash of the table, so it changes whenever the table does) and `modelDescription.xml`
-//! (written with quick-xml + serde). The FMU binary takes its value references from the same
-//! table, so the XML and the binary cannot disagree.
+#![doc = include_str!("../README.md")]
 
 pub mod fmi3;
 mod guid;

@@ -1,4 +1,4 @@
-//! Shared helpers of the integration tests: the FMU under test and the shipped cases.
+#![doc = include_str!("../README.md")]
 
 use std::path::PathBuf;
 

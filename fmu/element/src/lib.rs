@@ -1,5 +1,4 @@
-//! Element.fmu: one drivetrain element of `gear-drivetrain` on the generic FMI layer, so that
-//! a system plan's in-process elements run as FMUs with the same equations.
+#![doc = include_str!("../README.md")]
 
 use fmi2_slave::{Model, ModelError, Store};
 use gear_drivetrain::elements::{

@@ -1,7 +1,4 @@
-//! The FMI 2.0 modelDescription.xml schema as serde types, declared once: the writer
-//! (model-description) serializes them and the importer (fmi-import) deserializes them, so the
-//! two cannot disagree on a name or a nesting. Element and attribute names are the standard's;
-//! elements are in the order of its XSD.
+#![doc = include_str!("../README.md")]
 
 use serde::{Deserialize, Serialize};
 

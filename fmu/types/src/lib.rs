@@ -1,7 +1,4 @@
-//! The C types of the FMI 2.0 API (fmi2TypesPlatform.h for the "default" platform,
-//! fmi2FunctionTypes.h), declared once: the exporter (fmi2-slave) and the importer
-//! (fmi-import) both use them, and so do the function-pointer types (fmi2FunctionTypes.h,
-//! fmi3FunctionTypes.h) that tie the two sides' signatures together.
+#![doc = include_str!("../README.md")]
 
 use std::ffi::{c_char, c_int, c_uint, c_void};
 

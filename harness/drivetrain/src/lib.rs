@@ -1,9 +1,4 @@
-//! The drivetrain around a gear mesh: its description ([`Drivetrain`]: a motor with a
-//! prescribed speed or under PI speed control, an input shaft to the pinion, an output shaft
-//! from the gear to a load inertia with its torque law, or balanced constant torques on a free
-//! pair), and its equations as separate elements ([`elements`]) that a system plan connects in
-//! any topology, each named by one [`Kind`] (a [`Drive`] is one of them at its operating point,
-//! [`Drive::kind`]). SI throughout.
+#![doc = include_str!("../README.md")]
 
 pub mod elements;
 mod kind;

@@ -1,18 +1,4 @@
-//! A generic FMI co-simulation engine: it knows components and their variables, not what
-//! they model (gearkv's `analysis` knows the gear mesh).
-//!
-//! - [`component`]: the [`Component`] trait that an imported FMU ([`fmu::FmuComponent`]) and
-//!   an in-process model ([`elements`]) both implement;
-//! - [`plan`]: a system as data — components with their start values, connections by
-//!   variable name, the communication step — serializable, so the same plan feeds the master,
-//!   the SSP/OSP writers and `gearkv params --json`;
-//! - [`master`]: the master algorithm (sequential, in plan order, inputs ramped by their
-//!   rates);
-//! - [`observe`]: a [`observe::Recorder`] of a running system's outputs.
-//!
-//! The element set is `gear_drivetrain`'s [`Kind`] (re-exported as [`plan::Kind`]): adding
-//! an element touches that crate only; adding a mesh or a shaft to a train touches only the
-//! plan.
+#![doc = include_str!("../README.md")]
 
 pub mod component;
 pub mod elements;

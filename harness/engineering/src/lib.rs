@@ -1,10 +1,4 @@
-//! Gear engineering: geometry, the rating standards' formulas and the mesh excitation derived
-//! from a gear drawing. Units as the standards use them (mm, µm, N, min⁻¹) unless a name says otherwise.
-//!
-//! Layers: [`geometry`] (the drawing), [`iso1328`] (tolerances), [`iso6336`] (stiffness, Methods B
-//! and C), [`agma2001`], and [`rating`], which runs them all for one operating point;
-//! [`tolerance`] draws the deviations of pairs made to a grade.
-//! Every formula returns [`Error`] outside its validity rather than a number.
+#![doc = include_str!("../README.md")]
 
 pub mod agma2001;
 pub mod contact;

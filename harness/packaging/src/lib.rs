@@ -1,11 +1,4 @@
-//! Packaging the workspace's FMUs: a build concern, not a CLI one.
-//!
-//! - [`spec`]: which FMUs the workspace builds (variable table, cargo package, documentation);
-//! - [`archive`]: the `.fmu` archive (modelDescription.xml from the table, the binary, the
-//!   generated documentation) from a shared library's bytes;
-//! - [`cargo_build`]: builds the cdylibs with cargo into a target folder of their own. gearkv's
-//!   build script calls it, so the FMUs are compiled and packaged when gearkv is, and the
-//!   gearkv binary carries them (no cargo at run time).
+#![doc = include_str!("../README.md")]
 
 pub mod archive;
 pub mod cargo_build;

@@ -1,12 +1,4 @@
-//! Deterministic mutation fuzzing in stable Rust, run by the ordinary test suites.
-//!
-//! A target is a function of bytes. [`fuzz`] runs it on every input of its committed corpus
-//! (`tests/fuzz/corpus/<target>/`, so every input once found to fail stays a regression test)
-//! and on mutations of them drawn from a fixed seed, catching panics. A failing input is written
-//! to a file whose path the failure names, ready to be added to the corpus.
-//!
-//! The number of mutations per corpus input is the target's default (a short run, part of
-//! `bash tests/run`) or `GEARMESH_FUZZ_CASES` for a longer hunt.
+#![doc = include_str!("../README.md")]
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
