@@ -1,5 +1,5 @@
 """Kv of a finished run's series (a co-simulation tool's output), defined as gearkv defines it
-(harness/engine/src/observe.rs); a running plan is metered by gearkv_fmpy.plan.KvMeter:
+(harness/src/analysis/kv_meter.rs); a running plan is metered by gearkv_fmpy.plan.KvMeter:
 
 Kv = maximum mesh force / static mesh force (T1/rb1) over a steady-state window of whole pinion
 revolutions (rounded up to whole hunting-tooth periods, z2/gcd(z1, z2) revolutions), the peaks between communication points taken from the FMU's per-step

@@ -1,5 +1,5 @@
 """Runs a gearkv system plan with fmpy: every component an FMU (GearMesh.fmu, Element.fmu),
-stepped by the master algorithm of gearkv's engine (harness/engine/src/system.rs), so that
+stepped by the master algorithm of gearkv's engine (harness/engine/src/master.rs), so that
 Python and gearkv give the same result. The plan (``gearkv params --json``, key
 ``fmu_plan``) carries the components with their start values, the connections and the step;
 no physics and no start logic live here.
@@ -303,7 +303,7 @@ class System:
         self.close()
 
 
-# ---- the Kv meter per mesh (harness/engine/src/observe.rs) ----
+# ---- the Kv meter per mesh (harness/src/analysis/kv_meter.rs) ----
 
 #: The outputs of a GearMesh component that a Kv meter reads.
 METERED = ("mesh_force_max", "mesh_force_min", "mesh_force_mean", "dte_max", "dte_min",
