@@ -98,6 +98,20 @@ macro_rules! common {
     };
 }
 
+/// What an element without a state of its own adds to [`common!`]: outputs are functions of
+/// the (ramped) inputs and time, so a step only advances its time.
+macro_rules! algebraic {
+    () => {
+        fn is_algebraic(&self) -> bool {
+            true
+        }
+        fn step(&mut self, t: f64, h: f64) {
+            self.t = t + h;
+        }
+        common!();
+    };
+}
+
 /// A motor whose speed is prescribed (an ADAMS STEP ramp, rad/s): outputs `phi`, `w`.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct SpeedSource {
@@ -139,9 +153,6 @@ impl Element for SpeedSource {
     fn outputs_used(&self) -> &'static [usize] {
         &[PHI, W]
     }
-    fn is_algebraic(&self) -> bool {
-        true
-    }
     fn outputs(&self) -> [f64; 4] {
         let _ = &self.input;
         [
@@ -151,10 +162,7 @@ impl Element for SpeedSource {
             0.0,
         ]
     }
-    fn step(&mut self, t: f64, h: f64) {
-        self.t = t + h;
-    }
-    common!();
+    algebraic!();
 }
 
 /// A motor of inertia J under PI speed control towards a STEP-ramped target: input
@@ -270,17 +278,11 @@ impl Element for ShaftElement {
     fn outputs_used(&self) -> &'static [usize] {
         &[TORQUE]
     }
-    fn is_algebraic(&self) -> bool {
-        true
-    }
     fn outputs(&self) -> [f64; 4] {
         let u = |i| self.input.at(i, self.t);
         [0.0, 0.0, self.shaft.torque(u(2), u(3), u(4), u(5)), 0.0]
     }
-    fn step(&mut self, t: f64, h: f64) {
-        self.t = t + h;
-    }
-    common!();
+    algebraic!();
 }
 
 /// A rigid inertia driven by `torque_in` (positive accelerates) against its own load torque
@@ -363,9 +365,6 @@ impl Element for TorqueSource {
     fn outputs_used(&self) -> &'static [usize] {
         &[TORQUE]
     }
-    fn is_algebraic(&self) -> bool {
-        true
-    }
     fn outputs(&self) -> [f64; 4] {
         [
             0.0,
@@ -374,10 +373,7 @@ impl Element for TorqueSource {
             0.0,
         ]
     }
-    fn step(&mut self, t: f64, h: f64) {
-        self.t = t + h;
-    }
-    common!();
+    algebraic!();
 }
 
 /// Any of the elements, by value (for a model that must be cloned and serialized, such as

@@ -184,12 +184,7 @@ impl PeriodicTrain {
     /// The train of `plan` linearised about its static state, with the speed controller and
     /// a speed-proportional load (as [`LinearTrain::decays`] takes them).
     pub fn of(plan: &MeteredPlan) -> Result<Self, Error> {
-        let train = LinearTrain::of(plan)?;
-        let first = plan
-            .meshes
-            .first()
-            .ok_or_else(|| plan_error(vec!["the plan meters no mesh".into()]))?;
-        let free = train.free_dofs();
+        let (train, first, free) = LinearTrain::metered(plan)?;
         let n = free.len();
         let direction = |s: &crate::analysis::modal::Spring| LinearTrain::direction(s, &free);
         let mesh_springs: Vec<Option<&str>> = train

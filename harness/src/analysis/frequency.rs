@@ -205,12 +205,7 @@ fn harmonics(
 impl FrequencyDomain {
     /// The linearised train and the meshes' excitations of `plan`.
     pub fn of(plan: &MeteredPlan) -> Result<Self, Error> {
-        let train = LinearTrain::of(plan)?;
-        let first = plan
-            .meshes
-            .first()
-            .ok_or_else(|| plan_error(vec!["the plan meters no mesh".into()]))?;
-        let free = train.free_dofs();
+        let (train, first, free) = LinearTrain::metered(plan)?;
         let n = free.len();
         let direction = |s: &crate::analysis::modal::Spring| LinearTrain::direction(s, &free);
         let (mut stiffness, mut damping) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));

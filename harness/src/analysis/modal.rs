@@ -525,6 +525,18 @@ impl LinearTrain {
         })
     }
 
+    /// The train of `plan` linearised, its first metered mesh and its free degrees of
+    /// freedom ([`Self::free_dofs`]): where the Floquet map and the frequency domain start.
+    pub fn metered(plan: &MeteredPlan) -> Result<(Self, &super::MeshMeterPlan, Vec<usize>), Error> {
+        let train = Self::of(plan)?;
+        let first = plan
+            .meshes
+            .first()
+            .ok_or_else(|| plan_error(vec!["the plan meters no mesh".into()]))?;
+        let free = train.free_dofs();
+        Ok((train, first, free))
+    }
+
     /// The free degrees of freedom (finite inertia; a prescribed motion is held), in order.
     pub fn free_dofs(&self) -> Vec<usize> {
         (0..self.dofs.len())
