@@ -26,11 +26,25 @@ pub fn case_plan(
     case: &LoadedCase,
     rpm: f64,
 ) -> Result<(MeteredPlan, crate::case::Train), Error> {
+    refuse_structure(case, "a time-domain run")?;
     crate::plan::case_plan(
         case,
         rpm,
         &fmu.model_description().co_simulation.model_identifier,
     )
+}
+
+/// A case with `[structure]` is analysed on its structure by `gearkv modes` and `gearkv
+/// fdsweep`; the co-simulation does not step the structure yet, so `what` (a time-domain
+/// run, a system file) would silently run the lumped model instead: refused, naming the key.
+pub fn refuse_structure(case: &LoadedCase, what: &str) -> Result<(), Error> {
+    if case.case.structure.is_none() {
+        return Ok(());
+    }
+    Err(Error::Case(case.error(
+        "structure",
+        format!("{what} does not step the shaft–bearing structure yet (only `gearkv modes` and `gearkv fdsweep` use it), and without it would run another model than the case describes: remove [structure] for the lumped model (e.g. the shipped ev_gearbox), or use gearkv modes / fdsweep"),
+    )))
 }
 
 /// The running system of `plan` with `fmu` as every mesh.

@@ -45,6 +45,9 @@ pub enum Error {
     Coupling(String),
     #[error(transparent)]
     Engine(#[from] cosim_engine::Error),
+    /// The gearbox's shaft–bearing structure (`[structure]`) cannot be assembled or solved.
+    #[error("structure: {0}")]
+    Structure(#[from] gear_structure::Error),
     /// A periodic orbit could not be set up or found (`analysis::shooting`,
     /// `analysis::continuation`).
     #[error("shooting: {0}")]

@@ -11,6 +11,7 @@
 use std::ops::Range;
 use std::path::Path;
 
+use plotters::chart::MeshStyle;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -303,6 +304,24 @@ fn draw_legend(
     Ok(())
 }
 
+/// The mesh of every chart: axis descriptions in 17 px, labels in 14 px, light grey fine lines.
+fn house_mesh<'m, 'a, 'b, X: Ranged, Y: Ranged, DB: DrawingBackend>(
+    mesh: &'m mut MeshStyle<'a, 'b, X, Y, DB>,
+) -> &'m mut MeshStyle<'a, 'b, X, Y, DB> {
+    mesh.axis_desc_style(("sans-serif", 17))
+        .label_style(("sans-serif", 14))
+        .light_line_style(RGBColor(235, 235, 235))
+}
+
+/// Counts: whole ticks as integers, none between.
+fn whole_ticks(y: &f64) -> String {
+    if (y - y.round()).abs() < 1e-9 {
+        format!("{y:.0}")
+    } else {
+        String::new()
+    }
+}
+
 /// An x–y line chart of `series` on `area` (a whole plot or one panel of it), with axis
 /// descriptions (give the unit, e.g. "time (s)"), an optional caption and the legend in a
 /// column `legend_px` wide to the right ([`legend_width`]). The axes span the series' points
@@ -337,13 +356,9 @@ pub fn xy_panel(
         .y_label_area_size(85)
         .build_cartesian_2d(xs, ys)
         .map_err(err)?;
-    chart
-        .configure_mesh()
+    house_mesh(&mut chart.configure_mesh())
         .x_desc(x_desc)
         .y_desc(y_desc)
-        .axis_desc_style(("sans-serif", 17))
-        .label_style(("sans-serif", 14))
-        .light_line_style(RGBColor(235, 235, 235))
         .draw()
         .map_err(err)?;
     draw_series(&mut chart, path, series)?;
@@ -526,14 +541,10 @@ pub fn plot_kv_sweep(
         .build_cartesian_2d(xs.clone(), ys.clone())
         .map_err(err)?
         .set_secondary_coord(n_range, ys.clone());
-    chart
-        .configure_mesh()
+    house_mesh(&mut chart.configure_mesh())
         .x_desc("input speed n1, the stage-1 pinion's (r/min)")
         .x_label_formatter(&|v| format!("{v:.0}"))
         .y_desc("dynamic factor Kv (1)")
-        .axis_desc_style(("sans-serif", 17))
-        .label_style(("sans-serif", 14))
-        .light_line_style(RGBColor(235, 235, 235))
         .draw()
         .map_err(err)?;
     chart
@@ -629,21 +640,10 @@ pub fn histogram(
         .y_label_area_size(70)
         .build_cartesian_2d(xs.clone(), 0.0..top)
         .map_err(err)?;
-    chart
-        .configure_mesh()
+    house_mesh(&mut chart.configure_mesh())
         .x_desc(x_desc)
         .y_desc("pairs (1)")
-        // Counts: whole ticks as integers, none between.
-        .y_label_formatter(&|y| {
-            if (y - y.round()).abs() < 1e-9 {
-                format!("{y:.0}")
-            } else {
-                String::new()
-            }
-        })
-        .axis_desc_style(("sans-serif", 17))
-        .label_style(("sans-serif", 14))
-        .light_line_style(RGBColor(235, 235, 235))
+        .y_label_formatter(&whole_ticks)
         .draw()
         .map_err(err)?;
     let bars = |style: ShapeStyle| {
@@ -744,8 +744,7 @@ pub fn sensitivity_bars(
         .y_label_area_size(180)
         .build_cartesian_2d(lo..hi * 1.05, -0.5..n as f64 - 0.5)
         .map_err(err)?;
-    chart
-        .configure_mesh()
+    house_mesh(&mut chart.configure_mesh())
         .x_desc("Sobol index of Kv (1)")
         .y_labels(n)
         .y_label_formatter(&|y| {
@@ -756,9 +755,6 @@ pub fn sensitivity_bars(
                 String::new()
             }
         })
-        .axis_desc_style(("sans-serif", 17))
-        .label_style(("sans-serif", 14))
-        .light_line_style(RGBColor(235, 235, 235))
         .draw()
         .map_err(err)?;
     // Row of group k (the first at the top).

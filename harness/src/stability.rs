@@ -73,6 +73,7 @@ fn bands(points: &[Floquet]) -> Vec<Band> {
 /// The periodic train of `case` (its plan at the operating speed: the linearisation does not
 /// depend on the speed, which enters through the mesh frequency only).
 pub fn train(case: &LoadedCase) -> Result<(PeriodicTrain, crate::analysis::MeteredPlan), Error> {
+    crate::case_run::refuse_structure(case, "the Floquet analysis")?;
     let (plan, _) = crate::plan::case_plan(
         case,
         case.case.operating.pinion_speed_rpm,

@@ -267,24 +267,42 @@ struct Parameter {
     value: ParameterValue,
 }
 
-#[derive(Serialize)]
-enum ParameterValue {
-    #[serde(rename = "ssv:Real")]
-    Real {
-        #[serde(rename = "@value")]
-        value: String,
-    },
-    #[serde(rename = "ssv:Integer")]
-    Integer {
-        #[serde(rename = "@value")]
-        value: String,
-    },
-    #[serde(rename = "ssv:Boolean")]
-    Boolean {
-        #[serde(rename = "@value")]
-        value: String,
-    },
+/// A start value of type `ty` as the element its format names for the type, with the value as
+/// its `value` attribute: `$ty::new(ty, value)`.
+macro_rules! typed_value {
+    ($name:ident: $real:literal, $integer:literal, $boolean:literal) => {
+        #[derive(Serialize)]
+        enum $name {
+            #[serde(rename = $real)]
+            Real {
+                #[serde(rename = "@value")]
+                value: String,
+            },
+            #[serde(rename = $integer)]
+            Integer {
+                #[serde(rename = "@value")]
+                value: String,
+            },
+            #[serde(rename = $boolean)]
+            Boolean {
+                #[serde(rename = "@value")]
+                value: String,
+            },
+        }
+
+        impl $name {
+            fn new(ty: VarType, value: String) -> $name {
+                match ty {
+                    VarType::Real => $name::Real { value },
+                    VarType::Integer => $name::Integer { value },
+                    VarType::Boolean => $name::Boolean { value },
+                }
+            }
+        }
+    };
 }
+
+typed_value!(ParameterValue: "ssv:Real", "ssv:Integer", "ssv:Boolean");
 
 #[derive(Serialize)]
 struct Connections {
@@ -357,6 +375,11 @@ fn split(path: &str) -> (String, String) {
     (c.to_string(), v.to_string())
 }
 
+/// Each connection of the plan as its two ends, (component, variable) from and to.
+fn ends(sys: &SystemFile) -> impl Iterator<Item = ((String, String), (String, String))> + '_ {
+    (sys.plan.connections.iter()).map(|c| (split(&c.from), split(&c.to)))
+}
+
 /// SystemStructure.ssd (SSP 1.0) with the FMUs at `resources/<modelIdentifier>.fmu`, inline
 /// parameter sets, and the OSP fixed-step algorithm annotation that libcosim reads.
 pub fn ssd_xml(sys: &SystemFile) -> Result<String, Error> {
@@ -394,11 +417,7 @@ pub fn ssd_xml(sys: &SystemFile) -> Result<String, Error> {
             .into_iter()
             .map(|(name, ty, value)| Parameter {
                 name,
-                value: match ty {
-                    VarType::Real => ParameterValue::Real { value },
-                    VarType::Integer => ParameterValue::Integer { value },
-                    VarType::Boolean => ParameterValue::Boolean { value },
-                },
+                value: ParameterValue::new(ty, value),
             })
             .collect();
         elements.push(Component {
@@ -419,18 +438,12 @@ pub fn ssd_xml(sys: &SystemFile) -> Result<String, Error> {
             },
         });
     }
-    let connections = sys
-        .plan
-        .connections
-        .iter()
-        .map(|c| {
-            let ((a, va), (b, vb)) = (split(&c.from), split(&c.to));
-            SsdConnection {
-                start_element: a,
-                start_connector: va,
-                end_element: b,
-                end_connector: vb,
-            }
+    let connections = ends(sys)
+        .map(|((a, va), (b, vb))| SsdConnection {
+            start_element: a,
+            start_connector: va,
+            end_element: b,
+            end_connector: vb,
         })
         .collect();
     to_xml(&Ssd {
@@ -518,21 +531,7 @@ struct InitialValue {
     value: OspValue,
 }
 
-#[derive(Serialize)]
-enum OspValue {
-    Real {
-        #[serde(rename = "@value")]
-        value: String,
-    },
-    Integer {
-        #[serde(rename = "@value")]
-        value: String,
-    },
-    Boolean {
-        #[serde(rename = "@value")]
-        value: String,
-    },
-}
+typed_value!(OspValue: "Real", "Integer", "Boolean");
 
 #[derive(Serialize)]
 struct OspConnections {
@@ -562,11 +561,7 @@ pub fn osp_xml(sys: &SystemFile) -> Result<String, Error> {
             .into_iter()
             .map(|(variable, ty, value)| InitialValue {
                 variable,
-                value: match ty {
-                    VarType::Real => OspValue::Real { value },
-                    VarType::Integer => OspValue::Integer { value },
-                    VarType::Boolean => OspValue::Boolean { value },
-                },
+                value: OspValue::new(ty, value),
             })
             .collect();
         simulators.push(Simulator {
@@ -576,24 +571,18 @@ pub fn osp_xml(sys: &SystemFile) -> Result<String, Error> {
             initial: InitialValues { values },
         });
     }
-    let connections = sys
-        .plan
-        .connections
-        .iter()
-        .map(|c| {
-            let ((a, va), (b, vb)) = (split(&c.from), split(&c.to));
-            VariableConnection {
-                variables: [
-                    OspVariable {
-                        simulator: a,
-                        name: va,
-                    },
-                    OspVariable {
-                        simulator: b,
-                        name: vb,
-                    },
-                ],
-            }
+    let connections = ends(sys)
+        .map(|((a, va), (b, vb))| VariableConnection {
+            variables: [
+                OspVariable {
+                    simulator: a,
+                    name: va,
+                },
+                OspVariable {
+                    simulator: b,
+                    name: vb,
+                },
+            ],
         })
         .collect();
     to_xml(&Osp {

@@ -137,58 +137,36 @@ pub unsafe fn enter_initialization_mode<M: Model>(
 /// # Safety
 /// FMI 3.0 contract.
 pub unsafe fn enter_configuration_mode<M: Model>(c: Fmi3Instance) -> Fmi3Status {
+    const F: &str = "fmi3EnterConfigurationMode";
     // SAFETY: FMI contract.
-    unsafe {
-        with_instance::<M>(c, "fmi3EnterConfigurationMode", |i| {
-            i.enter_configuration_mode()
-        })
-    }
+    unsafe { with_instance::<M>(c, F, Instance::enter_configuration_mode) }
 }
 
 /// # Safety
 /// FMI 3.0 contract.
 pub unsafe fn exit_configuration_mode<M: Model>(c: Fmi3Instance) -> Fmi3Status {
+    const F: &str = "fmi3ExitConfigurationMode";
     // SAFETY: FMI contract.
-    unsafe {
-        with_instance::<M>(c, "fmi3ExitConfigurationMode", |i| {
-            i.exit_configuration_mode()
-        })
-    }
+    unsafe { with_instance::<M>(c, F, Instance::exit_configuration_mode) }
 }
 
-macro_rules! getter3 {
-    ($name:ident, $fmi:literal, $ty:ty, $method:ident) => {
-        /// # Safety
-        /// FMI 3.0 contract: `nvr` value references, `n_values` values.
-        pub unsafe fn $name<M: Model>(
-            c: Fmi3Instance,
-            vr: *const Fmi3ValueReference,
-            nvr: usize,
-            values: *mut $ty,
-            n_values: usize,
-        ) -> Fmi3Status {
-            // SAFETY: FMI contract: arrays of nvr and n_values elements.
-            unsafe {
-                with_instance::<M>(c, $fmi, |inst| {
-                    let vrs = slice(vr, checked_count::<M>(nvr, $fmi)?, $fmi, "valueReferences")?;
-                    let out =
-                        slice_mut(values, checked_count::<M>(n_values, $fmi)?, $fmi, "values")?;
-                    inst.$method(vrs, out)
-                })
-            }
-        }
+/// fmi3Get* (`get`: into `*mut` values) or fmi3Set* (`set`: from `*const` values) of a type
+/// the FMU has variables of, through `Instance::$method`.
+macro_rules! values3 {
+    (get $name:ident, $fmi:literal, $ty:ty, $method:ident) => {
+        values3!(@ $name, $fmi, *mut $ty, slice_mut, $method);
     };
-}
-
-macro_rules! setter3 {
-    ($name:ident, $fmi:literal, $ty:ty, $method:ident) => {
+    (set $name:ident, $fmi:literal, $ty:ty, $method:ident) => {
+        values3!(@ $name, $fmi, *const $ty, slice, $method);
+    };
+    (@ $name:ident, $fmi:literal, $ptr:ty, $slice:ident, $method:ident) => {
         /// # Safety
         /// FMI 3.0 contract: `nvr` value references, `n_values` values.
         pub unsafe fn $name<M: Model>(
             c: Fmi3Instance,
             vr: *const Fmi3ValueReference,
             nvr: usize,
-            values: *const $ty,
+            values: $ptr,
             n_values: usize,
         ) -> Fmi3Status {
             // SAFETY: FMI contract: arrays of nvr and n_values elements.
@@ -196,7 +174,7 @@ macro_rules! setter3 {
                 with_instance::<M>(c, $fmi, |inst| {
                     let vrs = slice(vr, checked_count::<M>(nvr, $fmi)?, $fmi, "valueReferences")?;
                     let values =
-                        slice(values, checked_count::<M>(n_values, $fmi)?, $fmi, "values")?;
+                        $slice(values, checked_count::<M>(n_values, $fmi)?, $fmi, "values")?;
                     inst.$method(vrs, values)
                 })
             }
@@ -204,13 +182,13 @@ macro_rules! setter3 {
     };
 }
 
-getter3!(get_float64, "fmi3GetFloat64", f64, get_float64);
-getter3!(get_int32, "fmi3GetInt32", i32, get_int32);
-getter3!(get_uint64, "fmi3GetUInt64", u64, get_uint64);
+values3!(get get_float64, "fmi3GetFloat64", f64, get_float64);
+values3!(get get_int32, "fmi3GetInt32", i32, get_int32);
+values3!(get get_uint64, "fmi3GetUInt64", u64, get_uint64);
 
-setter3!(set_float64, "fmi3SetFloat64", f64, set_float64);
-setter3!(set_int32, "fmi3SetInt32", i32, set_int32);
-setter3!(set_uint64, "fmi3SetUInt64", u64, set_uint64);
+values3!(set set_float64, "fmi3SetFloat64", f64, set_float64);
+values3!(set set_int32, "fmi3SetInt32", i32, set_int32);
+values3!(set set_uint64, "fmi3SetUInt64", u64, set_uint64);
 
 /// # Safety
 /// FMI 3.0 contract: `nvr` value references, `n_values` values (fmi3Boolean bytes).
@@ -374,20 +352,7 @@ macro_rules! __export_fmi3_impl {
             ) -> Fmi3Status {
                 unsafe { shim3::set_debug_logging::<M>(c, on, n, cat) }
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3InstantiateModelExchange(
-                name: Fmi3String,
-                _token: Fmi3String,
-                _res: Fmi3String,
-                _visible: Fmi3Boolean,
-                _logging: Fmi3Boolean,
-                env: Fmi3InstanceEnvironment,
-                log: Fmi3LogMessageCallback,
-            ) -> Fmi3Instance {
-                unsafe {
-                    shim3::instantiate_other::<M>(name, env, log, "fmi3InstantiateModelExchange")
-                }
-            }
+            $crate::__fmi3_instantiate_other!(fmi3InstantiateModelExchange());
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
                 name: Fmi3String,
@@ -410,28 +375,11 @@ macro_rules! __export_fmi3_impl {
                     )
                 }
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
-                name: Fmi3String,
-                _token: Fmi3String,
-                _res: Fmi3String,
-                _visible: Fmi3Boolean,
-                _logging: Fmi3Boolean,
-                env: Fmi3InstanceEnvironment,
-                log: Fmi3LogMessageCallback,
+            $crate::__fmi3_instantiate_other!(fmi3InstantiateScheduledExecution(
                 _clock_update: *mut c_void,
                 _lock: *mut c_void,
-                _unlock: *mut c_void,
-            ) -> Fmi3Instance {
-                unsafe {
-                    shim3::instantiate_other::<M>(
-                        name,
-                        env,
-                        log,
-                        "fmi3InstantiateScheduledExecution",
-                    )
-                }
-            }
+                _unlock: *mut c_void
+            ));
             #[no_mangle]
             pub unsafe extern "C" fn fmi3FreeInstance(c: Fmi3Instance) {
                 unsafe { shim::free_instance::<M>(c) }
@@ -732,27 +680,21 @@ macro_rules! __export_fmi3_impl {
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __fmi3_values {
+    (@ $name:ident, $values:ty, $f:ident) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: Fmi3Instance,
+            vr: Vr,
+            nvr: usize,
+            values: $values,
+            n: usize,
+        ) -> Fmi3Status {
+            unsafe { shim3::$f::<M>(c, vr, nvr, values, n) }
+        }
+    };
     ($get_name:ident, $set_name:ident, $c:ty, $get:ident, $set:ident) => {
-        #[no_mangle]
-        pub unsafe extern "C" fn $get_name(
-            c: Fmi3Instance,
-            vr: Vr,
-            nvr: usize,
-            values: *mut $c,
-            n: usize,
-        ) -> Fmi3Status {
-            unsafe { shim3::$get::<M>(c, vr, nvr, values, n) }
-        }
-        #[no_mangle]
-        pub unsafe extern "C" fn $set_name(
-            c: Fmi3Instance,
-            vr: Vr,
-            nvr: usize,
-            values: *const $c,
-            n: usize,
-        ) -> Fmi3Status {
-            unsafe { shim3::$set::<M>(c, vr, nvr, values, n) }
-        }
+        $crate::__fmi3_values!(@ $get_name, *mut $c, $get);
+        $crate::__fmi3_values!(@ $set_name, *const $c, $set);
     };
 }
 
@@ -760,26 +702,42 @@ macro_rules! __fmi3_values {
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __fmi3_none {
-    ($get_name:ident, $set_name:ident, $c:ty, $ty:literal) => {
+    (@ $name:ident, $values:ty, $ty:literal) => {
         #[no_mangle]
-        pub unsafe extern "C" fn $get_name(
+        pub unsafe extern "C" fn $name(
             c: Fmi3Instance,
             vr: Vr,
             nvr: usize,
-            _values: *mut $c,
+            _values: $values,
             _n: usize,
         ) -> Fmi3Status {
-            unsafe { shim3::no_variables::<M>(c, vr, nvr, stringify!($get_name), $ty) }
+            unsafe { shim3::no_variables::<M>(c, vr, nvr, stringify!($name), $ty) }
         }
+    };
+    ($get_name:ident, $set_name:ident, $c:ty, $ty:literal) => {
+        $crate::__fmi3_none!(@ $get_name, *mut $c, $ty);
+        $crate::__fmi3_none!(@ $set_name, *const $c, $ty);
+    };
+}
+
+/// An fmi3Instantiate* of an interface the FMU does not provide (the arguments after the
+/// logger's are the interface's own): logs why, returns NULL.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_instantiate_other {
+    ($name:ident($($arg:ident: $ty:ty),*)) => {
         #[no_mangle]
-        pub unsafe extern "C" fn $set_name(
-            c: Fmi3Instance,
-            vr: Vr,
-            nvr: usize,
-            _values: *const $c,
-            _n: usize,
-        ) -> Fmi3Status {
-            unsafe { shim3::no_variables::<M>(c, vr, nvr, stringify!($set_name), $ty) }
+        pub unsafe extern "C" fn $name(
+            name: Fmi3String,
+            _token: Fmi3String,
+            _res: Fmi3String,
+            _visible: Fmi3Boolean,
+            _logging: Fmi3Boolean,
+            env: Fmi3InstanceEnvironment,
+            log: Fmi3LogMessageCallback,
+            $($arg: $ty),*
+        ) -> Fmi3Instance {
+            unsafe { shim3::instantiate_other::<M>(name, env, log, stringify!($name)) }
         }
     };
 }

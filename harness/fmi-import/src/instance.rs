@@ -79,7 +79,7 @@ impl Instance {
         logging_on: bool,
         categories: &[&str],
     ) -> Result<(), Error> {
-        let f = self.backend.names().set_debug_logging;
+        let f = self.backend.raw().names().set_debug_logging;
         self.session.usable(f)?;
         let owned = self.session.c_strings(f, categories, "category")?;
         let ptrs: Vec<_> = owned.iter().map(|c| c.as_ptr()).collect();
@@ -94,7 +94,8 @@ impl Instance {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Result<(), Error> {
-        (self.backend).setup_experiment(&mut self.session, tolerance, start_time, stop_time)
+        let experiment = (tolerance, start_time, stop_time);
+        self.backend.setup_experiment(&mut self.session, experiment)
     }
 
     /// `fmi2EnterInitializationMode`. FMI 3.0: fmi3EnterInitializationMode is called by the
@@ -106,10 +107,10 @@ impl Instance {
 
     /// `fmi2ExitInitializationMode` / `fmi3ExitInitializationMode`.
     pub fn exit_initialization_mode(&mut self) -> Result<(), Error> {
-        let f = self.backend.names().exit_initialization_mode;
+        let f = self.backend.raw().names().exit_initialization_mode;
         self.session.usable(f)?;
         self.backend.ensure_initialization(&mut self.session)?;
-        let status = self.backend.raw_lone(Lone::ExitInitializationMode);
+        let status = self.backend.raw().lone(Lone::ExitInitializationMode);
         if self.session.phase == Phase::Initialization {
             self.session.phase = Phase::Stepping;
         }
@@ -118,10 +119,10 @@ impl Instance {
 
     /// `fmi2Terminate` / `fmi3Terminate`.
     pub fn terminate(&mut self) -> Result<(), Error> {
-        let f = self.backend.names().terminate;
+        let f = self.backend.raw().names().terminate;
         self.session.usable(f)?;
         self.backend.ensure_initialization(&mut self.session)?;
-        let status = self.backend.raw_lone(Lone::Terminate);
+        let status = self.backend.raw().lone(Lone::Terminate);
         if self.session.phase.initialized() {
             self.session.phase = Phase::Terminated;
         }
@@ -130,9 +131,9 @@ impl Instance {
 
     /// `fmi2Reset` / `fmi3Reset`: back to the state right after instantiation.
     pub fn reset(&mut self) -> Result<(), Error> {
-        let f = self.backend.names().reset;
+        let f = self.backend.raw().names().reset;
         self.session.usable(f)?;
-        let status = self.backend.raw_lone(Lone::Reset);
+        let status = self.backend.raw().lone(Lone::Reset);
         self.session.phase = Phase::Instantiated;
         self.session.time = 0.0;
         self.backend.after_reset();
@@ -207,21 +208,21 @@ impl Instance {
     /// Frees the states whose handles were dropped since the last state operation; a failure
     /// is only logged.
     fn reap_states(&mut self) {
-        let f = self.backend.names().free_fmu_state;
+        let f = self.backend.raw().names().free_fmu_state;
         for mut addr in self.session.dead_states() {
-            let status = self.backend.raw_free_fmu_state(&mut addr);
+            let status = self.backend.raw().free_fmu_state(&mut addr);
             let _ = self.session.check(f, status);
         }
     }
 
     /// `fmi2GetFMUstate` / `fmi3GetFMUState` into a new state.
     pub fn get_fmu_state(&mut self) -> Result<FmuState, Error> {
-        let f = self.backend.names().get_fmu_state;
+        let f = self.backend.raw().names().get_fmu_state;
         self.session.usable(f)?;
         self.backend.ensure_initialization(&mut self.session)?;
         self.reap_states();
         let mut ptr = 0;
-        let status = self.backend.raw_get_fmu_state(&mut ptr);
+        let status = self.backend.raw().get_fmu_state(&mut ptr);
         let state = self.session.state(ptr, self.backend.snapshot());
         self.session.check(f, status)?;
         Ok(state)
@@ -229,10 +230,10 @@ impl Instance {
 
     /// `fmi2GetFMUstate` overwriting an existing state (no new allocation in the FMU).
     pub fn update_fmu_state(&mut self, state: &mut FmuState) -> Result<(), Error> {
-        let f = self.backend.names().get_fmu_state;
+        let f = self.backend.raw().names().get_fmu_state;
         self.session.usable(f)?;
         self.session.own(f, state)?;
-        let status = self.backend.raw_get_fmu_state(&mut state.ptr);
+        let status = self.backend.raw().get_fmu_state(&mut state.ptr);
         if let Some(snapshot) = self.backend.snapshot() {
             state.shadow = Some(snapshot);
         }
@@ -241,11 +242,11 @@ impl Instance {
 
     /// `fmi2SetFMUstate` / `fmi3SetFMUState`: roll back (or forward) to `state`.
     pub fn set_fmu_state(&mut self, state: &FmuState) -> Result<(), Error> {
-        let f = self.backend.names().set_fmu_state;
+        let f = self.backend.raw().names().set_fmu_state;
         self.session.usable(f)?;
         self.session.own(f, state)?;
         self.reap_states();
-        let status = self.backend.raw_set_fmu_state(state.ptr);
+        let status = self.backend.raw().set_fmu_state(state.ptr);
         self.session.check(f, status)?;
         if let Some(snapshot) = &state.shadow {
             self.backend.restore(snapshot);
@@ -255,22 +256,23 @@ impl Instance {
 
     /// `fmi2FreeFMUstate` / `fmi3FreeFMUState` now, rather than at the next state operation.
     pub fn free_fmu_state(&mut self, mut state: FmuState) -> Result<(), Error> {
-        let f = self.backend.names().free_fmu_state;
+        let f = self.backend.raw().names().free_fmu_state;
         self.session.usable(f)?;
         self.session.own(f, &state)?;
         // Zeroing the handle keeps its Drop from freeing the state a second time.
         let mut ptr = std::mem::replace(&mut state.ptr, 0);
-        let status = self.backend.raw_free_fmu_state(&mut ptr);
+        let status = self.backend.raw().free_fmu_state(&mut ptr);
         self.session.check(f, status)
     }
 
     /// `fmi2SerializedFMUstateSize` + `fmi2SerializeFMUstate` (FMI 3.0 likewise).
     pub fn serialize_fmu_state(&mut self, state: &FmuState) -> Result<Vec<u8>, Error> {
-        let names = self.backend.names();
+        let raw = self.backend.raw();
+        let names = raw.names();
         self.session.usable(names.serialize_fmu_state)?;
         self.session.own(names.serialize_fmu_state, state)?;
         let mut size = 0usize;
-        let status = (self.backend).raw_serialized_fmu_state_size(state.ptr, &mut size);
+        let status = raw.serialized_fmu_state_size(state.ptr, &mut size);
         self.session
             .check(names.serialized_fmu_state_size, status)?;
         let mut bytes = Vec::new();
@@ -281,7 +283,7 @@ impl Instance {
             )
         })?;
         bytes.resize(size, 0u8);
-        let status = self.backend.raw_serialize_fmu_state(state.ptr, &mut bytes);
+        let status = raw.serialize_fmu_state(state.ptr, &mut bytes);
         self.session.check(names.serialize_fmu_state, status)?;
         Ok(bytes)
     }
@@ -289,11 +291,11 @@ impl Instance {
     /// `fmi2DeSerializeFMUstate` / `fmi3DeserializeFMUState` into a new state (FMI 3.0: the
     /// bytes carry no shadow values, the current ones stay).
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> Result<FmuState, Error> {
-        let f = self.backend.names().deserialize_fmu_state;
+        let f = self.backend.raw().names().deserialize_fmu_state;
         self.session.usable(f)?;
         self.reap_states();
         let mut ptr = 0;
-        let status = self.backend.raw_deserialize_fmu_state(bytes, &mut ptr);
+        let status = self.backend.raw().deserialize_fmu_state(bytes, &mut ptr);
         let state = self.session.state(ptr, None);
         self.session.check(f, status)?;
         Ok(state)
@@ -360,10 +362,10 @@ impl Drop for Instance {
         if self.session.phase != Phase::Fatal {
             if self.session.phase.initialized() {
                 // Its status no longer matters.
-                self.backend.raw_lone(Lone::Terminate);
+                self.backend.raw().lone(Lone::Terminate);
             }
             self.reap_states();
-            self.backend.raw_free_instance();
+            self.backend.raw().free_instance();
         }
         (self.session.fmu.inner.live_instances).fetch_sub(1, std::sync::atomic::Ordering::AcqRel);
     }

@@ -8,8 +8,11 @@ use fmi2_types::{fmi2GetStatusValueTYPE, fmi2GetValuesTYPE, fmi2SetValuesTYPE};
 use crate::ffi::{self, CallbackFunctions, Component, Functions, FMI2_FALSE};
 use crate::fmu::Api;
 use crate::log::{LogShared, Status};
-use crate::session::{owned_string, Backend, Lone, Names, Phase, Session, StatusKind};
-use crate::{Error, Fmu};
+use crate::session::{
+    call_fns, owned_string, usage_before, Backend, Calls, Experiment, Names, Phase, Raw, Session,
+    StatusKind,
+};
+use crate::{Fmu, Result};
 
 const NAMES: Names = Names {
     set_debug_logging: "fmi2SetDebugLogging",
@@ -29,6 +32,7 @@ pub(crate) struct Instance2 {
     component: Component,
     /// Copied from the Fmu so a call costs one load less; valid while the session's Fmu lives.
     fns: Functions,
+    calls: Calls<c_char>,
     /// FMI 2.0 lets the FMU keep the pointer to this struct until fmi2FreeInstance: boxed so
     /// its address is stable, never read on this side.
     _callbacks: Box<CallbackFunctions>,
@@ -48,14 +52,10 @@ impl Instance2 {
         name: &str,
         guid: &str,
         logging_on: bool,
-    ) -> Result<(Session, Instance2), Error> {
+    ) -> Result<(Session, Instance2)> {
         const F: &str = "fmi2Instantiate";
         let inner = &fmu.inner;
-        let usage = |reason: &str| Error::Usage {
-            instance: name.to_string(),
-            function: F,
-            reason: reason.to_string(),
-        };
+        let usage = usage_before(name, F);
         let c_name = CString::new(name).map_err(|_| usage("instance name contains NUL"))?;
         let c_guid = CString::new(guid).map_err(|_| usage("GUID contains NUL"))?;
         let c_resources = CString::new(inner.resource_uri.as_str())
@@ -93,6 +93,11 @@ impl Instance2 {
             Instance2 {
                 component,
                 fns,
+                // SAFETY: a live component (Session::start refused NULL) of the binary of
+                // `fns`, freed only by the core's last call.
+                calls: unsafe {
+                    Calls::new(component, call_fns!(fns, de_serialize_fmu_state), &NAMES)
+                },
                 _callbacks: callbacks,
             },
         ))
@@ -107,7 +112,7 @@ impl Instance2 {
         f: fmi2SetValuesTYPE<T>,
         vrs: &[u32],
         values: &[T],
-    ) -> Result<(), Error> {
+    ) -> Result<()> {
         s.usable(function)?;
         s.same_len(function, vrs.len(), values.len())?;
         // SAFETY: live component; both slices have `vrs.len()` elements.
@@ -124,7 +129,7 @@ impl Instance2 {
         f: fmi2GetValuesTYPE<T>,
         vrs: &[u32],
         values: &mut [T],
-    ) -> Result<(), Error> {
+    ) -> Result<()> {
         s.usable(function)?;
         s.same_len(function, vrs.len(), values.len())?;
         // SAFETY: live component; `values` has room for `vrs.len()` elements.
@@ -140,7 +145,7 @@ impl Instance2 {
         f: fmi2GetStatusValueTYPE<T>,
         kind: StatusKind,
         mut value: T,
-    ) -> Result<T, Error> {
+    ) -> Result<T> {
         s.usable(function)?;
         // SAFETY: live component; `value` is a valid out-pointer.
         let status = unsafe { f(self.component, kind.raw(), &mut value) };
@@ -150,19 +155,14 @@ impl Instance2 {
 }
 
 impl Backend for Instance2 {
-    fn names(&self) -> &'static Names {
-        &NAMES
+    fn raw(&self) -> &dyn Raw {
+        &self.calls
     }
 
-    fn setup_experiment(
-        &mut self,
-        s: &mut Session,
-        tolerance: Option<f64>,
-        start_time: f64,
-        stop_time: Option<f64>,
-    ) -> Result<(), Error> {
+    fn setup_experiment(&mut self, s: &mut Session, experiment: Experiment) -> Result<()> {
         const F: &str = "fmi2SetupExperiment";
         s.usable(F)?;
+        let (tolerance, start_time, stop_time) = experiment;
         s.time = start_time;
         // SAFETY: live component, plain values.
         let status = unsafe {
@@ -178,7 +178,7 @@ impl Backend for Instance2 {
         s.check(F, status)
     }
 
-    fn enter_initialization_mode(&mut self, s: &mut Session) -> Result<(), Error> {
+    fn enter_initialization_mode(&mut self, s: &mut Session) -> Result<()> {
         const F: &str = "fmi2EnterInitializationMode";
         s.usable(F)?;
         // SAFETY: live component.
@@ -188,36 +188,31 @@ impl Backend for Instance2 {
     }
 
     #[inline]
-    fn set_real(&mut self, s: &mut Session, vrs: &[u32], values: &[f64]) -> Result<(), Error> {
+    fn set_real(&mut self, s: &mut Session, vrs: &[u32], values: &[f64]) -> Result<()> {
         let f = self.fns.set_real;
         self.set(s, "fmi2SetReal", f, vrs, values)
     }
 
     #[inline]
-    fn get_real(&mut self, s: &mut Session, vrs: &[u32], values: &mut [f64]) -> Result<(), Error> {
+    fn get_real(&mut self, s: &mut Session, vrs: &[u32], values: &mut [f64]) -> Result<()> {
         let f = self.fns.get_real;
         self.get(s, "fmi2GetReal", f, vrs, values)
     }
 
     #[inline]
-    fn set_integer(&mut self, s: &mut Session, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
+    fn set_integer(&mut self, s: &mut Session, vrs: &[u32], values: &[i32]) -> Result<()> {
         let f = self.fns.set_integer;
         self.set(s, "fmi2SetInteger", f, vrs, values)
     }
 
     #[inline]
-    fn get_integer(
-        &mut self,
-        s: &mut Session,
-        vrs: &[u32],
-        values: &mut [i32],
-    ) -> Result<(), Error> {
+    fn get_integer(&mut self, s: &mut Session, vrs: &[u32], values: &mut [i32]) -> Result<()> {
         let f = self.fns.get_integer;
         self.get(s, "fmi2GetInteger", f, vrs, values)
     }
 
     /// Through a stack buffer, 64 at a time: fmi2Boolean is a C int.
-    fn set_boolean(&mut self, s: &mut Session, vrs: &[u32], values: &[bool]) -> Result<(), Error> {
+    fn set_boolean(&mut self, s: &mut Session, vrs: &[u32], values: &[bool]) -> Result<()> {
         const F: &str = "fmi2SetBoolean";
         s.usable(F)?;
         s.same_len(F, vrs.len(), values.len())?;
@@ -231,12 +226,7 @@ impl Backend for Instance2 {
         Ok(())
     }
 
-    fn get_boolean(
-        &mut self,
-        s: &mut Session,
-        vrs: &[u32],
-        values: &mut [bool],
-    ) -> Result<(), Error> {
+    fn get_boolean(&mut self, s: &mut Session, vrs: &[u32], values: &mut [bool]) -> Result<()> {
         const F: &str = "fmi2GetBoolean";
         s.usable(F)?;
         s.same_len(F, vrs.len(), values.len())?;
@@ -250,7 +240,7 @@ impl Backend for Instance2 {
         Ok(())
     }
 
-    fn set_string(&mut self, s: &mut Session, vrs: &[u32], values: &[&str]) -> Result<(), Error> {
+    fn set_string(&mut self, s: &mut Session, vrs: &[u32], values: &[&str]) -> Result<()> {
         const F: &str = "fmi2SetString";
         s.usable(F)?;
         s.same_len(F, vrs.len(), values.len())?;
@@ -260,7 +250,7 @@ impl Backend for Instance2 {
     }
 
     /// Copies the strings: the FMU's pointers die with its next call.
-    fn get_string(&mut self, s: &mut Session, vrs: &[u32]) -> Result<Vec<String>, Error> {
+    fn get_string(&mut self, s: &mut Session, vrs: &[u32]) -> Result<Vec<String>> {
         let mut ptrs = vec![std::ptr::null(); vrs.len()];
         self.get(s, "fmi2GetString", self.fns.get_string, vrs, &mut ptrs)?;
         // SAFETY: on fmi2OK the FMU filled in NULL or NUL-terminated strings, valid until its
@@ -271,19 +261,12 @@ impl Backend for Instance2 {
             .collect())
     }
 
-    fn do_step(
-        &mut self,
-        s: &mut Session,
-        t: f64,
-        h: f64,
-        no_set_fmu_state_prior: bool,
-    ) -> Result<(), Error> {
+    fn do_step(&mut self, s: &mut Session, t: f64, h: f64, no_set_prior: bool) -> Result<()> {
         const F: &str = "fmi2DoStep";
         s.usable(F)?;
         s.time = t;
         // SAFETY: live component, plain values.
-        let status =
-            unsafe { (self.fns.do_step)(self.component, t, h, i32::from(no_set_fmu_state_prior)) };
+        let status = unsafe { (self.fns.do_step)(self.component, t, h, i32::from(no_set_prior)) };
         s.check(F, status)?;
         s.time = t + h;
         Ok(())
@@ -295,7 +278,7 @@ impl Backend for Instance2 {
         vrs: &[u32],
         orders: &[i32],
         values: &[f64],
-    ) -> Result<(), Error> {
+    ) -> Result<()> {
         const F: &str = "fmi2SetRealInputDerivatives";
         s.usable(F)?;
         s.same_len(F, vrs.len(), values.len())?;
@@ -319,7 +302,7 @@ impl Backend for Instance2 {
         vrs: &[u32],
         orders: &[i32],
         values: &mut [f64],
-    ) -> Result<(), Error> {
+    ) -> Result<()> {
         const F: &str = "fmi2GetRealOutputDerivatives";
         s.usable(F)?;
         s.same_len(F, vrs.len(), values.len())?;
@@ -344,7 +327,7 @@ impl Backend for Instance2 {
         knowns: &[u32],
         dv_known: &[f64],
         dv_unknown: &mut [f64],
-    ) -> Result<(), Error> {
+    ) -> Result<()> {
         const F: &str = "fmi2GetDirectionalDerivative";
         s.usable(F)?;
         s.same_len(F, knowns.len(), dv_known.len())?;
@@ -364,7 +347,7 @@ impl Backend for Instance2 {
         s.check(F, status)
     }
 
-    fn cancel_step(&mut self, s: &mut Session) -> Result<(), Error> {
+    fn cancel_step(&mut self, s: &mut Session) -> Result<()> {
         const F: &str = "fmi2CancelStep";
         s.usable(F)?;
         // SAFETY: live component.
@@ -372,29 +355,29 @@ impl Backend for Instance2 {
         s.check(F, status)
     }
 
-    fn get_status(&mut self, s: &mut Session, kind: StatusKind) -> Result<Status, Error> {
+    fn get_status(&mut self, s: &mut Session, kind: StatusKind) -> Result<Status> {
         let f = self.fns.get_status;
         self.status(s, "fmi2GetStatus", f, kind, 0)
             .map(Status::from_raw)
     }
 
-    fn get_real_status(&mut self, s: &mut Session, kind: StatusKind) -> Result<f64, Error> {
+    fn get_real_status(&mut self, s: &mut Session, kind: StatusKind) -> Result<f64> {
         let f = self.fns.get_real_status;
         self.status(s, "fmi2GetRealStatus", f, kind, 0.0)
     }
 
-    fn get_integer_status(&mut self, s: &mut Session, kind: StatusKind) -> Result<i32, Error> {
+    fn get_integer_status(&mut self, s: &mut Session, kind: StatusKind) -> Result<i32> {
         let f = self.fns.get_integer_status;
         self.status(s, "fmi2GetIntegerStatus", f, kind, 0)
     }
 
-    fn get_boolean_status(&mut self, s: &mut Session, kind: StatusKind) -> Result<bool, Error> {
+    fn get_boolean_status(&mut self, s: &mut Session, kind: StatusKind) -> Result<bool> {
         let f = self.fns.get_boolean_status;
         self.status(s, "fmi2GetBooleanStatus", f, kind, 0)
             .map(|v| v != 0)
     }
 
-    fn get_string_status(&mut self, s: &mut Session, kind: StatusKind) -> Result<String, Error> {
+    fn get_string_status(&mut self, s: &mut Session, kind: StatusKind) -> Result<String> {
         let f = self.fns.get_string_status;
         let p = self.status(s, "fmi2GetStringStatus", f, kind, std::ptr::null())?;
         // SAFETY: on fmi2OK a NULL or NUL-terminated string valid until the FMU's next call.
@@ -411,79 +394,5 @@ impl Backend for Instance2 {
                 categories.as_ptr(),
             )
         }
-    }
-
-    fn raw_get_fmu_state(&mut self, state: &mut usize) -> i32 {
-        let mut p = *state as ffi::FmuStatePtr;
-        // SAFETY: live component; `p` is NULL (a new state) or a state of this component,
-        // which FMI 2.0 lets the FMU update in place.
-        let status = unsafe { (self.fns.get_fmu_state)(self.component, &mut p) };
-        *state = p as usize;
-        status
-    }
-
-    fn raw_set_fmu_state(&mut self, state: usize) -> i32 {
-        // SAFETY: live component; `state` is a live state of this component.
-        unsafe { (self.fns.set_fmu_state)(self.component, state as ffi::FmuStatePtr) }
-    }
-
-    fn raw_free_fmu_state(&mut self, state: &mut usize) -> i32 {
-        let mut p = *state as ffi::FmuStatePtr;
-        // SAFETY: live component; `p` is a live state of this component, freed once (the core
-        // zeroes or forgets its handle).
-        let status = unsafe { (self.fns.free_fmu_state)(self.component, &mut p) };
-        *state = p as usize;
-        status
-    }
-
-    fn raw_serialized_fmu_state_size(&mut self, state: usize, size: &mut usize) -> i32 {
-        // SAFETY: live component and state; `size` is a valid out-pointer.
-        unsafe {
-            (self.fns.serialized_fmu_state_size)(self.component, state as ffi::FmuStatePtr, size)
-        }
-    }
-
-    fn raw_serialize_fmu_state(&mut self, state: usize, bytes: &mut [u8]) -> i32 {
-        // SAFETY: live component and state; `bytes` is writable for its length.
-        unsafe {
-            (self.fns.serialize_fmu_state)(
-                self.component,
-                state as ffi::FmuStatePtr,
-                bytes.as_mut_ptr().cast(),
-                bytes.len(),
-            )
-        }
-    }
-
-    fn raw_deserialize_fmu_state(&mut self, bytes: &[u8], state: &mut usize) -> i32 {
-        let mut p = *state as ffi::FmuStatePtr;
-        // SAFETY: live component; `bytes` is readable for its length; NULL `p` asks for a
-        // new state.
-        let status = unsafe {
-            (self.fns.de_serialize_fmu_state)(
-                self.component,
-                bytes.as_ptr().cast(),
-                bytes.len(),
-                &mut p,
-            )
-        };
-        *state = p as usize;
-        status
-    }
-
-    fn raw_lone(&mut self, call: Lone) -> i32 {
-        let f = match call {
-            Lone::ExitInitializationMode => self.fns.exit_initialization_mode,
-            Lone::Terminate => self.fns.terminate,
-            Lone::Reset => self.fns.reset,
-        };
-        // SAFETY: live component.
-        unsafe { f(self.component) }
-    }
-
-    fn raw_free_instance(&mut self) {
-        // SAFETY: live component, freed exactly once (the core calls this last); the
-        // callbacks it may still use are a field, dropped after.
-        unsafe { (self.fns.free_instance)(self.component) };
     }
 }

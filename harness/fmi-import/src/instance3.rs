@@ -16,13 +16,15 @@
 use std::ffi::{c_char, CStr, CString};
 use std::sync::Arc;
 
-use crate::ffi3::{Fmi3FmuState, Fmi3Instance, Functions3};
+use crate::ffi3::{Fmi3Instance, Functions3};
 use crate::fmu::Api;
 use crate::layout3::{element_label, Dim3, Layout3, MAX_ELEMENTS};
 use crate::log::{fmi3_log_message, Env3, LogShared, Status};
-use crate::session::{Backend, Lone, Names, Phase, Session, StatusKind};
+use crate::session::{
+    call_fns, usage_before, Backend, Calls, Experiment, Names, Phase, Raw, Session, StatusKind,
+};
 use crate::values::{Snapshot, Values};
-use crate::{Error, Fmu, ModelDescription};
+use crate::{Error, Fmu, ModelDescription, Result};
 
 const NAMES: Names = Names {
     set_debug_logging: "fmi3SetDebugLogging",
@@ -41,12 +43,13 @@ const NAMES: Names = Names {
 pub(crate) struct Instance3 {
     instance: Fmi3Instance,
     fns: Functions3,
+    calls: Calls<u8>,
     /// For the scalar view of the model description (names, derivatives) and its layout.
     fmu: Fmu,
     layout: Arc<Layout3>,
     /// The FMU may use this pointer until fmi3FreeInstance: boxed, so its address is stable.
     env: Box<Env3>,
-    experiment: (Option<f64>, f64, Option<f64>),
+    experiment: Experiment,
     /// Per variable of the layout: its current values and dimensions.
     shadow: Vec<Values>,
     dims: Vec<Vec<usize>>,
@@ -70,14 +73,10 @@ impl Instance3 {
         name: &str,
         token: &str,
         logging_on: bool,
-    ) -> Result<(Session, Instance3), Error> {
+    ) -> Result<(Session, Instance3)> {
         const F: &str = "fmi3InstantiateCoSimulation";
         let inner = &fmu.inner;
-        let usage = |reason: &str| Error::Usage {
-            instance: name.to_string(),
-            function: F,
-            reason: reason.to_string(),
-        };
+        let usage = usage_before(name, F);
         let fns = match &inner.api {
             Api::V3(f) => *f,
             Api::V2(_) => return Err(usage("not an FMI 3.0 FMU")),
@@ -123,6 +122,9 @@ impl Instance3 {
         let backend = Instance3 {
             instance,
             fns,
+            // SAFETY: a live instance (Session::start refused NULL) of the binary of `fns`,
+            // freed only by the core's last call.
+            calls: unsafe { Calls::new(instance, call_fns!(fns, deserialize_fmu_state), &NAMES) },
             fmu: fmu.clone(),
             layout,
             env,
@@ -159,7 +161,7 @@ impl Instance3 {
     }
 
     /// The variable and the element's position in its current array, for scalar `vr`.
-    fn locate(&self, function: &'static str, vr: u32) -> Result<(usize, usize), Error> {
+    fn locate(&self, function: &'static str, vr: u32) -> Result<(usize, usize)> {
         let Some(s) = self.layout.scalars.get(vr as usize) else {
             return Err(self.usage(function, format!("no variable has value reference {vr}")));
         };
@@ -208,7 +210,7 @@ impl Instance3 {
     }
 
     /// Sends variable `var`'s whole shadow to the FMU.
-    fn send(&mut self, ses: &mut Session, var: usize) -> Result<(), Error> {
+    fn send(&mut self, ses: &mut Session, var: usize) -> Result<()> {
         let vr = [self.layout.vars[var].vr];
         let (inst, f) = (self.instance, &self.fns);
         macro_rules! put {
@@ -241,7 +243,7 @@ impl Instance3 {
     }
 
     /// Fetches variable `var`'s whole array from the FMU into its shadow.
-    fn fetch(&mut self, ses: &mut Session, var: usize) -> Result<(), Error> {
+    fn fetch(&mut self, ses: &mut Session, var: usize) -> Result<()> {
         let vr = [self.layout.vars[var].vr];
         let (inst, f) = (self.instance, self.fns);
         macro_rules! get {
@@ -291,12 +293,7 @@ impl Instance3 {
     }
 
     /// Fetches every variable of `vrs` once and records where each element is in `located`.
-    fn get_prepare(
-        &mut self,
-        s: &mut Session,
-        function: &'static str,
-        vrs: &[u32],
-    ) -> Result<(), Error> {
+    fn get_prepare(&mut self, s: &mut Session, function: &'static str, vrs: &[u32]) -> Result<()> {
         s.usable(function)?;
         self.ensure_initialization(s)?;
         let epoch = self.next_epoch();
@@ -336,7 +333,7 @@ impl Instance3 {
         vrs: &[u32],
         want: &str,
         ok: fn(&Values) -> bool,
-    ) -> Result<(), Error> {
+    ) -> Result<()> {
         for &vr in vrs {
             match self.layout.scalars.get(vr as usize) {
                 Some(s) if ok(&self.shadow[s.var]) => {}
@@ -361,7 +358,7 @@ impl Instance3 {
         vrs: &[u32],
         patch: &mut dyn FnMut(&mut Values, usize, usize) -> Result<(), &'static str>,
         show: &dyn Fn(usize) -> String,
-    ) -> Result<(), Error> {
+    ) -> Result<()> {
         s.usable(function)?;
         let structural = |me: &Self, vr: u32| {
             me.layout
@@ -416,7 +413,7 @@ impl Instance3 {
         vrs: &[u32],
         patch: &mut dyn FnMut(&mut Values, usize, usize) -> Result<(), &'static str>,
         show: &dyn Fn(usize) -> String,
-    ) -> Result<(), Error> {
+    ) -> Result<()> {
         if ses.phase == Phase::Initialization {
             let vr = vrs
                 .iter()
@@ -521,7 +518,7 @@ impl Instance3 {
     }
 
     /// The real-valued scalars of `vrs` (Float64 or Float32 variables), checked.
-    fn reals(&self, s: &Session, f: &'static str, vrs: &[u32], n: usize) -> Result<(), Error> {
+    fn reals(&self, s: &Session, f: &'static str, vrs: &[u32], n: usize) -> Result<()> {
         s.same_len(f, vrs.len(), n)?;
         self.check_types(f, vrs, "Real", |v| {
             matches!(v, Values::F64(_) | Values::F32(_))
@@ -530,28 +527,22 @@ impl Instance3 {
 }
 
 impl Backend for Instance3 {
-    fn names(&self) -> &'static Names {
-        &NAMES
+    fn raw(&self) -> &dyn Raw {
+        &self.calls
     }
 
     /// Records the experiment for fmi3EnterInitializationMode (FMI 3.0 has no
     /// fmi3SetupExperiment).
-    fn setup_experiment(
-        &mut self,
-        s: &mut Session,
-        tolerance: Option<f64>,
-        start_time: f64,
-        stop_time: Option<f64>,
-    ) -> Result<(), Error> {
+    fn setup_experiment(&mut self, s: &mut Session, experiment: Experiment) -> Result<()> {
         s.usable("fmi3EnterInitializationMode")?;
-        self.experiment = (tolerance, start_time, stop_time);
-        s.time = start_time;
+        self.experiment = experiment;
+        s.time = experiment.1;
         Ok(())
     }
 
     /// Only records that initialization is due, unless out of order: then the FMU is asked at
     /// once, to say what is wrong.
-    fn enter_initialization_mode(&mut self, s: &mut Session) -> Result<(), Error> {
+    fn enter_initialization_mode(&mut self, s: &mut Session) -> Result<()> {
         s.usable("fmi3EnterInitializationMode")?;
         let in_order = s.phase == Phase::Instantiated;
         s.phase = Phase::PendingInit;
@@ -563,7 +554,7 @@ impl Backend for Instance3 {
     }
 
     /// fmi3EnterInitializationMode, if `enter_initialization_mode` left it pending.
-    fn ensure_initialization(&mut self, s: &mut Session) -> Result<(), Error> {
+    fn ensure_initialization(&mut self, s: &mut Session) -> Result<()> {
         if s.phase != Phase::PendingInit {
             return Ok(());
         }
@@ -592,7 +583,7 @@ impl Backend for Instance3 {
         self.dims = dims;
     }
 
-    fn set_real(&mut self, s: &mut Session, vrs: &[u32], values: &[f64]) -> Result<(), Error> {
+    fn set_real(&mut self, s: &mut Session, vrs: &[u32], values: &[f64]) -> Result<()> {
         const F: &str = "fmi3SetFloat64";
         self.reals(s, F, vrs, values.len())?;
         self.set_with(s, F, vrs, &mut |b, i, k| b.set_real(i, values[k]), &|k| {
@@ -600,7 +591,7 @@ impl Backend for Instance3 {
         })
     }
 
-    fn get_real(&mut self, s: &mut Session, vrs: &[u32], values: &mut [f64]) -> Result<(), Error> {
+    fn get_real(&mut self, s: &mut Session, vrs: &[u32], values: &mut [f64]) -> Result<()> {
         const F: &str = "fmi3GetFloat64";
         self.reals(s, F, vrs, values.len())?;
         self.get_prepare(s, F, vrs)?;
@@ -610,7 +601,7 @@ impl Backend for Instance3 {
         Ok(())
     }
 
-    fn set_integer(&mut self, s: &mut Session, vrs: &[u32], values: &[i32]) -> Result<(), Error> {
+    fn set_integer(&mut self, s: &mut Session, vrs: &[u32], values: &[i32]) -> Result<()> {
         const F: &str = "fmi3SetInt32";
         s.same_len(F, vrs.len(), values.len())?;
         self.check_types(F, vrs, "Integer", Values::is_integer)?;
@@ -619,12 +610,7 @@ impl Backend for Instance3 {
         })
     }
 
-    fn get_integer(
-        &mut self,
-        s: &mut Session,
-        vrs: &[u32],
-        values: &mut [i32],
-    ) -> Result<(), Error> {
+    fn get_integer(&mut self, s: &mut Session, vrs: &[u32], values: &mut [i32]) -> Result<()> {
         const F: &str = "fmi3GetInt32";
         s.same_len(F, vrs.len(), values.len())?;
         self.check_types(F, vrs, "Integer", Values::is_integer)?;
@@ -641,7 +627,7 @@ impl Backend for Instance3 {
         Ok(())
     }
 
-    fn set_boolean(&mut self, s: &mut Session, vrs: &[u32], values: &[bool]) -> Result<(), Error> {
+    fn set_boolean(&mut self, s: &mut Session, vrs: &[u32], values: &[bool]) -> Result<()> {
         const F: &str = "fmi3SetBoolean";
         s.same_len(F, vrs.len(), values.len())?;
         self.check_types(F, vrs, "Boolean", |v| matches!(v, Values::Bool(_)))?;
@@ -650,12 +636,7 @@ impl Backend for Instance3 {
         })
     }
 
-    fn get_boolean(
-        &mut self,
-        s: &mut Session,
-        vrs: &[u32],
-        values: &mut [bool],
-    ) -> Result<(), Error> {
+    fn get_boolean(&mut self, s: &mut Session, vrs: &[u32], values: &mut [bool]) -> Result<()> {
         const F: &str = "fmi3GetBoolean";
         s.same_len(F, vrs.len(), values.len())?;
         self.check_types(F, vrs, "Boolean", |v| matches!(v, Values::Bool(_)))?;
@@ -666,7 +647,7 @@ impl Backend for Instance3 {
         Ok(())
     }
 
-    fn set_string(&mut self, s: &mut Session, vrs: &[u32], values: &[&str]) -> Result<(), Error> {
+    fn set_string(&mut self, s: &mut Session, vrs: &[u32], values: &[&str]) -> Result<()> {
         const F: &str = "fmi3SetString";
         s.same_len(F, vrs.len(), values.len())?;
         self.check_types(F, vrs, "String", |v| matches!(v, Values::Str(_)))?;
@@ -680,7 +661,7 @@ impl Backend for Instance3 {
         )
     }
 
-    fn get_string(&mut self, s: &mut Session, vrs: &[u32]) -> Result<Vec<String>, Error> {
+    fn get_string(&mut self, s: &mut Session, vrs: &[u32]) -> Result<Vec<String>> {
         const F: &str = "fmi3GetString";
         self.check_types(F, vrs, "String", |v| matches!(v, Values::Str(_)))?;
         self.get_prepare(s, F, vrs)?;
@@ -699,7 +680,7 @@ impl Backend for Instance3 {
         vrs: &[u32],
         orders: &[i32],
         values: &[f64],
-    ) -> Result<(), Error> {
+    ) -> Result<()> {
         let mut rates = Vec::with_capacity(vrs.len());
         for (&vr, &order) in vrs.iter().zip(orders) {
             let md = self.model_description();
@@ -737,7 +718,7 @@ impl Backend for Instance3 {
         _vrs: &[u32],
         _orders: &[i32],
         _values: &mut [f64],
-    ) -> Result<(), Error> {
+    ) -> Result<()> {
         Err(self.not_in_fmi3(
             "fmi2GetRealOutputDerivatives",
             "its successor fmi3GetOutputDerivatives is not bound by this importer",
@@ -751,7 +732,7 @@ impl Backend for Instance3 {
         _knowns: &[u32],
         _dv_known: &[f64],
         _dv_unknown: &mut [f64],
-    ) -> Result<(), Error> {
+    ) -> Result<()> {
         Err(self.usage(
             "fmi3GetDirectionalDerivative",
             "not bound by this importer for FMI 3.0".into(),
@@ -760,13 +741,7 @@ impl Backend for Instance3 {
 
     /// terminateSimulation is an [`Error::TerminateRequested`], an early return (never
     /// allowed) a usage error.
-    fn do_step(
-        &mut self,
-        s: &mut Session,
-        t: f64,
-        h: f64,
-        no_set_fmu_state_prior: bool,
-    ) -> Result<(), Error> {
+    fn do_step(&mut self, s: &mut Session, t: f64, h: f64, no_set_prior: bool) -> Result<()> {
         const F: &str = "fmi3DoStep";
         s.usable(F)?;
         s.time = t;
@@ -779,7 +754,7 @@ impl Backend for Instance3 {
                 self.instance,
                 t,
                 h,
-                no_set_fmu_state_prior,
+                no_set_prior,
                 &mut event,
                 &mut terminate,
                 &mut early,
@@ -808,16 +783,16 @@ impl Backend for Instance3 {
         Ok(())
     }
 
-    fn cancel_step(&mut self, _s: &mut Session) -> Result<(), Error> {
+    fn cancel_step(&mut self, _s: &mut Session) -> Result<()> {
         Err(self.not_in_fmi3("fmi2CancelStep", "fmi3DoStep never runs asynchronously"))
     }
 
-    fn get_status(&mut self, _s: &mut Session, _kind: StatusKind) -> Result<Status, Error> {
+    fn get_status(&mut self, _s: &mut Session, _kind: StatusKind) -> Result<Status> {
         Err(self.not_in_fmi3("fmi2GetStatus", "fmi3DoStep returns its status"))
     }
 
     /// `LastSuccessfulTime` from the last fmi3DoStep.
-    fn get_real_status(&mut self, _s: &mut Session, kind: StatusKind) -> Result<f64, Error> {
+    fn get_real_status(&mut self, _s: &mut Session, kind: StatusKind) -> Result<f64> {
         match kind {
             StatusKind::LastSuccessfulTime => Ok(self.last_successful_time),
             _ => Err(self.not_in_fmi3(
@@ -827,12 +802,12 @@ impl Backend for Instance3 {
         }
     }
 
-    fn get_integer_status(&mut self, _s: &mut Session, _kind: StatusKind) -> Result<i32, Error> {
+    fn get_integer_status(&mut self, _s: &mut Session, _kind: StatusKind) -> Result<i32> {
         Err(self.not_in_fmi3("fmi2GetIntegerStatus", ""))
     }
 
     /// `Terminated`: whether the last fmi3DoStep asked to terminate the simulation.
-    fn get_boolean_status(&mut self, _s: &mut Session, kind: StatusKind) -> Result<bool, Error> {
+    fn get_boolean_status(&mut self, _s: &mut Session, kind: StatusKind) -> Result<bool> {
         match kind {
             StatusKind::Terminated => Ok(self.terminated),
             _ => Err(self.not_in_fmi3(
@@ -842,7 +817,7 @@ impl Backend for Instance3 {
         }
     }
 
-    fn get_string_status(&mut self, _s: &mut Session, _kind: StatusKind) -> Result<String, Error> {
+    fn get_string_status(&mut self, _s: &mut Session, _kind: StatusKind) -> Result<String> {
         Err(self.not_in_fmi3("fmi2GetStringStatus", ""))
     }
 
@@ -863,73 +838,6 @@ impl Backend for Instance3 {
         unsafe {
             (self.fns.set_debug_logging)(self.instance, on, categories.len(), categories.as_ptr())
         }
-    }
-
-    fn raw_get_fmu_state(&mut self, state: &mut usize) -> i32 {
-        let mut p = *state as Fmi3FmuState;
-        // SAFETY: live instance; `p` is NULL (a new state) or a state of this instance, which
-        // FMI 3.0 lets the FMU update in place.
-        let status = unsafe { (self.fns.get_fmu_state)(self.instance, &mut p) };
-        *state = p as usize;
-        status
-    }
-
-    fn raw_set_fmu_state(&mut self, state: usize) -> i32 {
-        // SAFETY: live instance; `state` is a live state of this instance.
-        unsafe { (self.fns.set_fmu_state)(self.instance, state as Fmi3FmuState) }
-    }
-
-    fn raw_free_fmu_state(&mut self, state: &mut usize) -> i32 {
-        let mut p = *state as Fmi3FmuState;
-        // SAFETY: live instance; `p` is a live state of this instance, freed once (the core
-        // zeroes or forgets its handle).
-        let status = unsafe { (self.fns.free_fmu_state)(self.instance, &mut p) };
-        *state = p as usize;
-        status
-    }
-
-    fn raw_serialized_fmu_state_size(&mut self, state: usize, size: &mut usize) -> i32 {
-        // SAFETY: live instance and state; `size` is a valid out-pointer.
-        unsafe { (self.fns.serialized_fmu_state_size)(self.instance, state as Fmi3FmuState, size) }
-    }
-
-    fn raw_serialize_fmu_state(&mut self, state: usize, bytes: &mut [u8]) -> i32 {
-        // SAFETY: live instance and state; `bytes` is writable for its length.
-        unsafe {
-            (self.fns.serialize_fmu_state)(
-                self.instance,
-                state as Fmi3FmuState,
-                bytes.as_mut_ptr(),
-                bytes.len(),
-            )
-        }
-    }
-
-    fn raw_deserialize_fmu_state(&mut self, bytes: &[u8], state: &mut usize) -> i32 {
-        let mut p = *state as Fmi3FmuState;
-        // SAFETY: live instance; `bytes` is readable for its length; NULL `p` asks for a new
-        // state.
-        let status = unsafe {
-            (self.fns.deserialize_fmu_state)(self.instance, bytes.as_ptr(), bytes.len(), &mut p)
-        };
-        *state = p as usize;
-        status
-    }
-
-    fn raw_lone(&mut self, call: Lone) -> i32 {
-        let f = match call {
-            Lone::ExitInitializationMode => self.fns.exit_initialization_mode,
-            Lone::Terminate => self.fns.terminate,
-            Lone::Reset => self.fns.reset,
-        };
-        // SAFETY: live instance.
-        unsafe { f(self.instance) }
-    }
-
-    fn raw_free_instance(&mut self) {
-        // SAFETY: live instance, freed exactly once (the core calls this last); the
-        // environment and log it may still use are fields, dropped after.
-        unsafe { (self.fns.free_instance)(self.instance) };
     }
 }
 

@@ -350,6 +350,34 @@ fn line_column(text: &str, offset: usize) -> (usize, usize) {
     (line, column)
 }
 
+/// A [`ModelDescription`] from `raw`, either version's serde mirror of the document: the root's
+/// attributes and elements both versions name alike, and the other fields as given.
+macro_rules! model_description {
+    ($raw:ident { $($field:ident $(: $value:expr)?,)* }) => {
+        $crate::ModelDescription {
+            model_name: $raw.model_name,
+            description: $raw.description,
+            author: $raw.author,
+            version: $raw.version,
+            copyright: $raw.copyright,
+            license: $raw.license,
+            generation_tool: $raw.generation_tool,
+            generation_date_and_time: $raw.generation_date_and_time,
+            variable_naming_convention: $raw
+                .variable_naming_convention
+                .unwrap_or_else(|| "flat".into()),
+            model_exchange_identifier: $raw.model_exchange.map(|m| m.model_identifier),
+            unit_definitions: $crate::model_description::unit_definitions($raw.unit_definitions),
+            log_categories: $raw.log_categories.map(|l| l.categories).unwrap_or_default(),
+            default_experiment: $crate::model_description::default_experiment(
+                $raw.default_experiment,
+            ),
+            $($field $(: $value)?,)*
+        }
+    };
+}
+pub(crate) use model_description;
+
 /// UnitDefinitions: alike in FMI 2.0 and 3.0 (fmi2-schema's types serve both).
 pub(crate) fn unit_definitions(units: Option<raw::UnitDefinitions>) -> Vec<UnitDefinition> {
     units
@@ -545,27 +573,12 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
         })
         .collect::<Result<Vec<_>, _>>()?;
 
-    Ok(ModelDescription {
+    Ok(model_description!(raw {
         fmi_version: raw.fmi_version,
-        model_name: raw.model_name,
         guid: raw.guid,
-        description: raw.description,
-        author: raw.author,
-        version: raw.version,
-        copyright: raw.copyright,
-        license: raw.license,
-        generation_tool: raw.generation_tool,
-        generation_date_and_time: raw.generation_date_and_time,
-        variable_naming_convention: raw
-            .variable_naming_convention
-            .unwrap_or_else(|| "flat".into()),
         number_of_event_indicators: raw.number_of_event_indicators,
         co_simulation,
-        model_exchange_identifier: raw.model_exchange.map(|m| m.model_identifier),
-        unit_definitions: unit_definitions(raw.unit_definitions),
         type_definitions,
-        log_categories: raw.log_categories.map(|l| l.categories).unwrap_or_default(),
-        default_experiment: default_experiment(raw.default_experiment),
         vendor_annotation_tools: raw
             .vendor_annotations
             .map(|v| v.tools.into_iter().map(|t| t.name).collect())
@@ -574,7 +587,7 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
         model_structure,
         by_name,
         fmi3: None,
-    })
+    }))
 }
 
 /// Serde mirror of the XML. Fields not listed are ignored by the deserializer.

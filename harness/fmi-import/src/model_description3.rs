@@ -22,8 +22,8 @@ use std::sync::Arc;
 
 use crate::layout3::{element_label, Dim3, Layout3, Scalar3, Var3, MAX_ELEMENTS};
 use crate::model_description::{
-    default_experiment, unit_definitions, CoSimulation, ModelDescription, ModelStructure,
-    ScalarVariable, SimpleType, SimpleTypeKind, Unknown, VariableKind,
+    model_description, CoSimulation, ModelDescription, ModelStructure, ScalarVariable, SimpleType,
+    SimpleTypeKind, Unknown, VariableKind,
 };
 use crate::values::Values;
 use crate::{
@@ -132,30 +132,46 @@ mod raw {
         Annotations(serde::de::IgnoredAny),
     }
 
-    #[derive(Deserialize)]
-    pub struct Type {
-        #[serde(rename = "@name")]
-        pub name: String,
-        #[serde(rename = "@description")]
-        pub description: Option<String>,
-        #[serde(rename = "@quantity")]
-        pub quantity: Option<String>,
-        #[serde(rename = "@unit")]
-        pub unit: Option<String>,
-        #[serde(rename = "@displayUnit")]
-        pub display_unit: Option<String>,
-        #[serde(rename = "@relativeQuantity", default)]
-        pub relative_quantity: bool,
-        #[serde(rename = "@unbounded", default)]
-        pub unbounded: bool,
-        #[serde(rename = "@min")]
-        pub min: Option<String>,
-        #[serde(rename = "@max")]
-        pub max: Option<String>,
-        #[serde(rename = "@nominal")]
-        pub nominal: Option<f64>,
-        #[serde(rename = "Item", default)]
-        pub items: Vec<Item>,
+    /// A struct of its own fields and then the attributes that FMI 3.0 types and variables
+    /// share (quantity, unit, displayUnit, relativeQuantity, unbounded, min, max, nominal):
+    /// every one optional, so the order of the fields changes no error.
+    macro_rules! with_type_attributes {
+        ($(#[$meta:meta])* pub struct $name:ident {
+            $($(#[$field_meta:meta])* pub $field:ident: $ty:ty,)*
+        }) => {
+            $(#[$meta])*
+            pub struct $name {
+                $($(#[$field_meta])* pub $field: $ty,)*
+                #[serde(rename = "@quantity")]
+                pub quantity: Option<String>,
+                #[serde(rename = "@unit")]
+                pub unit: Option<String>,
+                #[serde(rename = "@displayUnit")]
+                pub display_unit: Option<String>,
+                #[serde(rename = "@relativeQuantity", default)]
+                pub relative_quantity: bool,
+                #[serde(rename = "@unbounded", default)]
+                pub unbounded: bool,
+                #[serde(rename = "@min")]
+                pub min: Option<String>,
+                #[serde(rename = "@max")]
+                pub max: Option<String>,
+                #[serde(rename = "@nominal")]
+                pub nominal: Option<f64>,
+            }
+        };
+    }
+
+    with_type_attributes! {
+        #[derive(Deserialize)]
+        pub struct Type {
+            #[serde(rename = "@name")]
+            pub name: String,
+            #[serde(rename = "@description")]
+            pub description: Option<String>,
+            #[serde(rename = "Item", default)]
+            pub items: Vec<Item>,
+        }
     }
 
     #[derive(Deserialize)]
@@ -218,52 +234,38 @@ mod raw {
         }
     }
 
-    #[derive(Deserialize)]
-    pub struct Var {
-        #[serde(rename = "@name")]
-        pub name: String,
-        #[serde(rename = "@valueReference")]
-        pub value_reference: u32,
-        #[serde(rename = "@description")]
-        pub description: Option<String>,
-        #[serde(rename = "@causality")]
-        pub causality: Option<String>,
-        #[serde(rename = "@variability")]
-        pub variability: Option<String>,
-        #[serde(rename = "@initial")]
-        pub initial: Option<String>,
-        #[serde(rename = "@canHandleMultipleSetPerTimeInstant")]
-        pub can_handle_multiple_set_per_time_instant: Option<bool>,
-        #[serde(rename = "@declaredType")]
-        pub declared_type: Option<String>,
-        #[serde(rename = "@quantity")]
-        pub quantity: Option<String>,
-        #[serde(rename = "@unit")]
-        pub unit: Option<String>,
-        #[serde(rename = "@displayUnit")]
-        pub display_unit: Option<String>,
-        #[serde(rename = "@relativeQuantity", default)]
-        pub relative_quantity: bool,
-        #[serde(rename = "@unbounded", default)]
-        pub unbounded: bool,
-        #[serde(rename = "@min")]
-        pub min: Option<String>,
-        #[serde(rename = "@max")]
-        pub max: Option<String>,
-        #[serde(rename = "@nominal")]
-        pub nominal: Option<f64>,
-        #[serde(rename = "@start")]
-        pub start: Option<String>,
-        /// Value reference of the variable this is the derivative of.
-        #[serde(rename = "@derivative")]
-        pub derivative: Option<u32>,
-        #[serde(rename = "@reinit", default)]
-        pub reinit: bool,
-        #[serde(rename = "Dimension", default)]
-        pub dimensions: Vec<Dimension>,
-        /// String and Binary start values are elements.
-        #[serde(rename = "Start", default)]
-        pub start_elements: Vec<Start>,
+    with_type_attributes! {
+        #[derive(Deserialize)]
+        pub struct Var {
+            #[serde(rename = "@name")]
+            pub name: String,
+            #[serde(rename = "@valueReference")]
+            pub value_reference: u32,
+            #[serde(rename = "@description")]
+            pub description: Option<String>,
+            #[serde(rename = "@causality")]
+            pub causality: Option<String>,
+            #[serde(rename = "@variability")]
+            pub variability: Option<String>,
+            #[serde(rename = "@initial")]
+            pub initial: Option<String>,
+            #[serde(rename = "@canHandleMultipleSetPerTimeInstant")]
+            pub can_handle_multiple_set_per_time_instant: Option<bool>,
+            #[serde(rename = "@declaredType")]
+            pub declared_type: Option<String>,
+            #[serde(rename = "@start")]
+            pub start: Option<String>,
+            /// Value reference of the variable this is the derivative of.
+            #[serde(rename = "@derivative")]
+            pub derivative: Option<u32>,
+            #[serde(rename = "@reinit", default)]
+            pub reinit: bool,
+            #[serde(rename = "Dimension", default)]
+            pub dimensions: Vec<Dimension>,
+            /// String and Binary start values are elements.
+            #[serde(rename = "Start", default)]
+            pub start_elements: Vec<Start>,
+        }
     }
 
     #[derive(Deserialize)]
@@ -374,33 +376,18 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
         ..
     } = view;
 
-    Ok(ModelDescription {
+    Ok(model_description!(raw {
         fmi_version: raw.fmi_version.trim().to_string(),
-        model_name: raw.model_name,
         guid: raw.instantiation_token,
-        description: raw.description,
-        author: raw.author,
-        version: raw.version,
-        copyright: raw.copyright,
-        license: raw.license,
-        generation_tool: raw.generation_tool,
-        generation_date_and_time: raw.generation_date_and_time,
-        variable_naming_convention: raw
-            .variable_naming_convention
-            .unwrap_or_else(|| "flat".into()),
         number_of_event_indicators: None,
         co_simulation,
-        model_exchange_identifier: raw.model_exchange.map(|m| m.model_identifier),
-        unit_definitions: unit_definitions(raw.unit_definitions),
         type_definitions,
-        log_categories: raw.log_categories.map(|l| l.categories).unwrap_or_default(),
-        default_experiment: default_experiment(raw.default_experiment),
         vendor_annotation_tools: Vec::new(),
         variables,
         model_structure,
         by_name,
         fmi3: Some(Arc::new(Layout3 { vars, scalars })),
-    })
+    }))
 }
 
 /// The `InvalidModelDescription` error of document `file`.

@@ -57,6 +57,10 @@ struct MeshExcitation {
 /// each contribution's own (see the module's documentation), 1.
 pub const MAX_COMMON_ORDER: u64 = 1024;
 
+/// The relative distance of an excitation harmonic from a mode's natural frequency within
+/// which it resonates there ([`FrequencyDomain::dominant_mode`]), at least; 1.
+const RESONANCE_BAND: f64 = 0.05;
+
 /// Samples per cycle of the fastest mesh over the common period, 1.
 const SAMPLES: usize = 512;
 
@@ -157,11 +161,7 @@ fn add_sampled(g: &[f64], start: f64, step: f64, sum: &mut [f64]) {
 
 /// The frequency-domain Kv of every mesh of a plan, at any speed.
 pub struct FrequencyDomain {
-    /// The train's stiffness N·m/rad, damping N·m·s/rad and inertias kg·m² on its free
-    /// degrees of freedom (prescribed motions held), from which Z(ω) = K + iωC − ω²M.
-    stiffness: DMatrix<f64>,
-    damping: DMatrix<f64>,
-    inertia: DVector<f64>,
+    dynamics: Dynamics,
     meshes: Vec<MeshExcitation>,
     names: Vec<String>,
     /// Each mesh's frequency as a whole multiple of the train's common frequency (see the
@@ -169,6 +169,37 @@ pub struct FrequencyDomain {
     orders: Option<Vec<u64>>,
     /// e^{2πij/TABLE}, j < [`TABLE`].
     unit: Vec<Complex<f64>>,
+}
+
+/// Harmonic n of one mesh's excitation: at n·ωm (rad/s), its TE E_n (m), the force it puts on
+/// the train along the mesh's line of action, q = (k_mean + i·nωm·c)·E_n − K_n·δ0 (N), and the
+/// stiffness variation's own force K_n·δ0 in the spring (N).
+struct Harmonic {
+    n: u32,
+    omega: f64,
+    e: Complex<f64>,
+    q: Complex<f64>,
+    stiffness_force: Complex<f64>,
+}
+
+/// How the train responds to a force on a mesh's line of action.
+enum Dynamics {
+    /// The linearised train's stiffness N·m/rad, damping N·m·s/rad and inertias kg·m² on its
+    /// free degrees of freedom (prescribed motions held), from which Z(ω) = K + iωC − ω²M is
+    /// solved at each frequency.
+    Full {
+        stiffness: DMatrix<f64>,
+        damping: DMatrix<f64>,
+        inertia: DVector<f64>,
+    },
+    /// A structure in its undamped modes, each with a damping ratio: mode r's natural angular
+    /// frequency ωr (rad/s), ζr (1), and each mesh's stretch per unit modal coordinate of the
+    /// mass-normalised shape, g_mᵀφr (m/(kg^½·m)).
+    Modal {
+        omega_rad_s: Vec<f64>,
+        zeta: Vec<f64>,
+        participation: Vec<Vec<f64>>,
+    },
 }
 
 /// The frequency-domain result of one mesh at one speed.
@@ -202,6 +233,10 @@ fn harmonics(
         .collect()
 }
 
+fn mesh_names(plan: &MeteredPlan) -> Vec<String> {
+    plan.meshes.iter().map(|m| m.component.clone()).collect()
+}
+
 impl FrequencyDomain {
     /// The linearised train and the meshes' excitations of `plan`.
     pub fn of(plan: &MeteredPlan) -> Result<Self, Error> {
@@ -214,6 +249,71 @@ impl FrequencyDomain {
             stiffness += &g * g.transpose() * s.stiffness;
             damping += &g * g.transpose() * s.damping;
         }
+        let meshes = Self::excitations(plan, &train, first.w1_rad_s, &free)?;
+        let inertia = DVector::from_iterator(n, free.iter().map(|&d| train.inertia_kg_m2[d]));
+        Ok(Self::new(
+            mesh_names(plan),
+            Dynamics::Full {
+                stiffness,
+                damping,
+                inertia,
+            },
+            meshes,
+        ))
+    }
+
+    /// The structure `model` (the gearbox's, or its torsional-only restriction) in its
+    /// undamped modes `modes` ([`gear_structure::Model::modes`]), with the excitations of
+    /// `plan`'s meshes on it: each mode damped by the case's modal damping ratio, else by the diagonal of the element dampers in modal
+    /// coordinates, ζr = φrᵀCφr/(2ωr) for a mass-normalised φr (the usual proportional
+    /// approximation: the meshes' and bearings' dampers are not proportional).
+    pub fn on_structure(
+        plan: &MeteredPlan,
+        gearbox: &super::structure::Gearbox,
+        model: &gear_structure::Model,
+        modes: &[gear_structure::Mode],
+    ) -> Result<Self, Error> {
+        let (train, first, free) = LinearTrain::metered(plan)?;
+        let mut meshes = Self::excitations(plan, &train, first.w1_rad_s, &free)?;
+        for (m, g) in meshes.iter_mut().zip(gearbox.transverse_directions(model)) {
+            m.g = g;
+        }
+        let (mut omega_rad_s, mut zeta) = (Vec::new(), Vec::new());
+        let mut participation = vec![Vec::new(); meshes.len()];
+        for mode in modes {
+            let phi = DVector::from_column_slice(&mode.shape);
+            let phi = &phi / (phi.dot(&(&model.mass * &phi))).sqrt();
+            let w = 2.0 * std::f64::consts::PI * mode.frequency_hz;
+            omega_rad_s.push(w);
+            zeta.push(match gearbox.modal_damping_ratio {
+                _ if w == 0.0 => 0.0,
+                Some(z) => z,
+                None => phi.dot(&(&model.damping * &phi)) / (2.0 * w),
+            });
+            for (p, m) in participation.iter_mut().zip(&meshes) {
+                p.push(m.g.dot(&phi));
+            }
+        }
+        Ok(Self::new(
+            mesh_names(plan),
+            Dynamics::Modal {
+                omega_rad_s,
+                zeta,
+                participation,
+            },
+            meshes,
+        ))
+    }
+
+    /// Each metered mesh's excitation from its component's start values, its line of action
+    /// on the train's free degrees of freedom `free`.
+    fn excitations(
+        plan: &MeteredPlan,
+        train: &LinearTrain,
+        w1_rad_s: f64,
+        free: &[usize],
+    ) -> Result<Vec<MeshExcitation>, Error> {
+        let direction = |s: &crate::analysis::modal::Spring| LinearTrain::direction(s, free);
         let mut meshes = Vec::new();
         for m in &plan.meshes {
             let c = plan
@@ -235,30 +335,32 @@ impl FrequencyDomain {
                 stiffness: spring.stiffness,
                 damping: spring.damping,
                 static_force_n: m.static_force_n,
-                mesh_hz_per_w1: m.mesh_frequency_hz / first.w1_rad_s,
+                mesh_hz_per_w1: m.mesh_frequency_hz / w1_rad_s,
                 te: harmonics(&c.start, g::TE_COS, g::TE_SIN),
                 k: harmonics(&c.start, g::K_COS, g::K_SIN),
             });
         }
+        Ok(meshes)
+    }
+
+    fn new(names: Vec<String>, dynamics: Dynamics, meshes: Vec<MeshExcitation>) -> Self {
         let hz: Vec<f64> = meshes.iter().map(|m| m.mesh_hz_per_w1.abs()).collect();
         let orders = if hz.iter().all(|&f| f > 0.0 && f.is_finite()) {
             common_orders(&hz, MAX_COMMON_ORDER)
         } else {
             None
         };
-        Ok(Self {
+        Self {
             orders,
             unit: (0..TABLE)
                 .map(|j| {
                     Complex::from_polar(1.0, 2.0 * std::f64::consts::PI * j as f64 / TABLE as f64)
                 })
                 .collect(),
-            stiffness,
-            damping,
-            inertia: DVector::from_iterator(n, free.iter().map(|&d| train.inertia_kg_m2[d])),
-            names: plan.meshes.iter().map(|m| m.component.clone()).collect(),
+            dynamics,
+            names,
             meshes,
-        })
+        }
     }
 
     /// The complex amplitude of every mesh's dynamic force for a force `g·q` on mesh `src`'s
@@ -271,46 +373,134 @@ impl FrequencyDomain {
         e: Complex<f64>,
     ) -> Vec<Complex<f64>> {
         let i = Complex::new(0.0, 1.0);
-        let complex = |m: &DMatrix<f64>| m.map(Complex::from);
-        let z = complex(&self.stiffness) + complex(&self.damping) * (i * omega)
-            - DMatrix::from_diagonal(&self.inertia.map(|j| Complex::from(omega * omega * j)));
-        let rhs = self.meshes[src].g.map(|x| q * x);
-        let n = rhs.len();
-        let phi = z.lu().solve(&rhs).unwrap_or_else(|| DVector::zeros(n));
+        let stretches: Vec<Complex<f64>> = match &self.dynamics {
+            Dynamics::Full {
+                stiffness,
+                damping,
+                inertia,
+            } => {
+                let complex = |m: &DMatrix<f64>| m.map(Complex::from);
+                let z = complex(stiffness) + complex(damping) * (i * omega)
+                    - DMatrix::from_diagonal(&inertia.map(|j| Complex::from(omega * omega * j)));
+                let rhs = self.meshes[src].g.map(|x| q * x);
+                let n = rhs.len();
+                let phi = z.lu().solve(&rhs).unwrap_or_else(|| DVector::zeros(n));
+                self.meshes
+                    .iter()
+                    .map(|mesh| mesh.g.map(Complex::from).dot(&phi))
+                    .collect()
+            }
+            Dynamics::Modal {
+                omega_rad_s,
+                zeta,
+                participation,
+            } => {
+                // Each mode's receptance 1/(ωr² − ω² + 2iζrωrω) times the two meshes'
+                // participations.
+                let receptance: Vec<Complex<f64>> = omega_rad_s
+                    .iter()
+                    .zip(zeta)
+                    .zip(&participation[src])
+                    .map(|((&w, &z), &p)| {
+                        q * p / Complex::new(w * w - omega * omega, 2.0 * z * w * omega)
+                    })
+                    .collect();
+                participation
+                    .iter()
+                    .map(|pm| pm.iter().zip(&receptance).map(|(&a, &r)| r * a).sum())
+                    .collect()
+            }
+        };
         self.meshes
             .iter()
+            .zip(stretches)
             .enumerate()
-            .map(|(m, mesh)| {
-                let stretch = mesh.g.map(Complex::from).dot(&phi);
+            .map(|(m, (mesh, stretch))| {
                 let own = if m == src { e } else { Complex::from(0.0) };
                 (Complex::from(mesh.stiffness) + i * omega * mesh.damping) * (stretch - own)
             })
             .collect()
     }
 
+    /// Mesh `src`'s excitation harmonics with the first mesh's pinion at `w1` (rad/s), n = 1
+    /// up to the longer of its TE and stiffness series.
+    fn harmonics(&self, src: usize, w1: f64) -> impl Iterator<Item = Harmonic> + '_ {
+        let mesh = &self.meshes[src];
+        let i = Complex::new(0.0, 1.0);
+        let delta0 = mesh.static_force_n / mesh.stiffness;
+        let wm = 2.0 * std::f64::consts::PI * mesh.mesh_hz_per_w1 * w1;
+        (1..=mesh.te.len().max(mesh.k.len())).map(move |n| {
+            let e = mesh.te.get(n - 1).copied().unwrap_or_default();
+            let kn = mesh.k.get(n - 1).copied().unwrap_or_default();
+            let omega = n as f64 * wm;
+            Harmonic {
+                n: n as u32,
+                omega,
+                e,
+                q: (Complex::from(mesh.stiffness) + i * omega * mesh.damping) * e - kn * delta0,
+                stiffness_force: kn * delta0,
+            }
+        })
+    }
+
+    /// On a structure (modal coordinates): the mode whose resonance adds most to mesh `m`'s
+    /// dynamic force (beyond the mode's static share) with the first mesh's pinion at `rpm`,
+    /// over every harmonic of every mesh's excitation: (mode index in the structure's modes,
+    /// the exciting mesh, its harmonic); None on the linearised train.
+    pub fn dominant_mode(&self, m: usize, rpm: f64) -> Option<(usize, usize, u32)> {
+        let Dynamics::Modal {
+            omega_rad_s,
+            zeta,
+            participation,
+        } = &self.dynamics
+        else {
+            return None;
+        };
+        let w1 = rpm * std::f64::consts::PI / 30.0;
+        let mut best: Option<(bool, f64, usize, usize, u32)> = None;
+        for src in 0..self.meshes.len() {
+            for Harmonic { n, omega, q, .. } in self.harmonics(src, w1) {
+                for r in 0..omega_rad_s.len() {
+                    let (w, z) = (omega_rad_s[r], zeta[r]);
+                    if w == 0.0 {
+                        continue;
+                    }
+                    // A peak is a resonance: only a harmonic within the mode's band (its
+                    // half-power width, at least RESONANCE_BAND) makes one there; among those
+                    // the largest contribution, else what a mode adds beyond its static share
+                    // (a mode far above the excitation, the mesh's own, carries the
+                    // quasi-static deflection and makes no peak).
+                    let d = Complex::new(w * w - omega * omega, 2.0 * z * w * omega).norm();
+                    let term = (participation[m][r] * participation[src][r] * q).norm();
+                    let resonant = (omega / w - 1.0).abs() <= (2.0 * z).max(RESONANCE_BAND);
+                    let size = if resonant {
+                        term / d
+                    } else {
+                        term * (1.0 / d - 1.0 / (w * w))
+                    };
+                    if best.is_none_or(|b| (b.0, b.1) < (resonant, size)) {
+                        best = Some((resonant, size, r, src, n));
+                    }
+                }
+            }
+        }
+        best.map(|(_, _, r, src, n)| (r, src, n))
+    }
+
     /// Kv of every mesh with the first mesh's pinion at `rpm`.
     pub fn kv_at(&self, rpm: f64) -> Vec<FrequencyKv> {
         let w1 = rpm * std::f64::consts::PI / 30.0;
-        let i = Complex::new(0.0, 1.0);
         let count = self.meshes.len();
         // part[m][s][n]: mesh m's force harmonic n + 1 from mesh s's excitation, as a complex
         // amplitude on mesh s's phase ψs.
         let mut part: Vec<Vec<Vec<Complex<f64>>>> = vec![vec![Vec::new(); count]; count];
-        for (src, mesh) in self.meshes.iter().enumerate() {
-            let delta0 = mesh.static_force_n / mesh.stiffness;
-            let wm = 2.0 * std::f64::consts::PI * mesh.mesh_hz_per_w1 * w1;
-            let orders = mesh.te.len().max(mesh.k.len());
-            for n in 1..=orders {
-                let e = mesh.te.get(n - 1).copied().unwrap_or_default();
-                let kn = mesh.k.get(n - 1).copied().unwrap_or_default();
-                let omega = n as f64 * wm;
-                let q =
-                    (Complex::from(mesh.stiffness) + i * omega * mesh.damping) * e - kn * delta0;
-                let f = self.response(src, omega, q, e);
+        for (src, _) in self.meshes.iter().enumerate() {
+            for h in self.harmonics(src, w1) {
+                let f = self.response(src, h.omega, h.q, h.e);
                 for (m, fm) in f.into_iter().enumerate() {
                     // The stiffness variation's own force K_n·δ0 adds to the spring's.
                     let own = if m == src {
-                        kn * delta0
+                        h.stiffness_force
                     } else {
                         Complex::from(0.0)
                     };
@@ -403,6 +593,71 @@ mod tests {
             common_orders(&[1.0, 1.0 + 1.0 / 2053.0], MAX_COMMON_ORDER),
             None
         );
+    }
+
+    /// The structure's modal path and the train's full solve are one response where the
+    /// damping is proportional (C = βK: ζr = βωr/2): a two-mass train on a mesh spring and two
+    /// grounding springs, a TE harmonic and a stiffness harmonic, agree to round-off.
+    #[test]
+    fn modal_and_full_responses_agree_with_proportional_damping() {
+        let (m1, m2, k, k1, k2, beta) = (0.8, 2.5, 3e8, 1e7, 4e7, 2e-6);
+        let stiffness = DMatrix::from_row_slice(2, 2, &[k + k1, -k, -k, k + k2]);
+        let inertia = DVector::from_column_slice(&[m1, m2]);
+        let excitation = |g: DVector<f64>| MeshExcitation {
+            g,
+            stiffness: k,
+            damping: beta * k,
+            static_force_n: 2000.0,
+            mesh_hz_per_w1: 20.0 / (2.0 * std::f64::consts::PI),
+            phase_rad: 0.3,
+            te: vec![Complex::new(1e-6, -0.4e-6)],
+            k: vec![Complex::new(0.05 * k, 0.0), Complex::new(0.0, -0.02 * k)],
+        };
+        let full = FrequencyDomain::new(
+            vec!["mesh".into()],
+            Dynamics::Full {
+                damping: &stiffness * beta,
+                stiffness: stiffness.clone(),
+                inertia: inertia.clone(),
+            },
+            vec![excitation(DVector::from_column_slice(&[1.0, -1.0]))],
+        );
+        // Modes of M^-1/2 K M^-1/2, shapes M-normalised: φ = M^-1/2 ψ.
+        let root = inertia.map(|m| 1.0 / m.sqrt());
+        let a = DMatrix::from_diagonal(&root) * &stiffness * DMatrix::from_diagonal(&root);
+        let eigen = a.symmetric_eigen();
+        let g = DVector::from_column_slice(&[1.0, -1.0]);
+        let (mut omega, mut zeta, mut part) = (Vec::new(), Vec::new(), Vec::new());
+        for r in 0..2 {
+            let w = eigen.eigenvalues[r].sqrt();
+            let phi = eigen.eigenvectors.column(r).component_mul(&root);
+            omega.push(w);
+            zeta.push(beta * w / 2.0);
+            part.push(g.dot(&phi));
+        }
+        let modal = FrequencyDomain::new(
+            vec!["mesh".into()],
+            Dynamics::Modal {
+                omega_rad_s: omega,
+                zeta,
+                participation: vec![part],
+            },
+            vec![excitation(g)],
+        );
+        for rpm in [3000.0, 25_000.0, 41_000.0, 90_000.0] {
+            let (f, m) = (&full.kv_at(rpm)[0], &modal.kv_at(rpm)[0]);
+            assert!(f.kv > 1.0 + 1e-4, "{rpm}: {f:?}");
+            for (x, y) in [
+                (f.kv, m.kv),
+                (f.max_force_n, m.max_force_n),
+                (f.min_force_n, m.min_force_n),
+            ] {
+                assert!(
+                    (x - y).abs() <= 1e-9 * x.abs(),
+                    "{rpm} r/min: full {x}, modal {y}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -17,6 +17,7 @@ pub mod frequency;
 pub mod kv_meter;
 pub mod modal;
 pub mod shooting;
+pub mod structure;
 
 use std::collections::HashSet;
 

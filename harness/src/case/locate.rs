@@ -7,14 +7,19 @@
 pub fn line_of(text: &str, dotted: &str) -> Option<usize> {
     let mut table = String::new();
     let mut best = None;
-    let mut stages = 0;
+    // The deepest table holding the key, if the key itself is missing: (its name's length, line).
+    let mut parent: Option<(usize, Option<usize>)> = None;
+    let mut arrays: std::collections::HashMap<String, usize> = Default::default();
     for (i, raw) in text.lines().enumerate() {
         let line = raw.split('#').next().unwrap_or("").trim();
         if let Some(header) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
             table = header.trim_matches(['[', ']']).trim().to_string();
-            if line.starts_with("[[") && table == "stage" {
-                stages += 1;
-                table = format!("stage[{}]", stages + 1);
+            if line.starts_with("[[") {
+                let k = arrays.entry(table.clone()).or_insert(0);
+                *k += 1;
+                // Stages count from 2: stage 1 is the case's own pair.
+                let number = if table == "stage" { *k + 1 } else { *k };
+                table = format!("{table}[{number}]");
             }
             if table == dotted {
                 best = Some(i + 1);
@@ -37,13 +42,17 @@ pub fn line_of(text: &str, dotted: &str) -> Option<usize> {
             best = Some(i + 1);
         }
         // The parent table's line is the best we know for a key that is missing.
-        if best.is_none() && dotted.starts_with(&format!("{table}.")) && !table.is_empty() {
-            best = if table.starts_with("stage[") {
-                // This [[stage]] table's header: the last one before this line.
+        if dotted.starts_with(&format!("{table}."))
+            && !table.is_empty()
+            && parent.is_none_or(|p| table.len() > p.0)
+        {
+            let line = if let Some((array, _)) = table.split_once('[') {
+                // This array table's header: the last one before this line.
+                let header = format!("[[{array}]]");
                 text.lines()
                     .take(i)
                     .enumerate()
-                    .filter(|(_, l)| l.trim() == "[[stage]]")
+                    .filter(|(_, l)| l.trim() == header)
                     .last()
                     .map(|(p, _)| p + 1)
             } else {
@@ -51,9 +60,10 @@ pub fn line_of(text: &str, dotted: &str) -> Option<usize> {
                     .position(|l| l.trim() == format!("[{table}]"))
                     .map(|p| p + 1)
             };
+            parent = Some((table.len(), line));
         }
     }
-    best
+    best.or(parent.and_then(|p| p.1))
 }
 
 #[cfg(test)]
@@ -71,5 +81,8 @@ mod tests {
         assert_eq!(super::line_of(t, "stage[3].case"), Some(6));
         assert_eq!(super::line_of(t, "stage[3].shaft.k"), Some(7));
         assert_eq!(super::line_of(t, "stage[3].set"), Some(5));
+        let t = "[structure]\nx = 1\n[[structure.shaft]]\nname = \"a\"\n[[structure.shaft]]\nname = \"b\"\n";
+        assert_eq!(super::line_of(t, "structure.shaft[2].name"), Some(6));
+        assert_eq!(super::line_of(t, "structure.shaft[1].sections"), Some(3));
     }
 }

@@ -6,6 +6,7 @@ mod locate;
 mod resolve;
 mod schema;
 pub mod shipped;
+pub mod structure;
 mod train;
 
 pub use drawn::{Inspected, PairDraws, DEFAULT_TE_HARMONICS};

@@ -41,6 +41,10 @@ pub struct Case {
     /// Flank friction; absent: none.
     #[serde(default)]
     pub friction: Option<FrictionSpec>,
+    /// The gearbox as it is built: shafts as Timoshenko beams, bearings, the gears seated on
+    /// the shafts (`gearkv modes`, `gearkv fdsweep`); absent: the lumped model.
+    #[serde(default)]
+    pub structure: Option<super::structure::StructureSpec>,
 }
 
 /// `[supports]`: the gears' masses and bearings.
@@ -547,9 +551,9 @@ fn fraction_natural() -> f64 {
     STEP_FRACTION_NATURAL_DEFAULT
 }
 
-type Invalid = (String, String);
+pub(super) type Invalid = (String, String);
 
-fn require(
+pub(super) fn require(
     key: &str,
     ok: bool,
     value: impl std::fmt::Display,
@@ -565,7 +569,7 @@ fn require(
     }
 }
 
-fn positive(key: &str, v: f64) -> Result<(), Invalid> {
+pub(super) fn positive(key: &str, v: f64) -> Result<(), Invalid> {
     require(
         key,
         v.is_finite() && v > 0.0,
@@ -574,7 +578,7 @@ fn positive(key: &str, v: f64) -> Result<(), Invalid> {
     )
 }
 
-fn non_negative(key: &str, v: f64) -> Result<(), Invalid> {
+pub(super) fn non_negative(key: &str, v: f64) -> Result<(), Invalid> {
     require(
         key,
         v.is_finite() && v >= 0.0,
@@ -597,6 +601,9 @@ impl Case {
         self.validate_drivetrain()?;
         self.validate_operating()?;
         self.validate_simulation()?;
+        if let Some(s) = &self.structure {
+            s.validate(1 + self.stage.len())?;
+        }
         Ok(())
     }
 

@@ -15,6 +15,7 @@ pub const SHIPPED: &[(&str, &str)] = &[
     shipped!("aviation_no3_adams.toml"),
     shipped!("aviation_no3_rated.toml"),
     shipped!("ev_gearbox.toml"),
+    shipped!("ev_gearbox_6dof.toml"),
     shipped!("ev_gearbox_stage2.toml"),
     shipped!("helical_demo.toml"),
     shipped!("multibody_55_75.toml"),

@@ -70,6 +70,19 @@ fn refuse_pair_law_coast(
     Ok(())
 }
 
+/// Kv against input speed (SVG) at `p`.
+fn plot_kv(p: &std::path::Path, title: &str, series: &[Series]) -> Result<(), Error> {
+    crate::plot::xy_plot(
+        p,
+        title,
+        "input speed (r/min)",
+        "dynamic factor Kv (1)",
+        series,
+    )?;
+    super::wrote("the plot (SVG)", p);
+    Ok(())
+}
+
 pub fn run(a: FdSweepArgs) -> Result<(), Error> {
     if let Some(p) = &a.plot {
         crate::plot::check_plot_path(p)?;
@@ -82,6 +95,9 @@ pub fn run(a: FdSweepArgs) -> Result<(), Error> {
         crate::package::GEARMESH.identifier(),
     )?;
     refuse_pair_law_coast(&case, &plan)?;
+    if case.case.structure.is_some() {
+        return run_structure(&a, &case, &plan, &speeds);
+    }
     let fd = FrequencyDomain::of(&plan)?;
     let results: Vec<_> = speeds.iter().map(|&rpm| fd.kv_at(rpm)).collect();
     let time_domain =
@@ -115,17 +131,14 @@ pub fn run(a: FdSweepArgs) -> Result<(), Error> {
                 Style::Points(3),
             ));
         }
-        crate::plot::xy_plot(
+        plot_kv(
             p,
             &format!(
                 "Kv of {} against speed: frequency and time domain",
                 case.case.case.name
             ),
-            "input speed (r/min)",
-            "dynamic factor Kv (1)",
             &series,
         )?;
-        super::wrote("the plot (SVG)", p);
     }
     let flat: Vec<_> = results.into_iter().flatten().collect();
     if a.json {
@@ -135,6 +148,112 @@ pub fn run(a: FdSweepArgs) -> Result<(), Error> {
     println!("{:>12} {:>10} {:>8}", "speed_rpm", "mesh", "Kv_fd");
     for r in &flat {
         println!("{:>12.1} {:>10} {:>8.4}", r.speed_rpm, r.mesh, r.kv);
+    }
+    Ok(())
+}
+
+/// Kv of one mesh on one model at one speed, as `--json` lists it for a structure case.
+#[derive(serde::Serialize)]
+struct StructurePoint<'a> {
+    model: &'a str,
+    #[serde(flatten)]
+    kv: &'a crate::analysis::frequency::FrequencyKv,
+}
+
+/// A case with `[structure]`: Kv against speed on the 6-DOF structure and on its
+/// torsional-only restriction (the multibody-gearbox seed's Figure 10), with each curve's
+/// peaks and the modes they sit on.
+fn run_structure(
+    a: &FdSweepArgs,
+    case: &crate::case::LoadedCase,
+    plan: &crate::analysis::MeteredPlan,
+    speeds: &[f64],
+) -> Result<(), Error> {
+    let results = crate::analysis::structure::fd_kv(case, plan, speeds)?;
+    if let Some(p) = &a.plot {
+        let mut series = Vec::new();
+        for r in &results {
+            for (m, mesh) in plan.meshes.iter().enumerate() {
+                let (label, style) = match r.model {
+                    "6dof" => ("6-DOF structure", Style::Line(2)),
+                    _ => ("torsional-only", Style::Dashed(2)),
+                };
+                series.push(Series::new(
+                    format!("{}: {label}", mesh.component),
+                    speeds
+                        .iter()
+                        .zip(&r.kv)
+                        .map(|(&s, k)| (s, k[m].kv))
+                        .collect(),
+                    PALETTE[m % 6],
+                    style,
+                ));
+            }
+        }
+        plot_kv(
+            p,
+            &format!(
+                "Kv of {} against speed: 6-DOF structure and torsional-only (frequency domain)",
+                case.case.case.name
+            ),
+            &series,
+        )?;
+    }
+    if a.json {
+        let points: Vec<StructurePoint> = results
+            .iter()
+            .flat_map(|r| {
+                r.kv.iter()
+                    .flatten()
+                    .map(move |kv| StructurePoint { model: r.model, kv })
+            })
+            .collect();
+        let peaks: Vec<serde_json::Value> = results
+            .iter()
+            .flat_map(|r| {
+                plan.meshes.iter().zip(&r.peaks).map(move |(mesh, p)| {
+                    serde_json::json!({ "model": r.model, "mesh": mesh.component, "peaks": p })
+                })
+            })
+            .collect();
+        super::print_json(
+            &case.case.case.name,
+            serde_json::json!({ "points": points, "peaks": peaks }),
+        );
+        return Ok(());
+    }
+    println!(
+        "{:>12} {:>10} {:>10} {:>12}",
+        "speed_rpm", "mesh", "Kv_6dof", "Kv_torsional"
+    );
+    for (i, &rpm) in speeds.iter().enumerate() {
+        for (m, mesh) in plan.meshes.iter().enumerate() {
+            println!(
+                "{rpm:>12.1} {:>10} {:>10.4} {:>12.4}",
+                mesh.component, results[0].kv[i][m].kv, results[1].kv[i][m].kv
+            );
+        }
+    }
+    for r in &results {
+        for (mesh, peaks) in plan.meshes.iter().zip(&r.peaks) {
+            println!("\nKv peaks of {} on the {} model:", mesh.component, r.model);
+            for p in peaks {
+                let shares: Vec<String> = p
+                    .energy_shares
+                    .iter()
+                    .map(|(l, e)| format!("{l} {:.0} %", 100.0 * e))
+                    .collect();
+                println!(
+                    "  {:>8.0} r/min  Kv {:.4}  mode {:>8.1} Hz ({} harmonic {}): {}",
+                    p.speed_rpm,
+                    p.kv,
+                    p.mode_hz,
+                    p.excited_by,
+                    p.harmonic,
+                    shares.join(", ")
+                );
+            }
+        }
     }
     Ok(())
 }

@@ -15,6 +15,7 @@ mod run;
 mod sensitivity;
 mod stability;
 mod stiffness;
+mod structure;
 mod sweep;
 mod system;
 

@@ -18,6 +18,16 @@ pub struct ModesArgs {
     /// Print the modes as JSON.
     #[arg(long)]
     pub json: bool,
+    /// A case with `[structure]`: list its modes up to this frequency, Hz.
+    #[arg(long, default_value_t = 20000.0)]
+    pub up_to_hz: f64,
+    /// A case with `[structure]`: draw the mode nearest this frequency (Hz) along each shaft
+    /// into --plot.
+    #[arg(long, requires = "plot")]
+    pub shape_at: Option<f64>,
+    /// The mode shape (SVG), with --shape-at.
+    #[arg(long, requires = "shape_at")]
+    pub plot: Option<PathBuf>,
 }
 
 #[derive(Args)]
@@ -42,6 +52,10 @@ pub struct CampbellArgs {
     /// Print modes, orders and crossings as JSON.
     #[arg(long)]
     pub json: bool,
+    /// A case with `[structure]`: also the whirl modes at the top speed (--to), with the
+    /// gyroscopic terms of every shaft at its speed (forward and backward split).
+    #[arg(long)]
+    pub whirl: bool,
 }
 
 fn train(
@@ -63,6 +77,19 @@ fn train(
 
 pub fn run_modes(a: ModesArgs) -> Result<(), Error> {
     let (case, plan, train) = train(&a.case)?;
+    if case.case.structure.is_some() {
+        if let (Some(hz), Some(p)) = (a.shape_at, &a.plot) {
+            crate::plot::check_plot_path(p)?;
+            super::structure::plot_shape(&case, &plan, hz, p)?;
+        }
+        return super::structure::run_modes(&case, &plan, a.up_to_hz, a.json);
+    }
+    if a.shape_at.is_some() {
+        return Err(Error::Usage(format!(
+            "--shape-at: {} has no [structure]; the linearised train's mode shapes are in the text and --json",
+            case.source
+        )));
+    }
     let modes = train.modes();
     let below_hz = plan
         .meshes
@@ -150,8 +177,15 @@ pub fn run_campbell(a: CampbellArgs) -> Result<(), Error> {
         )));
     }
     let (case, plan, train) = train(&a.case)?;
-    let modes: Vec<f64> = train.natural_frequencies_hz();
     let orders = orders(&plan, a.harmonics);
+    let top_hz = orders
+        .iter()
+        .map(|o| o.hz_per_rpm * a.to)
+        .fold(0.0, f64::max);
+    let (modes, whirl) = match case.case.structure {
+        Some(_) => super::structure::campbell_modes(&case, &plan, top_hz, a.whirl.then_some(a.to))?,
+        None => (train.natural_frequencies_hz(), Vec::new()),
+    };
     let crossings = crossings(&orders, &modes, a.from, a.to);
     let kv_peaks = match &a.kv {
         Some(p) => peaks(&super::sweep::read_sweep(p)?),
@@ -174,6 +208,7 @@ pub fn run_campbell(a: CampbellArgs) -> Result<(), Error> {
             &case.case.case.name,
             serde_json::json!({
                 "modes_hz": modes,
+                "whirl": whirl,
                 "orders": orders,
                 "crossings": crossings,
                 "kv_peaks": kv_peaks.iter().map(|(s, k)| serde_json::json!({"speed_rpm": s, "kv": k})).collect::<Vec<_>>(),
@@ -191,6 +226,18 @@ pub fn run_campbell(a: CampbellArgs) -> Result<(), Error> {
     }
     for (s, k) in &kv_peaks {
         println!("Kv peak of the sweep at {s:.0} r/min: {k:.4}");
+    }
+    if !whirl.is_empty() {
+        println!(
+            "\nwhirl of the structure's modes at {} r/min (gyroscopic terms on), up to {top_hz:.0} Hz:",
+            a.to
+        );
+        for w in &whirl {
+            println!(
+                "  {:>10.1} Hz  {:?}  ζ {:.4}",
+                w.frequency_hz, w.whirl, w.damping_ratio
+            );
+        }
     }
     Ok(())
 }

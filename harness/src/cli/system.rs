@@ -45,6 +45,7 @@ pub fn run(a: SystemArgs) -> Result<(), Error> {
             "--stop {stop}: the stop time must be a number > 0 (s)"
         )));
     }
+    crate::case_run::refuse_structure(&case, "an SSP/OSP system")?;
     let (plan, _) = crate::plan::case_plan(
         &case,
         case.case.operating.pinion_speed_rpm,

@@ -1,0 +1,103 @@
+//! Rotors: the Jeffcott rotor's lateral frequency and the gyroscopic split of an overhung disc.
+
+mod common;
+
+use common::*;
+use gear_structure::{Disc, Material, Structure, Whirl};
+
+fn disc(name: &str, z_m: f64, mass_kg: f64, polar: f64, diametral: f64) -> Disc {
+    Disc {
+        name: name.into(),
+        shaft: "s".into(),
+        z_m,
+        mass_kg,
+        polar_inertia_kg_m2: polar,
+        diametral_inertia_kg_m2: diametral,
+    }
+}
+
+#[test]
+fn jeffcott_rotor() {
+    // A steel-stiff shaft of 1 kg/m³ (mass 1.6e-4 kg) with a central 10 kg disc on two bearings
+    // of 1e6 N/m: the lateral pair ω² = k_eq/m, 1/k_eq = L³/(48EI) + L/(4κGA) + 1/(2k_b).
+    let light = Material {
+        density_kg_per_m3: 1.0,
+        ..steel()
+    };
+    let (l, d, m, kb) = (0.5, 0.02, 10.0, 1e6);
+    let s = Structure {
+        shafts: vec![shaft("s", (0.0, 0.0), 0.0, l, d, light, 4)],
+        discs: vec![disc("disc", l / 2.0, m, 0.02, 0.01)],
+        // Axial and twist held at one end only (no rigid mode), far above the lateral pair.
+        bearings: vec![
+            bearing("left", "s", 0.0, [kb, kb, 1e9, 0.0, 0.0, 1e6]),
+            bearing("right", "s", l, [kb, kb, 0.0, 0.0, 0.0, 0.0]),
+        ],
+        meshes: vec![],
+    };
+    let modes = s.assemble().unwrap().modes().unwrap();
+    let (area, i) = (PI * d * d / 4.0, PI * d.powi(4) / 64.0);
+    let mat = steel();
+    let shaft_flex = l.powi(3) / (48.0 * mat.youngs_modulus_pa * i)
+        + l / (4.0 * kappa_solid(&mat) * mat.shear_modulus_pa * area);
+    let k_eq = 1.0 / (shaft_flex + 1.0 / (2.0 * kb));
+    let exact = (k_eq / m).sqrt();
+    let shaft_mass = light.density_kg_per_m3 * area * l;
+    for mode in &modes[..2] {
+        let err = rel(2.0 * PI * mode.frequency_hz, exact);
+        println!("Jeffcott: FE {:.6} rad/s, k_eq/m {exact:.6} rad/s, rel {err:.2e} (shaft/disc mass {:.1e})", 2.0 * PI * mode.frequency_hz, shaft_mass / m);
+        // The shaft's mass adds at most its own share m_shaft/m to ω², half that to ω: 1e-5.
+        assert!(err < shaft_mass / m, "{err}");
+    }
+    assert!(modes[2].frequency_hz > 1.5 * modes[1].frequency_hz);
+}
+
+/// The first lateral pair (whirl ≠ None) at `speed` rad/s: (lower, upper).
+fn first_pair(s: &Structure, speed: f64) -> ((f64, Whirl), (f64, Whirl)) {
+    let modes = s.assemble().unwrap().whirl(&[("s".into(), speed)]).unwrap();
+    let lateral: Vec<_> = modes.iter().filter(|m| m.whirl != Whirl::None).collect();
+    (
+        (lateral[0].frequency_hz, lateral[0].whirl),
+        (lateral[1].frequency_hz, lateral[1].whirl),
+    )
+}
+
+#[test]
+fn gyroscopic_split_of_an_overhung_disc() {
+    // A disc at the free end of a shaft on two isotropic bearings: its tilt makes the
+    // gyroscopic moment stiffen forward whirl and soften backward whirl.
+    let (l, d) = (0.6, 0.03);
+    let s = Structure {
+        shafts: vec![shaft("s", (0.0, 0.0), 0.0, l, d, steel(), 6)],
+        discs: vec![disc("overhung", l, 5.0, 0.1, 0.05)],
+        bearings: vec![
+            bearing("b1", "s", 0.0, [1e7, 1e7, 1e8, 0.0, 0.0, 1e5]),
+            bearing("b2", "s", 0.4, [1e7, 1e7, 0.0, 0.0, 0.0, 0.0]),
+        ],
+        meshes: vec![],
+    };
+    let ((f0a, _), (f0b, _)) = first_pair(&s, 0.0);
+    println!(
+        "at rest: {f0a:.6} Hz and {f0b:.6} Hz (rel {:.1e})",
+        rel(f0a, f0b)
+    );
+    assert!(
+        rel(f0a, f0b) < 1e-8,
+        "an isotropic rotor at rest: a double frequency"
+    );
+    let (mut backward, mut forward) = (f0a, f0b);
+    for speed in [200.0, 400.0, 800.0] {
+        let ((fb, wb), (ff, wf)) = first_pair(&s, speed);
+        println!("Ω = {speed} rad/s: backward {fb:.4} Hz ({wb:?}), forward {ff:.4} Hz ({wf:?})");
+        assert_eq!((wb, wf), (Whirl::Backward, Whirl::Forward));
+        assert!(
+            fb < backward && ff > forward,
+            "backward falls, forward rises with speed"
+        );
+        (backward, forward) = (fb, ff);
+    }
+    // Spinning the other way about z: the same frequencies, still backward below forward.
+    let ((fb, wb), (ff, wf)) = first_pair(&s, -800.0);
+    assert!(rel(fb, backward) < 1e-8 && rel(ff, forward) < 1e-8);
+    assert_eq!((wb, wf), (Whirl::Backward, Whirl::Forward));
+}
