@@ -333,13 +333,7 @@ pub fn write_model_description3(table: &VariableTable) -> Result<String, Error> 
         }
     }
     for (i, def) in table.vars.iter().enumerate() {
-        let initial_unknown = (def.causality == Causality::Output
-            && matches!(
-                def.initial,
-                Some(Initial::Approx) | Some(Initial::Calculated)
-            ))
-            || def.causality == Causality::CalculatedParameter;
-        if initial_unknown {
+        if def.is_initial_unknown() {
             let _ = writeln!(x, "    <InitialUnknown valueReference=\"{}\"/>", vr3(i));
         }
     }

@@ -72,6 +72,17 @@ pub struct VarDef {
 }
 
 impl VarDef {
+    /// Whether the variable is an initial unknown of ModelStructure: an output whose initial
+    /// value the model computes (`approx` or `calculated`), or a calculated parameter.
+    pub fn is_initial_unknown(&self) -> bool {
+        (self.causality == Causality::Output
+            && matches!(
+                self.initial,
+                Some(Initial::Approx) | Some(Initial::Calculated)
+            ))
+            || self.causality == Causality::CalculatedParameter
+    }
+
     const fn new(name: &'static str, ty: VarType, description: &'static str) -> Self {
         let variability = match ty {
             VarType::Real => Variability::Continuous,

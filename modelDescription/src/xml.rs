@@ -178,13 +178,7 @@ pub fn write_model_description(table: &VariableTable) -> Result<String, Error> {
                 dependencies_kind: None,
             });
         }
-        let initial_unknown = (def.causality == Causality::Output
-            && matches!(
-                def.initial,
-                Some(Initial::Approx) | Some(Initial::Calculated)
-            ))
-            || def.causality == Causality::CalculatedParameter;
-        if initial_unknown {
+        if def.is_initial_unknown() {
             initial_unknowns.push(x::Unknown {
                 index,
                 dependencies: None,

@@ -74,10 +74,7 @@ pub fn kv(av: f64, vt_m_per_s: f64) -> Result<Agma> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn close(a: f64, b: f64, tol: f64) {
-        assert!((a - b).abs() <= tol, "{a} vs {b} (tol {tol})");
-    }
+    use crate::test_support::close;
 
     #[test]
     fn worked_examples() {

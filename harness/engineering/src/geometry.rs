@@ -333,6 +333,27 @@ pub struct GearGeometry {
     pub virtual_teeth: f64,
 }
 
+/// A gear blank as a solid cylinder of diameter `diameter_mm`, width `width_mm` and density
+/// `density_kg_per_m3`: what GearMesh takes for a gear's body where none is given (the mean
+/// diameter and the face width of the gear, its material's density).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SolidBlank {
+    /// m = ρ π r² b, kg.
+    pub mass_kg: f64,
+    /// J = ½ ρ π r⁴ b, kg·m².
+    pub polar_inertia_kg_m2: f64,
+}
+
+impl SolidBlank {
+    pub fn new(diameter_mm: f64, width_mm: f64, density_kg_per_m3: f64) -> Self {
+        let r = diameter_mm * 0.5e-3;
+        Self {
+            mass_kg: density_kg_per_m3 * PI * r * r * width_mm * 1e-3,
+            polar_inertia_kg_m2: 0.5 * density_kg_per_m3 * PI * r.powi(4) * width_mm * 1e-3,
+        }
+    }
+}
+
 /// Geometry of a meshing pair.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Geometry {
@@ -374,10 +395,7 @@ impl Geometry {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn close(a: f64, b: f64, tol: f64) {
-        assert!((a - b).abs() <= tol, "{a} vs {b} (tol {tol})");
-    }
+    use crate::test_support::close;
 
     /// Spur 20/40, m 3, 20°, b 30, x = 0; hand arithmetic in the comments.
     #[test]

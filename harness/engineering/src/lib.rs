@@ -15,3 +15,11 @@ pub use error::{Error, Result};
 
 #[cfg(test)]
 mod seed_comparison;
+
+#[cfg(test)]
+mod test_support {
+    /// Asserts |a − b| ≤ tol, naming both values.
+    pub fn close(a: f64, b: f64, tol: f64) {
+        assert!((a - b).abs() <= tol, "{a} vs {b} (tol {tol})");
+    }
+}

@@ -337,14 +337,11 @@ pub fn rate(pair: &GearPair, op: &OperatingPoint) -> Result<RatingReport> {
 mod tests {
     use super::*;
     use crate::geometry::FaceWidth;
+    use crate::test_support::close;
 
     const CASE: Material = Material::CaseHardenedOrNitrided {
         sigma_hlim_n_per_mm2: 1500.0,
     };
-
-    fn close(a: f64, b: f64, tol: f64) {
-        assert!((a - b).abs() <= tol, "{a} vs {b} (tol {tol})");
-    }
 
     /// The spur pair of the module tests at 12000 min⁻¹ and 200 N/mm (Ft = 6000 N on b = 30,
     /// i.e. T1 = 6000·60/2000 = 180 N·m), grade 6: the report must agree with the hand values

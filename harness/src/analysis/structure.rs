@@ -19,6 +19,8 @@ use gear_structure::{
 use nalgebra::DVector;
 use serde::Serialize;
 
+use gear_engineering::geometry::SolidBlank;
+
 use super::frequency::{FrequencyDomain, FrequencyKv};
 use super::modal::LinearTrain;
 use super::{plan_error, MeteredPlan};
@@ -292,8 +294,8 @@ fn blank(
     rho: f64,
     polar_kg_m2: f64,
 ) -> Disc {
-    let (r, b) = (d_mm * 0.5e-3, b_mm * 1e-3);
-    let mass = rho * PI * r * r * b;
+    let b = b_mm * 1e-3;
+    let mass = SolidBlank::new(d_mm, b_mm, rho).mass_kg;
     Disc {
         name: format!("{component}.{member}"),
         shaft: seat.shaft.clone(),
@@ -438,13 +440,12 @@ fn peak(
 ) -> Option<Peak> {
     let (index, src, n) = fd.dominant_mode(m, rpm)?;
     let mode = &modes[index];
-    let mut shares: Vec<(String, f64)> = mode
+    let shares: Vec<(String, f64)> = mode
         .energy_shares
         .iter()
+        .take(PEAK_SHARES)
         .map(|(l, e)| (label(l), *e))
         .collect();
-    shares.sort_by(|a, b| b.1.total_cmp(&a.1));
-    shares.truncate(PEAK_SHARES);
     Some(Peak {
         speed_rpm: rpm,
         kv,

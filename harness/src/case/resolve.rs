@@ -4,7 +4,7 @@
 use std::f64::consts::PI;
 
 use gear_drivetrain::{Drive, Drivetrain, Load, LoadTorque, StepRamp};
-use gear_engineering::geometry::Geometry;
+use gear_engineering::geometry::{Geometry, SolidBlank};
 use gear_engineering::iso6336::stiffness::single_stiffness;
 use gear_engineering::stiffness::{
     mesh_stiffness_series, pair_law_curves, pair_law_curves_with_corners, ReliefShape,
@@ -448,8 +448,7 @@ impl LoadedCase {
         let c: &Case = &self.case;
         let [b1, b2] = c.pair.face_width_mm.widths_mm();
         let disc = |d_mm: f64, b_mm: f64| {
-            let r = d_mm * 0.5e-3;
-            0.5 * c.material.density_kg_per_m3 * PI * r.powi(4) * b_mm * 1e-3
+            SolidBlank::new(d_mm, b_mm, c.material.density_kg_per_m3).polar_inertia_kg_m2
         };
         let blank = (
             disc(geometry.pinion.mean_diameter_mm, b1),
@@ -488,8 +487,7 @@ impl LoadedCase {
         let [b1, b2] = c.pair.face_width_mm.widths_mm();
         if let Some(s) = c.supports.as_ref().filter(|_| c.simulation.lateral_dofs) {
             let mass = |d_mm: f64, b_mm: f64| {
-                let r = d_mm * 0.5e-3;
-                c.material.density_kg_per_m3 * PI * r * r * b_mm * 1e-3
+                SolidBlank::new(d_mm, b_mm, c.material.density_kg_per_m3).mass_kg
             };
             p.boolean(v::LATERAL, true);
             p.real(

@@ -5,7 +5,7 @@
 //! frequency domain on both (`crate::analysis::structure::fd_kv`), the multibody-gearbox
 //! seed's Figure 10 comparison.
 
-use gear_structure::{Dof, EnergyLabel, Mode, Model};
+use gear_structure::{Dof, Mode, Model};
 use serde::Serialize;
 
 use crate::analysis::structure::{label, Models};
@@ -126,14 +126,10 @@ pub(super) fn run_modes(
             },
         );
         for (i, m) in modes.iter().enumerate() {
-            let mut shares: Vec<&(EnergyLabel, f64)> = m
+            let text: Vec<String> = m
                 .energy_shares
                 .iter()
                 .filter(|e| e.1 >= SHOWN_SHARE)
-                .collect();
-            shares.sort_by(|a, b| b.1.total_cmp(&a.1));
-            let text: Vec<String> = shares
-                .iter()
                 .map(|(l, e)| format!("{} {:.1} %", label(l), 100.0 * e))
                 .collect();
             println!(

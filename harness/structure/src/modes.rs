@@ -15,7 +15,8 @@ pub struct Mode {
     /// The mode shape on [`Model::dofs`], scaled so that its largest entry is +1.
     pub shape: Vec<f64>,
     /// Share of the mode's strain energy ½φᵀKφ in each labelled part, summing to 1 (for a
-    /// rigid-body mode, 0 Hz, all 0), in the order of [`Model::parts`]' distinct labels.
+    /// rigid-body mode, 0 Hz, all 0), largest first (equal shares in the order of
+    /// [`Model::parts`]' distinct labels).
     pub energy_shares: Vec<(EnergyLabel, f64)>,
 }
 
@@ -135,11 +136,13 @@ impl Model {
                 .map(|i| self.stiffness[(i, i)] * shape[i] * shape[i])
                 .sum::<f64>();
         let rigid = total.is_nan() || total <= 1e-12 * scale;
-        labels
+        let mut shares: Vec<(EnergyLabel, f64)> = labels
             .into_iter()
             .zip(energy)
             .map(|(l, e)| (l, if rigid { 0.0 } else { e / total }))
-            .collect()
+            .collect();
+        shares.sort_by(|a, b| b.1.total_cmp(&a.1));
+        shares
     }
 
     /// The modes of the structure spinning at `speeds` (shaft name, rad/s; shafts left out do

@@ -362,10 +362,7 @@ pub fn kv(input: &MethodBInput) -> Result<MethodB> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn close(a: f64, b: f64, tol: f64) {
-        assert!((a - b).abs() <= tol, "{a} vs {b} (tol {tol})");
-    }
+    use crate::test_support::close;
 
     const CASE: Material = Material::CaseHardenedOrNitrided {
         sigma_hlim_n_per_mm2: 1500.0,

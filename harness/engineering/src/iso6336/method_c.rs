@@ -139,11 +139,8 @@ pub fn kv_beyond_validity(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_support::close;
     use std::f64::consts::PI;
-
-    fn close(a: f64, b: f64, tol: f64) {
-        assert!((a - b).abs() <= tol, "{a} vs {b} (tol {tol})");
-    }
 
     #[test]
     fn spur_worked_example() {

@@ -157,10 +157,7 @@ pub fn mesh_stiffness_gamma_beta(c_gamma_alpha_n_per_mm_um: f64) -> f64 {
 mod tests {
     use super::*;
     use crate::geometry::FaceWidth;
-
-    fn close(a: f64, b: f64, tol: f64) {
-        assert!((a - b).abs() <= tol, "{a} vs {b} (tol {tol})");
-    }
+    use crate::test_support::close;
 
     #[test]
     fn spur_worked_example() {
