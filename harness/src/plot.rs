@@ -796,7 +796,7 @@ pub fn campbell(
     path: &Path,
     title: &str,
     (from, to): (f64, f64),
-    modes_hz: &[f64],
+    (modes_hz, modes_of): (&[f64], &str),
     orders: &[crate::campbell::Order],
     crossings: &[crate::campbell::Crossing],
     kv_peaks: &[(f64, f64)],
@@ -819,10 +819,7 @@ pub fn campbell(
         named.push("…".into());
     }
     series.push(Series::new(
-        format!(
-            "natural frequencies (linearised train): {} Hz",
-            named.join(", ")
-        ),
+        format!("natural frequencies ({modes_of}): {} Hz", named.join(", ")),
         modes,
         PALETTE[7],
         Style::Dashed(1),

@@ -182,9 +182,17 @@ pub fn run_campbell(a: CampbellArgs) -> Result<(), Error> {
         .iter()
         .map(|o| o.hz_per_rpm * a.to)
         .fold(0.0, f64::max);
-    let (modes, whirl) = match case.case.structure {
-        Some(_) => super::structure::campbell_modes(&case, &plan, top_hz, a.whirl.then_some(a.to))?,
-        None => (train.natural_frequencies_hz(), Vec::new()),
+    let (modes, whirl, modes_of) = match case.case.structure {
+        Some(_) => {
+            let (modes, whirl) =
+                super::structure::campbell_modes(&case, &plan, top_hz, a.whirl.then_some(a.to))?;
+            (modes, whirl, "6-DOF structure, not spinning")
+        }
+        None => (
+            train.natural_frequencies_hz(),
+            Vec::new(),
+            "linearised train",
+        ),
     };
     let crossings = crossings(&orders, &modes, a.from, a.to);
     let kv_peaks = match &a.kv {
@@ -196,7 +204,7 @@ pub fn run_campbell(a: CampbellArgs) -> Result<(), Error> {
             p,
             &format!("Campbell diagram of {}", case.case.case.name),
             (a.from, a.to),
-            &modes,
+            (&modes, modes_of),
             &orders,
             &crossings,
             &kv_peaks,
