@@ -788,19 +788,37 @@ pub fn sensitivity_bars(
     root.present().map_err(err)
 }
 
-/// The Campbell diagram: natural frequencies (horizontal lines) against input speed, the
-/// excitation orders as lines through the origin (mesh orders solid, shaft orders dashed),
-/// their crossings as points and the Kv peaks of a sweep as vertical markers, written to the
-/// SVG `path`.
+/// What a Campbell diagram draws of a plan's modes.
+pub struct CampbellModes<'a> {
+    /// The natural frequencies, Hz (horizontal lines).
+    pub hz: &'a [f64],
+    /// Whose modes they are, for the legend ("linearised train").
+    pub of: &'a str,
+    /// A spinning structure's forward and backward whirl modes, (input speed r/min, Hz).
+    pub forward: &'a [(f64, f64)],
+    pub backward: &'a [(f64, f64)],
+}
+
+/// The Campbell diagram: natural frequencies (horizontal lines; a spinning structure's
+/// forward and backward whirl modes as points) against
+/// input speed, the excitation orders as lines through the origin (mesh orders solid, shaft
+/// orders dashed), their crossings as points and the Kv peaks of a sweep as vertical markers,
+/// written to the SVG `path`.
 pub fn campbell(
     path: &Path,
     title: &str,
     (from, to): (f64, f64),
-    (modes_hz, modes_of): (&[f64], &str),
+    modes: &CampbellModes,
     orders: &[crate::campbell::Order],
     crossings: &[crate::campbell::Crossing],
     kv_peaks: &[(f64, f64)],
 ) -> Result<(), Error> {
+    let CampbellModes {
+        hz: modes_hz,
+        of: modes_of,
+        forward,
+        backward,
+    } = *modes;
     let top = modes_hz.iter().copied().fold(1.0, f64::max) * 1.25;
     let gap = (f64::NAN, f64::NAN);
     let mut series = Vec::new();
@@ -837,6 +855,14 @@ pub fn campbell(
                 Style::Dashed(1)
             },
         ));
+    }
+    for (name, points, colour) in [
+        ("forward whirl (spinning)", forward, PALETTE[2]),
+        ("backward whirl (spinning)", backward, PALETTE[3]),
+    ] {
+        if !points.is_empty() {
+            series.push(Series::new(name, points.to_vec(), colour, Style::Points(3)));
+        }
     }
     series.push(Series::new(
         "crossings",

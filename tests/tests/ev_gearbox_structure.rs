@@ -312,3 +312,56 @@ fn helical_thrust_loads_the_locating_bearings() {
         "intermediate shaft's",
     );
 }
+
+/// The Campbell diagram's whirl modes (on the span of the structure's modes up to
+/// `WHIRL_MODE_SPAN` times the highest frequency) against the full first-order eigenproblem
+/// of all 492 degrees of freedom, at the top speed: every whirl mode up to 5 kHz within
+/// 1e-4 (1.4e-6 measured), with the same sense.
+#[test]
+fn campbell_whirl_on_the_modes_span_is_the_full_one() {
+    let case = case();
+    let (plan, _) = gearkv::plan::case_plan(&case, 3500.0, "GearMesh").unwrap();
+    let models = gearkv::analysis::structure::Models::of(&case, &plan).unwrap();
+    let gearbox = &models.gearbox;
+    let (rpm, up_to_hz) = (18_000.0, 5_000.0);
+    let modes = gearbox.model.modes().unwrap();
+    let reduced = gearbox
+        .whirl_over(&[rpm], &modes, up_to_hz)
+        .unwrap()
+        .remove(0);
+    let w1 = rpm * std::f64::consts::PI / 30.0;
+    let speeds: Vec<(String, f64)> = gearbox
+        .shaft_speed_ratio
+        .iter()
+        .map(|(s, r)| (s.clone(), r * w1))
+        .collect();
+    let full: Vec<_> = gearbox
+        .model
+        .whirl(&speeds)
+        .unwrap()
+        .into_iter()
+        .filter(|w| w.frequency_hz <= up_to_hz)
+        .collect();
+    assert!(
+        full.len() > 20,
+        "{} whirl modes below {up_to_hz} Hz",
+        full.len()
+    );
+    assert_eq!(reduced.len(), full.len());
+    let mut worst = 0.0_f64;
+    for (r, f) in reduced.iter().zip(&full) {
+        let rel = (r.frequency_hz - f.frequency_hz).abs() / f.frequency_hz;
+        worst = worst.max(rel);
+        assert!(
+            rel < 1e-4,
+            "{} Hz against {} Hz",
+            r.frequency_hz,
+            f.frequency_hz
+        );
+        assert_eq!(r.whirl, f.whirl, "the sense at {} Hz", f.frequency_hz);
+    }
+    println!(
+        "{} whirl modes up to {up_to_hz} Hz at {rpm} r/min: worst rel {worst:.1e}",
+        full.len()
+    );
+}

@@ -252,16 +252,34 @@ impl Gearbox {
         })
     }
 
-    /// The whirl modes of the 6-DOF structure with the first mesh's pinion at `rpm` (each
-    /// shaft at its speed, gyroscopic terms on), ascending.
-    pub fn whirl_at(&self, rpm: f64) -> Result<Vec<gear_structure::WhirlMode>, Error> {
-        let w1 = rpm * PI / 30.0;
-        let speeds: Vec<(String, f64)> = self
-            .shaft_speed_ratio
+    /// The whirl modes up to `up_to_hz` of the 6-DOF structure with the first mesh's pinion at
+    /// each of `rpms` (each shaft at its speed, gyroscopic terms on), ascending per speed: on
+    /// the span of the structure's modes `modes` (of [`Gearbox::model`]) up to
+    /// [`WHIRL_MODE_SPAN`] times `up_to_hz`.
+    pub fn whirl_over(
+        &self,
+        rpms: &[f64],
+        modes: &[Mode],
+        up_to_hz: f64,
+    ) -> Result<Vec<Vec<gear_structure::WhirlMode>>, Error> {
+        let kept: Vec<Mode> = modes
             .iter()
-            .map(|(s, r)| (s.clone(), r * w1))
+            .filter(|m| m.frequency_hz <= WHIRL_MODE_SPAN * up_to_hz)
+            .cloned()
             .collect();
-        Ok(self.model.whirl(&speeds)?)
+        rpms.iter()
+            .map(|&rpm| {
+                let w1 = rpm * PI / 30.0;
+                let speeds: Vec<(String, f64)> = self
+                    .shaft_speed_ratio
+                    .iter()
+                    .map(|(s, r)| (s.clone(), r * w1))
+                    .collect();
+                let mut whirl = self.model.whirl_in(&kept, &speeds)?;
+                whirl.retain(|w| w.frequency_hz <= up_to_hz);
+                Ok(whirl)
+            })
+            .collect()
     }
 
     /// Each mesh's transverse stretch per unit displacement of `model`'s degrees of freedom
@@ -303,6 +321,7 @@ fn blank(
         mass_kg: mass,
         polar_inertia_kg_m2: polar_kg_m2,
         diametral_inertia_kg_m2: polar_kg_m2 / 2.0 + mass * b * b / 12.0,
+        spins: true,
     }
 }
 
@@ -320,6 +339,7 @@ fn add_discs_and_bearings(
             mass_kg: d.mass_kg,
             polar_inertia_kg_m2: d.polar_inertia_kg_m2,
             diametral_inertia_kg_m2: d.diametral_inertia_kg_m2,
+            spins: true,
         });
     }
     let dt = &case.case.drivetrain;
@@ -351,6 +371,9 @@ fn add_discs_and_bearings(
                 mass_kg: p.mass_kg,
                 polar_inertia_kg_m2: polar,
                 diametral_inertia_kg_m2: p.diametral_inertia_kg_m2,
+                // The motor's rotor turns with the input shaft; the load is the vehicle's
+                // inertia reflected through the wheels, not a body on the shaft's end.
+                spins: name == "motor",
             });
         }
     }
@@ -403,6 +426,11 @@ pub fn label(l: &EnergyLabel) -> String {
 
 /// Strain-energy shares a peak's mode lists (the largest), 1.
 const PEAK_SHARES: usize = 4;
+
+/// The whirl modes are solved on the span of the structure's undamped modes up to this many
+/// times the highest frequency asked for: the modes left out move those kept by 2e-4 on an
+/// overhung-disc rotor (`harness/structure/tests/rotor.rs`), and the reduced problem is small.
+pub const WHIRL_MODE_SPAN: f64 = 5.0;
 
 /// A local maximum of a mesh's Kv against speed and the mode it sits on: the one that
 /// contributes most to the mesh's dynamic force there (over every harmonic of every mesh's

@@ -52,8 +52,9 @@ pub struct CampbellArgs {
     /// Print modes, orders and crossings as JSON.
     #[arg(long)]
     pub json: bool,
-    /// A case with `[structure]`: also the whirl modes at the top speed (--to), with the
-    /// gyroscopic terms of every shaft at its speed (forward and backward split).
+    /// A case with `[structure]`: also the whirl modes (gyroscopic terms of every shaft at its
+    /// speed: the forward and backward split) at 13 speeds over --from..--to, drawn as points;
+    /// the text lists those at --to.
     #[arg(long)]
     pub whirl: bool,
 }
@@ -184,9 +185,13 @@ pub fn run_campbell(a: CampbellArgs) -> Result<(), Error> {
         .fold(0.0, f64::max);
     let (modes, whirl, modes_of) = match case.case.structure {
         Some(_) => {
-            let (modes, whirl) =
-                super::structure::campbell_modes(&case, &plan, top_hz, a.whirl.then_some(a.to))?;
-            (modes, whirl, "6-DOF structure, not spinning")
+            let (modes, whirl) = super::structure::campbell_modes(
+                &case,
+                &plan,
+                top_hz,
+                a.whirl.then_some((a.from, a.to)),
+            )?;
+            (modes, whirl, "structure at rest")
         }
         None => (
             train.natural_frequencies_hz(),
@@ -200,11 +205,17 @@ pub fn run_campbell(a: CampbellArgs) -> Result<(), Error> {
         None => Vec::new(),
     };
     if let Some(p) = &a.plot {
+        let [forward, backward] = whirl_points(&whirl);
         crate::plot::campbell(
             p,
             &format!("Campbell diagram of {}", case.case.case.name),
             (a.from, a.to),
-            (&modes, modes_of),
+            &crate::plot::CampbellModes {
+                hz: &modes,
+                of: modes_of,
+                forward: &forward,
+                backward: &backward,
+            },
             &orders,
             &crossings,
             &kv_peaks,
@@ -216,7 +227,8 @@ pub fn run_campbell(a: CampbellArgs) -> Result<(), Error> {
             &case.case.case.name,
             serde_json::json!({
                 "modes_hz": modes,
-                "whirl": whirl,
+                "whirl": whirl.last().map(|w| &w.modes),
+                "whirl_over_speed": whirl,
                 "orders": orders,
                 "crossings": crossings,
                 "kv_peaks": kv_peaks.iter().map(|(s, k)| serde_json::json!({"speed_rpm": s, "kv": k})).collect::<Vec<_>>(),
@@ -235,12 +247,12 @@ pub fn run_campbell(a: CampbellArgs) -> Result<(), Error> {
     for (s, k) in &kv_peaks {
         println!("Kv peak of the sweep at {s:.0} r/min: {k:.4}");
     }
-    if !whirl.is_empty() {
+    if let Some(top) = whirl.last() {
         println!(
             "\nwhirl of the structure's modes at {} r/min (gyroscopic terms on), up to {top_hz:.0} Hz:",
-            a.to
+            top.speed_rpm
         );
-        for w in &whirl {
+        for w in &top.modes {
             println!(
                 "  {:>10.1} Hz  {:?}  ζ {:.4}",
                 w.frequency_hz, w.whirl, w.damping_ratio
@@ -248,4 +260,23 @@ pub fn run_campbell(a: CampbellArgs) -> Result<(), Error> {
         }
     }
     Ok(())
+}
+
+/// The forward and the backward whirl modes as (speed r/min, frequency Hz) points.
+fn whirl_points(whirl: &[super::structure::WhirlAt]) -> [Vec<(f64, f64)>; 2] {
+    let of = |sense: gear_structure::Whirl| {
+        whirl
+            .iter()
+            .flat_map(|w| {
+                w.modes
+                    .iter()
+                    .filter(move |m| m.whirl == sense)
+                    .map(move |m| (w.speed_rpm, m.frequency_hz))
+            })
+            .collect()
+    };
+    [
+        of(gear_structure::Whirl::Forward),
+        of(gear_structure::Whirl::Backward),
+    ]
 }

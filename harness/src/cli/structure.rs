@@ -146,30 +146,42 @@ pub(super) fn run_modes(
     Ok(())
 }
 
-/// `gearkv campbell` on a structure case: the 6-DOF structure's natural frequencies (no
-/// gyroscopic terms) up to `top_hz`, and, at `whirl_rpm`, its whirl modes up to `top_hz`.
+/// Speeds at which `gearkv campbell --whirl` solves the whirl modes.
+pub(super) const WHIRL_SPEEDS: usize = 13;
+
+/// The whirl modes at one input speed.
+#[derive(Debug, Serialize)]
+pub(super) struct WhirlAt {
+    pub speed_rpm: f64,
+    pub modes: Vec<gear_structure::WhirlMode>,
+}
+
+/// The 6-DOF structure's modes up to `top_hz` (not spinning) and, with `whirl` = (from, to)
+/// r/min, its whirl modes up to `top_hz` at [`WHIRL_SPEEDS`] speeds evenly over that range.
 pub(super) fn campbell_modes(
     case: &LoadedCase,
     plan: &MeteredPlan,
     top_hz: f64,
-    whirl_rpm: Option<f64>,
-) -> Result<(Vec<f64>, Vec<gear_structure::WhirlMode>), Error> {
+    whirl: Option<(f64, f64)>,
+) -> Result<(Vec<f64>, Vec<WhirlAt>), Error> {
     let models = Models::of(case, plan)?;
-    let modes = models
-        .gearbox
-        .model
-        .modes()?
-        .into_iter()
+    let all = models.gearbox.model.modes()?;
+    let modes = all
+        .iter()
         .map(|m| m.frequency_hz)
         .filter(|&f| f > 0.0 && f <= top_hz)
         .collect();
-    let whirl = match whirl_rpm {
-        Some(rpm) => models
-            .gearbox
-            .whirl_at(rpm)?
-            .into_iter()
-            .filter(|w| w.frequency_hz <= top_hz)
-            .collect(),
+    let whirl = match whirl {
+        Some((from, to)) => {
+            let rpms: Vec<f64> = (0..WHIRL_SPEEDS)
+                .map(|i| from + (to - from) * i as f64 / (WHIRL_SPEEDS - 1) as f64)
+                .collect();
+            let modes = models.gearbox.whirl_over(&rpms, &all, top_hz)?;
+            rpms.into_iter()
+                .zip(modes)
+                .map(|(speed_rpm, modes)| WhirlAt { speed_rpm, modes })
+                .collect()
+        }
         None => Vec::new(),
     };
     Ok((modes, whirl))

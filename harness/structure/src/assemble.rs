@@ -232,8 +232,8 @@ impl Structure {
         Ok(model)
     }
 
-    /// Rigid discs: mass on ux uy uz, polar inertia on θz, diametral on θx θy, and their
-    /// gyroscopic Ip per rad/s on the tilts (Id θ̈x + IpΩθ̇y = Mx, Id θ̈y − IpΩθ̇x = My) into
+    /// Rigid discs: mass on ux uy uz, polar inertia on θz, diametral on θx θy, and, for a disc
+    /// that spins, its gyroscopic Ip per rad/s on the tilts (Id θ̈x + IpΩθ̇y = Mx, Id θ̈y − IpΩθ̇x = My) into
     /// their shaft's G.
     fn add_discs(&self, l: &Layout, model: &mut Model) {
         for d in &self.discs {
@@ -244,6 +244,9 @@ impl Structure {
             model.mass[(at + 3, at + 3)] += d.diametral_inertia_kg_m2;
             model.mass[(at + 4, at + 4)] += d.diametral_inertia_kg_m2;
             model.mass[(at + 5, at + 5)] += d.polar_inertia_kg_m2;
+            if !d.spins {
+                continue;
+            }
             let g = &mut model
                 .gyroscopic
                 .iter_mut()

@@ -58,6 +58,15 @@ pub struct Disc {
     pub polar_inertia_kg_m2: f64,
     /// About a diameter, kg·m², ≥ 0.
     pub diametral_inertia_kg_m2: f64,
+    /// Whether the polar inertia is a body turning with the shaft, whose gyroscopic moments
+    /// act on its tilt (a gear blank, a rotor); false for an inertia reflected onto the shaft
+    /// from elsewhere (the vehicle through the wheels), which adds to the twist only.
+    #[serde(default = "spins")]
+    pub spins: bool,
+}
+
+fn spins() -> bool {
+    true
 }
 
 /// What the other side of a bearing is.

@@ -154,60 +154,58 @@ impl Model {
     /// whirls [`Whirl::None`]. Eigenvalues below 1e-6 of the largest |λ| are rigid-body motions
     /// (as in [`Model::modes`]) and left out.
     pub fn whirl(&self, speeds: &[(String, f64)]) -> Result<Vec<WhirlMode>, Error> {
-        let n = self.dofs.len();
         let damping = self.spinning_damping(speeds)?;
-        if n == 0 {
-            return Ok(Vec::new());
-        }
         let l = cholesky(&self.mass).map_err(|i| Error::SingularMass(self.label(i)))?;
-        // In y = Lᵀq (M = L·Lᵀ) the mass is the identity; the state [y; ẏ/ω₀] with ω₀ the
-        // scale of √(L⁻¹KL⁻ᵀ) balances the two block rows of the first-order matrix.
-        let reduce = |m: &DMatrix<f64>| {
-            let x = l.solve_lower_triangular(m).expect("positive pivots");
-            l.solve_lower_triangular(&x.transpose())
-                .expect("positive pivots")
-                .transpose()
-        };
-        let (k, d) = (reduce(&self.stiffness), reduce(&damping));
-        let w0 = k.norm().sqrt().max(f64::MIN_POSITIVE);
-        let mut a = DMatrix::zeros(2 * n, 2 * n);
-        a.view_mut((0, n), (n, n)).fill_with_identity();
-        a.view_mut((0, n), (n, n)).scale_mut(w0);
-        a.view_mut((n, 0), (n, n)).copy_from(&(k / -w0));
-        a.view_mut((n, n), (n, n)).copy_from(&(-d));
-        let (q, t) = Schur::try_new(
-            a.map(|v| Complex::new(v, 0.0)),
-            f64::EPSILON,
-            1000 * n.max(1),
-        )
-        .ok_or_else(|| {
-            Error::NoConvergence("whirl (the Schur form of the first-order system)".into())
-        })?
-        .unpack();
-        let largest = (0..2 * n).fold(0.0_f64, |m, i| m.max(t[(i, i)].norm()));
-        let lt = l.transpose();
-        let mut out: Vec<WhirlMode> = (0..2 * n)
-            .filter(|&i| t[(i, i)].im > 1e-6 * largest)
-            .map(|i| {
-                let x = &q * triangular_eigenvector(&t, i);
-                let y = x.rows(0, n).into_owned();
-                // q = L⁻ᵀ y, split into real and imaginary parts (L is real).
-                let re = lt
-                    .solve_upper_triangular(&y.map(|c| c.re))
-                    .expect("positive pivots");
-                let im = lt
-                    .solve_upper_triangular(&y.map(|c| c.im))
-                    .expect("positive pivots");
-                let lambda = t[(i, i)];
-                WhirlMode {
-                    frequency_hz: lambda.im / (2.0 * PI),
-                    damping_ratio: -lambda.re / lambda.norm(),
-                    whirl: self.whirl_sense(&re, &im, speeds),
-                }
+        let pairs = first_order_modes(&l, &self.stiffness, &damping)?;
+        Ok(self.whirl_modes(pairs, speeds, |x| x))
+    }
+
+    /// [`Model::whirl`] on the span of `modes` (undamped modes of this model, e.g. those below
+    /// a frequency): the mass, C + ΣΩ·G and the stiffness projected on their shapes Φ, the
+    /// small first-order problem solved and its shapes mapped back (q = Φ·y) to tell the whirl.
+    /// Exact where the spinning modes lie in that span; a model's modes far above the kept ones
+    /// change those below little (the modal truncation of rotordynamics). With every mode
+    /// kept it is [`Model::whirl`].
+    pub fn whirl_in(
+        &self,
+        modes: &[Mode],
+        speeds: &[(String, f64)],
+    ) -> Result<Vec<WhirlMode>, Error> {
+        let damping = self.spinning_damping(speeds)?;
+        let n = self.dofs.len();
+        let phi = DMatrix::from_fn(n, modes.len(), |i, j| modes[j].shape[i]);
+        let project = |a: &DMatrix<f64>| phi.transpose() * a * &phi;
+        let mass = project(&self.mass);
+        // The shapes are M-orthogonal: a singular projected mass is a repeated or zero shape.
+        let l = cholesky(&mass).map_err(|j| {
+            Error::SingularMass(format!(
+                "the projection on mode {} ({} Hz)",
+                j + 1,
+                modes[j].frequency_hz
+            ))
+        })?;
+        let pairs = first_order_modes(&l, &project(&self.stiffness), &project(&damping))?;
+        Ok(self.whirl_modes(pairs, speeds, |y| &phi * y))
+    }
+
+    /// The whirl modes of eigenpairs (λ, Re y, Im y), their shapes mapped to this model's
+    /// degrees of freedom by `to_dofs`, ascending in frequency.
+    fn whirl_modes(
+        &self,
+        pairs: Vec<EigenPair>,
+        speeds: &[(String, f64)],
+        to_dofs: impl Fn(DVector<f64>) -> DVector<f64>,
+    ) -> Vec<WhirlMode> {
+        let mut out: Vec<WhirlMode> = pairs
+            .into_iter()
+            .map(|(lambda, re, im)| WhirlMode {
+                frequency_hz: lambda.im / (2.0 * PI),
+                damping_ratio: -lambda.re / lambda.norm(),
+                whirl: self.whirl_sense(&to_dofs(re), &to_dofs(im), speeds),
             })
             .collect();
         out.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
-        Ok(out)
+        out
     }
 
     /// C + Σ Ωs·Gs, N·s/m …, the speeds checked (finite, known shafts).
@@ -277,6 +275,61 @@ impl Model {
             false => Whirl::Backward,
         }
     }
+}
+
+/// An eigenvalue λ of the first-order system and its shape's real and imaginary parts.
+type EigenPair = (Complex<f64>, DVector<f64>, DVector<f64>);
+
+/// The eigenpairs with Im λ > 0 of M q̈ + D q̇ + K q = 0, M = L·Lᵀ, as (λ, Re q, Im q);
+/// eigenvalues below 1e-6 of the largest |λ| are rigid-body motions and left out.
+fn first_order_modes(
+    l: &DMatrix<f64>,
+    stiffness: &DMatrix<f64>,
+    damping: &DMatrix<f64>,
+) -> Result<Vec<EigenPair>, Error> {
+    let n = l.nrows();
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    // In y = Lᵀq the mass is the identity; the state [y; ẏ/ω₀] with ω₀ the scale of
+    // √(L⁻¹KL⁻ᵀ) balances the two block rows of the first-order matrix.
+    let reduce = |m: &DMatrix<f64>| {
+        let x = l.solve_lower_triangular(m).expect("positive pivots");
+        l.solve_lower_triangular(&x.transpose())
+            .expect("positive pivots")
+            .transpose()
+    };
+    let (k, d) = (reduce(stiffness), reduce(damping));
+    let w0 = k.norm().sqrt().max(f64::MIN_POSITIVE);
+    let mut a = DMatrix::zeros(2 * n, 2 * n);
+    a.view_mut((0, n), (n, n)).fill_with_identity();
+    a.view_mut((0, n), (n, n)).scale_mut(w0);
+    a.view_mut((n, 0), (n, n)).copy_from(&(k / -w0));
+    a.view_mut((n, n), (n, n)).copy_from(&(-d));
+    let (q, t) = Schur::try_new(
+        a.map(|v| Complex::new(v, 0.0)),
+        f64::EPSILON,
+        1000 * n.max(1),
+    )
+    .ok_or_else(|| Error::NoConvergence("whirl (the Schur form of the first-order system)".into()))?
+    .unpack();
+    let largest = (0..2 * n).fold(0.0_f64, |m, i| m.max(t[(i, i)].norm()));
+    let lt = l.transpose();
+    Ok((0..2 * n)
+        .filter(|&i| t[(i, i)].im > 1e-6 * largest)
+        .map(|i| {
+            let x = &q * triangular_eigenvector(&t, i);
+            let y = x.rows(0, n).into_owned();
+            // q = L⁻ᵀ y, split into real and imaginary parts (L is real).
+            let re = lt
+                .solve_upper_triangular(&y.map(|c| c.re))
+                .expect("positive pivots");
+            let im = lt
+                .solve_upper_triangular(&y.map(|c| c.im))
+                .expect("positive pivots");
+            (t[(i, i)], re, im)
+        })
+        .collect())
 }
 
 /// The eigenvector of the upper-triangular `t` for its diagonal entry `k`: back-substitution,

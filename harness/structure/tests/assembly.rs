@@ -33,6 +33,7 @@ fn nodes_and_stepped_shaft_in_series() {
             mass_kg: 1.0,
             polar_inertia_kg_m2: 0.0,
             diametral_inertia_kg_m2: 0.0,
+            spins: true,
         }],
         ..Default::default()
     };
@@ -84,6 +85,7 @@ fn bearing_between_shafts() {
         mass_kg,
         polar_inertia_kg_m2: 0.01,
         diametral_inertia_kg_m2: 0.01,
+        spins: true,
     };
     let mut inter = Bearing::diagonal("between", "b", 0.0, [k2; 6], [0.0; 6]);
     inter.to = BearingEnd::Shaft {

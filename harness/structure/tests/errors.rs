@@ -102,6 +102,7 @@ fn bad_references_and_names() {
         mass_kg: 1.0,
         polar_inertia_kg_m2: 0.0,
         diametral_inertia_kg_m2: 0.0,
+        spins: true,
     });
     says(
         s.assemble().unwrap_err(),

@@ -18,6 +18,7 @@ fn disc(name: &str, shaft: &str, z_m: f64, mass_kg: f64, polar: f64, diametral: 
         mass_kg,
         polar_inertia_kg_m2: polar,
         diametral_inertia_kg_m2: diametral,
+        spins: true,
     }
 }
 

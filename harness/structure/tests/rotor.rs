@@ -13,6 +13,7 @@ fn disc(name: &str, z_m: f64, mass_kg: f64, polar: f64, diametral: f64) -> Disc 
         mass_kg,
         polar_inertia_kg_m2: polar,
         diametral_inertia_kg_m2: diametral,
+        spins: true,
     }
 }
 
@@ -62,12 +63,10 @@ fn first_pair(s: &Structure, speed: f64) -> ((f64, Whirl), (f64, Whirl)) {
     )
 }
 
-#[test]
-fn gyroscopic_split_of_an_overhung_disc() {
-    // A disc at the free end of a shaft on two isotropic bearings: its tilt makes the
-    // gyroscopic moment stiffen forward whirl and soften backward whirl.
+/// A disc at the free end of a shaft on two isotropic bearings.
+fn overhung() -> Structure {
     let (l, d) = (0.6, 0.03);
-    let s = Structure {
+    Structure {
         shafts: vec![shaft("s", (0.0, 0.0), 0.0, l, d, steel(), 6)],
         discs: vec![disc("overhung", l, 5.0, 0.1, 0.05)],
         bearings: vec![
@@ -75,7 +74,14 @@ fn gyroscopic_split_of_an_overhung_disc() {
             bearing("b2", "s", 0.4, [1e7, 1e7, 0.0, 0.0, 0.0, 0.0]),
         ],
         meshes: vec![],
-    };
+    }
+}
+
+#[test]
+fn gyroscopic_split_of_an_overhung_disc() {
+    // A disc at the free end of a shaft on two isotropic bearings: its tilt makes the
+    // gyroscopic moment stiffen forward whirl and soften backward whirl.
+    let s = overhung();
     let ((f0a, _), (f0b, _)) = first_pair(&s, 0.0);
     println!(
         "at rest: {f0a:.6} Hz and {f0b:.6} Hz (rel {:.1e})",
@@ -96,8 +102,70 @@ fn gyroscopic_split_of_an_overhung_disc() {
         );
         (backward, forward) = (fb, ff);
     }
+    // An inertia reflected onto the shaft (spins = false) twists with it but has no
+    // gyroscopic moment: the pair stays split only by the shaft's own rotary inertia.
+    let mut reflected = s.clone();
+    reflected.discs[0].spins = false;
+    let ((rb, _), (rf, _)) = first_pair(&reflected, 800.0);
+    assert!(
+        rel(rb, f0a) < 0.05 && rel(rf, f0b) < 0.05,
+        "{rb} {rf} against {f0a}"
+    );
+    assert!(rf - rb < 0.1 * (forward - backward), "{rb} {rf}");
     // Spinning the other way about z: the same frequencies, still backward below forward.
     let ((fb, wb), (ff, wf)) = first_pair(&s, -800.0);
     assert!(rel(fb, backward) < 1e-8 && rel(ff, forward) < 1e-8);
     assert_eq!((wb, wf), (Whirl::Backward, Whirl::Forward));
+}
+
+#[test]
+fn whirl_on_the_modes_span() {
+    // The overhung disc again: on the span of every undamped mode the reduced whirl is the
+    // full one; on the modes up to five times the upper frequency of the first forward and
+    // backward pair (7 of 42), that pair moves by the modes left out, 2e-4.
+    let s = overhung();
+    let model = s.assemble().unwrap();
+    let modes = model.modes().unwrap();
+    let speeds = [("s".to_string(), 800.0)];
+    let full = model.whirl(&speeds).unwrap();
+    let all = model.whirl_in(&modes, &speeds).unwrap();
+    assert_eq!(full.len(), all.len());
+    for (f, a) in full.iter().zip(&all) {
+        assert!(
+            rel(f.frequency_hz, a.frequency_hz) < 1e-8,
+            "{} vs {}",
+            f.frequency_hz,
+            a.frequency_hz
+        );
+        assert_eq!(f.whirl, a.whirl);
+    }
+    let lateral = |w: &[gear_structure::WhirlMode]| -> Vec<(f64, Whirl)> {
+        w.iter()
+            .filter(|m| m.whirl != Whirl::None)
+            .take(2)
+            .map(|m| (m.frequency_hz, m.whirl))
+            .collect()
+    };
+    let first = lateral(&full);
+    let low: Vec<_> = modes
+        .iter()
+        .filter(|m| m.frequency_hz <= 5.0 * first[1].0)
+        .cloned()
+        .collect();
+    assert!(
+        low.len() < modes.len() / 4,
+        "{} of {} modes kept",
+        low.len(),
+        modes.len()
+    );
+    let reduced = lateral(&model.whirl_in(&low, &speeds).unwrap());
+    for ((f, wf), (r, wr)) in first.iter().zip(&reduced) {
+        println!(
+            "first pair: full {f:.4} Hz, on {} modes {r:.4} Hz (rel {:.1e})",
+            low.len(),
+            rel(*f, *r)
+        );
+        assert_eq!(wf, wr);
+        assert!(rel(*f, *r) < 1e-3, "{f} vs {r}");
+    }
 }
