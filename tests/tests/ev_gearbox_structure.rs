@@ -315,8 +315,8 @@ fn helical_thrust_loads_the_locating_bearings() {
 
 /// The Campbell diagram's whirl modes (on the span of the structure's modes up to
 /// `WHIRL_MODE_SPAN` times the highest frequency) against the full first-order eigenproblem
-/// of all 492 degrees of freedom, at the top speed: every whirl mode up to 5 kHz within
-/// 1e-4 (1.4e-6 measured), with the same sense.
+/// (all 492 modes, the same 5 % modal damping), at the top speed: every whirl mode up to
+/// 5 kHz within 1e-4, with the same sense.
 #[test]
 fn campbell_whirl_on_the_modes_span_is_the_full_one() {
     let case = case();
@@ -337,7 +337,7 @@ fn campbell_whirl_on_the_modes_span_is_the_full_one() {
         .collect();
     let full: Vec<_> = gearbox
         .model
-        .whirl(&speeds)
+        .whirl_in(&modes, &speeds, gearbox.modal_damping_ratio)
         .unwrap()
         .into_iter()
         .filter(|w| w.frequency_hz <= up_to_hz)

@@ -253,7 +253,8 @@ impl Gearbox {
     }
 
     /// The whirl modes up to `up_to_hz` of the 6-DOF structure with the first mesh's pinion at
-    /// each of `rpms` (each shaft at its speed, gyroscopic terms on), ascending per speed: on
+    /// each of `rpms` (each shaft at its speed, gyroscopic terms on, the case's modal damping
+    /// on each mode), ascending per speed: on
     /// the span of the structure's modes `modes` (of [`Gearbox::model`]) up to
     /// [`WHIRL_MODE_SPAN`] times `up_to_hz`.
     pub fn whirl_over(
@@ -275,7 +276,9 @@ impl Gearbox {
                     .iter()
                     .map(|(s, r)| (s.clone(), r * w1))
                     .collect();
-                let mut whirl = self.model.whirl_in(&kept, &speeds)?;
+                let mut whirl = self
+                    .model
+                    .whirl_in(&kept, &speeds, self.modal_damping_ratio)?;
                 whirl.retain(|w| w.frequency_hz <= up_to_hz);
                 Ok(whirl)
             })

@@ -161,17 +161,24 @@ impl Model {
     }
 
     /// [`Model::whirl`] on the span of `modes` (undamped modes of this model, e.g. those below
-    /// a frequency): the mass, C + ΣΩ·G and the stiffness projected on their shapes Φ, the
-    /// small first-order problem solved and its shapes mapped back (q = Φ·y) to tell the whirl.
-    /// Exact where the spinning modes lie in that span; a model's modes far above the kept ones
-    /// change those below little (the modal truncation of rotordynamics). With every mode
-    /// kept it is [`Model::whirl`].
+    /// a frequency): the mass, the damping plus ΣΩ·G and the stiffness projected on their
+    /// shapes Φ, the small first-order problem solved and its shapes mapped back (q = Φ·y) to
+    /// tell the whirl. The damping is the elements' dampers, or with `modal_damping_ratio`
+    /// ζ (1, ≥ 0) each mode's 2ζωᵢmᵢ in their place (as a modal model is damped). Exact where
+    /// the spinning modes lie in that span; a model's modes far above the kept ones change
+    /// those below little (the modal truncation of rotordynamics). With every mode kept and
+    /// the elements' dampers it is [`Model::whirl`].
     pub fn whirl_in(
         &self,
         modes: &[Mode],
         speeds: &[(String, f64)],
+        modal_damping_ratio: Option<f64>,
     ) -> Result<Vec<WhirlMode>, Error> {
-        let damping = self.spinning_damping(speeds)?;
+        let mut damping = self.spinning_damping(speeds)?;
+        if let Some(zeta) = modal_damping_ratio {
+            crate::check::non_negative("whirl", "modal_damping_ratio", zeta)?;
+            damping -= &self.damping;
+        }
         let n = self.dofs.len();
         let phi = DMatrix::from_fn(n, modes.len(), |i, j| modes[j].shape[i]);
         let project = |a: &DMatrix<f64>| phi.transpose() * a * &phi;
@@ -184,7 +191,12 @@ impl Model {
                 modes[j].frequency_hz
             ))
         })?;
-        let pairs = first_order_modes(&l, &project(&self.stiffness), &project(&damping))?;
+        let mut c = project(&damping);
+        for (j, m) in modes.iter().enumerate() {
+            let zeta = modal_damping_ratio.unwrap_or(0.0);
+            c[(j, j)] += 2.0 * zeta * 2.0 * PI * m.frequency_hz * mass[(j, j)];
+        }
+        let pairs = first_order_modes(&l, &project(&self.stiffness), &c)?;
         Ok(self.whirl_modes(pairs, speeds, |y| &phi * y))
     }
 

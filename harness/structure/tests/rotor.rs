@@ -128,7 +128,7 @@ fn whirl_on_the_modes_span() {
     let modes = model.modes().unwrap();
     let speeds = [("s".to_string(), 800.0)];
     let full = model.whirl(&speeds).unwrap();
-    let all = model.whirl_in(&modes, &speeds).unwrap();
+    let all = model.whirl_in(&modes, &speeds, None).unwrap();
     assert_eq!(full.len(), all.len());
     for (f, a) in full.iter().zip(&all) {
         assert!(
@@ -158,7 +158,7 @@ fn whirl_on_the_modes_span() {
         low.len(),
         modes.len()
     );
-    let reduced = lateral(&model.whirl_in(&low, &speeds).unwrap());
+    let reduced = lateral(&model.whirl_in(&low, &speeds, None).unwrap());
     for ((f, wf), (r, wr)) in first.iter().zip(&reduced) {
         println!(
             "first pair: full {f:.4} Hz, on {} modes {r:.4} Hz (rel {:.1e})",
@@ -168,4 +168,40 @@ fn whirl_on_the_modes_span() {
         assert_eq!(wf, wr);
         assert!(rel(*f, *r) < 1e-3, "{f} vs {r}");
     }
+}
+
+#[test]
+fn modal_damping_in_the_whirl() {
+    // At rest, modal damping ζ in place of the element dampers keeps the modes apart: each
+    // whirl mode is an undamped mode at ωn·√(1 − ζ²) with damping ratio ζ.
+    // Radial dampers on the first bearing, which the modal damping replaces.
+    let mut s = overhung();
+    s.bearings[0].damping[0][0] = 500.0;
+    s.bearings[0].damping[1][1] = 500.0;
+    let model = s.assemble().unwrap();
+    let modes = model.modes().unwrap();
+    let low: Vec<_> = modes.iter().take(8).cloned().collect();
+    let dampers = model.whirl_in(&low, &[], None).unwrap();
+    assert!(dampers.iter().any(|w| w.damping_ratio > 1e-3));
+    let zeta = 0.05;
+    let whirl = model.whirl_in(&low, &[], Some(zeta)).unwrap();
+    let elastic: Vec<_> = low.iter().filter(|m| m.frequency_hz > 0.0).collect();
+    assert_eq!(whirl.len(), elastic.len());
+    for (w, m) in whirl.iter().zip(&elastic) {
+        let damped = m.frequency_hz * (1.0 - zeta * zeta).sqrt();
+        assert!(
+            rel(w.frequency_hz, damped) < 1e-9,
+            "{} vs {damped}",
+            w.frequency_hz
+        );
+        assert!((w.damping_ratio - zeta).abs() < 1e-9, "{}", w.damping_ratio);
+    }
+    let err = model
+        .whirl_in(&low, &[], Some(-0.1))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("modal_damping_ratio") && err.contains("-0.1"),
+        "{err}"
+    );
 }
