@@ -1746,3 +1746,19 @@ fn sweep_by_continuation() {
         "{err}"
     );
 }
+
+#[test]
+fn loads_of_a_structure_case_and_a_clear_refusal_without_one() {
+    let (ok, out, err) = gearkv(&["loads", "--case", "ev_gearbox_6dof", "--json"]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    assert_eq!(v["torque_nm"], 50.0);
+    assert_eq!(v["bearings"].as_array().unwrap().len(), 8);
+    assert_eq!(v["meshes"].as_array().unwrap().len(), 2);
+    let (ok, _, err) = gearkv(&["loads"]);
+    assert!(!ok);
+    assert!(err.contains("has no [structure]"), "{err}");
+    let (ok, _, err) = gearkv(&["loads", "--case", "ev_gearbox_6dof", "--torque", "nan"]);
+    assert!(!ok);
+    assert!(err.contains("--torque NaN"), "{err}");
+}

@@ -365,3 +365,78 @@ fn campbell_whirl_on_the_modes_span_is_the_full_one() {
         full.len()
     );
 }
+
+/// `Gearbox::static_loads` (what `gearkv loads` prints): the bearings' forces balance (no
+/// external force but the torques), mesh 1 carries T/rb1 in the transverse plane and its
+/// thrust F·tan βb, and each shaft's locating bearing carries the axial forces of its meshes.
+#[test]
+fn static_bearing_loads_balance_the_meshes() {
+    let case = case();
+    let (plan, train) = gearkv::plan::case_plan(&case, 3500.0, "GearMesh").unwrap();
+    let g = gearkv::analysis::structure::Models::of(&case, &plan)
+        .unwrap()
+        .gearbox;
+    let loads = g.static_loads(50.0).unwrap();
+    let largest = loads
+        .bearings
+        .iter()
+        .map(|b| b.radial_n().max(b.force_n[2].abs()))
+        .fold(0.0, f64::max);
+    for axis in 0..3 {
+        let sum: f64 = loads.bearings.iter().map(|b| b.force_n[axis]).sum();
+        assert!(sum.abs() <= 1e-9 * largest, "axis {axis}: Σ F = {sum} N");
+    }
+    let rb1 = train.stages[0]
+        .params
+        .reals
+        .iter()
+        .find(|(n, _)| n == "rb1")
+        .unwrap()
+        .1;
+    let close = |a: f64, b: f64, what: &str| {
+        println!("{what}: {a:.6} N against {b:.6} N");
+        assert!((a - b).abs() <= 1e-6 * b.abs(), "{what}: {a} vs {b}");
+    };
+    let (m1, m2) = (&loads.meshes[0], &loads.meshes[1]);
+    close(
+        m1.transverse_n,
+        50.0 / rb1,
+        "mesh 1 transverse against T/rb1",
+    );
+    let tan_b = train.stages[0]
+        .geometry
+        .base_helix_angle_deg
+        .to_radians()
+        .tan();
+    close(
+        m1.axial_n,
+        m1.transverse_n * tan_b,
+        "mesh 1 thrust against F·tan βb",
+    );
+    let fz = |name: &str| {
+        loads
+            .bearings
+            .iter()
+            .find(|b| b.bearing == name)
+            .unwrap()
+            .force_n[2]
+            .abs()
+    };
+    close(
+        fz("input_front"),
+        m1.axial_n,
+        "input shaft's locating bearing",
+    );
+    close(
+        fz("output_a"),
+        m2.axial_n,
+        "output shaft's locating bearing",
+    );
+    // The intermediate shaft's two helices are of one hand as a pair's gear and the next
+    // pinion: their thrusts oppose, the locating bearing takes the difference.
+    close(
+        fz("intermediate_a"),
+        (m2.axial_n - m1.axial_n).abs(),
+        "intermediate shaft's locating bearing",
+    );
+}

@@ -13,7 +13,7 @@
 use std::f64::consts::PI;
 
 use gear_structure::{
-    external_pair, Bearing, Disc, EnergyLabel, ExternalPair, GearSeat, Material, Mode, Model,
+    external_pair, Bearing, Disc, Dof, EnergyLabel, ExternalPair, GearSeat, Material, Mode, Model,
     Section, Shaft, Structure,
 };
 use nalgebra::DVector;
@@ -252,6 +252,70 @@ impl Gearbox {
         })
     }
 
+    /// The static state under the drive torque `torque_nm` (N·m, about +z on the motor rotor,
+    /// or the first pinion where the case places no motor) with the load's twist held (the
+    /// vehicle, or the last gear): each bearing's load and each mesh's transverse and axial
+    /// force. What a gearbox designer reads first (bearing loads for their lives, the thrust on
+    /// the locating bearings).
+    pub fn static_loads(&self, torque_nm: f64) -> Result<StaticLoads, Error> {
+        let disc = |names: [String; 2]| {
+            names
+                .into_iter()
+                .find_map(|n| self.structure.discs.iter().find(|d| d.name == n))
+                .expect("every mesh places its blanks as discs")
+        };
+        let (first, last) = (&self.meshes[0], &self.meshes[self.meshes.len() - 1]);
+        let drive = disc(["motor".into(), format!("{}.pinion", first.component)]);
+        let held = disc(["load".into(), format!("{}.gear", last.component)]);
+        let full = &self.model;
+        let free = |d: &gear_structure::DofLabel| {
+            !(d.dof == Dof::Rz && d.shaft == held.shaft && (d.z_m - held.z_m).abs() <= 1e-9)
+        };
+        let model = full.restricted(free);
+        let mut force = DVector::zeros(model.dofs.len());
+        let at = model
+            .dof_index(&drive.shaft, drive.z_m, Dof::Rz)
+            .expect("the drive's twist is free");
+        force[at] = torque_nm;
+        let q_free = model.static_displacement(&force)?;
+        let mut values = q_free.iter();
+        let q = DVector::from_iterator(
+            full.dofs.len(),
+            full.dofs.iter().map(|d| {
+                if free(d) {
+                    *values.next().expect("one per free dof")
+                } else {
+                    0.0
+                }
+            }),
+        );
+        let meshes = self
+            .meshes
+            .iter()
+            .zip(self.transverse_directions(full))
+            .map(|(m, transverse)| {
+                let link = self
+                    .structure
+                    .meshes
+                    .iter()
+                    .find(|l| l.name == m.component)
+                    .expect("each mesh linked");
+                // k·vᵀq along the normal; `transverse` is v/cos βb.
+                let normal = link.stiffness_n_per_m * m.cos_helix_base * transverse.dot(&q);
+                MeshLoad {
+                    mesh: m.component.clone(),
+                    transverse_n: normal * m.cos_helix_base,
+                    axial_n: normal * (1.0 - m.cos_helix_base.powi(2)).sqrt(),
+                }
+            })
+            .collect();
+        Ok(StaticLoads {
+            torque_nm,
+            bearings: full.bearing_loads(&self.structure, &q),
+            meshes,
+        })
+    }
+
     /// The whirl modes up to `up_to_hz` of the 6-DOF structure with the first mesh's pinion at
     /// each of `rpms` (each shaft at its speed, gyroscopic terms on, the case's modal damping
     /// on each mode), ascending per speed: on
@@ -392,6 +456,25 @@ fn add_discs_and_bearings(
         ));
     }
     Ok(())
+}
+
+/// The gearbox's static state under a drive torque ([`Gearbox::static_loads`]).
+#[derive(Debug, Clone, Serialize)]
+pub struct StaticLoads {
+    /// N·m.
+    pub torque_nm: f64,
+    pub bearings: Vec<gear_structure::BearingLoad>,
+    pub meshes: Vec<MeshLoad>,
+}
+
+/// A mesh's static force.
+#[derive(Debug, Clone, Serialize)]
+pub struct MeshLoad {
+    pub mesh: String,
+    /// In the transverse plane along the line of action, N.
+    pub transverse_n: f64,
+    /// Along the axes (the helical thrust), N.
+    pub axial_n: f64,
 }
 
 /// The two models of a structure case.

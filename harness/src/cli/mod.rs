@@ -6,6 +6,7 @@ mod cases;
 mod fdsweep;
 mod fmu;
 mod kv;
+mod loads;
 mod modes;
 mod montecarlo;
 mod params;
@@ -75,6 +76,8 @@ pub enum Command {
     Campbell(modes::CampbellArgs),
     /// Kv against speed by the frequency-domain method (linearised train), beside a time-domain sweep.
     Fdsweep(fdsweep::FdSweepArgs),
+    /// A structure case's static bearing loads and mesh forces under the drive torque.
+    Loads(loads::LoadsArgs),
     /// Which deviation drives Kv: Sobol indices to each group of a grade's deviations.
     Sensitivity(sensitivity::SensitivityArgs),
     /// Samples of a tolerance study from JSON lines on stdin, results as JSON lines (for Dask).
@@ -113,6 +116,7 @@ pub fn run(cli: Cli) -> Result<(), Error> {
         Command::Sensitivity(a) => sensitivity::run(a),
         Command::Modes(a) => modes::run_modes(a),
         Command::Fdsweep(a) => fdsweep::run(a),
+        Command::Loads(a) => loads::run(a),
         Command::Campbell(a) => modes::run_campbell(a),
         Command::Bench(a) => bench::run(a),
         Command::Rate(a) => rate::run(a),
