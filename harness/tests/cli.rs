@@ -1762,3 +1762,64 @@ fn loads_of_a_structure_case_and_a_clear_refusal_without_one() {
     assert!(!ok);
     assert!(err.contains("--torque NaN"), "{err}");
 }
+
+/// `gearkv unbalance`: by default ISO 21940-11's permissible unbalance of grade G 2.5 for the
+/// 12 kg motor rotor at 18,000 r/min (15.915 g·mm), the response linear in the unbalance and,
+/// well below the first lateral mode, growing as Ω²; a disc that is not there is named with
+/// those that are.
+#[test]
+fn unbalance_response_of_the_motor_rotor() {
+    let run = |extra: &[&str]| -> serde_json::Value {
+        let mut args = vec![
+            "unbalance",
+            "--case",
+            "ev_gearbox_6dof",
+            "--points",
+            "2",
+            "--json",
+        ];
+        args.extend_from_slice(extra);
+        let (ok, out, err) = gearkv(&args);
+        assert!(ok, "{err}");
+        serde_json::from_str(&out).expect("JSON")
+    };
+    let force = |v: &serde_json::Value, point: usize| -> f64 {
+        v["points"][point]["bearing_force_n"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|b| b[0] == "input_front")
+            .unwrap()[1]
+            .as_f64()
+            .unwrap()
+    };
+    let grade = run(&["--from", "17000", "--to", "18000"]);
+    let u = grade["unbalance_g_mm"].as_f64().unwrap();
+    assert!((u - 15.915_494).abs() < 1e-5, "{u}");
+    let low = ["--from", "500", "--to", "1000"];
+    let one = run(&[&low[..], &["--unbalance-g-mm", "10"]].concat());
+    let two = run(&[&low[..], &["--unbalance-g-mm", "20"]].concat());
+    let (f500, f1000) = (force(&one, 0), force(&one, 1));
+    assert!(f500 > 0.0 && ((force(&two, 1) / f1000) - 2.0).abs() < 1e-9);
+    assert!(
+        (f1000 / f500 / 4.0 - 1.0).abs() < 0.01,
+        "{f500} N at 500 r/min, {f1000} N at 1000"
+    );
+    let (ok, _, err) = gearkv(&[
+        "unbalance",
+        "--case",
+        "ev_gearbox_6dof",
+        "--disc",
+        "flywheel",
+        "--unbalance-g-mm",
+        "1",
+    ]);
+    assert!(
+        !ok && err.contains("--disc flywheel") && err.contains("motor"),
+        "{err}"
+    );
+    let (ok, _, err) = gearkv(&["unbalance", "--case", "ev_gearbox_6dof", "--grade", "0"]);
+    assert!(!ok && err.contains("--grade 0"), "{err}");
+    let (ok, _, err) = gearkv(&["unbalance"]);
+    assert!(!ok && err.contains("has no [structure]"), "{err}");
+}

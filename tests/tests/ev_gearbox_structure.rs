@@ -329,12 +329,7 @@ fn campbell_whirl_on_the_modes_span_is_the_full_one() {
         .whirl_over(&[rpm], &modes, up_to_hz)
         .unwrap()
         .remove(0);
-    let w1 = rpm * std::f64::consts::PI / 30.0;
-    let speeds: Vec<(String, f64)> = gearbox
-        .shaft_speed_ratio
-        .iter()
-        .map(|(s, r)| (s.clone(), r * w1))
-        .collect();
+    let speeds = gearbox.shaft_speeds(rpm);
     let full: Vec<_> = gearbox
         .model
         .whirl_in(&modes, &speeds, gearbox.modal_damping_ratio)

@@ -5,6 +5,7 @@ pub mod contact;
 pub mod error;
 pub mod geometry;
 pub mod iso1328;
+pub mod iso21940;
 pub mod iso6336;
 pub mod rating;
 pub mod stiffness;

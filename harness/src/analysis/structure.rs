@@ -16,7 +16,7 @@ use gear_structure::{
     external_pair, Bearing, Disc, Dof, EnergyLabel, ExternalPair, GearSeat, Material, Mode, Model,
     Section, Shaft, Structure,
 };
-use nalgebra::DVector;
+use nalgebra::{Complex, DVector};
 use serde::Serialize;
 
 use gear_engineering::geometry::SolidBlank;
@@ -252,6 +252,15 @@ impl Gearbox {
         })
     }
 
+    /// Each shaft's spin (rad/s, signed) with the first mesh's pinion at `rpm`.
+    pub fn shaft_speeds(&self, rpm: f64) -> Vec<(String, f64)> {
+        let w1 = rpm * PI / 30.0;
+        self.shaft_speed_ratio
+            .iter()
+            .map(|(s, r)| (s.clone(), r * w1))
+            .collect()
+    }
+
     /// The static state under the drive torque `torque_nm` (N·m, about +z on the motor rotor,
     /// or the first pinion where the case places no motor) with the load's twist held (the
     /// vehicle, or the last gear): each bearing's load and each mesh's transverse and axial
@@ -316,6 +325,89 @@ impl Gearbox {
         })
     }
 
+    /// The steady response to a rotating unbalance `unbalance_kg_m` (kg·m) on the disc `disc`
+    /// with the first mesh's pinion at each of `rpms` (every shaft at its speed, gyroscopic
+    /// terms on, the case's modal damping), at the unbalanced shaft's speed: the disc's orbit
+    /// and each bearing's dynamic force, as the major semi-axes of their ellipses. Solved on
+    /// the span of every mode of `modes` (of [`Gearbox::model`]; all of them: the full
+    /// model's response).
+    pub fn unbalance_response(
+        &self,
+        modes: &[Mode],
+        disc: &str,
+        unbalance_kg_m: f64,
+        rpms: &[f64],
+    ) -> Result<Vec<UnbalancePoint>, Error> {
+        let d = self
+            .structure
+            .discs
+            .iter()
+            .find(|d| d.name == disc)
+            .ok_or_else(|| {
+                let known: Vec<&str> = self
+                    .structure
+                    .discs
+                    .iter()
+                    .map(|d| d.name.as_str())
+                    .collect();
+                Error::Usage(format!(
+                    "--disc {disc}: no such disc; the structure has {}",
+                    known.join(", ")
+                ))
+            })?;
+        let model = &self.model;
+        let index = |dof| {
+            model
+                .dof_index(&d.shaft, d.z_m, dof)
+                .expect("a disc's node")
+        };
+        let (ux, uy) = (index(Dof::Ux), index(Dof::Uy));
+        let ratio = self
+            .shaft_speed_ratio
+            .iter()
+            .find(|(s, _)| *s == d.shaft)
+            .map_or(0.0, |r| r.1);
+        rpms.iter()
+            .map(|&rpm| {
+                let w1 = rpm * PI / 30.0;
+                let speeds = self.shaft_speeds(rpm);
+                // F = UΩ²(cos Ωt, ±sin Ωt) for spin about ±z, the complex amplitudes on ux, uy.
+                let spin = ratio * w1;
+                let w = spin.abs();
+                let mut f = DVector::from_element(model.dofs.len(), Complex::new(0.0, 0.0));
+                f[ux] = Complex::new(unbalance_kg_m * w * w, 0.0);
+                f[uy] = Complex::new(0.0, -spin.signum() * unbalance_kg_m * w * w);
+                let q =
+                    model.harmonic_response_in(modes, &speeds, self.modal_damping_ratio, w, &f)?;
+                let bearings = self
+                    .structure
+                    .bearings
+                    .iter()
+                    .map(|b| {
+                        let k = model
+                            .parts
+                            .iter()
+                            .find(|(l, _)| *l == EnergyLabel::Bearing(b.name.clone()))
+                            .map(|(_, k)| k.map(|v| Complex::new(v, 0.0)))
+                            .expect("each bearing's part");
+                        let force = k * &q;
+                        let at = |dof| {
+                            force[model
+                                .dof_index(&b.shaft, b.z_m, dof)
+                                .expect("a bearing's node")]
+                        };
+                        (b.name.clone(), major_semi_axis(at(Dof::Ux), at(Dof::Uy)))
+                    })
+                    .collect();
+                Ok(UnbalancePoint {
+                    speed_rpm: rpm,
+                    disc_orbit_m: major_semi_axis(q[ux], q[uy]),
+                    bearing_force_n: bearings,
+                })
+            })
+            .collect()
+    }
+
     /// The whirl modes up to `up_to_hz` of the 6-DOF structure with the first mesh's pinion at
     /// each of `rpms` (each shaft at its speed, gyroscopic terms on, the case's modal damping
     /// on each mode), ascending per speed: on
@@ -334,12 +426,7 @@ impl Gearbox {
             .collect();
         rpms.iter()
             .map(|&rpm| {
-                let w1 = rpm * PI / 30.0;
-                let speeds: Vec<(String, f64)> = self
-                    .shaft_speed_ratio
-                    .iter()
-                    .map(|(s, r)| (s.clone(), r * w1))
-                    .collect();
+                let speeds = self.shaft_speeds(rpm);
                 let mut whirl = self
                     .model
                     .whirl_in(&kept, &speeds, self.modal_damping_ratio)?;
@@ -475,6 +562,22 @@ pub struct MeshLoad {
     pub transverse_n: f64,
     /// Along the axes (the helical thrust), N.
     pub axial_n: f64,
+}
+
+/// The unbalance response at one speed ([`Gearbox::unbalance_response`]).
+#[derive(Debug, Clone, Serialize)]
+pub struct UnbalancePoint {
+    /// The first mesh's pinion, r/min.
+    pub speed_rpm: f64,
+    /// The unbalanced disc's orbit, major semi-axis, m.
+    pub disc_orbit_m: f64,
+    /// Each bearing's dynamic force, major semi-axis of its ellipse, N.
+    pub bearing_force_n: Vec<(String, f64)>,
+}
+
+/// The major semi-axis of the ellipse Re((a, b)·e^{iωt}): √((|a|² + |b|² + |a² + b²|)/2).
+fn major_semi_axis(a: Complex<f64>, b: Complex<f64>) -> f64 {
+    ((a.norm_sqr() + b.norm_sqr() + (a * a + b * b).norm()) / 2.0).sqrt()
 }
 
 /// The two models of a structure case.

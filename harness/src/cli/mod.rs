@@ -19,6 +19,7 @@ mod stiffness;
 mod structure;
 mod sweep;
 mod system;
+mod unbalance;
 
 use std::path::PathBuf;
 
@@ -78,6 +79,8 @@ pub enum Command {
     Fdsweep(fdsweep::FdSweepArgs),
     /// A structure case's static bearing loads and mesh forces under the drive torque.
     Loads(loads::LoadsArgs),
+    /// A structure case's response to a rotating unbalance over speed: orbit and bearing forces.
+    Unbalance(unbalance::UnbalanceArgs),
     /// Which deviation drives Kv: Sobol indices to each group of a grade's deviations.
     Sensitivity(sensitivity::SensitivityArgs),
     /// Samples of a tolerance study from JSON lines on stdin, results as JSON lines (for Dask).
@@ -117,6 +120,7 @@ pub fn run(cli: Cli) -> Result<(), Error> {
         Command::Modes(a) => modes::run_modes(a),
         Command::Fdsweep(a) => fdsweep::run(a),
         Command::Loads(a) => loads::run(a),
+        Command::Unbalance(a) => unbalance::run(a),
         Command::Campbell(a) => modes::run_campbell(a),
         Command::Bench(a) => bench::run(a),
         Command::Rate(a) => rate::run(a),
@@ -126,6 +130,16 @@ pub fn run(cli: Cli) -> Result<(), Error> {
         Command::Cases(a) => cases::run(a),
         Command::Report(a) => report::run(a),
         Command::Stability(a) => stability::run(a),
+    }
+}
+
+/// Refuses a speed range `--from`..`--to` (r/min) that is not 0 <= from < to.
+pub(crate) fn check_speed_range(from: f64, to: f64) -> Result<(), Error> {
+    match from.is_finite() && to.is_finite() && from >= 0.0 && to > from {
+        true => Ok(()),
+        false => Err(Error::Usage(format!(
+            "--from {from} --to {to}: speeds must be >= 0 r/min with from < to"
+        ))),
     }
 }
 

@@ -165,12 +165,7 @@ pub fn run_campbell(a: CampbellArgs) -> Result<(), Error> {
     if let Some(p) = &a.plot {
         crate::plot::check_plot_path(p)?;
     }
-    if !(a.from.is_finite() && a.to.is_finite() && a.from >= 0.0 && a.to > a.from) {
-        return Err(Error::Usage(format!(
-            "--from {} --to {}: speeds must be >= 0 r/min with from < to",
-            a.from, a.to
-        )));
-    }
+    super::check_speed_range(a.from, a.to)?;
     if !(1..=32).contains(&a.harmonics) {
         return Err(Error::Usage(format!(
             "--harmonics {}: must be in 1..=32",

@@ -174,30 +174,81 @@ impl Model {
         speeds: &[(String, f64)],
         modal_damping_ratio: Option<f64>,
     ) -> Result<Vec<WhirlMode>, Error> {
-        let mut damping = self.spinning_damping(speeds)?;
-        if let Some(zeta) = modal_damping_ratio {
-            crate::check::non_negative("whirl", "modal_damping_ratio", zeta)?;
-            damping -= &self.damping;
-        }
-        let n = self.dofs.len();
-        let phi = DMatrix::from_fn(n, modes.len(), |i, j| modes[j].shape[i]);
-        let project = |a: &DMatrix<f64>| phi.transpose() * a * &phi;
-        let mass = project(&self.mass);
-        // The shapes are M-orthogonal: a singular projected mass is a repeated or zero shape.
-        let l = cholesky(&mass).map_err(|j| {
+        let p = self.project_on(modes, speeds, modal_damping_ratio)?;
+        let l = cholesky(&p.mass).map_err(|j| {
+            // The shapes are M-orthogonal: a singular projected mass is a repeated or zero one.
             Error::SingularMass(format!(
                 "the projection on mode {} ({} Hz)",
                 j + 1,
                 modes[j].frequency_hz
             ))
         })?;
-        let mut c = project(&damping);
+        let pairs = first_order_modes(&l, &p.stiffness, &p.damping)?;
+        Ok(self.whirl_modes(pairs, speeds, |y| &p.shapes * y))
+    }
+
+    /// The steady response q·e^{iωt} (m, rad on [`Model::dofs`], complex amplitudes) to the
+    /// force f·e^{iωt} (N, N·m), ω = `omega_rad_s`, with the shafts at `speeds` (gyroscopic
+    /// terms), on the span of `modes` and damped as [`Model::whirl_in`] is:
+    /// (Kᵣ − ω²Mᵣ + iω(Cᵣ + ΣΩ·Gᵣ)) y = Φᵀf, q = Φy. With every mode kept it is the full
+    /// model's response.
+    pub fn harmonic_response_in(
+        &self,
+        modes: &[Mode],
+        speeds: &[(String, f64)],
+        modal_damping_ratio: Option<f64>,
+        omega_rad_s: f64,
+        force: &DVector<Complex<f64>>,
+    ) -> Result<DVector<Complex<f64>>, Error> {
+        crate::check::finite("harmonic response", "omega_rad_s", omega_rad_s)?;
+        let p = self.project_on(modes, speeds, modal_damping_ratio)?;
+        let w = omega_rad_s;
+        let dynamic = DMatrix::from_fn(modes.len(), modes.len(), |r, c| {
+            Complex::new(
+                p.stiffness[(r, c)] - w * w * p.mass[(r, c)],
+                w * p.damping[(r, c)],
+            )
+        });
+        let shapes = p.shapes.map(|v| Complex::new(v, 0.0));
+        let y = dynamic
+            .lu()
+            .solve(&(shapes.transpose() * force))
+            .ok_or_else(|| {
+                Error::NoConvergence(format!(
+                    "harmonic response at {w} rad/s (an undamped mode right at it)"
+                ))
+            })?;
+        Ok(shapes * y)
+    }
+
+    /// The mass, damping (the elements' dampers or each mode's 2ζωᵢmᵢ, plus ΣΩ·G) and
+    /// stiffness projected on the shapes of `modes`.
+    fn project_on(
+        &self,
+        modes: &[Mode],
+        speeds: &[(String, f64)],
+        modal_damping_ratio: Option<f64>,
+    ) -> Result<Projected, Error> {
+        let mut damping = self.spinning_damping(speeds)?;
+        if let Some(zeta) = modal_damping_ratio {
+            crate::check::non_negative("whirl", "modal_damping_ratio", zeta)?;
+            damping -= &self.damping;
+        }
+        let n = self.dofs.len();
+        let shapes = DMatrix::from_fn(n, modes.len(), |i, j| modes[j].shape[i]);
+        let project = |a: &DMatrix<f64>| shapes.transpose() * a * &shapes;
+        let mass = project(&self.mass);
+        let mut damping = project(&damping);
         for (j, m) in modes.iter().enumerate() {
             let zeta = modal_damping_ratio.unwrap_or(0.0);
-            c[(j, j)] += 2.0 * zeta * 2.0 * PI * m.frequency_hz * mass[(j, j)];
+            damping[(j, j)] += 2.0 * zeta * 2.0 * PI * m.frequency_hz * mass[(j, j)];
         }
-        let pairs = first_order_modes(&l, &project(&self.stiffness), &c)?;
-        Ok(self.whirl_modes(pairs, speeds, |y| &phi * y))
+        Ok(Projected {
+            stiffness: project(&self.stiffness),
+            mass,
+            damping,
+            shapes,
+        })
     }
 
     /// The whirl modes of eigenpairs (λ, Re y, Im y), their shapes mapped to this model's
@@ -287,6 +338,14 @@ impl Model {
             false => Whirl::Backward,
         }
     }
+}
+
+/// A model projected on a span of mode shapes (the columns of `shapes`).
+struct Projected {
+    shapes: DMatrix<f64>,
+    mass: DMatrix<f64>,
+    damping: DMatrix<f64>,
+    stiffness: DMatrix<f64>,
 }
 
 /// An eigenvalue λ of the first-order system and its shape's real and imaginary parts.

@@ -205,3 +205,56 @@ fn modal_damping_in_the_whirl() {
         "{err}"
     );
 }
+
+#[test]
+fn unbalance_response_of_a_jeffcott_rotor() {
+    // A rigid, massless-ish shaft (E × 1e6, 1 kg/m³) with a central 10 kg disc on two damped
+    // bearings k, c: the disc's orbit under a rotating unbalance U at Ω (force UΩ²(x − iy)
+    // for spin about +z) is a circle of radius UΩ²/|2k − mΩ² + 2icΩ|.
+    let stiff = Material {
+        youngs_modulus_pa: steel().youngs_modulus_pa * 1e6,
+        shear_modulus_pa: steel().shear_modulus_pa * 1e6,
+        density_kg_per_m3: 1.0,
+    };
+    let (l, m, kb, cb, u) = (0.5, 10.0, 1e6, 400.0, 1e-4);
+    let mut left = bearing("left", "s", 0.0, [kb, kb, 1e9, 0.0, 0.0, 1e6]);
+    let mut right = bearing("right", "s", l, [kb, kb, 0.0, 0.0, 0.0, 0.0]);
+    for b in [&mut left, &mut right] {
+        b.damping[0][0] = cb;
+        b.damping[1][1] = cb;
+    }
+    let s = Structure {
+        shafts: vec![shaft("s", (0.0, 0.0), 0.0, l, 0.02, stiff, 4)],
+        discs: vec![disc("disc", l / 2.0, m, 0.02, 0.01)],
+        bearings: vec![left, right],
+        meshes: vec![],
+    };
+    let model = s.assemble().unwrap();
+    let modes = model.modes().unwrap();
+    let ux = model
+        .dof_index("s", l / 2.0, gear_structure::Dof::Ux)
+        .unwrap();
+    let uy = model
+        .dof_index("s", l / 2.0, gear_structure::Dof::Uy)
+        .unwrap();
+    let critical = (2.0 * kb / m).sqrt();
+    for ratio in [0.3, 0.9, 1.0, 1.1, 3.0] {
+        let w = ratio * critical;
+        let mut f =
+            nalgebra::DVector::from_element(model.dofs.len(), nalgebra::Complex::new(0.0, 0.0));
+        f[ux] = nalgebra::Complex::new(u * w * w, 0.0);
+        f[uy] = nalgebra::Complex::new(0.0, -u * w * w);
+        let q = model
+            .harmonic_response_in(&modes, &[("s".into(), w)], None, w, &f)
+            .unwrap();
+        let exact = u * w * w / nalgebra::Complex::new(2.0 * kb - m * w * w, 2.0 * cb * w).norm();
+        println!(
+            "Ω/ωc {ratio}: |x| {:.6e} m, |y| {:.6e} m, closed form {exact:.6e} m",
+            q[ux].norm(),
+            q[uy].norm()
+        );
+        assert!(rel(q[ux].norm(), exact) < 1e-4 && rel(q[uy].norm(), exact) < 1e-4);
+        // A forward circle: y lags x by a quarter turn.
+        assert!(rel((q[uy] / q[ux]).im, -1.0) < 1e-4);
+    }
+}
