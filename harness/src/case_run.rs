@@ -34,16 +34,17 @@ pub fn case_plan(
     )
 }
 
-/// A case with `[structure]` is analysed on its structure by `gearkv modes` and `gearkv
-/// fdsweep`; the co-simulation does not step the structure yet, so `what` (a time-domain
-/// run, a system file) would silently run the lumped model instead: refused, naming the key.
+/// A case with `[structure]` is analysed on its structure by `gearkv modes`, `fdsweep`,
+/// `campbell`, `loads` and `unbalance`; the co-simulation does not step the structure yet, so
+/// `what` (a time-domain run, a system file) would silently run the lumped model instead:
+/// refused, naming the key.
 pub fn refuse_structure(case: &LoadedCase, what: &str) -> Result<(), Error> {
     if case.case.structure.is_none() {
         return Ok(());
     }
     Err(Error::Case(case.error(
         "structure",
-        format!("{what} does not step the shaft–bearing structure yet (only `gearkv modes` and `gearkv fdsweep` use it), and without it would run another model than the case describes: remove [structure] for the lumped model (e.g. the shipped ev_gearbox), or use gearkv modes / fdsweep"),
+        format!("{what} does not step the shaft–bearing structure yet (only gearkv modes, fdsweep, campbell, loads and unbalance use it), and without it would run another model than the case describes: remove [structure] for the lumped model (e.g. the shipped ev_gearbox), or use those"),
     )))
 }
 

@@ -252,6 +252,15 @@ impl Gearbox {
         })
     }
 
+    /// Shaft `shaft`'s spin (rad/s, signed; 0 for one no mesh turns) with the first mesh's
+    /// pinion at `rpm`.
+    pub fn shaft_speed(&self, shaft: &str, rpm: f64) -> f64 {
+        self.shaft_speed_ratio
+            .iter()
+            .find(|(s, _)| s == shaft)
+            .map_or(0.0, |r| r.1 * (rpm * PI / 30.0))
+    }
+
     /// Each shaft's spin (rad/s, signed) with the first mesh's pinion at `rpm`.
     pub fn shaft_speeds(&self, rpm: f64) -> Vec<(String, f64)> {
         let w1 = rpm * PI / 30.0;
@@ -362,41 +371,25 @@ impl Gearbox {
                 .expect("a disc's node")
         };
         let (ux, uy) = (index(Dof::Ux), index(Dof::Uy));
-        let ratio = self
-            .shaft_speed_ratio
-            .iter()
-            .find(|(s, _)| *s == d.shaft)
-            .map_or(0.0, |r| r.1);
+        let span = model.modal_span(modes, self.modal_damping_ratio)?;
         rpms.iter()
             .map(|&rpm| {
-                let w1 = rpm * PI / 30.0;
-                let speeds = self.shaft_speeds(rpm);
                 // F = UΩ²(cos Ωt, ±sin Ωt) for spin about ±z, the complex amplitudes on ux, uy.
-                let spin = ratio * w1;
+                let spin = self.shaft_speed(&d.shaft, rpm);
                 let w = spin.abs();
                 let mut f = DVector::from_element(model.dofs.len(), Complex::new(0.0, 0.0));
                 f[ux] = Complex::new(unbalance_kg_m * w * w, 0.0);
                 f[uy] = Complex::new(0.0, -spin.signum() * unbalance_kg_m * w * w);
-                let q =
-                    model.harmonic_response_in(modes, &speeds, self.modal_damping_ratio, w, &f)?;
-                let bearings = self
-                    .structure
-                    .bearings
-                    .iter()
-                    .map(|b| {
-                        let k = model
-                            .parts
-                            .iter()
-                            .find(|(l, _)| *l == EnergyLabel::Bearing(b.name.clone()))
-                            .map(|(_, k)| k.map(|v| Complex::new(v, 0.0)))
-                            .expect("each bearing's part");
-                        let force = k * &q;
-                        let at = |dof| {
-                            force[model
-                                .dof_index(&b.shaft, b.z_m, dof)
-                                .expect("a bearing's node")]
-                        };
-                        (b.name.clone(), major_semi_axis(at(Dof::Ux), at(Dof::Uy)))
+                let q = span.harmonic_response(&self.shaft_speeds(rpm), w, &f)?;
+                // Each bearing's force in the real and the imaginary part of q.
+                let re = model.bearing_loads(&self.structure, &q.map(|c| c.re));
+                let im = model.bearing_loads(&self.structure, &q.map(|c| c.im));
+                let bearings = re
+                    .into_iter()
+                    .zip(im)
+                    .map(|(r, i)| {
+                        let at = |k: usize| Complex::new(r.force_n[k], i.force_n[k]);
+                        (r.bearing, major_semi_axis(at(0), at(1)))
                     })
                     .collect();
                 Ok(UnbalancePoint {
@@ -424,12 +417,10 @@ impl Gearbox {
             .filter(|m| m.frequency_hz <= WHIRL_MODE_SPAN * up_to_hz)
             .cloned()
             .collect();
+        let span = self.model.modal_span(&kept, self.modal_damping_ratio)?;
         rpms.iter()
             .map(|&rpm| {
-                let speeds = self.shaft_speeds(rpm);
-                let mut whirl = self
-                    .model
-                    .whirl_in(&kept, &speeds, self.modal_damping_ratio)?;
+                let mut whirl = span.whirl(&self.shaft_speeds(rpm))?;
                 whirl.retain(|w| w.frequency_hz <= up_to_hz);
                 Ok(whirl)
             })

@@ -79,18 +79,11 @@ pub fn run(a: UnbalanceArgs) -> Result<(), Error> {
     let disc = gearbox.structure.discs.iter().find(|d| d.name == a.disc);
     let unbalance_g_mm = match (a.unbalance_g_mm, disc) {
         (Some(u), _) => u,
-        (None, Some(d)) => {
-            let ratio = gearbox
-                .shaft_speed_ratio
-                .iter()
-                .find(|(s, _)| *s == d.shaft)
-                .map_or(0.0, |r| r.1.abs());
-            permissible_residual_unbalance_g_mm(
-                a.grade,
-                d.mass_kg,
-                ratio * a.to * std::f64::consts::PI / 30.0,
-            )
-        }
+        (None, Some(d)) => permissible_residual_unbalance_g_mm(
+            a.grade,
+            d.mass_kg,
+            gearbox.shaft_speed(&d.shaft, a.to).abs(),
+        ),
         (None, None) => 0.0, // the response names the discs there are
     };
     let rpms: Vec<f64> = (0..a.points)

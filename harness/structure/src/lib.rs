@@ -18,7 +18,7 @@ mod statics;
 pub use error::Error;
 pub use mesh::{external_pair, ExternalPair, GearSeat, Hand};
 pub use model::{Bearing, BearingEnd, Disc, Material, MeshLink, Section, Shaft, Structure};
-pub use modes::{Mode, Whirl, WhirlMode};
+pub use modes::{ModalSpan, Mode, Whirl, WhirlMode};
 pub use statics::BearingLoad;
 
 use serde::{Deserialize, Serialize};

@@ -154,44 +154,73 @@ impl Model {
     /// whirls [`Whirl::None`]. Eigenvalues below 1e-6 of the largest |λ| are rigid-body motions
     /// (as in [`Model::modes`]) and left out.
     pub fn whirl(&self, speeds: &[(String, f64)]) -> Result<Vec<WhirlMode>, Error> {
-        let damping = self.spinning_damping(speeds)?;
+        let damping = &self.damping + spinning(&self.gyroscopic, self.dofs.len(), speeds)?;
         let l = cholesky(&self.mass).map_err(|i| Error::SingularMass(self.label(i)))?;
         let pairs = first_order_modes(&l, &self.stiffness, &damping)?;
         Ok(self.whirl_modes(pairs, speeds, |x| x))
     }
 
-    /// [`Model::whirl`] on the span of `modes` (undamped modes of this model, e.g. those below
-    /// a frequency): the mass, the damping plus ΣΩ·G and the stiffness projected on their
-    /// shapes Φ, the small first-order problem solved and its shapes mapped back (q = Φ·y) to
-    /// tell the whirl. The damping is the elements' dampers, or with `modal_damping_ratio`
-    /// ζ (1, ≥ 0) each mode's 2ζωᵢmᵢ in their place (as a modal model is damped). Exact where
-    /// the spinning modes lie in that span; a model's modes far above the kept ones change
-    /// those below little (the modal truncation of rotordynamics). With every mode kept and
-    /// the elements' dampers it is [`Model::whirl`].
-    pub fn whirl_in(
-        &self,
-        modes: &[Mode],
-        speeds: &[(String, f64)],
+    /// The model on the span of `modes` (undamped modes of this model, e.g. those below a
+    /// frequency): its mass, damping, stiffness and each shaft's gyroscopic matrix projected on
+    /// their shapes Φ once, for [`ModalSpan::whirl`] and [`ModalSpan::harmonic_response`] at
+    /// any number of speeds. The damping is the elements' dampers, or with
+    /// `modal_damping_ratio` ζ (1, ≥ 0) each mode's 2ζωᵢmᵢ in their place (as a modal model is
+    /// damped). Exact where the motion lies in that span; a model's modes far above the kept
+    /// ones change those below little (the modal truncation of rotordynamics). With every mode
+    /// kept and the elements' dampers it is the full model.
+    pub fn modal_span<'a>(
+        &'a self,
+        modes: &'a [Mode],
         modal_damping_ratio: Option<f64>,
-    ) -> Result<Vec<WhirlMode>, Error> {
-        let p = self.project_on(modes, speeds, modal_damping_ratio)?;
-        let l = cholesky(&p.mass).map_err(|j| {
-            // The shapes are M-orthogonal: a singular projected mass is a repeated or zero one.
+    ) -> Result<ModalSpan<'a>, Error> {
+        let n = self.dofs.len();
+        let shapes = DMatrix::from_fn(n, modes.len(), |i, j| modes[j].shape[i]);
+        let project = |a: &DMatrix<f64>| shapes.transpose() * a * &shapes;
+        let mass = project(&self.mass);
+        let damping = match modal_damping_ratio {
+            None => project(&self.damping),
+            Some(zeta) => {
+                crate::check::non_negative("modal span", "modal_damping_ratio", zeta)?;
+                DMatrix::from_fn(modes.len(), modes.len(), |r, c| match r == c {
+                    true => 2.0 * zeta * 2.0 * PI * modes[r].frequency_hz * mass[(r, r)],
+                    false => 0.0,
+                })
+            }
+        };
+        // The shapes are M-orthogonal: a singular projected mass is a repeated or zero one.
+        let mass_factor = cholesky(&mass).map_err(|j| {
             Error::SingularMass(format!(
                 "the projection on mode {} ({} Hz)",
                 j + 1,
                 modes[j].frequency_hz
             ))
         })?;
-        let pairs = first_order_modes(&l, &p.stiffness, &p.damping)?;
-        Ok(self.whirl_modes(pairs, speeds, |y| &p.shapes * y))
+        Ok(ModalSpan {
+            model: self,
+            stiffness: project(&self.stiffness),
+            gyroscopic: self
+                .gyroscopic
+                .iter()
+                .map(|(s, g)| (s.clone(), project(g)))
+                .collect(),
+            mass,
+            mass_factor,
+            damping,
+            shapes,
+        })
     }
 
-    /// The steady response q·e^{iωt} (m, rad on [`Model::dofs`], complex amplitudes) to the
-    /// force f·e^{iωt} (N, N·m), ω = `omega_rad_s`, with the shafts at `speeds` (gyroscopic
-    /// terms), on the span of `modes` and damped as [`Model::whirl_in`] is:
-    /// (Kᵣ − ω²Mᵣ + iω(Cᵣ + ΣΩ·Gᵣ)) y = Φᵀf, q = Φy. With every mode kept it is the full
-    /// model's response.
+    /// [`Model::whirl`] on the span of `modes` ([`Model::modal_span`]).
+    pub fn whirl_in(
+        &self,
+        modes: &[Mode],
+        speeds: &[(String, f64)],
+        modal_damping_ratio: Option<f64>,
+    ) -> Result<Vec<WhirlMode>, Error> {
+        self.modal_span(modes, modal_damping_ratio)?.whirl(speeds)
+    }
+
+    /// [`ModalSpan::harmonic_response`] on the span of `modes` ([`Model::modal_span`]).
     pub fn harmonic_response_in(
         &self,
         modes: &[Mode],
@@ -200,55 +229,8 @@ impl Model {
         omega_rad_s: f64,
         force: &DVector<Complex<f64>>,
     ) -> Result<DVector<Complex<f64>>, Error> {
-        crate::check::finite("harmonic response", "omega_rad_s", omega_rad_s)?;
-        let p = self.project_on(modes, speeds, modal_damping_ratio)?;
-        let w = omega_rad_s;
-        let dynamic = DMatrix::from_fn(modes.len(), modes.len(), |r, c| {
-            Complex::new(
-                p.stiffness[(r, c)] - w * w * p.mass[(r, c)],
-                w * p.damping[(r, c)],
-            )
-        });
-        let shapes = p.shapes.map(|v| Complex::new(v, 0.0));
-        let y = dynamic
-            .lu()
-            .solve(&(shapes.transpose() * force))
-            .ok_or_else(|| {
-                Error::NoConvergence(format!(
-                    "harmonic response at {w} rad/s (an undamped mode right at it)"
-                ))
-            })?;
-        Ok(shapes * y)
-    }
-
-    /// The mass, damping (the elements' dampers or each mode's 2ζωᵢmᵢ, plus ΣΩ·G) and
-    /// stiffness projected on the shapes of `modes`.
-    fn project_on(
-        &self,
-        modes: &[Mode],
-        speeds: &[(String, f64)],
-        modal_damping_ratio: Option<f64>,
-    ) -> Result<Projected, Error> {
-        let mut damping = self.spinning_damping(speeds)?;
-        if let Some(zeta) = modal_damping_ratio {
-            crate::check::non_negative("whirl", "modal_damping_ratio", zeta)?;
-            damping -= &self.damping;
-        }
-        let n = self.dofs.len();
-        let shapes = DMatrix::from_fn(n, modes.len(), |i, j| modes[j].shape[i]);
-        let project = |a: &DMatrix<f64>| shapes.transpose() * a * &shapes;
-        let mass = project(&self.mass);
-        let mut damping = project(&damping);
-        for (j, m) in modes.iter().enumerate() {
-            let zeta = modal_damping_ratio.unwrap_or(0.0);
-            damping[(j, j)] += 2.0 * zeta * 2.0 * PI * m.frequency_hz * mass[(j, j)];
-        }
-        Ok(Projected {
-            stiffness: project(&self.stiffness),
-            mass,
-            damping,
-            shapes,
-        })
+        self.modal_span(modes, modal_damping_ratio)?
+            .harmonic_response(speeds, omega_rad_s, force)
     }
 
     /// The whirl modes of eigenpairs (λ, Re y, Im y), their shapes mapped to this model's
@@ -269,32 +251,6 @@ impl Model {
             .collect();
         out.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
         out
-    }
-
-    /// C + Σ Ωs·Gs, N·s/m …, the speeds checked (finite, known shafts).
-    fn spinning_damping(&self, speeds: &[(String, f64)]) -> Result<DMatrix<f64>, Error> {
-        let mut damping = self.damping.clone();
-        for (shaft, speed) in speeds {
-            crate::check::finite(&format!("whirl speed of \"{shaft}\""), "rad/s", *speed)?;
-            let known = || {
-                self.gyroscopic
-                    .iter()
-                    .map(|g| format!("\"{}\"", g.0))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            };
-            let g = self
-                .gyroscopic
-                .iter()
-                .find(|g| &g.0 == shaft)
-                .ok_or_else(|| Error::UnknownShaft {
-                    item: "whirl speeds".into(),
-                    shaft: shaft.clone(),
-                    known: known(),
-                })?;
-            damping += &g.1 * *speed;
-        }
-        Ok(damping)
     }
 
     /// The whirl of the complex shape re + i·im (see [`Model::whirl`]).
@@ -340,12 +296,90 @@ impl Model {
     }
 }
 
-/// A model projected on a span of mode shapes (the columns of `shapes`).
-struct Projected {
+/// A model projected on a span of its mode shapes (the columns of `shapes`):
+/// [`Model::modal_span`].
+pub struct ModalSpan<'a> {
+    model: &'a Model,
     shapes: DMatrix<f64>,
     mass: DMatrix<f64>,
+    /// The lower Cholesky factor of `mass`.
+    mass_factor: DMatrix<f64>,
     damping: DMatrix<f64>,
     stiffness: DMatrix<f64>,
+    gyroscopic: Vec<(String, DMatrix<f64>)>,
+}
+
+impl ModalSpan<'_> {
+    /// The damping plus Σ Ωs·Gs in the span.
+    fn spinning_damping(&self, speeds: &[(String, f64)]) -> Result<DMatrix<f64>, Error> {
+        Ok(&self.damping + spinning(&self.gyroscopic, self.damping.nrows(), speeds)?)
+    }
+
+    /// [`Model::whirl`] in the span: the small first-order problem solved and its shapes
+    /// mapped back (q = Φy) to tell the whirl.
+    pub fn whirl(&self, speeds: &[(String, f64)]) -> Result<Vec<WhirlMode>, Error> {
+        let damping = self.spinning_damping(speeds)?;
+        let pairs = first_order_modes(&self.mass_factor, &self.stiffness, &damping)?;
+        Ok(self.model.whirl_modes(pairs, speeds, |y| &self.shapes * y))
+    }
+
+    /// The steady response q·e^{iωt} (m, rad on [`Model::dofs`], complex amplitudes) to the
+    /// force f·e^{iωt} (N, N·m), ω = `omega_rad_s`, with the shafts at `speeds` (gyroscopic
+    /// terms): (Kᵣ − ω²Mᵣ + iω(Cᵣ + ΣΩ·Gᵣ)) y = Φᵀf, q = Φy.
+    pub fn harmonic_response(
+        &self,
+        speeds: &[(String, f64)],
+        omega_rad_s: f64,
+        force: &DVector<Complex<f64>>,
+    ) -> Result<DVector<Complex<f64>>, Error> {
+        crate::check::finite("harmonic response", "omega_rad_s", omega_rad_s)?;
+        let damping = self.spinning_damping(speeds)?;
+        let w = omega_rad_s;
+        let k = self.stiffness.nrows();
+        let dynamic = DMatrix::from_fn(k, k, |r, c| {
+            Complex::new(
+                self.stiffness[(r, c)] - w * w * self.mass[(r, c)],
+                w * damping[(r, c)],
+            )
+        });
+        let shapes = self.shapes.map(|v| Complex::new(v, 0.0));
+        let y = dynamic
+            .lu()
+            .solve(&(shapes.transpose() * force))
+            .ok_or_else(|| {
+                Error::NoConvergence(format!(
+                    "harmonic response at {w} rad/s (an undamped mode right at it)"
+                ))
+            })?;
+        Ok(shapes * y)
+    }
+}
+
+/// Σ Ωs·Gs (n × n) of the shafts' gyroscopic matrices `gyroscopic` (shaft name, Gs) at
+/// `speeds`, the speeds checked (finite, known shafts).
+fn spinning(
+    gyroscopic: &[(String, DMatrix<f64>)],
+    n: usize,
+    speeds: &[(String, f64)],
+) -> Result<DMatrix<f64>, Error> {
+    let mut sum = DMatrix::zeros(n, n);
+    for (shaft, speed) in speeds {
+        crate::check::finite(&format!("whirl speed of \"{shaft}\""), "rad/s", *speed)?;
+        let g = gyroscopic
+            .iter()
+            .find(|g| &g.0 == shaft)
+            .ok_or_else(|| Error::UnknownShaft {
+                item: "whirl speeds".into(),
+                shaft: shaft.clone(),
+                known: gyroscopic
+                    .iter()
+                    .map(|g| format!("\"{}\"", g.0))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            })?;
+        sum += &g.1 * *speed;
+    }
+    Ok(sum)
 }
 
 /// An eigenvalue λ of the first-order system and its shape's real and imaginary parts.
