@@ -286,27 +286,17 @@ impl Gearbox {
         let drive = disc(["motor".into(), format!("{}.pinion", first.component)]);
         let held = disc(["load".into(), format!("{}.gear", last.component)]);
         let full = &self.model;
-        let free = |d: &gear_structure::DofLabel| {
-            !(d.dof == Dof::Rz && d.shaft == held.shaft && (d.z_m - held.z_m).abs() <= 1e-9)
-        };
-        let model = full.restricted(free);
+        let held_at = full
+            .dof_index(&held.shaft, held.z_m, Dof::Rz)
+            .expect("a disc's node");
+        let model = full.restricted(|d| *d != full.dofs[held_at]);
         let mut force = DVector::zeros(model.dofs.len());
         let at = model
             .dof_index(&drive.shaft, drive.z_m, Dof::Rz)
             .expect("the drive's twist is free");
         force[at] = torque_nm;
-        let q_free = model.static_displacement(&force)?;
-        let mut values = q_free.iter();
-        let q = DVector::from_iterator(
-            full.dofs.len(),
-            full.dofs.iter().map(|d| {
-                if free(d) {
-                    *values.next().expect("one per free dof")
-                } else {
-                    0.0
-                }
-            }),
-        );
+        // The held twist back in its place, at 0.
+        let q = model.static_displacement(&force)?.insert_row(held_at, 0.0);
         let meshes = self
             .meshes
             .iter()

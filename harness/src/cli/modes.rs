@@ -79,11 +79,11 @@ fn train(
 pub fn run_modes(a: ModesArgs) -> Result<(), Error> {
     let (case, plan, train) = train(&a.case)?;
     if case.case.structure.is_some() {
-        if let (Some(hz), Some(p)) = (a.shape_at, &a.plot) {
+        let shape = a.shape_at.zip(a.plot.as_deref());
+        if let Some((_, p)) = shape {
             crate::plot::check_plot_path(p)?;
-            super::structure::plot_shape(&case, &plan, hz, p)?;
         }
-        return super::structure::run_modes(&case, &plan, a.up_to_hz, a.json);
+        return super::structure::run_modes(&case, &plan, a.up_to_hz, a.json, shape);
     }
     if a.shape_at.is_some() {
         return Err(Error::Usage(format!(

@@ -76,18 +76,23 @@ fn node_shapes(model: &Model, mode: &Mode) -> Vec<NodeShape> {
     nodes
 }
 
-/// `gearkv modes` on a structure case.
+/// `gearkv modes` on a structure case; with `shape` = (Hz, SVG path) the 6-DOF mode nearest
+/// that frequency drawn first ([`plot_shape`]).
 pub(super) fn run_modes(
     case: &LoadedCase,
     plan: &MeteredPlan,
     below_hz: f64,
     json: bool,
+    shape: Option<(f64, &std::path::Path)>,
 ) -> Result<(), Error> {
     let models = Models::of(case, plan)?;
     let mut out = serde_json::Map::new();
     for (name, model) in models.both() {
-        let modes: Vec<Mode> = model
-            .modes()?
+        let all = model.modes()?;
+        if let Some((hz, path)) = shape.filter(|_| name == "6dof") {
+            plot_shape(case, &models, &all, hz, path)?;
+        }
+        let modes: Vec<Mode> = all
             .into_iter()
             .filter(|m| m.frequency_hz <= below_hz)
             .collect();
@@ -190,19 +195,19 @@ pub(super) fn campbell_modes(
 /// One direction of a node's normalised displacement.
 type Component = fn(&NodeShape) -> f64;
 
-/// `gearkv modes --shape-at HZ --plot FILE` on a structure case: the 6-DOF mode nearest `hz`
-/// drawn as the multibody-gearbox seed draws its modes (Figs. 5–7, 11): x, y, z and θz along
-/// each shaft, each direction normalised to its largest magnitude over the structure.
-pub(super) fn plot_shape(
+/// `gearkv modes --shape-at HZ --plot FILE` on a structure case: of the 6-DOF `modes`, the one
+/// nearest `hz` drawn as the multibody-gearbox seed draws its modes (Figs. 5–7, 11): x, y, z
+/// and θz along each shaft, each direction normalised to its largest magnitude over the
+/// structure.
+fn plot_shape(
     case: &LoadedCase,
-    plan: &MeteredPlan,
+    models: &Models,
+    modes: &[Mode],
     hz: f64,
     path: &std::path::Path,
 ) -> Result<(), Error> {
     use crate::plot::{Series, Style, PALETTE};
-    let models = Models::of(case, plan)?;
     let model = &models.gearbox.model;
-    let modes = model.modes()?;
     let mode = modes
         .iter()
         .filter(|m| m.frequency_hz > 0.0)
