@@ -18,7 +18,7 @@ fn sweep() -> (Vec<f64>, Vec<ModelSweep>) {
     let case = case();
     let (plan, _) = gearkv::plan::case_plan(&case, 3500.0, "GearMesh").unwrap();
     let speeds: Vec<f64> = (2..=360).map(|i| 50.0 * f64::from(i)).collect();
-    let r = fd_kv(&case, &plan, &speeds).unwrap();
+    let r = fd_kv(&case, &plan, &speeds, &[], Default::default()).unwrap();
     (speeds, r)
 }
 

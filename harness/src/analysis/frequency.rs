@@ -36,20 +36,65 @@ use model_description::gearmesh as g;
 
 /// One mesh's excitation, from its component's start values.
 #[derive(Debug, Clone)]
-struct MeshExcitation {
+pub(super) struct MeshExcitation {
     /// Its line of action in the free degrees of freedom: stretch = g·φ, m/rad.
-    g: DVector<f64>,
+    pub(super) g: DVector<f64>,
     /// Mean stiffness N/m and damping N·s/m.
-    stiffness: f64,
-    damping: f64,
-    static_force_n: f64,
+    pub(super) stiffness: f64,
+    pub(super) damping: f64,
+    pub(super) static_force_n: f64,
     /// Mesh frequency per rad/s of the first mesh's pinion, Hz·s/rad.
-    mesh_hz_per_w1: f64,
+    pub(super) mesh_hz_per_w1: f64,
     /// Its mesh phase z1·φ1 at t = 0, rad (the pinion's start angle in the plan).
-    phase_rad: f64,
+    pub(super) phase_rad: f64,
     /// E_n, m, and K_n, N/m, n = 1….
-    te: Vec<Complex<f64>>,
-    k: Vec<Complex<f64>>,
+    pub(super) te: Vec<Complex<f64>>,
+    pub(super) k: Vec<Complex<f64>>,
+}
+
+/// A structure in its undamped modes: mode r's natural angular frequency ωr (rad/s), its
+/// damping ratio ζr (1), and each mesh's stretch per unit modal coordinate of the
+/// mass-normalised shape, g_mᵀφr (m/(kg^½·m)).
+#[derive(Debug, Clone)]
+pub(super) struct ModalBasis {
+    pub(super) omega_rad_s: Vec<f64>,
+    pub(super) zeta: Vec<f64>,
+    pub(super) participation: Vec<Vec<f64>>,
+}
+
+impl ModalBasis {
+    /// The modes `modes` of `model` with the meshes `meshes` on them: each mode damped by
+    /// the case's modal damping ratio, else by the diagonal of the element dampers in modal
+    /// coordinates, ζr = φrᵀCφr/(2ωr) for a mass-normalised φr (the usual proportional
+    /// approximation: the meshes' and bearings' dampers are not proportional).
+    pub(super) fn of(
+        model: &gear_structure::Model,
+        modes: &[gear_structure::Mode],
+        modal_damping_ratio: Option<f64>,
+        meshes: &[MeshExcitation],
+    ) -> Self {
+        let (mut omega_rad_s, mut zeta) = (Vec::new(), Vec::new());
+        let mut participation = vec![Vec::new(); meshes.len()];
+        for mode in modes {
+            let phi = DVector::from_column_slice(&mode.shape);
+            let phi = &phi / (phi.dot(&(&model.mass * &phi))).sqrt();
+            let w = 2.0 * std::f64::consts::PI * mode.frequency_hz;
+            omega_rad_s.push(w);
+            zeta.push(match modal_damping_ratio {
+                _ if w == 0.0 => 0.0,
+                Some(z) => z,
+                None => phi.dot(&(&model.damping * &phi)) / (2.0 * w),
+            });
+            for (p, m) in participation.iter_mut().zip(meshes) {
+                p.push(m.g.dot(&phi));
+            }
+        }
+        Self {
+            omega_rad_s,
+            zeta,
+            participation,
+        }
+    }
 }
 
 /// The largest multiple of the common frequency that the coherent sum samples over one common
@@ -192,14 +237,8 @@ enum Dynamics {
         damping: DMatrix<f64>,
         inertia: DVector<f64>,
     },
-    /// A structure in its undamped modes, each with a damping ratio: mode r's natural angular
-    /// frequency ωr (rad/s), ζr (1), and each mesh's stretch per unit modal coordinate of the
-    /// mass-normalised shape, g_mᵀφr (m/(kg^½·m)).
-    Modal {
-        omega_rad_s: Vec<f64>,
-        zeta: Vec<f64>,
-        participation: Vec<Vec<f64>>,
-    },
+    /// A structure in its undamped modes, each with a damping ratio.
+    Modal(ModalBasis),
 }
 
 /// The frequency-domain result of one mesh at one speed.
@@ -264,45 +303,39 @@ impl FrequencyDomain {
 
     /// The structure `model` (the gearbox's, or its torsional-only restriction) in its
     /// undamped modes `modes` ([`gear_structure::Model::modes`]), with the excitations of
-    /// `plan`'s meshes on it: each mode damped by the case's modal damping ratio, else by the diagonal of the element dampers in modal
-    /// coordinates, ζr = φrᵀCφr/(2ωr) for a mass-normalised φr (the usual proportional
-    /// approximation: the meshes' and bearings' dampers are not proportional).
+    /// `plan`'s meshes on it, damped as [`ModalBasis::of`] says.
     pub fn on_structure(
         plan: &MeteredPlan,
         gearbox: &super::structure::Gearbox,
         model: &gear_structure::Model,
         modes: &[gear_structure::Mode],
     ) -> Result<Self, Error> {
+        let meshes = Self::structure_excitations(plan, gearbox, model)?;
+        Ok(Self::new(
+            mesh_names(plan),
+            Dynamics::Modal(ModalBasis::of(
+                model,
+                modes,
+                gearbox.modal_damping_ratio,
+                &meshes,
+            )),
+            meshes,
+        ))
+    }
+
+    /// Each metered mesh's excitation with its line of action on the structure `model`
+    /// ([`super::structure::Gearbox::transverse_directions`]).
+    pub(super) fn structure_excitations(
+        plan: &MeteredPlan,
+        gearbox: &super::structure::Gearbox,
+        model: &gear_structure::Model,
+    ) -> Result<Vec<MeshExcitation>, Error> {
         let (train, first, free) = LinearTrain::metered(plan)?;
         let mut meshes = Self::excitations(plan, &train, first.w1_rad_s, &free)?;
         for (m, g) in meshes.iter_mut().zip(gearbox.transverse_directions(model)) {
             m.g = g;
         }
-        let (mut omega_rad_s, mut zeta) = (Vec::new(), Vec::new());
-        let mut participation = vec![Vec::new(); meshes.len()];
-        for mode in modes {
-            let phi = DVector::from_column_slice(&mode.shape);
-            let phi = &phi / (phi.dot(&(&model.mass * &phi))).sqrt();
-            let w = 2.0 * std::f64::consts::PI * mode.frequency_hz;
-            omega_rad_s.push(w);
-            zeta.push(match gearbox.modal_damping_ratio {
-                _ if w == 0.0 => 0.0,
-                Some(z) => z,
-                None => phi.dot(&(&model.damping * &phi)) / (2.0 * w),
-            });
-            for (p, m) in participation.iter_mut().zip(&meshes) {
-                p.push(m.g.dot(&phi));
-            }
-        }
-        Ok(Self::new(
-            mesh_names(plan),
-            Dynamics::Modal {
-                omega_rad_s,
-                zeta,
-                participation,
-            },
-            meshes,
-        ))
+        Ok(meshes)
     }
 
     /// Each metered mesh's excitation from its component's start values, its line of action
@@ -390,11 +423,11 @@ impl FrequencyDomain {
                     .map(|mesh| mesh.g.map(Complex::from).dot(&phi))
                     .collect()
             }
-            Dynamics::Modal {
+            Dynamics::Modal(ModalBasis {
                 omega_rad_s,
                 zeta,
                 participation,
-            } => {
+            }) => {
                 // Each mode's receptance 1/(ωr² − ω² + 2iζrωrω) times the two meshes'
                 // participations.
                 let receptance: Vec<Complex<f64>> = omega_rad_s
@@ -448,11 +481,11 @@ impl FrequencyDomain {
     /// over every harmonic of every mesh's excitation: (mode index in the structure's modes,
     /// the exciting mesh, its harmonic); None on the linearised train.
     pub fn dominant_mode(&self, m: usize, rpm: f64) -> Option<(usize, usize, u32)> {
-        let Dynamics::Modal {
+        let Dynamics::Modal(ModalBasis {
             omega_rad_s,
             zeta,
             participation,
-        } = &self.dynamics
+        }) = &self.dynamics
         else {
             return None;
         };
@@ -637,11 +670,11 @@ mod tests {
         }
         let modal = FrequencyDomain::new(
             vec!["mesh".into()],
-            Dynamics::Modal {
+            Dynamics::Modal(ModalBasis {
                 omega_rad_s: omega,
                 zeta,
                 participation: vec![part],
-            },
+            }),
             vec![excitation(g)],
         );
         for rpm in [3000.0, 25_000.0, 41_000.0, 90_000.0] {

@@ -15,9 +15,11 @@ pub mod continuation;
 pub mod floquet;
 pub mod frequency;
 pub mod kv_meter;
+pub mod mesh_law;
 pub mod modal;
 pub mod shooting;
 pub mod structure;
+pub mod structure_time;
 
 use std::collections::HashSet;
 

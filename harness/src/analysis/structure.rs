@@ -23,6 +23,7 @@ use gear_engineering::geometry::SolidBlank;
 
 use super::frequency::{FrequencyDomain, FrequencyKv};
 use super::modal::LinearTrain;
+use super::structure_time::{TimeDomain, TimeKv, TimeSettings};
 use super::{plan_error, MeteredPlan};
 use crate::case::structure::StructureSpec;
 use crate::case::LoadedCase;
@@ -619,12 +620,16 @@ pub struct Peak {
     pub energy_shares: Vec<(String, f64)>,
 }
 
-/// One model's frequency-domain sweep: Kv per speed per mesh, and each mesh's peaks.
+/// One model's sweep: the frequency-domain Kv per speed per mesh, each mesh's peaks, and the
+/// time domain's Kv per time-domain speed per mesh.
 #[derive(Debug, Clone)]
 pub struct ModelSweep {
     pub model: &'static str,
     pub kv: Vec<Vec<FrequencyKv>>,
     pub peaks: Vec<Vec<Peak>>,
+    pub time_domain: Vec<Vec<TimeKv>>,
+    /// The frequency domain's Kv at the time domain's speeds.
+    pub time_fd: Vec<Vec<FrequencyKv>>,
 }
 
 /// Mesh `m`'s Kv peak `kv` at `rpm` as the mode that contributes most to its dynamic force
@@ -656,11 +661,14 @@ fn peak(
 }
 
 /// The frequency-domain Kv of every mesh on the 6-DOF structure and on its torsional-only
-/// restriction at each speed, with each curve's peaks and their modes.
+/// restriction at each speed of `speeds`, with each curve's peaks and their modes, and the
+/// time domain's ([`TimeDomain`], stepped with `settings`) at each of `time_speeds` (r/min).
 pub fn fd_kv(
     case: &LoadedCase,
     plan: &MeteredPlan,
     speeds: &[f64],
+    time_speeds: &[f64],
+    settings: TimeSettings,
 ) -> Result<Vec<ModelSweep>, Error> {
     let models = Models::of(case, plan)?;
     models
@@ -680,10 +688,23 @@ pub fn fd_kv(
                         .collect()
                 })
                 .collect();
+            let time_domain = match time_speeds {
+                [] => Vec::new(),
+                _ => {
+                    let td =
+                        TimeDomain::on_structure(plan, &models.gearbox, model, &modes, settings)?;
+                    time_speeds
+                        .iter()
+                        .map(|&rpm| td.kv_at(rpm))
+                        .collect::<Result<_, _>>()?
+                }
+            };
             Ok(ModelSweep {
                 model: name,
                 kv,
                 peaks,
+                time_domain,
+                time_fd: time_speeds.iter().map(|&rpm| fd.kv_at(rpm)).collect(),
             })
         })
         .collect()

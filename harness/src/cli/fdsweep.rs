@@ -29,6 +29,11 @@ pub struct FdSweepArgs {
     /// per mesh in mesh order (`gearkv sweep --mesh K --out`).
     #[arg(long)]
     pub kv: Vec<PathBuf>,
+    /// A `[structure]` case: also step the structure in time (GearMesh's nonlinear mesh law on
+    /// the structure's modes: contact loss, k(ψ) in full) at this many speeds evenly over the
+    /// range, on both models; 0: none.
+    #[arg(long, default_value_t = 0)]
+    pub time_domain: usize,
     /// Plot Kv against speed (SVG).
     #[arg(long)]
     pub plot: Option<PathBuf>,
@@ -97,6 +102,12 @@ pub fn run(a: FdSweepArgs) -> Result<(), Error> {
     refuse_pair_law_coast(&case, &plan)?;
     if case.case.structure.is_some() {
         return run_structure(&a, &case, &plan, &speeds);
+    }
+    if a.time_domain > 0 {
+        return Err(Error::Usage(format!(
+            "fdsweep --time-domain {}: steps a [structure] case, and {} has none; gearkv sweep steps this case's FMUs in time (and fdsweep --kv draws its table)",
+            a.time_domain, case.case.case.name
+        )));
     }
     let fd = FrequencyDomain::of(&plan)?;
     let results: Vec<_> = speeds.iter().map(|&rpm| fd.kv_at(rpm)).collect();
@@ -169,7 +180,17 @@ fn run_structure(
     plan: &crate::analysis::MeteredPlan,
     speeds: &[f64],
 ) -> Result<(), Error> {
-    let results = crate::analysis::structure::fd_kv(case, plan, speeds)?;
+    let time_speeds = match a.time_domain {
+        0 => Vec::new(),
+        n => crate::sweep::speeds(a.from, a.to, n)?,
+    };
+    let results = crate::analysis::structure::fd_kv(
+        case,
+        plan,
+        speeds,
+        &time_speeds,
+        crate::analysis::structure_time::TimeSettings::default(),
+    )?;
     if let Some(p) = &a.plot {
         let mut series = Vec::new();
         for r in &results {
@@ -188,6 +209,20 @@ fn run_structure(
                     PALETTE[m % 6],
                     style,
                 ));
+                if !r.time_domain.is_empty() {
+                    series.push(Series::new(
+                        format!("{}: {label}, time domain", mesh.component),
+                        r.time_domain
+                            .iter()
+                            .map(|k| (k[m].speed_rpm, k[m].kv))
+                            .collect(),
+                        PALETTE[m % 6],
+                        match r.model {
+                            "6dof" => Style::Points(3),
+                            _ => Style::Points(2),
+                        },
+                    ));
+                }
             }
         }
         plot_kv(
@@ -216,9 +251,24 @@ fn run_structure(
                 })
             })
             .collect();
+        let time_domain: Vec<serde_json::Value> = results
+            .iter()
+            .flat_map(|r| {
+                r.time_domain
+                    .iter()
+                    .flatten()
+                    .zip(r.time_fd.iter().flatten())
+                    .map(move |(kv, fd)| {
+                        let mut v = serde_json::to_value(kv).expect("a plain struct");
+                        v["model"] = r.model.into();
+                        v["kv_frequency_domain"] = fd.kv.into();
+                        v
+                    })
+            })
+            .collect();
         super::print_json(
             &case.case.case.name,
-            serde_json::json!({ "points": points, "peaks": peaks }),
+            serde_json::json!({ "points": points, "peaks": peaks, "time_domain": time_domain }),
         );
         return Ok(());
     }
@@ -232,6 +282,32 @@ fn run_structure(
                 "{rpm:>12.1} {:>10} {:>10.4} {:>12.4}",
                 mesh.component, results[0].kv[i][m].kv, results[1].kv[i][m].kv
             );
+        }
+    }
+    if !time_speeds.is_empty() {
+        println!(
+            "\nTime domain (GearMesh's mesh law on the structure's modes):\n{:>12} {:>10} {:>10} {:>8} {:>12} {:>8} {:>8}",
+            "speed_rpm", "mesh", "model", "Kv_td", "Kv_fd", "loss_%", "modes"
+        );
+        for r in &results {
+            for (k, fd) in r
+                .time_domain
+                .iter()
+                .flatten()
+                .zip(r.time_fd.iter().flatten())
+            {
+                println!(
+                    "{:>12.1} {:>10} {:>10} {:>8.4} {:>12.4} {:>8.2} {:>8}{}",
+                    k.speed_rpm,
+                    k.mesh,
+                    r.model,
+                    k.kv,
+                    fd.kv,
+                    100.0 * k.loss_fraction,
+                    k.modes,
+                    if k.settled { "" } else { "  (not settled)" }
+                );
+            }
         }
     }
     for r in &results {
