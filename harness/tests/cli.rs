@@ -1823,3 +1823,57 @@ fn unbalance_response_of_the_motor_rotor() {
     let (ok, _, err) = gearkv(&["unbalance"]);
     assert!(!ok && err.contains("has no [structure]"), "{err}");
 }
+
+/// `gearkv fdsweep --time-domain`: a structure case stepped in time beside the frequency
+/// domain, both models, in the JSON; its settings checked; a lumped case refused with what
+/// steps it instead.
+#[test]
+fn fdsweep_steps_a_structure_in_time() {
+    let (ok, out, err) = gearkv(&[
+        "fdsweep",
+        "--case",
+        "ev_gearbox_6dof",
+        "--from",
+        "6000",
+        "--to",
+        "8000",
+        "--points",
+        "5",
+        "--time-domain",
+        "2",
+        "--json",
+    ]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    let td = v["time_domain"].as_array().unwrap();
+    // 2 speeds × 2 meshes × 2 models.
+    assert_eq!(td.len(), 8, "{out}");
+    for p in td {
+        let (t, f) = (
+            p["kv"].as_f64().unwrap(),
+            p["kv_frequency_domain"].as_f64().unwrap(),
+        );
+        assert!(t > 1.0 && (t - f).abs() < 0.05, "{p}");
+        assert_eq!(p["settled"], true, "{p}");
+        assert!(p["model"] == "6dof" || p["model"] == "torsional", "{p}");
+    }
+    for (flag, value) in [("--time-mode-span", "0.5"), ("--time-omega-step", "2")] {
+        let (ok, _, err) = gearkv(&[
+            "fdsweep",
+            "--case",
+            "ev_gearbox_6dof",
+            "--time-domain",
+            "2",
+            flag,
+            value,
+        ]);
+        assert!(!ok && err.contains(&format!("{flag} {value}")), "{err}");
+    }
+    let (ok, _, err) = gearkv(&["fdsweep", "--case", "ev_gearbox_6dof", "--time-domain", "1"]);
+    assert!(!ok && err.contains("--time-domain 1"), "{err}");
+    let (ok, _, err) = gearkv(&["fdsweep", "--case", "ev_gearbox", "--time-domain", "2"]);
+    assert!(
+        !ok && err.contains("--time-domain 2") && err.contains("gearkv sweep"),
+        "{err}"
+    );
+}

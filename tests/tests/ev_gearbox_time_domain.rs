@@ -60,7 +60,7 @@ impl Setup {
 /// static one), so the nonlinear law is the linearised one but for the stiffness variation's
 /// product with the dynamic stretch: the time domain's Kv is the frequency domain's within
 /// 0.008 at every speed from 1,000 to 18,000 r/min (measured at most 0.0062, at the
-/// 12,000 r/min peak, and 4e-4 at the 6,900 r/min one), with no contact loss.
+/// 12,000 r/min peak, and 5e-4 at the 6,900 r/min one), with no contact loss.
 #[test]
 fn without_contact_loss_the_time_domain_is_the_frequency_domain() {
     let s = setup(None);
@@ -88,8 +88,51 @@ fn without_contact_loss_the_time_domain_is_the_frequency_domain() {
     println!("largest |Kv_time − Kv_frequency|: {worst:.5}");
 }
 
+/// With the mesh stiffness held at its mean (every k(ψ) harmonic set to 0 in the plan), the
+/// law is linear in contact, F = k̄·(δ − e) + c·(δ̇ − ė), and stepped in time it is the
+/// frequency domain's steady response up to the modes it keeps: within 5e-4 of Kv at every
+/// speed with the default span (modes to 6× the highest exciting harmonic, here the TE's
+/// fundamental; measured 3.9e-4), within 1e-4 with modes to 20× (8.1e-5), the error falling
+/// as the kept modes' distance from the excitation grows. So what differs with k(ψ) on (up
+/// to 0.008 on the 6-DOF structure, 0.04 at the torsional-only 15,000 r/min peak) is the
+/// parametric term (k(ψ) − k̄)·(δ − δ0) that the frequency domain linearises away.
+#[test]
+fn with_a_constant_mesh_stiffness_the_time_domain_is_the_frequency_domain() {
+    let mut s = setup(None);
+    for c in &mut s.plan.plan.components {
+        for (name, v) in c.start.iter_mut() {
+            if name.starts_with("k_cos[") || name.starts_with("k_sin[") {
+                *v = cosim_engine::plan::Value::Real(0.0);
+            }
+        }
+    }
+    for (span, tol) in [(TimeSettings::default().mode_span, 5e-4), (20.0, 1e-4)] {
+        let settings = TimeSettings {
+            mode_span: span,
+            ..TimeSettings::default()
+        };
+        let mut worst: f64 = 0.0;
+        for rpm in [1000.0, 6900.0, 12_000.0, 15_000.0, 18_000.0] {
+            let (t, f) = (s.time(settings, rpm), s.frequency(rpm));
+            for (t, f) in t.iter().zip(&f) {
+                assert!(f.kv > 1.001, "the TE still excites: {f:?}");
+                let d = (t.kv - f.kv).abs();
+                assert!(
+                    d < tol,
+                    "span {span}, {rpm} r/min {}: {} vs {}",
+                    t.mesh,
+                    t.kv,
+                    f.kv
+                );
+                worst = worst.max(d);
+            }
+        }
+        println!("modes to {span}x: largest |Kv_time − Kv_frequency| {worst:.2e}");
+    }
+}
+
 /// Halving ω·h of the fastest mode kept (0.3 → 0.15 rad) moves Kv by less than 1e-4, and
-/// keeping the modes up to 10× rather than 3× the highest exciting harmonic by less than
+/// keeping the modes up to 10× rather than 6× the highest exciting harmonic by less than
 /// 1e-3, at 1,000 r/min (where the modes left out are most of the structure's flexibility
 /// and only their quasi-static correction holds Kv) and at the 6-DOF peak; keeping them up
 /// to 1.5× only, by less than 3e-3.
@@ -141,9 +184,11 @@ fn kv_converges_over_the_step_and_the_modes_kept() {
 
 /// At 3 N·m the input mesh's dynamic force at the 6-DOF peak exceeds the static one: the
 /// linearised mesh pulls (its smallest force, −83 N, is half the static 166 N), the law lets
-/// the flanks part: out of contact for 19 % of the window, the smallest force is the backlash
-/// damper's (the case damps inside the gap), −13 N. Kv (2.53 against the linear 2.49)
-/// converges over the step there too, within 1 %.
+/// the flanks part: out of contact for a fifth of the window, the smallest force is the
+/// backlash damper's (the case damps inside the gap), −9 N. Kv (2.493 against the linear
+/// 2.493: the peak force is that of the flanks' return) converges over the step (halved:
+/// 3e-4) and over the modes kept (to 20×: 1.5e-3), each within 0.5 %: the impacts reach
+/// higher modes than the linear response, so a span of 3 is 1.6 % off.
 #[test]
 fn at_light_load_the_teeth_separate_where_the_linear_mesh_pulls() {
     let s = setup(Some(3.0));
@@ -152,26 +197,32 @@ fn at_light_load_the_teeth_separate_where_the_linear_mesh_pulls() {
     let (t, f) = (&t[0], &f[0]);
     println!("{t:?}\n{f:?}");
     assert!(f.min_force_n < 0.0, "the linear mesh pulls: {f:?}");
-    assert!(t.loss_fraction > 0.05, "{t:?}");
+    assert!(t.loss_fraction > 0.1, "{t:?}");
     let static_force = s.plan.meshes[0].static_force_n;
     assert!(
         t.min_force_n > 0.25 * f.min_force_n && t.min_force_n > -0.1 * static_force,
         "only the backlash damper's force while apart: {t:?}, static {static_force} N"
     );
-    let fine = &s.time(
+    let base = TimeSettings::default();
+    for settings in [
         TimeSettings {
             omega_step: 0.15,
-            ..TimeSettings::default()
+            ..base
         },
-        rpm,
-    )[0];
-    println!("half the step: {fine:?}");
-    assert!(
-        (fine.kv - t.kv).abs() < 0.01 * t.kv,
-        "{} vs {}",
-        fine.kv,
-        t.kv
-    );
+        TimeSettings {
+            mode_span: 20.0,
+            ..base
+        },
+    ] {
+        let other = &s.time(settings, rpm)[0];
+        println!("{settings:?}: {other:?}");
+        assert!(
+            (other.kv - t.kv).abs() < 0.005 * t.kv,
+            "{} vs {}",
+            other.kv,
+            t.kv
+        );
+    }
 }
 
 /// The figures the README quotes: the input mesh's time-domain Kv at the 6-DOF peaks of the

@@ -14,9 +14,18 @@
 //! one system stepped by one RK4, so the stiff coupling of hub and mesh is exact at any step.
 //!
 //! The modes kept are those up to [`TimeSettings::mode_span`] times the highest harmonic that
-//! excites (the mesh law itself keeps every harmonic); the step resolves the fastest kept
-//! mode. Each run starts from the static state and steps windows of the train's common period
-//! until the extremes of every mesh's force repeat.
+//! excites (the mesh law itself keeps every harmonic); those above it respond quasi-statically,
+//! as their flexibility between the meshes (the residual flexibility of a Craig–Bampton or
+//! mode-acceleration reduction), which is what holds Kv at low speed where few modes are kept.
+//! The step resolves the fastest kept mode. Each run starts from the static state and steps
+//! windows of the train's common period until the extremes of every mesh's force repeat.
+//!
+//! Where the mesh stiffness is constant the law is linear in contact and this is the
+//! frequency domain's steady response (`tests/tests/ev_gearbox_time_domain.rs`: within 5e-4
+//! of Kv with the default span, 1e-4 with modes to 20×); with k(ψ) it adds the parametric
+//! term the frequency domain linearises away, and where the flanks part, the contact loss.
+//! The motor and the load are held by constant torques (the case's PI motor acts below the
+//! structure's modes and is left out, as in the frequency domain).
 
 use serde::Serialize;
 
@@ -47,7 +56,7 @@ pub struct TimeSettings {
 impl Default for TimeSettings {
     fn default() -> Self {
         Self {
-            mode_span: 3.0,
+            mode_span: 6.0,
             harmonic_floor: 1e-2,
             omega_step: 0.3,
             tolerance: 1e-4,
@@ -58,6 +67,32 @@ impl Default for TimeSettings {
 
 /// Cycles of the slowest mesh that a window spans at least, 1.
 const MIN_WINDOW_CYCLES: f64 = 20.0;
+
+/// A rigid-body mode stretches a mesh if its participation exceeds this fraction of the
+/// largest flexible mode's, 1.
+const RIGID_STRETCH: f64 = 1e-6;
+
+/// Every gear turns at its nominal speed, so a rigid-body mode must carry no mesh stretch
+/// (it does not where every shaft the meshes reach turns with them).
+fn rigid_modes_stretch_no_mesh(basis: &ModalBasis, plan: &MeteredPlan) -> Result<(), Error> {
+    let flexible = |r: usize| basis.omega_rad_s[r] > 0.0;
+    let largest = basis
+        .participation
+        .iter()
+        .flat_map(|p| p.iter().enumerate().filter(|(r, _)| flexible(*r)))
+        .fold(0.0_f64, |a, (_, &b)| a.max(b.abs()));
+    for (m, p) in basis.participation.iter().enumerate() {
+        if let Some(r) =
+            (0..p.len()).find(|&r| !flexible(r) && p[r].abs() > RIGID_STRETCH * largest)
+        {
+            return Err(plan_error(vec![format!(
+                "{}: rigid-body mode {r} of the structure stretches this mesh (a gear free to turn or move without the train), which the time domain, turning every gear at its nominal speed, cannot step; hold it with a bearing or a shaft",
+                plan.meshes[m].component
+            )]));
+        }
+    }
+    Ok(())
+}
 
 /// One mesh on the structure.
 struct LawMesh {
@@ -156,6 +191,7 @@ impl TimeDomain {
     ) -> Result<Self, Error> {
         let excitations = FrequencyDomain::structure_excitations(plan, gearbox, model)?;
         let basis = ModalBasis::of(model, modes, gearbox.modal_damping_ratio, &excitations);
+        rigid_modes_stretch_no_mesh(&basis, plan)?;
         let w1 = plan.meshes[0].w1_rad_s;
         let mut meshes = Vec::new();
         for (m, excitation) in plan.meshes.iter().zip(excitations) {
@@ -226,6 +262,36 @@ impl TimeDomain {
             .map_or(1, |n| n + 1)
     }
 
+    /// The modal equations with the first mesh's pinion at `w1` (rad/s): the flexible modes
+    /// up to `cutoff` (rad/s) and the flexibility of those above it.
+    fn stepped(&self, w1: f64, cutoff: f64) -> Stepped<'_> {
+        let b = &self.basis;
+        let kept: Vec<usize> = (0..b.omega_rad_s.len())
+            .filter(|&r| b.omega_rad_s[r] > 0.0 && b.omega_rad_s[r] <= cutoff)
+            .collect();
+        let count = self.meshes.len();
+        // The modes left out respond quasi-statically: their flexibility between the meshes,
+        // Σr p_mr·p_m'r/ωr² over the modes above the cut-off (m/N).
+        let residual = nalgebra::DMatrix::from_fn(count, count, |i, j| {
+            (0..b.omega_rad_s.len())
+                .filter(|&r| b.omega_rad_s[r] > cutoff)
+                .map(|r| b.participation[i][r] * b.participation[j][r] / b.omega_rad_s[r].powi(2))
+                .sum()
+        });
+        Stepped {
+            meshes: &self.meshes,
+            omega: kept.iter().map(|&r| b.omega_rad_s[r]).collect(),
+            zeta: kept.iter().map(|&r| b.zeta[r]).collect(),
+            part: b
+                .participation
+                .iter()
+                .map(|p| kept.iter().map(|&r| p[r]).collect())
+                .collect(),
+            residual,
+            w1,
+        }
+    }
+
     /// Kv of every mesh with the first mesh's pinion at `rpm`.
     pub fn kv_at(&self, rpm: f64) -> Result<Vec<TimeKv>, Error> {
         let w1 = rpm * std::f64::consts::PI / 30.0;
@@ -242,90 +308,73 @@ impl TimeDomain {
                 "the structure's time domain needs a speed > 0 r/min, got {rpm}"
             )));
         }
-        let cutoff = 2.0
-            * std::f64::consts::PI
-            * s.mode_span
-            * fastest
-            * self.highest_exciting_harmonic() as f64;
-        let kept: Vec<usize> = (0..self.basis.omega_rad_s.len())
-            .filter(|&r| self.basis.omega_rad_s[r] > 0.0 && self.basis.omega_rad_s[r] <= cutoff)
-            .collect();
-        let omega: Vec<f64> = kept.iter().map(|&r| self.basis.omega_rad_s[r]).collect();
-        let zeta: Vec<f64> = kept.iter().map(|&r| self.basis.zeta[r]).collect();
-        let part: Vec<Vec<f64>> = self
-            .basis
-            .participation
-            .iter()
-            .map(|p| kept.iter().map(|&r| p[r]).collect())
-            .collect();
-        // The modes left out respond quasi-statically: their flexibility between the meshes,
-        // Σr p_mr·p_m'r/ωr² over the modes above the cut-off (m/N).
-        let count = self.meshes.len();
-        let residual = nalgebra::DMatrix::from_fn(count, count, |i, j| {
-            let p = &self.basis.participation;
-            (0..self.basis.omega_rad_s.len())
-                .filter(|&r| self.basis.omega_rad_s[r] > cutoff)
-                .map(|r| p[i][r] * p[j][r] / self.basis.omega_rad_s[r].powi(2))
-                .sum()
-        });
-        // One window: the common period (or the slowest mesh's cycles), at least
-        // MIN_WINDOW_CYCLES of the slowest mesh.
+        let top_harmonic_hz = fastest * self.highest_exciting_harmonic() as f64;
+        let system = self.stepped(
+            w1,
+            2.0 * std::f64::consts::PI * s.mode_span * top_harmonic_hz,
+        );
+        // One window: the train's common period (or the slowest mesh's cycle), repeated to
+        // MIN_WINDOW_CYCLES of the slowest mesh at least; the step resolves the fastest mode
+        // kept, or the fastest mesh if it is faster.
         let common_s = match &self.orders {
             Some(o) => o[0] as f64 / mesh_hz[0],
             None => 1.0 / slowest,
         };
         let window_s = common_s * (MIN_WINDOW_CYCLES / (common_s * slowest)).ceil().max(1.0);
-        let top = omega
+        let top = system
+            .omega
             .last()
             .copied()
             .unwrap_or(0.0)
             .max(2.0 * std::f64::consts::PI * fastest);
         let steps = (window_s * top / s.omega_step).ceil() as usize;
-        let h = window_s / steps as f64;
+        Ok(self.settle(&system, steps, window_s / steps as f64, rpm))
+    }
 
-        let system = Stepped {
-            meshes: &self.meshes,
-            omega: &omega,
-            zeta: &zeta,
-            part: &part,
-            residual: &residual,
-            w1,
-        };
-        let n = omega.len();
+    /// Steps `system` from the static state by windows of `steps` steps of `h` (s) until the
+    /// extremes of every mesh's force repeat, or [`TimeSettings::max_windows`] have passed.
+    fn settle(&self, system: &Stepped, steps: usize, h: f64, rpm: f64) -> Vec<TimeKv> {
+        let s = &self.settings;
+        let n = system.omega.len();
         let mut y = vec![0.0; 2 * n];
         let mut work = Work::new(2 * n, self.meshes.len());
+        let loaded: Vec<Contact> = self
+            .meshes
+            .iter()
+            .map(|m| match m.excitation.static_force_n < 0.0 {
+                true => Contact::Back,
+                false => Contact::Drive,
+            })
+            .collect();
         let mut t = 0.0;
         let mut last: Option<Vec<(f64, f64)>> = None;
-        for windows in 1..=s.max_windows {
+        let mut windows = 0;
+        loop {
+            windows += 1;
             let mut ext = vec![(f64::NEG_INFINITY, f64::INFINITY); self.meshes.len()];
             let mut lost = vec![0usize; self.meshes.len()];
             for _ in 0..steps {
                 system.rk4(t, h, &mut y, &mut work);
                 t += h;
                 system.forces(t, &y, &mut work.at);
-                for (m, (e, f)) in ext.iter_mut().zip(&work.at.force).enumerate() {
-                    *e = (e.0.max(*f), e.1.min(*f));
-                    let loaded = match self.meshes[m].excitation.static_force_n < 0.0 {
-                        true => Contact::Back,
-                        false => Contact::Drive,
-                    };
-                    lost[m] += usize::from(work.at.contact[m] != loaded);
+                for m in 0..self.meshes.len() {
+                    let f = work.at.force[m];
+                    ext[m] = (ext[m].0.max(f), ext[m].1.min(f));
+                    lost[m] += usize::from(work.at.contact[m] != loaded[m]);
                 }
             }
-            let change = match &last {
-                Some(prev) => self
-                    .meshes
+            let change = last.as_ref().map_or(f64::INFINITY, |prev| {
+                self.meshes
                     .iter()
                     .zip(prev.iter().zip(&ext))
                     .map(|(m, (a, b))| {
                         (a.0 - b.0).abs().max((a.1 - b.1).abs()) / m.excitation.static_force_n.abs()
                     })
-                    .fold(0.0, f64::max),
-                None => f64::INFINITY,
-            };
+                    .fold(0.0, f64::max)
+            });
             let settled = change < s.tolerance;
-            if settled || windows == s.max_windows {
-                return Ok(self
+            if settled || windows >= s.max_windows {
+                return self
                     .meshes
                     .iter()
                     .zip(&ext)
@@ -348,11 +397,10 @@ impl TimeDomain {
                         change,
                         settled,
                     })
-                    .collect());
+                    .collect();
             }
             last = Some(ext);
         }
-        unreachable!("max_windows ≥ 1 returns in the loop")
     }
 }
 
@@ -385,14 +433,15 @@ impl Work {
     }
 }
 
-/// The modal equations at one speed: y = [η, η̇].
+/// The modal equations at one speed: y = [η, η̇] of the kept modes, each with its ωr
+/// (rad/s), ζr (1) and each mesh's participation p_mr.
 struct Stepped<'a> {
     meshes: &'a [LawMesh],
-    omega: &'a [f64],
-    zeta: &'a [f64],
-    part: &'a [Vec<f64>],
+    omega: Vec<f64>,
+    zeta: Vec<f64>,
+    part: Vec<Vec<f64>>,
     /// The truncated modes' flexibility between the meshes, m/N.
-    residual: &'a nalgebra::DMatrix<f64>,
+    residual: nalgebra::DMatrix<f64>,
     /// The first mesh's pinion speed, rad/s.
     w1: f64,
 }
@@ -408,7 +457,7 @@ impl Stepped<'_> {
         let mut at: Vec<MeshAt> = self
             .meshes
             .iter()
-            .zip(self.part)
+            .zip(&self.part)
             .map(|(mesh, p)| {
                 let x = &mesh.excitation;
                 let stretch = x.static_force_n / x.stiffness
@@ -448,7 +497,7 @@ impl Stepped<'_> {
                 .lu()
                 .solve(&nalgebra::DVector::from_vec(p0.clone()))
                 .unwrap_or_else(|| nalgebra::DVector::from_vec(p0));
-            let shift = -(self.residual * &p);
+            let shift = -(&self.residual * &p);
             let mut moved = false;
             for (m, a) in at.iter_mut().enumerate() {
                 let region = self.meshes[m].region(a, a.stretch + shift[m]);
@@ -459,7 +508,7 @@ impl Stepped<'_> {
                 break;
             }
         }
-        let shift = -(self.residual * &p);
+        let shift = -(&self.residual * &p);
         for (m, (mesh, a)) in self.meshes.iter().zip(&at).enumerate() {
             let x = &mesh.excitation;
             let stretch = a.stretch + shift[m];

@@ -9,6 +9,7 @@ use clap::Args;
 
 use super::CaseArgs;
 use crate::analysis::frequency::FrequencyDomain;
+use crate::analysis::structure_time::TimeSettings;
 use crate::plot::{Series, Style, PALETTE};
 use crate::Error;
 
@@ -34,6 +35,13 @@ pub struct FdSweepArgs {
     /// range, on both models; 0: none.
     #[arg(long, default_value_t = 0)]
     pub time_domain: usize,
+    /// The time domain keeps the structure's modes up to this many times the highest
+    /// exciting harmonic (those above as their static flexibility), ≥ 1.
+    #[arg(long, default_value_t = TimeSettings::default().mode_span)]
+    pub time_mode_span: f64,
+    /// The time domain's step as ω·h of the fastest mode kept, rad, in (0, 1].
+    #[arg(long, default_value_t = TimeSettings::default().omega_step)]
+    pub time_omega_step: f64,
     /// Plot Kv against speed (SVG).
     #[arg(long)]
     pub plot: Option<PathBuf>,
@@ -180,17 +188,34 @@ fn run_structure(
     plan: &crate::analysis::MeteredPlan,
     speeds: &[f64],
 ) -> Result<(), Error> {
+    if !(a.time_mode_span.is_finite() && a.time_mode_span >= 1.0) {
+        return Err(Error::Usage(format!(
+            "--time-mode-span {}: must be a finite number ≥ 1 (modes kept up to that many times the highest exciting harmonic)",
+            a.time_mode_span
+        )));
+    }
+    if !(a.time_omega_step > 0.0 && a.time_omega_step <= 1.0) {
+        return Err(Error::Usage(format!(
+            "--time-omega-step {}: must be in (0, 1] rad (ω·h of the fastest mode kept)",
+            a.time_omega_step
+        )));
+    }
+    let settings = TimeSettings {
+        mode_span: a.time_mode_span,
+        omega_step: a.time_omega_step,
+        ..TimeSettings::default()
+    };
     let time_speeds = match a.time_domain {
         0 => Vec::new(),
+        1 if a.from != a.to => {
+            return Err(Error::Usage(format!(
+                "--time-domain 1: need at least 2 speeds for the range {} to {} r/min (1 when --from = --to)",
+                a.from, a.to
+            )))
+        }
         n => crate::sweep::speeds(a.from, a.to, n)?,
     };
-    let results = crate::analysis::structure::fd_kv(
-        case,
-        plan,
-        speeds,
-        &time_speeds,
-        crate::analysis::structure_time::TimeSettings::default(),
-    )?;
+    let results = crate::analysis::structure::fd_kv(case, plan, speeds, &time_speeds, settings)?;
     if let Some(p) = &a.plot {
         let mut series = Vec::new();
         for r in &results {
@@ -228,8 +253,12 @@ fn run_structure(
         plot_kv(
             p,
             &format!(
-                "Kv of {} against speed: 6-DOF structure and torsional-only (frequency domain)",
-                case.case.case.name
+                "Kv of {} against speed: 6-DOF structure and torsional-only ({})",
+                case.case.case.name,
+                match time_speeds.is_empty() {
+                    true => "frequency domain",
+                    false => "lines: frequency domain, points: time domain",
+                }
             ),
             &series,
         )?;
