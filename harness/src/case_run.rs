@@ -34,8 +34,9 @@ pub fn case_plan(
     )
 }
 
-/// A case with `[structure]` is analysed on its structure by `gearkv modes`, `fdsweep`,
-/// `campbell`, `loads` and `unbalance`; the co-simulation does not step the structure yet, so
+/// A case with `[structure]` is analysed on its structure by `gearkv modes`, `fdsweep` (with
+/// `--time-domain` in time), `campbell`, `loads` and `unbalance`; the FMU co-simulation does
+/// not step the structure, so
 /// `what` (a time-domain run, a system file) would silently run the lumped model instead:
 /// refused, naming the key.
 pub fn refuse_structure(case: &LoadedCase, what: &str) -> Result<(), Error> {
@@ -44,7 +45,7 @@ pub fn refuse_structure(case: &LoadedCase, what: &str) -> Result<(), Error> {
     }
     Err(Error::Case(case.error(
         "structure",
-        format!("{what} does not step the shaft–bearing structure yet (only gearkv modes, fdsweep, campbell, loads and unbalance use it), and without it would run another model than the case describes: remove [structure] for the lumped model (e.g. the shipped ev_gearbox), or use those"),
+        format!("{what} does not step the shaft–bearing structure (only gearkv modes, fdsweep, campbell, loads and unbalance use it; `gearkv fdsweep --time-domain N` steps it in time), and without it would run another model than the case describes: remove [structure] for the lumped model (e.g. the shipped ev_gearbox), or use those"),
     )))
 }
 

@@ -9,7 +9,12 @@
 //! - [`floquet`]: its stability with the mesh stiffness varying over the mesh cycle
 //!   (Floquet multipliers: parametric resonances);
 //! - [`kv_meter`]: a Kv meter per mesh on a running system, with steady-state detection;
-//! - [`shooting`] and [`continuation`]: the periodic orbit and its branch over speed.
+//! - [`shooting`] and [`continuation`]: the periodic orbit and its branch over speed;
+//! - [`mesh_law`]: a GearMesh component's mesh law read from its start values, as the FMU
+//!   reads its variables;
+//! - [`structure`]: a `[structure]` case's shafts and bearings: modes, frequency-domain Kv,
+//!   whirl, static and unbalance loads;
+//! - [`structure_time`]: the mesh law stepped in time on the structure's modes.
 
 pub mod continuation;
 pub mod floquet;
