@@ -9,6 +9,7 @@ use clap::Args;
 
 use super::CaseArgs;
 use crate::analysis::frequency::FrequencyDomain;
+use crate::analysis::structure::ModelSweep;
 use crate::analysis::structure_time::TimeSettings;
 use crate::plot::{Series, Style, PALETTE};
 use crate::Error;
@@ -181,13 +182,28 @@ struct StructurePoint<'a> {
 
 /// A case with `[structure]`: Kv against speed on the 6-DOF structure and on its
 /// torsional-only restriction (the multibody-gearbox seed's Figure 10), with each curve's
-/// peaks and the modes they sit on.
+/// peaks and the modes they sit on; with `--time-domain`, also stepped in time.
 fn run_structure(
     a: &FdSweepArgs,
     case: &crate::case::LoadedCase,
     plan: &crate::analysis::MeteredPlan,
     speeds: &[f64],
 ) -> Result<(), Error> {
+    let (settings, time_speeds) = time_domain_request(a)?;
+    let results = crate::analysis::structure::fd_kv(case, plan, speeds, &time_speeds, settings)?;
+    if let Some(p) = &a.plot {
+        plot_structure(p, case, plan, speeds, &results)?;
+    }
+    if a.json {
+        super::print_json(&case.case.case.name, structure_json(plan, &results));
+        return Ok(());
+    }
+    print_structure(plan, speeds, &results);
+    Ok(())
+}
+
+/// The time domain's settings and speeds that `a` asks for (no speeds: none), checked.
+fn time_domain_request(a: &FdSweepArgs) -> Result<(TimeSettings, Vec<f64>), Error> {
     if !(a.time_mode_span.is_finite() && a.time_mode_span >= 1.0) {
         return Err(Error::Usage(format!(
             "--time-mode-span {}: must be a finite number ≥ 1 (modes kept up to that many times the highest exciting harmonic)",
@@ -215,92 +231,105 @@ fn run_structure(
         }
         n => crate::sweep::speeds(a.from, a.to, n)?,
     };
-    let results = crate::analysis::structure::fd_kv(case, plan, speeds, &time_speeds, settings)?;
-    if let Some(p) = &a.plot {
-        let mut series = Vec::new();
-        for r in &results {
-            for (m, mesh) in plan.meshes.iter().enumerate() {
-                let (label, style) = match r.model {
-                    "6dof" => ("6-DOF structure", Style::Line(2)),
-                    _ => ("torsional-only", Style::Dashed(2)),
-                };
+    Ok((settings, time_speeds))
+}
+
+/// Each mesh's Kv on each model: frequency domain as lines, time domain as points.
+fn plot_structure(
+    p: &std::path::Path,
+    case: &crate::case::LoadedCase,
+    plan: &crate::analysis::MeteredPlan,
+    speeds: &[f64],
+    results: &[ModelSweep],
+) -> Result<(), Error> {
+    let mut series = Vec::new();
+    for r in results {
+        for (m, mesh) in plan.meshes.iter().enumerate() {
+            let (label, style, points) = match r.model {
+                "6dof" => ("6-DOF structure", Style::Line(2), Style::Points(3)),
+                _ => ("torsional-only", Style::Dashed(2), Style::Points(2)),
+            };
+            series.push(Series::new(
+                format!("{}: {label}", mesh.component),
+                speeds
+                    .iter()
+                    .zip(&r.kv)
+                    .map(|(&s, k)| (s, k[m].kv))
+                    .collect(),
+                PALETTE[m % 6],
+                style,
+            ));
+            if !r.time_domain.is_empty() {
                 series.push(Series::new(
-                    format!("{}: {label}", mesh.component),
-                    speeds
+                    format!("{}: {label}, time domain", mesh.component),
+                    r.time_domain
                         .iter()
-                        .zip(&r.kv)
-                        .map(|(&s, k)| (s, k[m].kv))
+                        .map(|k| (k[m].speed_rpm, k[m].kv))
                         .collect(),
                     PALETTE[m % 6],
-                    style,
+                    points,
                 ));
-                if !r.time_domain.is_empty() {
-                    series.push(Series::new(
-                        format!("{}: {label}, time domain", mesh.component),
-                        r.time_domain
-                            .iter()
-                            .map(|k| (k[m].speed_rpm, k[m].kv))
-                            .collect(),
-                        PALETTE[m % 6],
-                        match r.model {
-                            "6dof" => Style::Points(3),
-                            _ => Style::Points(2),
-                        },
-                    ));
-                }
             }
         }
-        plot_kv(
-            p,
-            &format!(
-                "Kv of {} against speed: 6-DOF structure and torsional-only ({})",
-                case.case.case.name,
-                match time_speeds.is_empty() {
-                    true => "frequency domain",
-                    false => "lines: frequency domain, points: time domain",
-                }
-            ),
-            &series,
-        )?;
     }
-    if a.json {
-        let points: Vec<StructurePoint> = results
-            .iter()
-            .flat_map(|r| {
-                r.kv.iter()
-                    .flatten()
-                    .map(move |kv| StructurePoint { model: r.model, kv })
+    let stepped = results.iter().any(|r| !r.time_domain.is_empty());
+    plot_kv(
+        p,
+        &format!(
+            "Kv of {} against speed: 6-DOF structure and torsional-only ({})",
+            case.case.case.name,
+            match stepped {
+                false => "frequency domain",
+                true => "lines: frequency domain, points: time domain",
+            }
+        ),
+        &series,
+    )
+}
+
+/// `--json`: every point, every peak and every time-domain point (with the frequency
+/// domain's Kv at its speed), each with its model.
+fn structure_json(
+    plan: &crate::analysis::MeteredPlan,
+    results: &[ModelSweep],
+) -> serde_json::Value {
+    let points: Vec<StructurePoint> = results
+        .iter()
+        .flat_map(|r| {
+            r.kv.iter()
+                .flatten()
+                .map(move |kv| StructurePoint { model: r.model, kv })
+        })
+        .collect();
+    let peaks: Vec<serde_json::Value> = results
+        .iter()
+        .flat_map(|r| {
+            plan.meshes.iter().zip(&r.peaks).map(move |(mesh, p)| {
+                serde_json::json!({ "model": r.model, "mesh": mesh.component, "peaks": p })
             })
-            .collect();
-        let peaks: Vec<serde_json::Value> = results
-            .iter()
-            .flat_map(|r| {
-                plan.meshes.iter().zip(&r.peaks).map(move |(mesh, p)| {
-                    serde_json::json!({ "model": r.model, "mesh": mesh.component, "peaks": p })
+        })
+        .collect();
+    let time_domain: Vec<serde_json::Value> = results
+        .iter()
+        .flat_map(|r| {
+            r.time_domain
+                .iter()
+                .flatten()
+                .zip(r.time_fd.iter().flatten())
+                .map(move |(kv, fd)| {
+                    let mut v = serde_json::to_value(kv).expect("a plain struct");
+                    v["model"] = r.model.into();
+                    v["kv_frequency_domain"] = fd.kv.into();
+                    v
                 })
-            })
-            .collect();
-        let time_domain: Vec<serde_json::Value> = results
-            .iter()
-            .flat_map(|r| {
-                r.time_domain
-                    .iter()
-                    .flatten()
-                    .zip(r.time_fd.iter().flatten())
-                    .map(move |(kv, fd)| {
-                        let mut v = serde_json::to_value(kv).expect("a plain struct");
-                        v["model"] = r.model.into();
-                        v["kv_frequency_domain"] = fd.kv.into();
-                        v
-                    })
-            })
-            .collect();
-        super::print_json(
-            &case.case.case.name,
-            serde_json::json!({ "points": points, "peaks": peaks, "time_domain": time_domain }),
-        );
-        return Ok(());
-    }
+        })
+        .collect();
+    serde_json::json!({ "points": points, "peaks": peaks, "time_domain": time_domain })
+}
+
+/// The tables: Kv on both models, the time domain beside the frequency domain, the peaks
+/// with their modes' energy shares.
+fn print_structure(plan: &crate::analysis::MeteredPlan, speeds: &[f64], results: &[ModelSweep]) {
     println!(
         "{:>12} {:>10} {:>10} {:>12}",
         "speed_rpm", "mesh", "Kv_6dof", "Kv_torsional"
@@ -313,12 +342,12 @@ fn run_structure(
             );
         }
     }
-    if !time_speeds.is_empty() {
+    if results.iter().any(|r| !r.time_domain.is_empty()) {
         println!(
             "\nTime domain (GearMesh's mesh law on the structure's modes):\n{:>12} {:>10} {:>10} {:>8} {:>12} {:>8} {:>8}",
             "speed_rpm", "mesh", "model", "Kv_td", "Kv_fd", "loss_%", "modes"
         );
-        for r in &results {
+        for r in results {
             for (k, fd) in r
                 .time_domain
                 .iter()
@@ -339,7 +368,7 @@ fn run_structure(
             }
         }
     }
-    for r in &results {
+    for r in results {
         for (mesh, peaks) in plan.meshes.iter().zip(&r.peaks) {
             println!("\nKv peaks of {} on the {} model:", mesh.component, r.model);
             for p in peaks {
@@ -360,5 +389,4 @@ fn run_structure(
             }
         }
     }
-    Ok(())
 }
