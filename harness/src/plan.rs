@@ -38,66 +38,105 @@ pub struct Chain<'a> {
     pub fmu_model: &'a str,
 }
 
-fn connect(c: &mut Vec<Connection>, from: &str, to: &str) {
-    c.push(Connection::new(from, to));
+/// The plan of `chain`: the drive, the shafts between stages, the output side, then the
+/// meshes (whose start values the shafts and ends before them add to).
+pub fn chain_plan(chain: &Chain) -> MeteredPlan {
+    let mut b = ChainBuilder::new(chain);
+    b.drive();
+    b.interstage_shafts();
+    let load_inertia = b.output_side();
+    let meters = b.meshes();
+    b.components.extend(load_inertia);
+    MeteredPlan {
+        plan: Plan {
+            name: chain.name.into(),
+            step_s: chain.step_s,
+            components: b.components,
+            connections: b.conns,
+        },
+        meshes: meters,
+    }
 }
 
-/// The plan of `chain`.
-pub fn chain_plan(chain: &Chain) -> MeteredPlan {
-    let n = chain.stages.len();
-    assert!(
-        n >= 1 && chain.shafts.len() + 1 == n,
-        "one shaft between consecutive stages"
-    );
-    let at_speed = chain.start == Start::AtSpeed;
-    let meshes: Vec<String> = (0..n).map(|i| mesh_name(i, n)).collect();
-    let m = |i: usize, v: &str| format!("{}.{v}", meshes[i]);
-    // An Element.fmu variable of component `c`.
-    let el = |c: &str, var: VarRef| format!("{c}.{}", var.name);
-    let mut components = Vec::new();
-    let mut conns = Vec::new();
-    let dt = chain.drivetrain;
-    let first = &chain.stages[0].nominal;
-    let last = &chain.stages[n - 1].nominal;
-    // Static torques and start angles along the chain (angles at t = 0 of each pinion; the
-    // gears follow rigidly, the mesh deflections are left to the meshes' own equilibrium start).
-    let mut phi1 = vec![0.0; n];
-    for i in 1..n {
-        let s = &chain.stages[i - 1].nominal;
-        let gear_angle = phi1[i - 1] * s.rb1_m / s.rb2_m;
-        let twist = if at_speed {
-            chain.stages[i].nominal.pinion_torque_nm / chain.shafts[i - 1].stiffness_nm_per_rad
-        } else {
-            0.0
-        };
-        phi1[i] = gear_angle - twist;
-    }
-    let last_gear_angle = phi1[n - 1] * last.rb1_m / last.rb2_m;
+/// A chain's plan as it is put together: its components and connections so far, and the
+/// mesh components' start values that the shafts and ends add.
+struct ChainBuilder<'a> {
+    chain: &'a Chain<'a>,
+    n: usize,
+    at_speed: bool,
+    /// The mesh components' names, stage order.
+    meshes: Vec<String>,
+    components: Vec<ComponentPlan>,
+    conns: Vec<Connection>,
+    /// Start angle of each stage's pinion at t = 0, rad (the gears follow rigidly, the mesh
+    /// deflections are left to the meshes' own equilibrium start).
+    phi1: Vec<f64>,
+    /// Start values of the mesh components from their port shafts.
+    extra: Vec<BTreeMap<String, Value>>,
+    /// Each mesh's torque inputs' start values (τ1, τ2), N·m: the equilibrium start deflects
+    /// each mesh by its driving torque; a port shaft supplies its torque itself (0 here).
+    tau_start: Vec<(f64, f64)>,
+}
 
-    // Drive.
-    let w1 = if at_speed { first.w1_rad_s } else { 0.0 };
-    let twist = match (at_speed, dt.input_shaft) {
-        (true, Some(s)) => first.pinion_torque_nm / s.stiffness_nm_per_rad,
-        _ => 0.0,
-    };
-    let held_torque_nm = if at_speed {
-        first.pinion_torque_nm
-    } else {
-        0.0
-    };
-    components.push(ComponentPlan {
-        name: match dt.drive {
-            Drive::ConstantTorque { .. } => "drive",
-            _ => "motor",
+impl<'a> ChainBuilder<'a> {
+    fn new(chain: &'a Chain<'a>) -> Self {
+        let n = chain.stages.len();
+        assert!(
+            n >= 1 && chain.shafts.len() + 1 == n,
+            "one shaft between consecutive stages"
+        );
+        let at_speed = chain.start == Start::AtSpeed;
+        // Static torques and start angles along the chain.
+        let mut phi1 = vec![0.0; n];
+        for i in 1..n {
+            let s = &chain.stages[i - 1].nominal;
+            let gear_angle = phi1[i - 1] * s.rb1_m / s.rb2_m;
+            let twist = if at_speed {
+                chain.stages[i].nominal.pinion_torque_nm / chain.shafts[i - 1].stiffness_nm_per_rad
+            } else {
+                0.0
+            };
+            phi1[i] = gear_angle - twist;
         }
-        .into(),
-        kind: dt.drive.kind(twist, w1, held_torque_nm),
-        start: BTreeMap::new(),
-    });
-    // Shafts on a mesh's gear are the mesh's port shafts (integrated with the pair, the far
-    // end from the master): start values of the mesh components, collected here.
-    let mut extra: Vec<BTreeMap<String, Value>> = vec![BTreeMap::new(); n];
-    let mut port = |i: usize, which: u8, s: Shaft, far: (f64, f64)| {
+        let tau_start = chain
+            .stages
+            .iter()
+            .map(|s| match at_speed {
+                true => (s.nominal.pinion_torque_nm, s.nominal.gear_torque_nm),
+                false => (0.0, 0.0),
+            })
+            .collect();
+        Self {
+            chain,
+            n,
+            at_speed,
+            meshes: (0..n).map(|i| mesh_name(i, n)).collect(),
+            components: Vec::new(),
+            conns: Vec::new(),
+            phi1,
+            extra: vec![BTreeMap::new(); n],
+            tau_start,
+        }
+    }
+
+    /// Variable `var` of mesh `i`.
+    fn m(&self, i: usize, var: &str) -> String {
+        format!("{}.{var}", self.meshes[i])
+    }
+
+    /// An Element.fmu variable of component `c`.
+    fn el(c: &str, var: VarRef) -> String {
+        format!("{c}.{}", var.name)
+    }
+
+    fn connect(&mut self, from: &str, to: &str) {
+        self.conns.push(Connection::new(from, to));
+    }
+
+    /// `s` as a port shaft of mesh `i` on its pinion (`which` 1) or gear (2), its far end at
+    /// angle `far.0` (rad) and speed `far.1` (rad/s): integrated with the pair, the far end
+    /// from the master.
+    fn port(&mut self, i: usize, which: u8, s: Shaft, far: (f64, f64)) {
         let (k, c, phi, w) = if which == 1 {
             (
                 v::SHAFT1_STIFFNESS.name,
@@ -113,207 +152,207 @@ pub fn chain_plan(chain: &Chain) -> MeteredPlan {
                 v::W2_LOAD.name,
             )
         };
-        extra[i].insert(k.into(), Value::Real(s.stiffness_nm_per_rad));
-        extra[i].insert(c.into(), Value::Real(s.damping_nm_s_per_rad));
-        extra[i].insert(phi.into(), Value::Real(far.0));
-        extra[i].insert(w.into(), Value::Real(far.1));
-    };
-    // The torque inputs' start values (the equilibrium start deflects each mesh by its
-    // driving torque); a port shaft supplies its torque itself.
-    let torques_at_start = |nm: &crate::case::Nominal| {
-        if at_speed {
-            (nm.pinion_torque_nm, nm.gear_torque_nm)
+        let extra = &mut self.extra[i];
+        extra.insert(k.into(), Value::Real(s.stiffness_nm_per_rad));
+        extra.insert(c.into(), Value::Real(s.damping_nm_s_per_rad));
+        extra.insert(phi.into(), Value::Real(far.0));
+        extra.insert(w.into(), Value::Real(far.1));
+        match which {
+            1 => self.tau_start[i].0 = 0.0,
+            _ => self.tau_start[i].1 = 0.0,
+        }
+    }
+
+    /// The drive on the first pinion, through the input shaft if there is one.
+    fn drive(&mut self) {
+        let dt = self.chain.drivetrain;
+        let first = &self.chain.stages[0].nominal;
+        let w1 = if self.at_speed { first.w1_rad_s } else { 0.0 };
+        let twist = match (self.at_speed, dt.input_shaft) {
+            (true, Some(s)) => first.pinion_torque_nm / s.stiffness_nm_per_rad,
+            _ => 0.0,
+        };
+        let held_torque_nm = if self.at_speed {
+            first.pinion_torque_nm
         } else {
-            (0.0, 0.0)
+            0.0
+        };
+        let kind = dt.drive.kind(twist, w1, held_torque_nm);
+        let angle0 = match &kind {
+            Kind::SpeedSource {
+                angle_offset_rad, ..
+            } => *angle_offset_rad,
+            Kind::PiMotor { start, .. } => start[0],
+            _ => 0.0,
+        };
+        self.components.push(ComponentPlan {
+            name: match dt.drive {
+                Drive::ConstantTorque { .. } => "drive",
+                _ => "motor",
+            }
+            .into(),
+            kind,
+            start: BTreeMap::new(),
+        });
+        match (&dt.drive, dt.input_shaft) {
+            (Drive::ConstantTorque { .. }, _) | (_, None) => {
+                self.connect(&self.m(0, v::W1.name), &Self::el("drive", e::SPEED_IN));
+                self.connect(&Self::el("drive", e::TORQUE), &self.m(0, v::TAU1.name));
+            }
+            (drive, Some(s)) => {
+                self.port(0, 1, s, (angle0, w1));
+                self.connect(&Self::el("motor", e::PHI), &self.m(0, v::PHI1_DRIVE.name));
+                self.connect(&Self::el("motor", e::W), &self.m(0, v::W1_DRIVE.name));
+                if matches!(drive, Drive::PiMotor { .. }) {
+                    self.connect(
+                        &self.m(0, v::SHAFT1_TORQUE.name),
+                        &Self::el("motor", e::TORQUE_IN),
+                    );
+                }
+            }
         }
-    };
-    let mut tau_start: Vec<(f64, f64)> = chain
-        .stages
-        .iter()
-        .map(|s| torques_at_start(&s.nominal))
-        .collect();
-    match (&dt.drive, dt.input_shaft) {
-        (Drive::ConstantTorque { .. }, _) | (_, None) => {
-            connect(&mut conns, &m(0, v::W1.name), &el("drive", e::SPEED_IN));
-            connect(&mut conns, &el("drive", e::TORQUE), &m(0, v::TAU1.name));
-        }
-        (drive, Some(s)) => {
-            let angle0 = match &components[0].kind {
-                Kind::SpeedSource {
-                    angle_offset_rad, ..
-                } => *angle_offset_rad,
-                Kind::PiMotor { start, .. } => start[0],
-                _ => 0.0,
-            };
-            port(0, 1, s, (angle0, w1));
-            tau_start[0].0 = 0.0;
-            connect(&mut conns, &el("motor", e::PHI), &m(0, v::PHI1_DRIVE.name));
-            connect(&mut conns, &el("motor", e::W), &m(0, v::W1_DRIVE.name));
-            if matches!(drive, Drive::PiMotor { .. }) {
-                connect(
-                    &mut conns,
-                    &m(0, v::SHAFT1_TORQUE.name),
-                    &el("motor", e::TORQUE_IN),
+    }
+
+    /// Shafts between stages: a port of the lighter of the two gears it joins (its fast
+    /// motion is then integrated with the shaft; the heavier gear, whose motion the master
+    /// extrapolates, takes the shaft's torque), the far end the other gear.
+    fn interstage_shafts(&mut self) {
+        for (i, s) in self.chain.shafts.iter().enumerate() {
+            let (a, b) = (
+                &self.chain.stages[i].nominal,
+                &self.chain.stages[i + 1].nominal,
+            );
+            let w_next = if self.at_speed { b.w1_rad_s } else { 0.0 };
+            if a.j2_kg_m2 <= b.j1_kg_m2 {
+                self.port(i, 2, *s, (self.phi1[i + 1], w_next));
+                self.connect(&self.m(i + 1, v::PHI1.name), &self.m(i, v::PHI2_LOAD.name));
+                self.connect(&self.m(i + 1, v::W1.name), &self.m(i, v::W2_LOAD.name));
+                self.connect(
+                    &self.m(i, v::SHAFT2_TORQUE.name),
+                    &self.m(i + 1, v::TAU1.name),
+                );
+            } else {
+                let gear_angle = self.phi1[i] * a.rb1_m / a.rb2_m;
+                self.port(i + 1, 1, *s, (gear_angle, w_next));
+                self.connect(&self.m(i, v::PHI2.name), &self.m(i + 1, v::PHI1_DRIVE.name));
+                self.connect(&self.m(i, v::W2.name), &self.m(i + 1, v::W1_DRIVE.name));
+                self.connect(
+                    &self.m(i + 1, v::SHAFT1_TORQUE.name),
+                    &self.m(i, v::TAU2.name),
                 );
             }
         }
     }
-    // Shafts between stages: a port of the lighter of the two gears it joins (its fast motion
-    // is then integrated with the shaft; the heavier gear, whose motion the master
-    // extrapolates, takes the shaft's torque), the far end the other gear.
-    for (i, s) in chain.shafts.iter().enumerate() {
-        let (a, b) = (&chain.stages[i].nominal, &chain.stages[i + 1].nominal);
-        let w_next = if at_speed { b.w1_rad_s } else { 0.0 };
-        if a.j2_kg_m2 <= b.j1_kg_m2 {
-            port(i, 2, *s, (phi1[i + 1], w_next));
-            tau_start[i].1 = 0.0;
-            connect(
-                &mut conns,
-                &m(i + 1, v::PHI1.name),
-                &m(i, v::PHI2_LOAD.name),
-            );
-            connect(&mut conns, &m(i + 1, v::W1.name), &m(i, v::W2_LOAD.name));
-            connect(
-                &mut conns,
-                &m(i, v::SHAFT2_TORQUE.name),
-                &m(i + 1, v::TAU1.name),
-            );
-        } else {
-            let gear_angle = phi1[i] * a.rb1_m / a.rb2_m;
-            port(i + 1, 1, *s, (gear_angle, w_next));
-            tau_start[i + 1].0 = 0.0;
-            connect(
-                &mut conns,
-                &m(i, v::PHI2.name),
-                &m(i + 1, v::PHI1_DRIVE.name),
-            );
-            connect(&mut conns, &m(i, v::W2.name), &m(i + 1, v::W1_DRIVE.name));
-            connect(
-                &mut conns,
-                &m(i + 1, v::SHAFT1_TORQUE.name),
-                &m(i, v::TAU2.name),
-            );
-        }
-    }
-    // Output side.
-    let w_out = if at_speed {
-        last.w1_rad_s * f64::from(last.z1) / f64::from(last.z2)
-    } else {
-        0.0
-    };
-    let mut load_inertia = None;
-    let torque_load = |law: LoadTorque| ComponentPlan {
-        name: "load".into(),
-        kind: Kind::Torque { law },
-        start: BTreeMap::new(),
-    };
-    match (&dt.drive, dt.output_shaft, dt.load) {
-        (Drive::ConstantTorque { .. }, ..) => {
-            components.push(torque_load(LoadTorque::Constant {
+
+    /// The drivetrain's output side on the last gear: a torque load on it, or the load
+    /// inertia through the output shaft (returned: it goes after the meshes, as it integrates
+    /// with the gear's motion of the step).
+    fn output_side(&mut self) -> Option<ComponentPlan> {
+        let (dt, n) = (self.chain.drivetrain, self.n);
+        let last = &self.chain.stages[n - 1].nominal;
+        let torque_load = |law: LoadTorque| ComponentPlan {
+            name: "load".into(),
+            kind: Kind::Torque { law },
+            start: BTreeMap::new(),
+        };
+        let law = match (&dt.drive, dt.output_shaft, dt.load) {
+            (Drive::ConstantTorque { .. }, ..) => LoadTorque::Constant {
                 torque_nm: last.gear_torque_nm,
-            }));
-            connect(&mut conns, &m(n - 1, v::W2.name), &el("load", e::SPEED_IN));
-            connect(&mut conns, &el("load", e::TORQUE), &m(n - 1, v::TAU2.name));
-        }
-        (
-            _,
-            Some(s),
-            Some(Load {
-                inertia_kg_m2,
-                torque,
-            }),
-        ) => {
-            let twist = if at_speed {
-                last.gear_torque_nm / s.stiffness_nm_per_rad
-            } else {
-                0.0
-            };
-            let angle0 = last_gear_angle - twist;
-            port(n - 1, 2, s, (angle0, w_out));
-            tau_start[n - 1].1 = 0.0;
-            connect(
-                &mut conns,
-                &el("load", e::PHI),
-                &m(n - 1, v::PHI2_LOAD.name),
-            );
-            connect(&mut conns, &el("load", e::W), &m(n - 1, v::W2_LOAD.name));
-            connect(
-                &mut conns,
-                &m(n - 1, v::SHAFT2_TORQUE.name),
-                &el("load", e::TORQUE_IN),
-            );
-            load_inertia = Some(ComponentPlan {
-                name: "load".into(),
-                kind: Kind::Inertia {
+            },
+            (
+                _,
+                Some(s),
+                Some(Load {
                     inertia_kg_m2,
-                    load: torque,
-                    start: [angle0, w_out],
+                    torque,
+                }),
+            ) => {
+                let w_out = if self.at_speed {
+                    last.w1_rad_s * f64::from(last.z1) / f64::from(last.z2)
+                } else {
+                    0.0
+                };
+                let twist = if self.at_speed {
+                    last.gear_torque_nm / s.stiffness_nm_per_rad
+                } else {
+                    0.0
+                };
+                let last_gear_angle = self.phi1[n - 1] * last.rb1_m / last.rb2_m;
+                let angle0 = last_gear_angle - twist;
+                self.port(n - 1, 2, s, (angle0, w_out));
+                self.connect(&Self::el("load", e::PHI), &self.m(n - 1, v::PHI2_LOAD.name));
+                self.connect(&Self::el("load", e::W), &self.m(n - 1, v::W2_LOAD.name));
+                self.connect(
+                    &self.m(n - 1, v::SHAFT2_TORQUE.name),
+                    &Self::el("load", e::TORQUE_IN),
+                );
+                return Some(ComponentPlan {
+                    name: "load".into(),
+                    kind: Kind::Inertia {
+                        inertia_kg_m2,
+                        load: torque,
+                        start: [angle0, w_out],
+                    },
+                    start: BTreeMap::new(),
+                });
+            }
+            (_, None, load) => load.map_or(LoadTorque::Constant { torque_nm: 0.0 }, |l| l.torque),
+            (_, Some(_), None) => unreachable!("validated: an output shaft has a load"),
+        };
+        self.components.push(torque_load(law));
+        self.connect(&self.m(n - 1, v::W2.name), &Self::el("load", e::SPEED_IN));
+        self.connect(&Self::el("load", e::TORQUE), &self.m(n - 1, v::TAU2.name));
+        None
+    }
+
+    /// The mesh components with their start values (the stage's parameters, the port
+    /// shafts', the start state), and the meter of each.
+    fn meshes(&mut self) -> Vec<MeshMeterPlan> {
+        let mut meters = Vec::new();
+        for (i, stage) in self.chain.stages.iter().enumerate() {
+            let nm = &stage.nominal;
+            let mut start = BTreeMap::new();
+            for (k, v) in &stage.params.reals {
+                start.insert(k.clone(), Value::Real(*v));
+            }
+            for (k, v) in &stage.params.integers {
+                start.insert(k.clone(), Value::Integer(i64::from(*v)));
+            }
+            for (k, v) in &stage.params.booleans {
+                start.insert(k.clone(), Value::Boolean(*v));
+            }
+            let (t1, t2) = self.tau_start[i];
+            start.append(&mut self.extra[i]);
+            start.insert(v::PHI1_START.name.into(), Value::Real(self.phi1[i]));
+            start.insert(
+                v::W1_START.name.into(),
+                Value::Real(if self.at_speed { nm.w1_rad_s } else { 0.0 }),
+            );
+            start.insert(v::START_IN_EQUILIBRIUM.name.into(), Value::Boolean(true));
+            start.insert(v::TAU1.name.into(), Value::Real(t1));
+            start.insert(v::TAU2.name.into(), Value::Real(t2));
+            self.components.push(ComponentPlan {
+                name: self.meshes[i].clone(),
+                kind: Kind::Fmu {
+                    model: self.chain.fmu_model.into(),
+                    rates: vec![
+                        (v::PHI1.name.into(), v::W1.name.into()),
+                        (v::PHI2.name.into(), v::W2.name.into()),
+                    ],
                 },
-                start: BTreeMap::new(),
+                start,
+            });
+            meters.push(MeshMeterPlan {
+                component: self.meshes[i].clone(),
+                z1: nm.z1,
+                z2: nm.z2,
+                w1_rad_s: nm.w1_rad_s,
+                static_force_n: nm.static_force_n,
+                mesh_frequency_hz: nm.mesh_frequency_hz,
+                natural_frequency_hz: nm.natural_frequency_hz,
             });
         }
-        (_, None, load) => {
-            let law = load.map_or(LoadTorque::Constant { torque_nm: 0.0 }, |l| l.torque);
-            components.push(torque_load(law));
-            connect(&mut conns, &m(n - 1, v::W2.name), &el("load", e::SPEED_IN));
-            connect(&mut conns, &el("load", e::TORQUE), &m(n - 1, v::TAU2.name));
-        }
-        (_, Some(_), None) => unreachable!("validated: an output shaft has a load"),
-    }
-    // The meshes, then the load inertia (it integrates with the gear's motion of the step).
-    let mut meters = Vec::new();
-    for (i, stage) in chain.stages.iter().enumerate() {
-        let nm = &stage.nominal;
-        let mut start = BTreeMap::new();
-        for (k, v) in &stage.params.reals {
-            start.insert(k.clone(), Value::Real(*v));
-        }
-        for (k, v) in &stage.params.integers {
-            start.insert(k.clone(), Value::Integer(i64::from(*v)));
-        }
-        for (k, v) in &stage.params.booleans {
-            start.insert(k.clone(), Value::Boolean(*v));
-        }
-        let (t1, t2) = tau_start[i];
-        start.append(&mut extra[i]);
-        start.insert(v::PHI1_START.name.into(), Value::Real(phi1[i]));
-        start.insert(
-            v::W1_START.name.into(),
-            Value::Real(if at_speed { nm.w1_rad_s } else { 0.0 }),
-        );
-        start.insert(v::START_IN_EQUILIBRIUM.name.into(), Value::Boolean(true));
-        start.insert(v::TAU1.name.into(), Value::Real(t1));
-        start.insert(v::TAU2.name.into(), Value::Real(t2));
-        components.push(ComponentPlan {
-            name: meshes[i].clone(),
-            kind: Kind::Fmu {
-                model: chain.fmu_model.into(),
-                rates: vec![
-                    (v::PHI1.name.into(), v::W1.name.into()),
-                    (v::PHI2.name.into(), v::W2.name.into()),
-                ],
-            },
-            start,
-        });
-        meters.push(MeshMeterPlan {
-            component: meshes[i].clone(),
-            z1: nm.z1,
-            z2: nm.z2,
-            w1_rad_s: nm.w1_rad_s,
-            static_force_n: nm.static_force_n,
-            mesh_frequency_hz: nm.mesh_frequency_hz,
-            natural_frequency_hz: nm.natural_frequency_hz,
-        });
-    }
-    components.extend(load_inertia);
-    MeteredPlan {
-        plan: Plan {
-            name: chain.name.into(),
-            step_s: chain.step_s,
-            components,
-            connections: conns,
-        },
-        meshes: meters,
+        meters
     }
 }
 
