@@ -265,190 +265,250 @@ pub fn pinion_start_angle(c: &cosim_engine::ComponentPlan) -> f64 {
     }
 }
 
+/// `plan` with its Element.fmu components as their in-process elements (borrowed as it is
+/// where it has none).
+fn elements_in_process(plan: &MeteredPlan) -> std::borrow::Cow<'_, MeteredPlan> {
+    let is_element = |k: &Kind| matches!(k, Kind::Fmu { model, .. } if model == ELEMENT_FMU);
+    if !plan.components.iter().any(|c| is_element(&c.kind)) {
+        return std::borrow::Cow::Borrowed(plan);
+    }
+    let mut p = plan.clone();
+    for c in &mut p.components {
+        if is_element(&c.kind) {
+            if let Some(k) = kind_from_element_fmu_start(&c.start) {
+                c.kind = k;
+                c.start.clear();
+            }
+        }
+    }
+    std::borrow::Cow::Owned(p)
+}
+
+/// A mesh spring as read from a component: its component, its terms (degree of freedom's
+/// path, coefficient: m for a rotation, 1 for a translation), stiffness N/m, damping N·s/m.
+type MeshTerms = (String, Vec<(String, f64)>, f64, f64);
+
+/// A bearing as read from a component: the translation's path, the component, its stiffness
+/// variable's name, stiffness N/m, damping N·s/m.
+type BearingTerms = (String, String, &'static str, f64, f64);
+
+/// The train's degrees of freedom and the springs on them, as the plan's components are
+/// read in order.
+#[derive(Default)]
+struct TrainDofs {
+    /// Each degree of freedom's path, "component.variable".
+    dofs: Vec<String>,
+    /// kg·m² for a rotation, kg for a translation (infinite: a prescribed motion).
+    inertia: Vec<f64>,
+    at: HashMap<String, usize>,
+    meshes: Vec<MeshTerms>,
+    bearings: Vec<BearingTerms>,
+    /// (dof path, stiffness, damping) to the fixed frame.
+    to_ground: Vec<(String, f64, f64)>,
+}
+
+impl TrainDofs {
+    fn add(&mut self, path: String, j: f64) {
+        self.at.insert(path.clone(), self.dofs.len());
+        self.dofs.push(path);
+        self.inertia.push(j);
+    }
+
+    /// The degrees of freedom and springs of component `c` of `plan`.
+    fn component(
+        &mut self,
+        plan: &MeteredPlan,
+        c: &cosim_engine::ComponentPlan,
+    ) -> Result<(), Error> {
+        let p = |v: &str| format!("{}.{v}", c.name);
+        match &c.kind {
+            Kind::Fmu { .. } if c.start.contains_key(g::K_MEAN.name) => self.gearmesh(plan, c)?,
+            Kind::Fmu { .. } | Kind::Torque { .. } | Kind::Shaft { .. } => {}
+            Kind::SpeedSource { .. } => self.add(p("phi"), f64::INFINITY),
+            Kind::PiMotor {
+                inertia_kg_m2,
+                kp_nm_s_per_rad,
+                ki_nm_per_rad,
+                ..
+            } => {
+                self.add(p("phi"), *inertia_kg_m2);
+                self.to_ground
+                    .push((p("phi"), *ki_nm_per_rad, *kp_nm_s_per_rad));
+            }
+            Kind::Inertia {
+                inertia_kg_m2,
+                load,
+                ..
+            } => {
+                self.add(p("phi"), *inertia_kg_m2);
+                if let gear_drivetrain::LoadTorque::SpeedProportional {
+                    coefficient_nm_s_per_rad,
+                } = load
+                {
+                    self.to_ground
+                        .push((p("phi"), 0.0, *coefficient_nm_s_per_rad));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// A GearMesh (or any FMU with its parameters): two inertias and a mesh spring, and on
+    /// the lateral model each gear's translations on its bearing.
+    fn gearmesh(
+        &mut self,
+        plan: &MeteredPlan,
+        c: &cosim_engine::ComponentPlan,
+    ) -> Result<(), Error> {
+        let p = |v: &str| format!("{}.{v}", c.name);
+        let r = |n: &str| real(&c.start, n, &c.name);
+        self.add(p(g::PHI1.name), r(g::J1.name)?);
+        self.add(p(g::PHI2.name), r(g::J2.name)?);
+        let (j1, j2, rb1, rb2) = (
+            r(g::J1.name)?,
+            r(g::J2.name)?,
+            r(g::RB1.name)?,
+            r(g::RB2.name)?,
+        );
+        let (km, km_damping, c_contact) = match c.start.get(g::PAIR_LAW.name) {
+            Some(Value::Boolean(true)) => {
+                pair_law_mean(&c.start, &c.name, static_force_n(plan, c)?)?
+            }
+            _ => {
+                let k = r(g::K_MEAN.name)?;
+                (k, k, 0.0)
+            }
+        };
+        // The mesh damping as GearMesh computes it from its parameters.
+        // (plus, on the impact law, its contacts' damping linearised likewise).
+        let c_mesh = c_contact
+            + match c.start.get(g::USE_DAMPING_RATIO.name) {
+                Some(Value::Boolean(false)) => r(g::MESH_DAMPING.name).unwrap_or(0.0),
+                _ => gearmesh_model::damping_from_ratio(
+                    r(g::DAMPING_RATIO.name)?,
+                    km_damping,
+                    gearmesh_model::equivalent_mass_kg(j1, j2, rb1, rb2),
+                ),
+            };
+        let mut terms = vec![(p(g::PHI1.name), rb1), (p(g::PHI2.name), -rb2)];
+        if let Some(Value::Boolean(true)) = c.start.get(g::LATERAL.name) {
+            // Each gear's translations on its bearing; the mesh spring stretches
+            // with y1 − y2 too (flank friction is left out: it is not symmetric).
+            let gears = [
+                (
+                    g::M1,
+                    [
+                        (g::X1, g::BEARING1_KX, g::BEARING1_CX),
+                        (g::Y1, g::BEARING1_KY, g::BEARING1_CY),
+                    ],
+                ),
+                (
+                    g::M2,
+                    [
+                        (g::X2, g::BEARING2_KX, g::BEARING2_CX),
+                        (g::Y2, g::BEARING2_KY, g::BEARING2_CY),
+                    ],
+                ),
+            ];
+            for (mass, dirs) in gears {
+                let m = r(mass.name)?;
+                for (dof, k_b, c_b) in dirs {
+                    self.add(p(dof.name), m);
+                    let damping = r(c_b.name).unwrap_or(0.0);
+                    self.bearings.push((
+                        p(dof.name),
+                        c.name.clone(),
+                        k_b.name,
+                        r(k_b.name)?,
+                        damping,
+                    ));
+                }
+            }
+            terms.push((p(g::Y1.name), 1.0));
+            terms.push((p(g::Y2.name), -1.0));
+        }
+        self.meshes.push((c.name.clone(), terms, km, c_mesh));
+        Ok(())
+    }
+}
+
+/// The springs of a train as they are assembled into its stiffness matrix.
+struct SpringSet {
+    /// N/m, N·m/rad.
+    k: DMatrix<f64>,
+    springs: Vec<Spring>,
+    /// Each shaft's rate √(k·(1/Ja + 1/Jb)), rad/s.
+    shaft_rates: Vec<(String, f64)>,
+}
+
+impl SpringSet {
+    fn add(&mut self, name: String, terms: Vec<(usize, f64)>, (stiffness, damping): (f64, f64)) {
+        for &(a, ca) in &terms {
+            for &(b, cb) in &terms {
+                self.k[(a, b)] += stiffness * ca * cb;
+            }
+        }
+        self.springs.push(Spring {
+            name,
+            terms,
+            stiffness,
+            damping,
+        });
+    }
+
+    /// A shaft `name` of stiffness `k` (N·m/rad) and damping `c` (N·m·s/rad) between the
+    /// rotations `a` and `b` of inertias `inertia`.
+    fn shaft(&mut self, name: String, (a, b): (usize, usize), (k, c): (f64, f64), inertia: &[f64]) {
+        self.add(name.clone(), vec![(a, 1.0), (b, -1.0)], (k, c));
+        self.shaft_rates
+            .push((name, (k * (1.0 / inertia[a] + 1.0 / inertia[b])).sqrt()));
+    }
+}
+
+/// Port shafts of FMU components: `<port>_stiffness` between an angle output and the angle
+/// that feeds the port's far-end input.
+const PORTS: [(VarRef, VarRef, VarRef, VarRef); 2] = [
+    (
+        g::SHAFT1_STIFFNESS,
+        g::SHAFT1_DAMPING,
+        g::PHI1,
+        g::PHI1_DRIVE,
+    ),
+    (
+        g::SHAFT2_STIFFNESS,
+        g::SHAFT2_DAMPING,
+        g::PHI2,
+        g::PHI2_LOAD,
+    ),
+];
+
 impl LinearTrain {
     /// Builds the train of `plan`. FMU components with GearMesh's parameters contribute J1 at `phi1`, J2 at
     /// `phi2` and k_mean along δ = rb1·φ1 − rb2·φ2, from their start values.
     pub fn of(plan: &MeteredPlan) -> Result<Self, Error> {
-        // Element.fmu components are their in-process elements here.
-        let normalised;
-        let plan = if plan
-            .components
-            .iter()
-            .any(|c| matches!(&c.kind, Kind::Fmu { model, .. } if model == ELEMENT_FMU))
-        {
-            let mut p = plan.clone();
-            for c in &mut p.components {
-                if matches!(&c.kind, Kind::Fmu { model, .. } if model == ELEMENT_FMU) {
-                    if let Some(k) = kind_from_element_fmu_start(&c.start) {
-                        c.kind = k;
-                        c.start.clear();
-                    }
-                }
-            }
-            normalised = p;
-            &normalised
-        } else {
-            plan
-        };
-        let mut dofs: Vec<String> = Vec::new();
-        let mut inertia = Vec::new();
-        let mut at: HashMap<String, usize> = HashMap::new();
-        let mut add = |path: String, j: f64, dofs: &mut Vec<String>, inertia: &mut Vec<f64>| {
-            at.insert(path.clone(), dofs.len());
-            dofs.push(path);
-            inertia.push(j);
-        };
-        let mut meshes = Vec::new();
-        let mut bearings = Vec::new();
-        // (dof path, stiffness, damping) to the fixed frame.
-        let mut to_ground: Vec<(String, f64, f64)> = Vec::new();
+        let plan = &*elements_in_process(plan);
+        let mut d = TrainDofs::default();
         for c in &plan.components {
-            let p = |v: &str| format!("{}.{v}", c.name);
-            match &c.kind {
-                // A GearMesh (or any FMU with its parameters): two inertias and a mesh spring.
-                Kind::Fmu { .. } if c.start.contains_key(g::K_MEAN.name) => {
-                    let r = |n: &str| real(&c.start, n, &c.name);
-                    add(p(g::PHI1.name), r(g::J1.name)?, &mut dofs, &mut inertia);
-                    add(p(g::PHI2.name), r(g::J2.name)?, &mut dofs, &mut inertia);
-                    let (j1, j2, rb1, rb2) = (
-                        r(g::J1.name)?,
-                        r(g::J2.name)?,
-                        r(g::RB1.name)?,
-                        r(g::RB2.name)?,
-                    );
-                    let (km, km_damping, c_contact) = match c.start.get(g::PAIR_LAW.name) {
-                        Some(Value::Boolean(true)) => {
-                            pair_law_mean(&c.start, &c.name, static_force_n(plan, c)?)?
-                        }
-                        _ => {
-                            let k = r(g::K_MEAN.name)?;
-                            (k, k, 0.0)
-                        }
-                    };
-                    // The mesh damping as GearMesh computes it from its parameters.
-                    // (plus, on the impact law, its contacts' damping linearised likewise).
-                    let c_mesh = c_contact
-                        + match c.start.get(g::USE_DAMPING_RATIO.name) {
-                            Some(Value::Boolean(false)) => r(g::MESH_DAMPING.name).unwrap_or(0.0),
-                            _ => gearmesh_model::damping_from_ratio(
-                                r(g::DAMPING_RATIO.name)?,
-                                km_damping,
-                                gearmesh_model::equivalent_mass_kg(j1, j2, rb1, rb2),
-                            ),
-                        };
-                    let mut terms = vec![(p(g::PHI1.name), rb1), (p(g::PHI2.name), -rb2)];
-                    if let Some(Value::Boolean(true)) = c.start.get(g::LATERAL.name) {
-                        // Each gear's translations on its bearing; the mesh spring stretches
-                        // with y1 − y2 too (flank friction is left out: it is not symmetric).
-                        let gears = [
-                            (
-                                g::M1,
-                                [
-                                    (g::X1, g::BEARING1_KX, g::BEARING1_CX),
-                                    (g::Y1, g::BEARING1_KY, g::BEARING1_CY),
-                                ],
-                            ),
-                            (
-                                g::M2,
-                                [
-                                    (g::X2, g::BEARING2_KX, g::BEARING2_CX),
-                                    (g::Y2, g::BEARING2_KY, g::BEARING2_CY),
-                                ],
-                            ),
-                        ];
-                        for (mass, dirs) in gears {
-                            let m = r(mass.name)?;
-                            for (dof, k_b, c_b) in dirs {
-                                add(p(dof.name), m, &mut dofs, &mut inertia);
-                                let damping = r(c_b.name).unwrap_or(0.0);
-                                bearings.push((
-                                    p(dof.name),
-                                    c.name.clone(),
-                                    k_b.name,
-                                    r(k_b.name)?,
-                                    damping,
-                                ));
-                            }
-                        }
-                        terms.push((p(g::Y1.name), 1.0));
-                        terms.push((p(g::Y2.name), -1.0));
-                    }
-                    meshes.push((c.name.clone(), terms, km, c_mesh));
-                }
-                Kind::Fmu { .. } | Kind::Torque { .. } | Kind::Shaft { .. } => {}
-                Kind::SpeedSource { .. } => add(p("phi"), f64::INFINITY, &mut dofs, &mut inertia),
-                Kind::PiMotor {
-                    inertia_kg_m2,
-                    kp_nm_s_per_rad,
-                    ki_nm_per_rad,
-                    ..
-                } => {
-                    add(p("phi"), *inertia_kg_m2, &mut dofs, &mut inertia);
-                    to_ground.push((p("phi"), *ki_nm_per_rad, *kp_nm_s_per_rad));
-                }
-                Kind::Inertia {
-                    inertia_kg_m2,
-                    load,
-                    ..
-                } => {
-                    add(p("phi"), *inertia_kg_m2, &mut dofs, &mut inertia);
-                    if let gear_drivetrain::LoadTorque::SpeedProportional {
-                        coefficient_nm_s_per_rad,
-                    } = load
-                    {
-                        to_ground.push((p("phi"), 0.0, *coefficient_nm_s_per_rad));
-                    }
-                }
-            }
+            d.component(plan, c)?;
         }
-        let n = dofs.len();
-        let mut k = DMatrix::<f64>::zeros(n, n);
-        let mut springs = Vec::new();
-        let mut spring = |name: String,
-                          terms: Vec<(usize, f64)>,
-                          (stiffness, damping): (f64, f64),
-                          k: &mut DMatrix<f64>| {
-            for &(a, ca) in &terms {
-                for &(b, cb) in &terms {
-                    k[(a, b)] += stiffness * ca * cb;
-                }
-            }
-            springs.push(Spring {
-                name,
-                terms,
-                stiffness,
-                damping,
-            });
+        let n = d.dofs.len();
+        let mut set = SpringSet {
+            k: DMatrix::<f64>::zeros(n, n),
+            springs: Vec::new(),
+            shaft_rates: Vec::new(),
         };
-        for (component, terms, km, c) in meshes {
-            let terms = terms.iter().map(|(d, x)| (at[d], *x)).collect();
-            spring(mesh_spring_name(&component), terms, (km, c), &mut k);
+        for (component, terms, km, c) in &d.meshes {
+            let terms = terms.iter().map(|(dof, x)| (d.at[dof], *x)).collect();
+            set.add(mesh_spring_name(component), terms, (*km, *c));
         }
-        for (dof, component, k_name, k_b, c_b) in bearings {
+        for (dof, component, k_name, k_b, c_b) in &d.bearings {
             let name = format!("{component}.{}", k_name.replace("_k", "_"));
-            spring(name, vec![(at[&dof], 1.0)], (k_b, c_b), &mut k);
+            set.add(name, vec![(d.at[dof], 1.0)], (*k_b, *c_b));
         }
         let feeding = |to: String| -> Option<usize> {
             let from = &plan.connections.iter().find(|c| c.to == to)?.from;
-            at.get(from).copied()
+            d.at.get(from).copied()
         };
-        let mut shaft_rates = Vec::new();
-        // Port shafts of FMU components: `<port>_stiffness` between an angle output and the
-        // angle that feeds the port's far-end input.
-        const PORTS: [(VarRef, VarRef, VarRef, VarRef); 2] = [
-            (
-                g::SHAFT1_STIFFNESS,
-                g::SHAFT1_DAMPING,
-                g::PHI1,
-                g::PHI1_DRIVE,
-            ),
-            (
-                g::SHAFT2_STIFFNESS,
-                g::SHAFT2_DAMPING,
-                g::PHI2,
-                g::PHI2_LOAD,
-            ),
-        ];
         for c in &plan.components {
             if !matches!(c.kind, Kind::Fmu { .. }) {
                 continue;
@@ -464,7 +524,7 @@ impl LinearTrain {
                     _ => continue,
                 };
                 let (Some(&a), Some(b)) = (
-                    at.get(&format!("{}.{own}", c.name)),
+                    d.at.get(&format!("{}.{own}", c.name)),
                     feeding(format!("{}.{far}", c.name)),
                 ) else {
                     return Err(plan_error(vec![format!(
@@ -473,14 +533,7 @@ impl LinearTrain {
                     )]));
                 };
                 let name = format!("{}.{}", c.name, &stiffness[..6]);
-                spring(
-                    name.clone(),
-                    vec![(a, 1.0), (b, -1.0)],
-                    (k_port, c_port),
-                    &mut k,
-                );
-                let rate = (k_port * (1.0 / inertia[a] + 1.0 / inertia[b])).sqrt();
-                shaft_rates.push((name, rate));
+                set.shaft(name, (a, b), (k_port, c_port), &d.inertia);
             }
         }
         for c in &plan.components {
@@ -495,32 +548,30 @@ impl LinearTrain {
                         c.name
                     )]));
                 };
-                spring(
+                set.shaft(
                     c.name.clone(),
-                    vec![(a, 1.0), (b, -1.0)],
+                    (a, b),
                     (shaft.stiffness_nm_per_rad, shaft.damping_nm_s_per_rad),
-                    &mut k,
+                    &d.inertia,
                 );
-                let rate =
-                    (shaft.stiffness_nm_per_rad * (1.0 / inertia[a] + 1.0 / inertia[b])).sqrt();
-                shaft_rates.push((c.name.clone(), rate));
             }
         }
-        let grounds = to_ground
-            .into_iter()
+        let grounds = d
+            .to_ground
+            .iter()
             .map(|(dof, stiffness, damping)| Spring {
                 name: format!("{dof}.ground"),
-                terms: vec![(at[&dof], 1.0)],
-                stiffness,
-                damping,
+                terms: vec![(d.at[dof], 1.0)],
+                stiffness: *stiffness,
+                damping: *damping,
             })
             .collect();
         Ok(Self {
-            dofs,
-            inertia_kg_m2: inertia,
-            stiffness: k,
-            shaft_rates,
-            springs,
+            dofs: d.dofs,
+            inertia_kg_m2: d.inertia,
+            stiffness: set.k,
+            shaft_rates: set.shaft_rates,
+            springs: set.springs,
             grounds,
         })
     }
