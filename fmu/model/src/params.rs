@@ -517,6 +517,175 @@ fn pair_law(
     }
 }
 
+/// The mesh stiffness series k(ψ) checked and trimmed, and its extremes over the cycle
+/// (min, max), N/m: it must stay > 0.
+fn stiffness_series(raw: &ParamsInput) -> Result<(FourierSeries, (f64, f64)), ParamError> {
+    let nk = harmonics(p::K_HARMONICS.name, raw.k_harmonics)?;
+    let mut stiffness = FourierSeries {
+        mean: positive(p::K_MEAN.name, raw.k_mean_n_per_m, "N/m")?,
+        cos: coefficients(
+            p::K_COS.name,
+            &raw.k_cos_n_per_m,
+            nk,
+            p::K_HARMONICS.name,
+            "N/m",
+        )?,
+        sin: coefficients(
+            p::K_SIN.name,
+            &raw.k_sin_n_per_m,
+            nk,
+            p::K_HARMONICS.name,
+            "N/m",
+        )?,
+    };
+    stiffness.trim();
+    let (k_min, k_max) = stiffness.extrema();
+    if k_min <= 0.0 {
+        return Err(err(
+            "k_mean, k_cos, k_sin",
+            format!("min k(psi) = {k_min:.6e}"),
+            "N/m",
+            "the mesh stiffness must stay > 0 over the whole mesh cycle: the harmonics' amplitudes exceed k_mean",
+        ));
+    }
+    Ok((stiffness, (k_min, k_max)))
+}
+
+/// The transmission error's series checked and trimmed, m.
+fn te_series(raw: &ParamsInput) -> Result<FourierSeries, ParamError> {
+    let ne = harmonics(p::TE_HARMONICS.name, raw.te_harmonics)?;
+    let mut te = FourierSeries {
+        mean: 0.0,
+        cos: coefficients(p::TE_COS.name, &raw.te_cos_m, ne, p::TE_HARMONICS.name, "m")?,
+        sin: coefficients(p::TE_SIN.name, &raw.te_sin_m, ne, p::TE_HARMONICS.name, "m")?,
+    };
+    te.trim();
+    Ok(te)
+}
+
+/// Both gears' runouts checked.
+fn runouts(raw: &ParamsInput) -> Result<[Runout; 2], ParamError> {
+    Ok([
+        Runout {
+            amplitude: non_negative(p::RUNOUT1_AMPLITUDE.name, raw.runout1_amplitude_m, "m")?,
+            phase: finite(p::RUNOUT1_PHASE.name, raw.runout1_phase_rad, "rad")?,
+        },
+        Runout {
+            amplitude: non_negative(p::RUNOUT2_AMPLITUDE.name, raw.runout2_amplitude_m, "m")?,
+            phase: finite(p::RUNOUT2_PHASE.name, raw.runout2_phase_rad, "rad")?,
+        },
+    ])
+}
+
+/// The per-tooth deviations as the mesh law takes them.
+struct ToothErrors {
+    /// The pinion's and the gear's pitch deviations through the excitation, m per tooth
+    /// (empty with the pair law, where they act per pair).
+    pitch: Vec<f64>,
+    gear_pitch: Vec<f64>,
+    /// The pair law with every deviation.
+    pair_law: Option<PairMesh>,
+}
+
+/// The per-tooth deviations and the pair law, checked.
+fn tooth_deviations_and_pair_law(
+    raw: &ParamsInput,
+    (z1, z2): (u32, u32),
+) -> Result<ToothErrors, ParamError> {
+    // Per-tooth values of the pinion (counted by pitch_teeth, z1 teeth) and the gear.
+    let pinion_teeth = |array: &[f64], name: &str| {
+        tooth_deviations(
+            &given_pitch(array, raw.pitch_teeth, (name, p::PITCH_TEETH.name))?,
+            z1,
+            (name, p::Z1.name, "pinion"),
+        )
+    };
+    let gear_teeth = |array: &[f64], name: &str| {
+        tooth_deviations(
+            &given_pitch(
+                array,
+                raw.gear_pitch_teeth,
+                (name, p::GEAR_PITCH_TEETH.name),
+            )?,
+            z2,
+            (name, p::Z2.name, "gear"),
+        )
+    };
+    let pitch = pinion_teeth(&raw.pitch_dev_m, p::PITCH_DEV.name)?;
+    let gear_pitch = gear_teeth(&raw.gear_pitch_dev_m, p::GEAR_PITCH_DEV.name)?;
+    let profile = pinion_teeth(&raw.profile_dev_m, p::PROFILE_SLOPE_DEV.name)?;
+    let gear_profile = gear_teeth(&raw.gear_profile_dev_m, p::GEAR_PROFILE_SLOPE_DEV.name)?;
+    let Some(law) = &raw.pair_law else {
+        for (what, given) in [
+            (p::PROFILE_SLOPE_DEV.name, &profile),
+            (p::GEAR_PROFILE_SLOPE_DEV.name, &gear_profile),
+        ] {
+            if let Some(i) = given.iter().position(|&x| x != 0.0) {
+                return Err(err(
+                    element(what, i),
+                    given[i],
+                    "m",
+                    "a per-tooth profile deviation acts only in the tooth-pair-resolved law: set pair_law = true (the lumped law has one k(psi) and TE for the whole mesh)",
+                ));
+            }
+        }
+        return Ok(ToothErrors {
+            pitch,
+            gear_pitch,
+            pair_law: None,
+        });
+    };
+    let mesh = pair_law(law, (z1, z2), (pitch, gear_pitch))?;
+    Ok(ToothErrors {
+        pitch: Vec::new(),
+        gear_pitch: Vec::new(),
+        pair_law: Some(mesh.with_profiles(profile, gear_profile)),
+    })
+}
+
+/// The mesh damping, N·s/m: from the damping ratio at the mean stiffness `k_mean` (N/m) and
+/// the equivalent mass (kg), or as given.
+fn mesh_damping(
+    raw: &ParamsInput,
+    k_mean: f64,
+    equivalent_mass_kg: f64,
+) -> Result<f64, ParamError> {
+    Ok(if raw.use_damping_ratio {
+        damping_from_ratio(
+            non_negative(p::DAMPING_RATIO.name, raw.damping_ratio, "1")?,
+            k_mean,
+            equivalent_mass_kg,
+        )
+    } else {
+        non_negative(p::MESH_DAMPING.name, raw.mesh_damping_n_s_per_m, "N.s/m")?
+    })
+}
+
+/// A port shaft checked, its stiffness and damping by the names `(k, c)`.
+fn port(raw: &Port, (k, c): (&str, &str)) -> Result<Port, ParamError> {
+    Ok(Port {
+        stiffness_nm_per_rad: non_negative(k, raw.stiffness_nm_per_rad, "N.m/rad")?,
+        damping_nm_s_per_rad: non_negative(c, raw.damping_nm_s_per_rad, "N.m.s/rad")?,
+    })
+}
+
+/// The base helix angle checked, rad.
+fn helix_angle_base(raw: &ParamsInput) -> Result<f64, ParamError> {
+    let beta_b = non_negative(p::HELIX_ANGLE_BASE.name, raw.helix_angle_base_rad, "rad")?;
+    if beta_b > limits::HELIX_ANGLE_BASE_MAX {
+        return Err(err(
+            p::HELIX_ANGLE_BASE.name,
+            beta_b,
+            "rad",
+            format!(
+                "must be in [0, {}] (45 degrees)",
+                limits::HELIX_ANGLE_BASE_MAX
+            ),
+        ));
+    }
+    Ok(beta_b)
+}
+
 impl Params {
     /// Checks every parameter (in a fixed order: the first problem found is reported).
     pub fn new(raw: &ParamsInput) -> Result<Self, ParamError> {
@@ -526,119 +695,21 @@ impl Params {
         let rb2 = positive(p::RB2.name, raw.rb2_m, "m")?;
         let z1 = teeth(p::Z1.name, raw.z1)?;
         let z2 = teeth(p::Z2.name, raw.z2)?;
-
-        let nk = harmonics(p::K_HARMONICS.name, raw.k_harmonics)?;
-        let mut stiffness = FourierSeries {
-            mean: positive(p::K_MEAN.name, raw.k_mean_n_per_m, "N/m")?,
-            cos: coefficients(
-                p::K_COS.name,
-                &raw.k_cos_n_per_m,
-                nk,
-                p::K_HARMONICS.name,
-                "N/m",
-            )?,
-            sin: coefficients(
-                p::K_SIN.name,
-                &raw.k_sin_n_per_m,
-                nk,
-                p::K_HARMONICS.name,
-                "N/m",
-            )?,
-        };
-        stiffness.trim();
-        let (k_min, k_max) = stiffness.extrema();
-        if k_min <= 0.0 {
-            return Err(err(
-                "k_mean, k_cos, k_sin",
-                format!("min k(psi) = {k_min:.6e}"),
-                "N/m",
-                "the mesh stiffness must stay > 0 over the whole mesh cycle: the harmonics' amplitudes exceed k_mean",
-            ));
-        }
-        let ne = harmonics(p::TE_HARMONICS.name, raw.te_harmonics)?;
-        let mut te = FourierSeries {
-            mean: 0.0,
-            cos: coefficients(p::TE_COS.name, &raw.te_cos_m, ne, p::TE_HARMONICS.name, "m")?,
-            sin: coefficients(p::TE_SIN.name, &raw.te_sin_m, ne, p::TE_HARMONICS.name, "m")?,
-        };
-        te.trim();
-        let runout = [
-            Runout {
-                amplitude: non_negative(p::RUNOUT1_AMPLITUDE.name, raw.runout1_amplitude_m, "m")?,
-                phase: finite(p::RUNOUT1_PHASE.name, raw.runout1_phase_rad, "rad")?,
-            },
-            Runout {
-                amplitude: non_negative(p::RUNOUT2_AMPLITUDE.name, raw.runout2_amplitude_m, "m")?,
-                phase: finite(p::RUNOUT2_PHASE.name, raw.runout2_phase_rad, "rad")?,
-            },
-        ];
-        // Per-tooth values of the pinion (counted by pitch_teeth, z1 teeth) and the gear.
-        let pinion_teeth = |array: &[f64], name: &str| {
-            tooth_deviations(
-                &given_pitch(array, raw.pitch_teeth, (name, p::PITCH_TEETH.name))?,
-                z1,
-                (name, p::Z1.name, "pinion"),
-            )
-        };
-        let gear_teeth = |array: &[f64], name: &str| {
-            tooth_deviations(
-                &given_pitch(
-                    array,
-                    raw.gear_pitch_teeth,
-                    (name, p::GEAR_PITCH_TEETH.name),
-                )?,
-                z2,
-                (name, p::Z2.name, "gear"),
-            )
-        };
-        let pitch = pinion_teeth(&raw.pitch_dev_m, p::PITCH_DEV.name)?;
-        let gear_pitch = gear_teeth(&raw.gear_pitch_dev_m, p::GEAR_PITCH_DEV.name)?;
-        let profile = pinion_teeth(&raw.profile_dev_m, p::PROFILE_SLOPE_DEV.name)?;
-        let gear_profile = gear_teeth(&raw.gear_profile_dev_m, p::GEAR_PROFILE_SLOPE_DEV.name)?;
-        if raw.pair_law.is_none() {
-            for (what, given) in [
-                (p::PROFILE_SLOPE_DEV.name, &profile),
-                (p::GEAR_PROFILE_SLOPE_DEV.name, &gear_profile),
-            ] {
-                if let Some(i) = given.iter().position(|&x| x != 0.0) {
-                    return Err(err(
-                        element(what, i),
-                        given[i],
-                        "m",
-                        "a per-tooth profile deviation acts only in the tooth-pair-resolved law: set pair_law = true (the lumped law has one k(psi) and TE for the whole mesh)",
-                    ));
-                }
-            }
-        }
-        // With the pair law the deviations act per pair, not through the excitation.
-        let pair_law = raw
-            .pair_law
-            .as_ref()
-            .map(|l| {
-                pair_law(l, (z1, z2), (pitch.clone(), gear_pitch.clone()))
-                    .map(|m| m.with_profiles(profile, gear_profile))
-            })
-            .transpose()?;
-        let (pitch, gear_pitch) = match pair_law {
-            Some(_) => (Vec::new(), Vec::new()),
-            None => (pitch, gear_pitch),
-        };
+        let (stiffness, k_extremes) = stiffness_series(raw)?;
+        let te = te_series(raw)?;
+        let runout = runouts(raw)?;
+        let ToothErrors {
+            pitch,
+            gear_pitch,
+            pair_law,
+        } = tooth_deviations_and_pair_law(raw, (z1, z2))?;
         let (k_mean, stiffness_range) = match &pair_law {
             Some(m) => (m.k_mean, m.stiffness_range),
-            None => (stiffness.mean, (k_min, k_max)),
+            None => (stiffness.mean, k_extremes),
         };
-
         let backlash_half = non_negative(p::BACKLASH_HALF.name, raw.backlash_half_m, "m")?;
         let equivalent_mass = equivalent_mass_kg(j1, j2, rb1, rb2);
-        let damping = if raw.use_damping_ratio {
-            damping_from_ratio(
-                non_negative(p::DAMPING_RATIO.name, raw.damping_ratio, "1")?,
-                k_mean,
-                equivalent_mass,
-            )
-        } else {
-            non_negative(p::MESH_DAMPING.name, raw.mesh_damping_n_s_per_m, "N.s/m")?
-        };
+        let damping = mesh_damping(raw, k_mean, equivalent_mass)?;
         let min_substeps = limits::MIN_SUBSTEPS;
         if raw.max_substeps < min_substeps as i32 {
             return Err(err(
@@ -648,30 +719,14 @@ impl Params {
                 format!("must be >= {min_substeps}"),
             ));
         }
-        let shaft1 = Port {
-            stiffness_nm_per_rad: non_negative(
-                p::SHAFT1_STIFFNESS.name,
-                raw.shaft1.stiffness_nm_per_rad,
-                "N.m/rad",
-            )?,
-            damping_nm_s_per_rad: non_negative(
-                p::SHAFT1_DAMPING.name,
-                raw.shaft1.damping_nm_s_per_rad,
-                "N.m.s/rad",
-            )?,
-        };
-        let shaft2 = Port {
-            stiffness_nm_per_rad: non_negative(
-                p::SHAFT2_STIFFNESS.name,
-                raw.shaft2.stiffness_nm_per_rad,
-                "N.m/rad",
-            )?,
-            damping_nm_s_per_rad: non_negative(
-                p::SHAFT2_DAMPING.name,
-                raw.shaft2.damping_nm_s_per_rad,
-                "N.m.s/rad",
-            )?,
-        };
+        let shaft1 = port(
+            &raw.shaft1,
+            (p::SHAFT1_STIFFNESS.name, p::SHAFT1_DAMPING.name),
+        )?;
+        let shaft2 = port(
+            &raw.shaft2,
+            (p::SHAFT2_STIFFNESS.name, p::SHAFT2_DAMPING.name),
+        )?;
         let port_natural_rate = (shaft1.stiffness_nm_per_rad / j1)
             .max(shaft2.stiffness_nm_per_rad / j2)
             .sqrt();
@@ -682,18 +737,7 @@ impl Params {
             Some(f) => Friction::new(f, [rb1, rb2], z1)?,
             None => None,
         };
-        let beta_b = non_negative(p::HELIX_ANGLE_BASE.name, raw.helix_angle_base_rad, "rad")?;
-        if beta_b > limits::HELIX_ANGLE_BASE_MAX {
-            return Err(err(
-                p::HELIX_ANGLE_BASE.name,
-                beta_b,
-                "rad",
-                format!(
-                    "must be in [0, {}] (45 degrees)",
-                    limits::HELIX_ANGLE_BASE_MAX
-                ),
-            ));
-        }
+        let beta_b = helix_angle_base(raw)?;
         Ok(Self {
             j1,
             j2,
