@@ -232,23 +232,8 @@ pub fn over_speed(
         let prev = points.last().expect("the first point");
         let arclength = prev.arclength + step;
         if t_new[n].signum() != t[n].signum() {
-            // The speed component, linear in arclength, is zero at the fold.
-            let w = t[n] / (t[n] - t_new[n]);
-            let speed = x[n] * lam_scale + 0.5 * t[n] * w * step * lam_scale;
-            let kv_fold = prev
-                .kv
-                .iter()
-                .zip(&kv)
-                .map(|(a, b)| a + w * (b - a))
-                .collect();
-            // The step is inversely proportional to the speed (a fixed number per period).
-            let step_s = prev.step_s * prev.speed_rpm / speed;
-            folds.push(Fold {
-                speed_rpm: speed,
-                step_s,
-                kv: kv_fold,
-                between: (points.len() - 1, points.len()),
-            });
+            let speed = (x[n] * lam_scale, lam_scale);
+            folds.push(fold(prev, &kv, (t[n], t_new[n]), speed, step, points.len()));
         }
         points.push(Point {
             speed_rpm: lk,
@@ -261,13 +246,7 @@ pub fn over_speed(
         });
         x = xk;
         t = t_new;
-        ds = if iterations <= 2 {
-            (ds * 1.5).min(max_step)
-        } else if iterations >= 5 {
-            ds * 0.5
-        } else {
-            ds
-        };
+        ds = next_step(ds, iterations, max_step);
     }
     let steps_per_period = fixed.1;
     Ok(Branch {
@@ -277,6 +256,47 @@ pub fn over_speed(
         steps_per_period,
         simulated_s,
     })
+}
+
+/// The fold between the branch's last point `prev` and the point `points_len` (Kv `kv`), where
+/// the tangent's speed component goes from `t.0` to `t.1` over the step of arclength `step`
+/// (scaled): that component, linear in arclength, is zero there. `speed` is the previous
+/// point's speed (r/min) and the speed's scale (r/min per scaled unit).
+fn fold(
+    prev: &Point,
+    kv: &[f64],
+    t: (f64, f64),
+    (speed_rpm, lam_scale): (f64, f64),
+    step: f64,
+    points_len: usize,
+) -> Fold {
+    let w = t.0 / (t.0 - t.1);
+    let speed = speed_rpm + 0.5 * t.0 * w * step * lam_scale;
+    let kv_fold = prev
+        .kv
+        .iter()
+        .zip(kv)
+        .map(|(a, b)| a + w * (b - a))
+        .collect();
+    Fold {
+        speed_rpm: speed,
+        // The step is inversely proportional to the speed (a fixed number per period).
+        step_s: prev.step_s * prev.speed_rpm / speed,
+        kv: kv_fold,
+        between: (points_len - 1, points_len),
+    }
+}
+
+/// The next step (scaled arclength) after a point corrected in `iterations` steps: longer
+/// after quick corrections (up to `max_step`), half after slow ones.
+fn next_step(ds: f64, iterations: usize, max_step: f64) -> f64 {
+    if iterations <= 2 {
+        (ds * 1.5).min(max_step)
+    } else if iterations >= 5 {
+        ds * 0.5
+    } else {
+        ds
+    }
 }
 
 /// The corrector from `predicted` (P of it `pz`): chord steps with the bordered matrix of the
