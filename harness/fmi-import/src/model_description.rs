@@ -410,169 +410,43 @@ pub(crate) fn parse(xml: &str, file: &str) -> Result<ModelDescription, Error> {
     convert(raw, file)
 }
 
-fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, Error> {
-    let invalid = |reason: String| Error::InvalidModelDescription {
+/// The error of an invalid model description `file`.
+fn invalid(file: &str, reason: String) -> Error {
+    Error::InvalidModelDescription {
         file: file.to_string(),
         reason,
-    };
+    }
+}
+
+fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, Error> {
     let cs = raw.co_simulation.ok_or_else(|| Error::NotCoSimulation {
         file: file.to_string(),
     })?;
     if cs.model_identifier.trim().is_empty() {
-        return Err(invalid("CoSimulation has an empty modelIdentifier".into()));
+        return Err(invalid(
+            file,
+            "CoSimulation has an empty modelIdentifier".into(),
+        ));
     }
     if raw.guid.trim().is_empty() {
-        return Err(invalid("the guid attribute is empty".into()));
+        return Err(invalid(file, "the guid attribute is empty".into()));
     }
-    let co_simulation = CoSimulation {
-        model_identifier: cs.model_identifier,
-        needs_execution_tool: cs.needs_execution_tool,
-        can_handle_variable_communication_step_size: cs.can_handle_variable_communication_step_size,
-        can_interpolate_inputs: cs.can_interpolate_inputs,
-        max_output_derivative_order: cs.max_output_derivative_order,
-        can_run_asynchronuously: cs.can_run_asynchronuously,
-        can_be_instantiated_only_once_per_process: cs.can_be_instantiated_only_once_per_process,
-        can_not_use_memory_management_functions: cs.can_not_use_memory_management_functions,
-        can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state,
-        can_serialize_fmu_state: cs.can_serialize_fmu_state,
-        provides_directional_derivative: cs.provides_directional_derivative,
-        source_files: cs
-            .source_files
-            .map(|s| s.files.into_iter().map(|f| f.name).collect())
-            .unwrap_or_default(),
-    };
-
-    let mut variables = Vec::with_capacity(raw.model_variables.variables.len());
-    let mut by_name = HashMap::with_capacity(raw.model_variables.variables.len());
-    for v in raw.model_variables.variables {
-        let kinds = [
-            v.real.map(VariableKind::Real),
-            v.integer.map(VariableKind::Integer),
-            v.boolean.map(VariableKind::Boolean),
-            v.string.map(VariableKind::String),
-            v.enumeration.map(VariableKind::Enumeration),
-        ];
-        let mut kinds = kinds.into_iter().flatten();
-        let kind = match (kinds.next(), kinds.next()) {
-            (Some(k), None) => k,
-            (None, _) => {
-                return Err(invalid(format!(
-                "variable \"{}\" has no type element (Real, Integer, Boolean, String, Enumeration)",
-                v.name
-            )))
-            }
-            (Some(_), Some(_)) => {
-                return Err(invalid(format!(
-                    "variable \"{}\" has more than one type element",
-                    v.name
-                )))
-            }
-        };
-        if by_name.insert(v.name.clone(), variables.len()).is_some() {
-            return Err(invalid(format!(
-                "variable name \"{}\" is declared twice",
-                v.name
-            )));
-        }
-        variables.push(ScalarVariable {
-            name: v.name,
-            value_reference: v.value_reference,
-            description: v.description,
-            causality: v.causality.unwrap_or_default(),
-            variability: v.variability.unwrap_or_default(),
-            initial: v.initial,
-            can_handle_multiple_set_per_time_instant: v.can_handle_multiple_set_per_time_instant,
-            kind,
-        });
-    }
-
+    let co_simulation = co_simulation(cs);
+    let (variables, by_name) = scalar_variables(raw.model_variables.variables, file)?;
     let n = variables.len();
-    let unknowns = |list: Option<raw::Unknowns>, what: &str| -> Result<Vec<Unknown>, Error> {
-        let mut out = Vec::new();
-        for u in list.map(|l| l.unknowns).unwrap_or_default() {
-            if u.index == 0 || u.index as usize > n {
-                return Err(invalid(format!(
-                    "ModelStructure/{what}: index {} is not in 1..={n}",
-                    u.index
-                )));
-            }
-            let dependencies = match u.dependencies {
-                None => None,
-                Some(s) => Some(
-                    s.split_whitespace()
-                        .map(|d| {
-                            d.parse::<u32>().map_err(|_| {
-                                invalid(format!(
-                                    "ModelStructure/{what}: dependency \"{d}\" is not an index"
-                                ))
-                            })
-                        })
-                        .collect::<Result<Vec<_>, _>>()?,
-                ),
-            };
-            out.push(Unknown {
-                index: u.index,
-                dependencies,
-                dependencies_kind: u
-                    .dependencies_kind
-                    .map(|s| s.split_whitespace().map(str::to_string).collect()),
-            });
-        }
-        Ok(out)
-    };
     let ms = raw.model_structure.unwrap_or_default();
     let model_structure = ModelStructure {
-        outputs: unknowns(ms.outputs, "Outputs")?,
-        derivatives: unknowns(ms.derivatives, "Derivatives")?,
-        initial_unknowns: unknowns(ms.initial_unknowns, "InitialUnknowns")?,
+        outputs: unknowns(ms.outputs, "Outputs", n, file)?,
+        derivatives: unknowns(ms.derivatives, "Derivatives", n, file)?,
+        initial_unknowns: unknowns(ms.initial_unknowns, "InitialUnknowns", n, file)?,
     };
-
     let type_definitions = raw
         .type_definitions
         .map(|t| t.types)
         .unwrap_or_default()
         .into_iter()
-        .map(|t| {
-            let kind = if let Some(r) = t.real {
-                SimpleTypeKind::Real {
-                    quantity: r.quantity,
-                    unit: r.unit,
-                    display_unit: r.display_unit,
-                    relative_quantity: r.relative_quantity,
-                    min: r.min,
-                    max: r.max,
-                    nominal: r.nominal,
-                    unbounded: r.unbounded,
-                }
-            } else if let Some(i) = t.integer {
-                SimpleTypeKind::Integer {
-                    quantity: i.quantity,
-                    min: i.min,
-                    max: i.max,
-                }
-            } else if t.boolean.is_some() {
-                SimpleTypeKind::Boolean
-            } else if t.string.is_some() {
-                SimpleTypeKind::String
-            } else if let Some(e) = t.enumeration {
-                SimpleTypeKind::Enumeration {
-                    quantity: e.quantity,
-                    items: e.items,
-                }
-            } else {
-                return Err(invalid(format!(
-                    "SimpleType \"{}\" has no type element",
-                    t.name
-                )));
-            };
-            Ok(SimpleType {
-                name: t.name,
-                description: t.description,
-                kind,
-            })
-        })
+        .map(|t| simple_type(t, file))
         .collect::<Result<Vec<_>, _>>()?;
-
     Ok(model_description!(raw {
         fmi_version: raw.fmi_version,
         guid: raw.guid,
@@ -588,6 +462,165 @@ fn convert(raw: raw::ModelDescription, file: &str) -> Result<ModelDescription, E
         by_name,
         fmi3: None,
     }))
+}
+
+/// The CoSimulation element's capabilities.
+fn co_simulation(cs: raw::CoSimulation) -> CoSimulation {
+    CoSimulation {
+        model_identifier: cs.model_identifier,
+        needs_execution_tool: cs.needs_execution_tool,
+        can_handle_variable_communication_step_size: cs.can_handle_variable_communication_step_size,
+        can_interpolate_inputs: cs.can_interpolate_inputs,
+        max_output_derivative_order: cs.max_output_derivative_order,
+        can_run_asynchronuously: cs.can_run_asynchronuously,
+        can_be_instantiated_only_once_per_process: cs.can_be_instantiated_only_once_per_process,
+        can_not_use_memory_management_functions: cs.can_not_use_memory_management_functions,
+        can_get_and_set_fmu_state: cs.can_get_and_set_fmu_state,
+        can_serialize_fmu_state: cs.can_serialize_fmu_state,
+        provides_directional_derivative: cs.provides_directional_derivative,
+        source_files: cs
+            .source_files
+            .map(|s| s.files.into_iter().map(|f| f.name).collect())
+            .unwrap_or_default(),
+    }
+}
+
+/// ModelVariables: each with exactly one type element, no name twice; and each name's index.
+fn scalar_variables(
+    list: Vec<raw::ScalarVariable>,
+    file: &str,
+) -> Result<(Vec<ScalarVariable>, HashMap<String, usize>), Error> {
+    let mut variables = Vec::with_capacity(list.len());
+    let mut by_name = HashMap::with_capacity(list.len());
+    for v in list {
+        let kinds = [
+            v.real.map(VariableKind::Real),
+            v.integer.map(VariableKind::Integer),
+            v.boolean.map(VariableKind::Boolean),
+            v.string.map(VariableKind::String),
+            v.enumeration.map(VariableKind::Enumeration),
+        ];
+        let mut kinds = kinds.into_iter().flatten();
+        let kind = match (kinds.next(), kinds.next()) {
+            (Some(k), None) => k,
+            (None, _) => {
+                return Err(invalid(
+                    file,
+                    format!(
+                "variable \"{}\" has no type element (Real, Integer, Boolean, String, Enumeration)",
+                v.name
+            ),
+                ))
+            }
+            (Some(_), Some(_)) => {
+                return Err(invalid(
+                    file,
+                    format!("variable \"{}\" has more than one type element", v.name),
+                ))
+            }
+        };
+        if by_name.insert(v.name.clone(), variables.len()).is_some() {
+            return Err(invalid(
+                file,
+                format!("variable name \"{}\" is declared twice", v.name),
+            ));
+        }
+        variables.push(ScalarVariable {
+            name: v.name,
+            value_reference: v.value_reference,
+            description: v.description,
+            causality: v.causality.unwrap_or_default(),
+            variability: v.variability.unwrap_or_default(),
+            initial: v.initial,
+            can_handle_multiple_set_per_time_instant: v.can_handle_multiple_set_per_time_instant,
+            kind,
+        });
+    }
+    Ok((variables, by_name))
+}
+
+/// A ModelStructure list `what` of unknowns, each index in 1..=`n` (the variables' count).
+fn unknowns(
+    list: Option<raw::Unknowns>,
+    what: &str,
+    n: usize,
+    file: &str,
+) -> Result<Vec<Unknown>, Error> {
+    let mut out = Vec::new();
+    for u in list.map(|l| l.unknowns).unwrap_or_default() {
+        if u.index == 0 || u.index as usize > n {
+            return Err(invalid(
+                file,
+                format!("ModelStructure/{what}: index {} is not in 1..={n}", u.index),
+            ));
+        }
+        let dependencies = match u.dependencies {
+            None => None,
+            Some(s) => Some(
+                s.split_whitespace()
+                    .map(|d| {
+                        d.parse::<u32>().map_err(|_| {
+                            invalid(
+                                file,
+                                format!(
+                                    "ModelStructure/{what}: dependency \"{d}\" is not an index"
+                                ),
+                            )
+                        })
+                    })
+                    .collect::<Result<Vec<_>, _>>()?,
+            ),
+        };
+        out.push(Unknown {
+            index: u.index,
+            dependencies,
+            dependencies_kind: u
+                .dependencies_kind
+                .map(|s| s.split_whitespace().map(str::to_string).collect()),
+        });
+    }
+    Ok(out)
+}
+
+/// A TypeDefinitions SimpleType, with exactly one type element.
+fn simple_type(t: raw::SimpleType, file: &str) -> Result<SimpleType, Error> {
+    let kind = if let Some(r) = t.real {
+        SimpleTypeKind::Real {
+            quantity: r.quantity,
+            unit: r.unit,
+            display_unit: r.display_unit,
+            relative_quantity: r.relative_quantity,
+            min: r.min,
+            max: r.max,
+            nominal: r.nominal,
+            unbounded: r.unbounded,
+        }
+    } else if let Some(i) = t.integer {
+        SimpleTypeKind::Integer {
+            quantity: i.quantity,
+            min: i.min,
+            max: i.max,
+        }
+    } else if t.boolean.is_some() {
+        SimpleTypeKind::Boolean
+    } else if t.string.is_some() {
+        SimpleTypeKind::String
+    } else if let Some(e) = t.enumeration {
+        SimpleTypeKind::Enumeration {
+            quantity: e.quantity,
+            items: e.items,
+        }
+    } else {
+        return Err(invalid(
+            file,
+            format!("SimpleType \"{}\" has no type element", t.name),
+        ));
+    };
+    Ok(SimpleType {
+        name: t.name,
+        description: t.description,
+        kind,
+    })
 }
 
 /// Serde mirror of the XML. Fields not listed are ignored by the deserializer.
