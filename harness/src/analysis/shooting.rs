@@ -246,6 +246,113 @@ pub struct Shooting<'a> {
     pinned: Option<usize>,
 }
 
+/// `warm`'s time laws held at their end values, and its states as unknowns: (component,
+/// path, where it is set). Refuses a component whose state shooting cannot set.
+fn hold_and_collect_states(warm: &mut MeteredPlan) -> Result<Vec<(usize, String, Slot)>, Error> {
+    let refuse = Error::Shooting;
+    let mut states: Vec<(usize, String, Slot)> = Vec::new();
+    for (ci, c) in warm.components.iter_mut().enumerate() {
+        let path = |v: &str| format!("{}.{v}", c.name);
+        match &mut c.kind {
+            Kind::Fmu { model, .. } if model == ELEMENT_FMU => {
+                return Err(refuse(format!(
+                    "{}: an Element.fmu component; shooting sets the elements' states through their in-process start values (run with in-process elements)",
+                    c.name
+                )))
+            }
+            Kind::Fmu { model, .. } => {
+                if !c.start.contains_key(g::K_MEAN.name) {
+                    return Err(refuse(format!(
+                        "{}: FMU {model:?} is not a GearMesh: shooting has no start values to set its state through",
+                        c.name
+                    )));
+                }
+                if matches!(c.start.get(g::LATERAL.name), Some(Value::Boolean(true))) {
+                    return Err(refuse(format!(
+                        "{}: a GearMesh with lateral degrees of freedom; its translations have no start values, so shooting cannot set them (set mesh lateral off, or time-march)",
+                        c.name
+                    )));
+                }
+                for (output, start) in [
+                    (g::PHI1.name, g::PHI1_START.name),
+                    (g::W1.name, g::W1_START.name),
+                    (g::PHI2.name, g::PHI2_START.name),
+                    (g::W2.name, g::W2_START.name),
+                ] {
+                    states.push((ci, path(output), Slot::Fmu { start }));
+                }
+            }
+            Kind::SpeedSource { speed, .. } => *speed = held(speed),
+            Kind::PiMotor { speed, .. } => {
+                *speed = held(speed);
+                for (i, v) in ["phi", "w", "integral"].iter().enumerate() {
+                    states.push((ci, path(v), Slot::Element(i)));
+                }
+            }
+            Kind::Shaft { .. } => {}
+            Kind::Inertia { load, .. } => {
+                *load = held_load(load);
+                for (i, v) in ["phi", "w"].iter().enumerate() {
+                    states.push((ci, path(v), Slot::Element(i)));
+                }
+            }
+            Kind::Torque { law } => *law = held_load(law),
+        }
+    }
+    Ok(states)
+}
+
+/// The excitation's period of `plan`, s: the meshes' excitation frequencies' common period,
+/// times the subharmonic order of `settings`.
+fn excitation_period_s(plan: &MeteredPlan, settings: &Settings) -> Result<f64, Error> {
+    let refuse = Error::Shooting;
+    let mut repeat_hz = Vec::new();
+    for m in &plan.meshes {
+        let c = plan
+            .components
+            .iter()
+            .find(|c| c.name == m.component)
+            .ok_or_else(|| refuse(format!("mesh {}: no such component", m.component)))?;
+        let cycles = excitation_cycles(&c.start, m.z1, m.z2);
+        repeat_hz.push(m.mesh_frequency_hz.abs() / cycles as f64);
+    }
+    if repeat_hz.iter().any(|f| !(f.is_finite() && *f > 0.0)) {
+        return Err(refuse(
+            "the train must turn (a mesh frequency above 0 Hz)".into(),
+        ));
+    }
+    let orders = crate::analysis::frequency::common_orders(&repeat_hz, MAX_COMMON_ORDER).ok_or_else(|| {
+        refuse(format!(
+            "the meshes' excitations have no common period within {MAX_COMMON_ORDER} repetitions of each ({} Hz): the train's steady state is not periodic enough to shoot",
+            repeat_hz.iter().map(|f| format!("{f:.4}")).collect::<Vec<_>>().join(", ")
+        ))
+    })?;
+    if settings.subharmonic == 0 {
+        return Err(refuse(
+            "a subharmonic orbit of 0 excitation periods: give 1 or more".into(),
+        ));
+    }
+    Ok(orders[0] as f64 / repeat_hz[0] * f64::from(settings.subharmonic))
+}
+
+/// (excitation periods, communication steps) per period of the map: whole excitation
+/// periods whose step is within STEP_CHANGE of the plan's `step_s` (a short period divides
+/// badly into the plan's step: the aviation pair's 54.9 µs mesh period takes 3 steps of
+/// 18.3 µs against the case's 20 µs, 8 % finer), unless `settings` fixes them.
+fn period_steps(excitation_s: f64, step_s: f64, settings: &Settings) -> (usize, usize) {
+    let steps_over = |p: f64| (p / step_s * (1.0 - 1e-12)).ceil().max(1.0);
+    let multiple = (1..=MAX_PERIOD_MULTIPLE)
+        .find(|&m| {
+            let p = excitation_s * m as f64;
+            p / steps_over(p) >= step_s * (1.0 - STEP_CHANGE)
+        })
+        .unwrap_or(1);
+    settings.fixed_period.unwrap_or((
+        multiple,
+        steps_over(excitation_s * multiple as f64) as usize,
+    ))
+}
+
 impl<'a> Shooting<'a> {
     /// The problem of `plan`, with its FMUs `fmus`. Errors name the component that cannot be
     /// shot and why.
@@ -254,102 +361,13 @@ impl<'a> Shooting<'a> {
         fmus: &'a [fmi_import::Fmu],
         settings: Settings,
     ) -> Result<Self, Error> {
-        let refuse = Error::Shooting;
         if plan.meshes.is_empty() {
-            return Err(refuse("a metered mesh is needed".into()));
+            return Err(Error::Shooting("a metered mesh is needed".into()));
         }
         let mut warm = plan.clone();
-        let mut states: Vec<(usize, String, Slot)> = Vec::new();
-        for (ci, c) in warm.components.iter_mut().enumerate() {
-            let path = |v: &str| format!("{}.{v}", c.name);
-            match &mut c.kind {
-                Kind::Fmu { model, .. } if model == ELEMENT_FMU => {
-                    return Err(refuse(format!(
-                        "{}: an Element.fmu component; shooting sets the elements' states through their in-process start values (run with in-process elements)",
-                        c.name
-                    )))
-                }
-                Kind::Fmu { model, .. } => {
-                    if !c.start.contains_key(g::K_MEAN.name) {
-                        return Err(refuse(format!(
-                            "{}: FMU {model:?} is not a GearMesh: shooting has no start values to set its state through",
-                            c.name
-                        )));
-                    }
-                    if matches!(c.start.get(g::LATERAL.name), Some(Value::Boolean(true))) {
-                        return Err(refuse(format!(
-                            "{}: a GearMesh with lateral degrees of freedom; its translations have no start values, so shooting cannot set them (set mesh lateral off, or time-march)",
-                            c.name
-                        )));
-                    }
-                    for (output, start) in [
-                        (g::PHI1.name, g::PHI1_START.name),
-                        (g::W1.name, g::W1_START.name),
-                        (g::PHI2.name, g::PHI2_START.name),
-                        (g::W2.name, g::W2_START.name),
-                    ] {
-                        states.push((ci, path(output), Slot::Fmu { start }));
-                    }
-                }
-                Kind::SpeedSource { speed, .. } => *speed = held(speed),
-                Kind::PiMotor { speed, .. } => {
-                    *speed = held(speed);
-                    for (i, v) in ["phi", "w", "integral"].iter().enumerate() {
-                        states.push((ci, path(v), Slot::Element(i)));
-                    }
-                }
-                Kind::Shaft { .. } => {}
-                Kind::Inertia { load, .. } => {
-                    *load = held_load(load);
-                    for (i, v) in ["phi", "w"].iter().enumerate() {
-                        states.push((ci, path(v), Slot::Element(i)));
-                    }
-                }
-                Kind::Torque { law } => *law = held_load(law),
-            }
-        }
-        // The period: the meshes' excitation frequencies' common period.
-        let mut repeat_hz = Vec::new();
-        for m in &plan.meshes {
-            let c = plan
-                .components
-                .iter()
-                .find(|c| c.name == m.component)
-                .ok_or_else(|| refuse(format!("mesh {}: no such component", m.component)))?;
-            let cycles = excitation_cycles(&c.start, m.z1, m.z2);
-            repeat_hz.push(m.mesh_frequency_hz.abs() / cycles as f64);
-        }
-        if repeat_hz.iter().any(|f| !(f.is_finite() && *f > 0.0)) {
-            return Err(refuse(
-                "the train must turn (a mesh frequency above 0 Hz)".into(),
-            ));
-        }
-        let orders = crate::analysis::frequency::common_orders(&repeat_hz, MAX_COMMON_ORDER).ok_or_else(|| {
-            refuse(format!(
-                "the meshes' excitations have no common period within {MAX_COMMON_ORDER} repetitions of each ({} Hz): the train's steady state is not periodic enough to shoot",
-                repeat_hz.iter().map(|f| format!("{f:.4}")).collect::<Vec<_>>().join(", ")
-            ))
-        })?;
-        if settings.subharmonic == 0 {
-            return Err(refuse(
-                "a subharmonic orbit of 0 excitation periods: give 1 or more".into(),
-            ));
-        }
-        let excitation_s = orders[0] as f64 / repeat_hz[0] * f64::from(settings.subharmonic);
-        // Whole excitation periods whose step is within STEP_CHANGE of the plan's (a short
-        // period divides badly into the plan's step: the aviation pair's 54.9 µs mesh period
-        // takes 3 steps of 18.3 µs against the case's 20 µs, 8 % finer).
-        let steps_over = |p: f64| (p / plan.step_s * (1.0 - 1e-12)).ceil().max(1.0);
-        let multiple = (1..=MAX_PERIOD_MULTIPLE)
-            .find(|&m| {
-                let p = excitation_s * m as f64;
-                p / steps_over(p) >= plan.step_s * (1.0 - STEP_CHANGE)
-            })
-            .unwrap_or(1);
-        let (multiple, steps) = settings.fixed_period.unwrap_or((
-            multiple,
-            steps_over(excitation_s * multiple as f64) as usize,
-        ));
+        let states = hold_and_collect_states(&mut warm)?;
+        let excitation_s = excitation_period_s(plan, &settings)?;
+        let (multiple, steps) = period_steps(excitation_s, plan.step_s, &settings);
         let period_s = excitation_s * multiple as f64;
         warm.step_s = period_s / steps as f64;
         let mut base = warm.clone();
