@@ -202,50 +202,7 @@ pub fn run(a: SweepArgs) -> Result<(), Error> {
         super::wrote(&format!("the sweep ({})", table::format_of(path)), path);
     }
     if let Some(path) = &a.plot {
-        let simulated: Vec<(f64, f64)> = results.iter().map(|r| (r.speed_rpm, r.kv)).collect();
-        let mut sorted = list.clone();
-        sorted.sort_by(f64::total_cmp);
-        // The standards rate stage 1's pair; a later mesh is drawn without them.
-        let standards = if mesh == 0 {
-            crate::standards::standards_kv(&case, &sorted)?
-        } else {
-            Vec::new()
-        };
-        let first = &results[0];
-        let mesh_order = first.mesh_frequency_hz * 60.0 / first.speed_rpm;
-        let compare: Vec<(String, Vec<(f64, f64)>)> = variants
-            .iter()
-            .zip(&vs)
-            .map(|(overrides, v)| {
-                (
-                    format!("simulated, {}", overrides.join(", ")),
-                    v.iter().map(|r| (r.speed_rpm, r.kv)).collect(),
-                )
-            })
-            .collect();
-        let compare: Vec<(&str, &[(f64, f64)])> = compare
-            .iter()
-            .map(|(l, p)| (l.as_str(), p.as_slice()))
-            .collect();
-        crate::plot::plot_kv_sweep(
-            path,
-            &simulated,
-            &compare,
-            &standards,
-            first.natural_frequency_hz,
-            mesh_order,
-            &format!(
-                "Kv of {}{} against input speed: {}",
-                case.case.case.name,
-                if mesh > 0 {
-                    format!(", mesh {}", a.mesh)
-                } else {
-                    String::new()
-                },
-                kind(a.direction)
-            ),
-        )?;
-        super::wrote("the sweep plot (SVG)", path);
+        plot_sweep(path, &a, &case, &list, (&results, &variants, &vs))?;
     }
     if a.json {
         super::print_json(
@@ -262,30 +219,7 @@ pub fn run(a: SweepArgs) -> Result<(), Error> {
             }),
         );
     } else {
-        println!("sweep: {}", kind(a.direction));
-        for (i, o) in variants.iter().enumerate() {
-            println!("variant vs{}: --set {}", i + 1, o.join(" --set "));
-        }
-        let vs_heads: String = (1..=vs.len())
-            .map(|i| format!(" {:>8}", format!("Kv_vs{i}")))
-            .collect();
-        println!(
-            "{:>12} {:>8} {:>8} {:>12} {:>12} {:>10} {:>7}{vs_heads}",
-            "speed_rpm", "N", "Kv", "max_force_n", "min_force_n", "loss_frac", "steady"
-        );
-        for (i, r) in results.iter().enumerate() {
-            let vs_kv: String = vs.iter().map(|v| format!(" {:>8.4}", v[i].kv)).collect();
-            println!(
-                "{:>12.1} {:>8.3} {:>8.4} {:>12.2} {:>12.2} {:>10.4} {:>7}{vs_kv}",
-                r.speed_rpm,
-                r.speed_ratio_n,
-                r.kv,
-                r.max_force_n,
-                r.min_force_n,
-                r.contact_loss_fraction,
-                r.steady
-            );
-        }
+        print_sweep(a.direction, &results, &variants, &vs);
     }
     let unsteady = results
         .iter()
@@ -299,6 +233,99 @@ pub fn run(a: SweepArgs) -> Result<(), Error> {
         );
     }
     Ok(())
+}
+
+/// The results of a sweep: the case's points, the variants' overrides and their points.
+type SweepResults<'a> = (&'a [KvResult], &'a [Vec<String>], &'a [Vec<KvResult>]);
+
+/// `--plot`: the simulated Kv (and each variant's) against speed, with the standards' Kv for
+/// stage 1's pair and the resonance speeds.
+fn plot_sweep(
+    path: &std::path::Path,
+    a: &SweepArgs,
+    case: &crate::case::LoadedCase,
+    list: &[f64],
+    (results, variants, vs): SweepResults<'_>,
+) -> Result<(), Error> {
+    let mesh = a.mesh - 1;
+    let simulated: Vec<(f64, f64)> = results.iter().map(|r| (r.speed_rpm, r.kv)).collect();
+    let mut sorted = list.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    // The standards rate stage 1's pair; a later mesh is drawn without them.
+    let standards = if mesh == 0 {
+        crate::standards::standards_kv(case, &sorted)?
+    } else {
+        Vec::new()
+    };
+    let first = &results[0];
+    let mesh_order = first.mesh_frequency_hz * 60.0 / first.speed_rpm;
+    let compare: Vec<(String, Vec<(f64, f64)>)> = variants
+        .iter()
+        .zip(vs)
+        .map(|(overrides, v)| {
+            (
+                format!("simulated, {}", overrides.join(", ")),
+                v.iter().map(|r| (r.speed_rpm, r.kv)).collect(),
+            )
+        })
+        .collect();
+    let compare: Vec<(&str, &[(f64, f64)])> = compare
+        .iter()
+        .map(|(l, p)| (l.as_str(), p.as_slice()))
+        .collect();
+    crate::plot::plot_kv_sweep(
+        path,
+        &simulated,
+        &compare,
+        &standards,
+        first.natural_frequency_hz,
+        mesh_order,
+        &format!(
+            "Kv of {}{} against input speed: {}",
+            case.case.case.name,
+            if mesh > 0 {
+                format!(", mesh {}", a.mesh)
+            } else {
+                String::new()
+            },
+            kind(a.direction)
+        ),
+    )?;
+    super::wrote("the sweep plot (SVG)", path);
+    Ok(())
+}
+
+/// The sweep's table: each point with each variant's Kv.
+fn print_sweep(
+    direction: Option<Direction>,
+    results: &[KvResult],
+    variants: &[Vec<String>],
+    vs: &[Vec<KvResult>],
+) {
+    println!("sweep: {}", kind(direction));
+    for (i, o) in variants.iter().enumerate() {
+        println!("variant vs{}: --set {}", i + 1, o.join(" --set "));
+    }
+    let vs_heads: String = (1..=vs.len())
+        .map(|i| format!(" {:>8}", format!("Kv_vs{i}")))
+        .collect();
+    println!(
+        "{:>12} {:>8} {:>8} {:>12} {:>12} {:>10} {:>7}{vs_heads}",
+        "speed_rpm", "N", "Kv", "max_force_n", "min_force_n", "loss_frac", "steady"
+    );
+    for (i, r) in results.iter().enumerate() {
+        let vs_kv: String = vs.iter().map(|v| format!(" {:>8.4}", v[i].kv)).collect();
+        println!(
+            "{:>12.1} {:>8.3} {:>8.4} {:>12.2} {:>12.2} {:>10.4} {:>7}{vs_kv}",
+            r.speed_rpm,
+            r.speed_ratio_n,
+            r.kv,
+            r.max_force_n,
+            r.min_force_n,
+            r.contact_loss_fraction,
+            r.steady
+        );
+    }
 }
 
 /// `gearkv sweep --continuation`: the branch of periodic orbits, its folds, table and plot.
