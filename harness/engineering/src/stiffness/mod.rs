@@ -556,7 +556,7 @@ struct Mesh {
     base_pitch: f64,
     path_length: f64,
     /// (relief separation at s, m) from both tips, `None` without relief.
-    relief: Option<[Option<(f64, f64, i32)>; 2]>,
+    relief: Option<TipReliefs>,
     load: f64,
 }
 
@@ -614,33 +614,14 @@ impl Mesh {
             0.6,
         )?;
         let width = geo.effective_face_width_mm * 1e-3;
-        let gears = [
-            ("pinion", p.z1, p.profile_shift[0], &spec.pinion),
-            ("gear", p.z2, p.profile_shift[1], &spec.gear),
-        ];
-        let mut teeth = Vec::with_capacity(2);
-        for (name, z, shift, g) in gears {
-            let names: [&'static str; 3] = if name == "pinion" {
-                [
-                    "pinion Young's modulus (MPa)",
-                    "pinion Poisson's ratio",
-                    "pinion bore diameter (mm)",
-                ]
-            } else {
-                [
-                    "gear Young's modulus (MPa)",
-                    "gear Poisson's ratio",
-                    "gear bore diameter (mm)",
-                ]
+        let tooth = |which: usize, z: u32| {
+            let (spec_of, shift) = match which {
+                0 => (&spec.pinion, p.profile_shift[0]),
+                _ => (&spec.gear, p.profile_shift[1]),
             };
-            let youngs = positive(names[0], g.youngs_modulus_mpa)? * 1e6;
-            let poisson = within(names[1], g.poisson_ratio, 0.0, 0.5)?;
-            let bore_radius = g
-                .bore_diameter_mm
-                .map(|d| positive(names[2], d).map(|d| 0.5e-3 * d))
-                .transpose()?;
-            let t = Tooth::new(
-                name,
+            gear_tooth(
+                which,
+                spec_of,
                 &ToothInput {
                     teeth: z,
                     module,
@@ -650,25 +631,14 @@ impl Mesh {
                     dedendum_coeff: p.dedendum_coeff,
                     root_radius_coeff: rho_f,
                     face_width: width,
-                    youngs,
-                    poisson,
-                    bore_radius,
+                    youngs: 0.0,
+                    poisson: 0.0,
+                    bore_radius: None,
                 },
-            )?;
-            let (lo, hi) = tooth::SAINSOT_HF_RANGE;
-            if let Some(rint) = bore_radius {
-                if !(lo..=hi).contains(&t.h_f) {
-                    return Err(Error::OutOfRange {
-                        name: names[2],
-                        value: 2e3 * rint,
-                        range: format!("[{:.3}, {:.3}] (root/bore radius ratio 1.4…7 of the fillet-foundation formula)", 2e3 * t.rf / hi, 2e3 * t.rf / lo),
-                    });
-                }
-            }
-            teeth.push(t);
-        }
-        let gear = teeth.pop().expect("two teeth");
-        let pinion = teeth.pop().expect("two teeth");
+            )
+        };
+        let pinion = tooth(0, p.z1)?;
+        let gear = tooth(1, p.z2)?;
 
         let tangent_length = 1e-3
             * geo.working_centre_distance_mm
@@ -700,34 +670,7 @@ impl Mesh {
                 gear.poisson,
             );
 
-        let mut relief = [None, None];
-        for (i, g) in [&spec.pinion, &spec.gear].into_iter().enumerate() {
-            if let Some(r) = g.tip_relief {
-                let (amount_name, length_name) = if i == 0 {
-                    (
-                        "pinion tip relief amount (µm)",
-                        "pinion tip relief length (mm)",
-                    )
-                } else {
-                    ("gear tip relief amount (µm)", "gear tip relief length (mm)")
-                };
-                let amount = within(amount_name, r.amount_um, 0.0, 1000.0)? * 1e-6;
-                let g_alpha_mm = path_length * 1e3;
-                if !(r.length_mm > 0.0 && r.length_mm <= g_alpha_mm) {
-                    return Err(Error::OutOfRange {
-                        name: length_name,
-                        value: r.length_mm,
-                        range: format!("(0, {g_alpha_mm:.4}] (the path of contact gα, mm)"),
-                    });
-                }
-                let power = match r.shape {
-                    ReliefShape::Linear => 1,
-                    ReliefShape::Parabolic => 2,
-                };
-                relief[i] = Some((amount, r.length_mm * 1e-3, power));
-            }
-        }
-        let relief = relief.iter().any(Option::is_some).then_some(relief);
+        let relief = tip_reliefs(spec, path_length)?;
         let load = match (relief.is_some(), spec.nominal_load_n) {
             (_, Some(f)) => positive("nominal normal load (N)", f)?,
             (true, None) => {
@@ -1027,4 +970,90 @@ fn close_relief(load: f64, pairs: &[(f64, f64)]) -> f64 {
         }
     }
     unreachable!("at least one pair is always in contact (εα ≥ 1)")
+}
+
+/// The tooth of the pinion (`which` 0) or the gear (1) with its material and bore from
+/// `g` (`input`'s own material and bore are replaced), checked, named for the messages.
+fn gear_tooth(which: usize, g: &ToothSpec, input: &ToothInput) -> Result<Tooth> {
+    let (name, names): (&str, [&'static str; 3]) = if which == 0 {
+        (
+            "pinion",
+            [
+                "pinion Young's modulus (MPa)",
+                "pinion Poisson's ratio",
+                "pinion bore diameter (mm)",
+            ],
+        )
+    } else {
+        (
+            "gear",
+            [
+                "gear Young's modulus (MPa)",
+                "gear Poisson's ratio",
+                "gear bore diameter (mm)",
+            ],
+        )
+    };
+    let youngs = positive(names[0], g.youngs_modulus_mpa)? * 1e6;
+    let poisson = within(names[1], g.poisson_ratio, 0.0, 0.5)?;
+    let bore_radius = g
+        .bore_diameter_mm
+        .map(|d| positive(names[2], d).map(|d| 0.5e-3 * d))
+        .transpose()?;
+    let t = Tooth::new(
+        name,
+        &ToothInput {
+            youngs,
+            poisson,
+            bore_radius,
+            ..*input
+        },
+    )?;
+    let (lo, hi) = tooth::SAINSOT_HF_RANGE;
+    if let Some(rint) = bore_radius {
+        if !(lo..=hi).contains(&t.h_f) {
+            return Err(Error::OutOfRange {
+                name: names[2],
+                value: 2e3 * rint,
+                range: format!("[{:.3}, {:.3}] (root/bore radius ratio 1.4…7 of the fillet-foundation formula)", 2e3 * t.rf / hi, 2e3 * t.rf / lo),
+            });
+        }
+    }
+    Ok(t)
+}
+
+/// Each gear's tip relief: (amount m, length m, power of the shape), `None` without.
+type TipReliefs = [Option<(f64, f64, i32)>; 2];
+
+/// Both gears' tip reliefs checked against the path of contact `path_length` (m): (amount m,
+/// length m, power of the shape) per gear, `None` where neither has one.
+fn tip_reliefs(spec: &StiffnessSpec, path_length: f64) -> Result<Option<TipReliefs>> {
+    let mut relief = [None, None];
+    for (i, g) in [&spec.pinion, &spec.gear].into_iter().enumerate() {
+        if let Some(r) = g.tip_relief {
+            let (amount_name, length_name) = if i == 0 {
+                (
+                    "pinion tip relief amount (µm)",
+                    "pinion tip relief length (mm)",
+                )
+            } else {
+                ("gear tip relief amount (µm)", "gear tip relief length (mm)")
+            };
+            let amount = within(amount_name, r.amount_um, 0.0, 1000.0)? * 1e-6;
+            let g_alpha_mm = path_length * 1e3;
+            if !(r.length_mm > 0.0 && r.length_mm <= g_alpha_mm) {
+                return Err(Error::OutOfRange {
+                    name: length_name,
+                    value: r.length_mm,
+                    range: format!("(0, {g_alpha_mm:.4}] (the path of contact gα, mm)"),
+                });
+            }
+            let power = match r.shape {
+                ReliefShape::Linear => 1,
+                ReliefShape::Parabolic => 2,
+            };
+            relief[i] = Some((amount, r.length_mm * 1e-3, power));
+        }
+    }
+    Ok(relief.iter().any(Option::is_some).then_some(relief))
 }
