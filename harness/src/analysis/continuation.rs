@@ -22,7 +22,7 @@ use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
 use super::kv_meter::SteadyRule;
-use super::shooting::{Settings, Shooting};
+use super::shooting::{Fixed, Settings, Shooting};
 use super::MeteredPlan;
 use crate::Error;
 
@@ -104,26 +104,8 @@ pub fn over_speed(
     range: &Range,
 ) -> Result<Branch, Error> {
     let bad = Error::Shooting;
-    if !(range.from_rpm > 0.0 && range.to_rpm > range.from_rpm) {
-        return Err(bad(format!(
-            "continuation from {} to {} r/min: give 0 < from < to",
-            range.from_rpm, range.to_rpm
-        )));
-    }
-    let first_plan = plan_at(range.from_rpm)?;
-    let meshes = first_plan
-        .meshes
-        .iter()
-        .map(|m| m.component.clone())
-        .collect();
-    let mut first = Shooting::new(&first_plan, fmus, settings)?;
-    if first.autonomous() {
-        return Err(bad(
-            "continuation needs a train with prescribed motion (a speed source); a PI-motor train is autonomous".into(),
-        ));
-    }
+    let (first, start, meshes) = first_orbit(plan_at, fmus, settings, range)?;
     let fixed = first.period_steps();
-    let start = first.converge()?;
     let mut simulated_s = first.simulated_s();
     let settings = Settings {
         fixed_period: Some(fixed),
@@ -256,6 +238,37 @@ pub fn over_speed(
         steps_per_period,
         simulated_s,
     })
+}
+
+/// The orbit at `range.from_rpm` where the branch starts: its shooting problem (a train with
+/// prescribed motion), the fixed point, and the plan's metered meshes.
+fn first_orbit<'a>(
+    plan_at: &dyn Fn(f64) -> Result<MeteredPlan, Error>,
+    fmus: &'a [fmi_import::Fmu],
+    settings: Settings,
+    range: &Range,
+) -> Result<(Shooting<'a>, Fixed, Vec<String>), Error> {
+    let bad = Error::Shooting;
+    if !(range.from_rpm > 0.0 && range.to_rpm > range.from_rpm) {
+        return Err(bad(format!(
+            "continuation from {} to {} r/min: give 0 < from < to",
+            range.from_rpm, range.to_rpm
+        )));
+    }
+    let first_plan = plan_at(range.from_rpm)?;
+    let meshes = first_plan
+        .meshes
+        .iter()
+        .map(|m| m.component.clone())
+        .collect();
+    let mut first = Shooting::new(&first_plan, fmus, settings)?;
+    if first.autonomous() {
+        return Err(bad(
+            "continuation needs a train with prescribed motion (a speed source); a PI-motor train is autonomous".into(),
+        ));
+    }
+    let start = first.converge()?;
+    Ok((first, start, meshes))
 }
 
 /// The fold between the branch's last point `prev` and the point `points_len` (Kv `kv`), where
