@@ -67,7 +67,7 @@
 //! # For plotting (`gearkv stiffness`)
 //! [`single_pair_curve`] gives one pair along the path of contact with every compliance term;
 //! [`mesh_stiffness_curve`] (or [`FourierStiffness::curve`]) gives each pair's share and the
-//! total over one mesh cycle; [`FourierStiffness::eval`] the series.
+//! total over one mesh cycle; [`StiffnessSeries::eval`] the series.
 //!
 //! Units: inputs as the crate's convention (mm, µm, N, MPa = N/mm²), outputs SI (m, N/m).
 
@@ -227,12 +227,9 @@ pub struct MeshStiffnessCurve {
 /// Fourier series of the mesh stiffness, the form GearMesh.fmu takes.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FourierStiffness {
-    /// k_mean, N/m.
-    pub k_mean_n_per_m: f64,
-    /// k_cos[n − 1] multiplies cos nψ, N/m.
-    pub k_cos_n_per_m: Vec<f64>,
-    /// k_sin[n − 1] multiplies sin nψ, N/m.
-    pub k_sin_n_per_m: Vec<f64>,
+    /// The series (k_mean, k_cos, k_sin), which the fit's fields deref to.
+    #[serde(flatten)]
+    pub series: StiffnessSeries,
     /// RMS difference between the series and the sampled `curve`, N/m.
     pub fit_rms_n_per_m: f64,
     /// Largest sampled minus smallest sampled stiffness, N/m.
@@ -241,15 +238,11 @@ pub struct FourierStiffness {
     pub curve: MeshStiffnessCurve,
 }
 
-impl FourierStiffness {
-    /// The series at mesh phase ψ (rad), N/m.
-    pub fn eval(&self, psi_rad: f64) -> f64 {
-        fourier_eval(
-            self.k_mean_n_per_m,
-            &self.k_cos_n_per_m,
-            &self.k_sin_n_per_m,
-            psi_rad,
-        )
+impl std::ops::Deref for FourierStiffness {
+    type Target = StiffnessSeries;
+
+    fn deref(&self) -> &StiffnessSeries {
+        &self.series
     }
 }
 
@@ -494,9 +487,7 @@ pub fn mesh_stiffness_fourier(spec: &StiffnessSpec, harmonics: usize) -> Result<
             (lo.min(k), hi.max(k))
         });
     Ok(FourierStiffness {
-        k_mean_n_per_m: series.k_mean_n_per_m,
-        k_cos_n_per_m: series.k_cos_n_per_m,
-        k_sin_n_per_m: series.k_sin_n_per_m,
+        series,
         fit_rms_n_per_m: (sq / curve.psi_rad.len() as f64).sqrt(),
         peak_to_peak_n_per_m: hi - lo,
         curve,
