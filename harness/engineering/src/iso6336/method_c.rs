@@ -49,7 +49,17 @@ pub struct MethodC {
     pub within_validity: bool,
 }
 
-fn compute(grade: u8, z1: u32, v: f64, u: f64, line_load: f64, eps_beta: f64) -> Result<MethodC> {
+/// Method C's Kv as [`kv`] gives it, evaluated also beyond its speed limit, for comparison
+/// with published numbers only: beyond it the result carries `within_validity = false` and
+/// must not be used for rating. Arguments as [`kv`]'s (v m/s, line load N/mm).
+pub fn kv_beyond_validity(
+    grade: u8,
+    z1: u32,
+    v: f64,
+    u: f64,
+    line_load: f64,
+    eps_beta: f64,
+) -> Result<MethodC> {
     if !(5..=11).contains(&grade) {
         return Err(Error::OutOfRange {
             name: "accuracy grade (ISO 6336-1 Method C K1 table)",
@@ -96,7 +106,7 @@ pub fn kv(
     line_load_n_per_mm: f64,
     overlap_ratio: f64,
 ) -> Result<MethodC> {
-    let r = compute(
+    let r = kv_beyond_validity(
         grade,
         z1,
         v_m_per_s,
@@ -114,26 +124,6 @@ pub fn kv(
         });
     }
     Ok(r)
-}
-
-/// The same formula evaluated beyond its speed limit, for comparison with published numbers
-/// only: the result carries `within_validity = false` and must not be used for rating.
-pub fn kv_beyond_validity(
-    grade: u8,
-    z1: u32,
-    v_m_per_s: f64,
-    gear_ratio_u: f64,
-    line_load_n_per_mm: f64,
-    overlap_ratio: f64,
-) -> Result<MethodC> {
-    compute(
-        grade,
-        z1,
-        v_m_per_s,
-        gear_ratio_u,
-        line_load_n_per_mm,
-        overlap_ratio,
-    )
 }
 
 #[cfg(test)]
