@@ -62,7 +62,6 @@ pub fn chain_plan(chain: &Chain) -> MeteredPlan {
 /// mesh components' start values that the shafts and ends add.
 struct ChainBuilder<'a> {
     chain: &'a Chain<'a>,
-    n: usize,
     at_speed: bool,
     /// The mesh components' names, stage order.
     meshes: Vec<String>,
@@ -108,7 +107,6 @@ impl<'a> ChainBuilder<'a> {
             .collect();
         Self {
             chain,
-            n,
             at_speed,
             meshes: (0..n).map(|i| mesh_name(i, n)).collect(),
             components: Vec::new(),
@@ -248,7 +246,7 @@ impl<'a> ChainBuilder<'a> {
     /// inertia through the output shaft (returned: it goes after the meshes, as it integrates
     /// with the gear's motion of the step).
     fn output_side(&mut self) -> Option<ComponentPlan> {
-        let (dt, n) = (self.chain.drivetrain, self.n);
+        let (dt, n) = (self.chain.drivetrain, self.meshes.len());
         let last = &self.chain.stages[n - 1].nominal;
         let torque_load = |law: LoadTorque| ComponentPlan {
             name: "load".into(),

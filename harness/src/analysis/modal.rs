@@ -362,14 +362,14 @@ impl TrainDofs {
     ) -> Result<(), Error> {
         let p = |v: &str| format!("{}.{v}", c.name);
         let r = |n: &str| real(&c.start, n, &c.name);
-        self.add(p(g::PHI1.name), r(g::J1.name)?);
-        self.add(p(g::PHI2.name), r(g::J2.name)?);
         let (j1, j2, rb1, rb2) = (
             r(g::J1.name)?,
             r(g::J2.name)?,
             r(g::RB1.name)?,
             r(g::RB2.name)?,
         );
+        self.add(p(g::PHI1.name), j1);
+        self.add(p(g::PHI2.name), j2);
         let (km, km_damping, c_contact) = match c.start.get(g::PAIR_LAW.name) {
             Some(Value::Boolean(true)) => {
                 pair_law_mean(&c.start, &c.name, static_force_n(plan, c)?)?

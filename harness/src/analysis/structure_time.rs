@@ -176,6 +176,8 @@ pub struct TimeDomain {
     /// Each mesh's frequency as a multiple of the train's common one (None: not within
     /// [`super::frequency::MAX_COMMON_ORDER`]).
     orders: Option<Vec<u64>>,
+    /// The highest harmonic of any mesh whose force reaches the settings' floor, 1.
+    top_harmonic: usize,
     settings: TimeSettings,
 }
 
@@ -227,39 +229,12 @@ impl TimeDomain {
             .collect();
         let orders = super::frequency::common_orders(&hz, super::frequency::MAX_COMMON_ORDER);
         Ok(Self {
+            top_harmonic: highest_exciting_harmonic(&meshes, settings.harmonic_floor),
             basis,
             meshes,
             orders,
             settings,
         })
-    }
-
-    /// The highest harmonic of any mesh whose force reaches the settings' floor, 1.
-    fn highest_exciting_harmonic(&self) -> usize {
-        let forces: Vec<Vec<f64>> = self
-            .meshes
-            .iter()
-            .map(|m| {
-                let x = &m.excitation;
-                let delta0 = x.static_force_n / x.stiffness;
-                (0..x.te.len().max(x.k.len()))
-                    .map(|n| {
-                        let e = x.te.get(n).copied().unwrap_or_default();
-                        let k = x.k.get(n).copied().unwrap_or_default();
-                        (e * x.stiffness - k * delta0).norm()
-                    })
-                    .collect()
-            })
-            .collect();
-        let largest = forces.iter().flatten().fold(0.0_f64, |a, &b| a.max(b));
-        forces
-            .iter()
-            .filter_map(|f| {
-                f.iter()
-                    .rposition(|&x| x >= self.settings.harmonic_floor * largest)
-            })
-            .max()
-            .map_or(1, |n| n + 1)
     }
 
     /// The modal equations with the first mesh's pinion at `w1` (rad/s): the flexible modes
@@ -308,7 +283,7 @@ impl TimeDomain {
                 "the structure's time domain needs a speed > 0 r/min, got {rpm}"
             )));
         }
-        let top_harmonic_hz = fastest * self.highest_exciting_harmonic() as f64;
+        let top_harmonic_hz = fastest * self.top_harmonic as f64;
         let system = self.stepped(
             w1,
             2.0 * std::f64::consts::PI * s.mode_span * top_harmonic_hz,
@@ -347,6 +322,7 @@ impl TimeDomain {
             })
             .collect();
         let mut t = 0.0;
+        system.forces(t, &y, &mut work.at);
         let mut last: Option<Vec<(f64, f64)>> = None;
         let mut windows = 0;
         loop {
@@ -356,6 +332,7 @@ impl TimeDomain {
             for _ in 0..steps {
                 system.rk4(t, h, &mut y, &mut work);
                 t += h;
+                // The forces at the new state: sampled here, and the next step's first stage.
                 system.forces(t, &y, &mut work.at);
                 for m in 0..self.meshes.len() {
                     let f = work.at.force[m];
@@ -402,6 +379,31 @@ impl TimeDomain {
             last = Some(ext);
         }
     }
+}
+
+/// The highest harmonic of any of `meshes` whose force (k̄·E_n − K_n·δ0) is at least `floor`
+/// of the largest harmonic's, 1.
+fn highest_exciting_harmonic(meshes: &[LawMesh], floor: f64) -> usize {
+    let forces: Vec<Vec<f64>> = meshes
+        .iter()
+        .map(|m| {
+            let x = &m.excitation;
+            let delta0 = x.static_force_n / x.stiffness;
+            (0..x.te.len().max(x.k.len()))
+                .map(|n| {
+                    let e = x.te.get(n).copied().unwrap_or_default();
+                    let k = x.k.get(n).copied().unwrap_or_default();
+                    (e * x.stiffness - k * delta0).norm()
+                })
+                .collect()
+        })
+        .collect();
+    let largest = forces.iter().flatten().fold(0.0_f64, |a, &b| a.max(b));
+    forces
+        .iter()
+        .filter_map(|f| f.iter().rposition(|&x| x >= floor * largest))
+        .max()
+        .map_or(1, |n| n + 1)
 }
 
 /// Each mesh's force (N), its part beyond the structure's linear mesh spring and damper
@@ -479,6 +481,7 @@ impl Stepped<'_> {
             a.region = self.meshes[m].region(a, a.stretch);
         }
         let mut p = nalgebra::DVector::zeros(count);
+        let mut shift = nalgebra::DVector::zeros(count);
         for _ in 0..=count {
             let (p0, slope): (Vec<f64>, Vec<f64>) = self
                 .meshes
@@ -497,7 +500,7 @@ impl Stepped<'_> {
                 .lu()
                 .solve(&nalgebra::DVector::from_vec(p0.clone()))
                 .unwrap_or_else(|| nalgebra::DVector::from_vec(p0));
-            let shift = -(&self.residual * &p);
+            shift = -(&self.residual * &p);
             let mut moved = false;
             for (m, a) in at.iter_mut().enumerate() {
                 let region = self.meshes[m].region(a, a.stretch + shift[m]);
@@ -508,7 +511,6 @@ impl Stepped<'_> {
                 break;
             }
         }
-        let shift = -(&self.residual * &p);
         for (m, (mesh, a)) in self.meshes.iter().zip(&at).enumerate() {
             let x = &mesh.excitation;
             let stretch = a.stretch + shift[m];
@@ -520,8 +522,13 @@ impl Stepped<'_> {
 
     /// dy/dt at `t` into `dy`.
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64], at: &mut MeshForces) {
-        let n = self.omega.len();
         self.forces(t, y, at);
+        self.accelerations(y, at, dy);
+    }
+
+    /// dy/dt into `dy` in the state `y` with the meshes' forces `at` there.
+    fn accelerations(&self, y: &[f64], at: &MeshForces, dy: &mut [f64]) {
+        let n = self.omega.len();
         for r in 0..n {
             let (eta, v) = (y[r], y[n + r]);
             let load: f64 = self
@@ -537,11 +544,13 @@ impl Stepped<'_> {
         }
     }
 
-    /// One classical RK4 step of `h` (s) from `t`.
+    /// One classical RK4 step of `h` (s) from `t`, `work.at` holding the forces at (t, y)
+    /// (its first stage's, which the caller has already evaluated); after it, the forces of
+    /// the last stage.
     fn rk4(&self, t: f64, h: f64, y: &mut [f64], work: &mut Work) {
         let Work { k, stage, at } = work;
         let [k1, k2, k3, k4] = k;
-        self.rhs(t, y, k1, at);
+        self.accelerations(y, at, k1);
         for i in 0..y.len() {
             stage[i] = y[i] + 0.5 * h * k1[i];
         }
